@@ -1,0 +1,363 @@
+//! The `Env` interface the learners see, and `UavEnv`, the paper's task.
+
+use crate::dynamics::{self, Command};
+use crate::scenario::{ScenarioConfig, ScenarioError};
+use crate::scene::{GoalSpec, SceneError};
+use crate::task::reward::{shaped_terms, RewardTerms};
+use crate::task::state::{state_names, write_state, Relative};
+use crate::task::termination::judge;
+pub use crate::task::termination::Outcome;
+use crate::task::Mode;
+use crate::world::{Scratch, World};
+use glam::DVec3;
+use rand::{RngExt, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use std::sync::Arc;
+
+/// Dimensions and bounds of an environment.
+#[derive(Clone, Debug, PartialEq)]
+pub struct EnvSpec {
+    pub name: String,
+    pub obs_dim: usize,
+    pub act_dim: usize,
+    pub obs_low: Vec<f32>,
+    pub obs_high: Vec<f32>,
+    /// Actions are always in [−1, 1] per component (the tanh range, Eq. 36).
+    pub act_low: Vec<f32>,
+    pub act_high: Vec<f32>,
+    pub max_steps: usize,
+    pub obs_names: Vec<String>,
+}
+
+/// What one step reports. The observation is read with [`Env::observation`].
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Step {
+    pub terms: RewardTerms,
+    /// Ended by the MDP (success, collision, out of bounds): no bootstrap.
+    pub terminated: bool,
+    /// Cut by the step limit: the next state's value still counts.
+    pub truncated: bool,
+    pub outcome: Outcome,
+}
+
+/// A bad action is an error, never a silent fix.
+#[derive(Debug, thiserror::Error, PartialEq)]
+pub enum ActionError {
+    #[error("action has {got} components, the environment expects {expected}")]
+    WrongLength { got: usize, expected: usize },
+    #[error("action component {index} is {value}: actions must be finite (values outside [-1, 1] are clipped)")]
+    NotFinite { index: usize, value: f32 },
+    #[error("the episode has ended ({0}); call reset before stepping again")]
+    EpisodeOver(&'static str),
+}
+
+/// A reinforcement-learning environment with reward terms kept apart.
+///
+/// Finite action components outside [−1, 1] are clipped to it; a wrong
+/// length or a NaN/infinite component is an [`ActionError`].
+pub trait Env: Send {
+    fn spec(&self) -> &EnvSpec;
+    /// Starts an episode. `Some(seed)` makes it a function of the seed alone;
+    /// `None` continues the environment's own random stream.
+    fn reset(&mut self, seed: Option<u64>) -> &[f32];
+    fn step(&mut self, action: &[f32]) -> Result<Step, ActionError>;
+    fn observation(&self) -> &[f32];
+    /// Where the vehicle is, for trajectories (x, y, z in metres).
+    fn position(&self) -> [f64; 3];
+    /// The return of a perfect straight flight, `R_goal + c_g·d_0`, that
+    /// normalises evaluation returns (DESIGN §2); 1 where no such scale exists.
+    fn return_scale(&self) -> f64;
+}
+
+/// Environment errors at construction.
+pub type EnvError = ScenarioError;
+
+/// The paper's navigation MDP on one world.
+#[derive(Clone, Debug)]
+pub struct UavEnv {
+    cfg: ScenarioConfig,
+    spec: EnvSpec,
+    world: Arc<World>,
+    rng: Xoshiro256PlusPlus,
+    scratch: Scratch,
+    // Episode state.
+    pos: DVec3,
+    yaw: f64,
+    cmd: Command,
+    goal: DVec3,
+    d0: f64,
+    d_prev: f64,
+    steps: usize,
+    outcome: Outcome,
+    risks: Vec<f64>,
+    obs: Vec<f32>,
+}
+
+/// Draws to try before falling back to a clear bearing found on a grid.
+const GOAL_TRIES: usize = 100;
+
+impl UavEnv {
+    pub fn new(cfg: &ScenarioConfig) -> Result<Self, EnvError> {
+        let scene = cfg.scene(cfg.map.seed)?;
+        Self::with_world(cfg, Arc::new(World::new(scene)))
+    }
+
+    /// An env on a world built elsewhere (so that many envs share one).
+    pub fn with_world(cfg: &ScenarioConfig, world: Arc<World>) -> Result<Self, EnvError> {
+        check_world(cfg, &world)?;
+        let bands = cfg.camera.bands;
+        let obs_dim = cfg.task.obs_dim(bands);
+        let act_dim = cfg.task.act_dim();
+        let spec = EnvSpec {
+            name: cfg.name.clone(),
+            obs_dim,
+            act_dim,
+            obs_low: vec![0.0; obs_dim],
+            obs_high: vec![1.0; obs_dim],
+            act_low: vec![-1.0; act_dim],
+            act_high: vec![1.0; act_dim],
+            max_steps: cfg.task.max_steps,
+            obs_names: state_names(cfg.task.mode, bands),
+        };
+        let mut env = UavEnv {
+            cfg: cfg.clone(),
+            spec,
+            world,
+            rng: Xoshiro256PlusPlus::seed_from_u64(0),
+            scratch: Scratch::default(),
+            pos: DVec3::ZERO,
+            yaw: 0.0,
+            cmd: Command::default(),
+            goal: DVec3::ZERO,
+            d0: 1.0,
+            d_prev: 1.0,
+            steps: 0,
+            outcome: Outcome::Running,
+            risks: vec![0.0; bands],
+            obs: vec![0.0; obs_dim],
+        };
+        env.reset(Some(0));
+        Ok(env)
+    }
+
+    pub fn config(&self) -> &ScenarioConfig {
+        &self.cfg
+    }
+    pub fn world(&self) -> &Arc<World> {
+        &self.world
+    }
+    pub fn pose(&self) -> (DVec3, f64) {
+        (self.pos, self.yaw)
+    }
+    pub fn goal(&self) -> DVec3 {
+        self.goal
+    }
+    pub fn initial_distance(&self) -> f64 {
+        self.d0
+    }
+    pub fn outcome(&self) -> Outcome {
+        self.outcome
+    }
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    /// Band risks p_1..p_5 of the current state, unclipped.
+    pub fn risks(&self) -> &[f64] {
+        &self.risks
+    }
+
+    fn draw_goal(&mut self) -> DVec3 {
+        let start = self.world.scene.start;
+        let spec = self.world.scene.goal;
+        for _ in 0..GOAL_TRIES {
+            let g = spec.sample(start, &mut self.rng);
+            if goal_is_clear(&self.world, &self.cfg, g) {
+                return g;
+            }
+        }
+        // A crowded user map: choose among the clear bearings of a fine grid.
+        let clear = clear_goals(&self.world, &self.cfg);
+        clear[self.rng.random_range(0..clear.len())]
+    }
+
+    fn observe(&mut self) -> Relative {
+        let rel = Relative::new(self.pos, self.yaw, self.goal);
+        self.world.band_risks(
+            &self.cfg.camera,
+            self.pos,
+            self.yaw,
+            &mut self.scratch,
+            &mut self.risks,
+        );
+        write_state(
+            &self.cfg.task,
+            &self.risks,
+            &rel,
+            self.d0,
+            self.cmd.v_xy,
+            self.cmd.v_z,
+            &mut self.obs,
+        );
+        rel
+    }
+}
+
+fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3) -> bool {
+    let need = cfg.task.crash_distance;
+    world
+        .scene
+        .workspace
+        .contains(g, cfg.task.mode == Mode::ThreeD)
+        && world.clearance_exact(g) > need
+}
+
+/// Goals on a 0.1° grid of bearings that are clear of every obstacle.
+fn clear_goals(world: &World, cfg: &ScenarioConfig) -> Vec<DVec3> {
+    let scene = &world.scene;
+    (0..3600)
+        .filter_map(|i| {
+            let b = (i as f64 / 10.0).to_radians();
+            let (s, c) = b.sin_cos();
+            let g = match scene.goal {
+                GoalSpec::Ring { radius, altitude } => DVec3::new(
+                    scene.start.x + radius * c,
+                    scene.start.y + radius * s,
+                    altitude,
+                ),
+                GoalSpec::SquareBoundary { half, altitude } => {
+                    let k = half / c.abs().max(s.abs());
+                    DVec3::new(scene.start.x + k * c, scene.start.y + k * s, altitude)
+                }
+                GoalSpec::Fixed { position } => position,
+            };
+            goal_is_clear(world, cfg, g).then_some(g)
+        })
+        .collect()
+}
+
+/// The checks that need both the scene and the task: start and goals clear.
+fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
+    let scene = &world.scene;
+    let invalid = |what: String| {
+        EnvError::Scene(SceneError::Invalid {
+            scene: scene.name.clone(),
+            what,
+        })
+    };
+    let c = world.clearance_exact(scene.start);
+    if c <= cfg.task.crash_distance {
+        return Err(invalid(format!(
+            "start {:?} is {:.3} m from the nearest surface; it must be more than the crash distance {} m",
+            scene.start.to_array(),
+            c.max(0.0),
+            cfg.task.crash_distance
+        )));
+    }
+    if clear_goals(world, cfg).is_empty() {
+        return Err(invalid(format!(
+            "no goal of {:?} is clear: every goal point is outside the workspace or within {} m of an obstacle",
+            scene.goal, cfg.task.crash_distance
+        )));
+    }
+    Ok(())
+}
+
+impl Env for UavEnv {
+    fn spec(&self) -> &EnvSpec {
+        &self.spec
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> &[f32] {
+        if let Some(s) = seed {
+            self.rng = Xoshiro256PlusPlus::seed_from_u64(s);
+        }
+        if self.cfg.map.randomize {
+            let map_seed: u64 = self.rng.random();
+            if let Some(g) = self.cfg.map.generator {
+                // Generated maps keep the start and goals clear by construction.
+                self.world = Arc::new(World::new(g.generate(map_seed)));
+            }
+        }
+        let scene = &self.world.scene;
+        self.pos = scene.start;
+        self.yaw = scene.start_yaw;
+        self.cmd = Command::default();
+        self.goal = self.draw_goal();
+        self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
+        self.d_prev = self.d0;
+        self.steps = 0;
+        self.outcome = Outcome::Running;
+        self.observe();
+        &self.obs
+    }
+
+    fn step(&mut self, action: &[f32]) -> Result<Step, ActionError> {
+        if self.outcome != Outcome::Running {
+            return Err(ActionError::EpisodeOver(self.outcome.as_str()));
+        }
+        let n = self.spec.act_dim;
+        if action.len() != n {
+            return Err(ActionError::WrongLength {
+                got: action.len(),
+                expected: n,
+            });
+        }
+        let mut a = [0.0f64; 3];
+        for (i, &x) in action.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(ActionError::NotFinite { index: i, value: x });
+            }
+            a[i] = (x as f64).clamp(-1.0, 1.0);
+        }
+        let task = &self.cfg.task;
+        self.cmd = dynamics::command(task, &a[..n]);
+        let (pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, task.dt);
+        self.pos = pos;
+        self.yaw = yaw;
+        self.steps += 1;
+
+        let rel = self.observe();
+        let task = &self.cfg.task;
+        let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
+        let mut terms = shaped_terms(
+            &task.reward,
+            task.mode,
+            self.d0,
+            self.d_prev,
+            rel.d_xy,
+            max_risk,
+            rel.dz,
+            rel.dpsi,
+        );
+        let clearance = self
+            .world
+            .clearance(self.pos, task.crash_distance, &mut self.scratch);
+        let inside = self
+            .world
+            .scene
+            .workspace
+            .contains(self.pos, task.mode == Mode::ThreeD);
+        let (outcome, r_term) = judge(task, clearance, inside, rel.d_xy, self.steps);
+        terms.terminal = r_term;
+        self.d_prev = rel.d_xy;
+        self.outcome = outcome;
+        Ok(Step {
+            terms,
+            terminated: outcome.terminated(),
+            truncated: outcome.truncated(),
+            outcome,
+        })
+    }
+
+    fn observation(&self) -> &[f32] {
+        &self.obs
+    }
+
+    fn position(&self) -> [f64; 3] {
+        self.pos.to_array()
+    }
+
+    fn return_scale(&self) -> f64 {
+        self.cfg.task.reward.r_goal + self.cfg.task.reward.c_g_total
+    }
+}

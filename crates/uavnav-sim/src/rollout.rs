@@ -1,0 +1,118 @@
+//! Running whole episodes: the `Policy` interface shared by the classical
+//! controllers here and the learned actors of `uavnav-rl`, the fixed seed
+//! sets, and the summary metrics every evaluation reports.
+
+use crate::env::{Env, Outcome};
+use crate::task::reward::RewardWeights;
+use serde::{Deserialize, Serialize};
+
+/// The final test set: episode seeds `TEST_SEED_BASE + i`, shared by all
+/// methods so that comparisons are paired.
+pub const TEST_SEED_BASE: u64 = 1_000_000;
+/// Evaluation episodes during training: `EVAL_SEED_BASE + i`, disjoint from
+/// the test set.
+pub const EVAL_SEED_BASE: u64 = 2_000_000;
+
+/// Anything that maps an observation to an action in [−1, 1]^k.
+pub trait Policy {
+    /// Called at the start of every episode (stateful controllers).
+    fn reset(&mut self) {}
+    fn act(&mut self, obs: &[f32], action: &mut [f32]);
+}
+
+/// One finished episode.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Episode {
+    pub seed: u64,
+    pub outcome: Outcome,
+    pub length: usize,
+    /// Return under the reference weights (all λ = 1), comparable across methods.
+    pub reference_return: f64,
+    /// `reference_return / (R_goal + c_g·d_0)` (DESIGN §2).
+    pub normalized_return: f64,
+    /// Positions from the start through every step (empty unless recorded).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub trajectory: Vec<[f64; 3]>,
+}
+
+/// Runs one episode from `seed` to its end.
+pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record: bool) -> Episode {
+    let k = env.spec().act_dim;
+    let mut obs = env.reset(Some(seed)).to_vec();
+    policy.reset();
+    let mut action = vec![0.0f32; k];
+    let mut trajectory = Vec::new();
+    if record {
+        trajectory.push(env.position());
+    }
+    let mut ret = 0.0;
+    let mut length = 0;
+    loop {
+        policy.act(&obs, &mut action);
+        // A policy that emits NaN is a bug worth stopping for, not clipping.
+        let step = env
+            .step(&action)
+            .unwrap_or_else(|e| panic!("policy produced a bad action: {e}"));
+        length += 1;
+        ret += step.terms.total(&RewardWeights::REFERENCE);
+        if record {
+            trajectory.push(env.position());
+        }
+        if step.terminated || step.truncated {
+            return Episode {
+                seed,
+                outcome: step.outcome,
+                length,
+                reference_return: ret,
+                normalized_return: ret / env.return_scale(),
+                trajectory,
+            };
+        }
+        obs.clear();
+        obs.extend_from_slice(env.observation());
+    }
+}
+
+/// The metrics of a set of episodes (DESIGN §5).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+pub struct Summary {
+    pub episodes: usize,
+    pub success_rate: f64,
+    pub collision_rate: f64,
+    pub out_of_bounds_rate: f64,
+    pub timeout_rate: f64,
+    pub avg_episode_length: f64,
+    pub avg_return: f64,
+    pub normalized_return: f64,
+}
+
+impl Summary {
+    pub fn of(episodes: &[Episode]) -> Summary {
+        let n = episodes.len().max(1) as f64;
+        let rate = |o: Outcome| episodes.iter().filter(|e| e.outcome == o).count() as f64 / n;
+        let mean = |f: &dyn Fn(&Episode) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+        Summary {
+            episodes: episodes.len(),
+            success_rate: rate(Outcome::Success),
+            collision_rate: rate(Outcome::Collision),
+            out_of_bounds_rate: rate(Outcome::OutOfBounds),
+            timeout_rate: rate(Outcome::Timeout),
+            avg_episode_length: mean(&|e| e.length as f64),
+            avg_return: mean(&|e| e.reference_return),
+            normalized_return: mean(&|e| e.normalized_return),
+        }
+    }
+}
+
+/// Runs the test set (or any seed range) with one policy.
+pub fn evaluate(
+    env: &mut dyn Env,
+    policy: &mut dyn Policy,
+    seeds: impl IntoIterator<Item = u64>,
+    record: bool,
+) -> Vec<Episode> {
+    seeds
+        .into_iter()
+        .map(|s| run_episode(env, policy, s, record))
+        .collect()
+}

@@ -1,0 +1,220 @@
+//! A scenario is a map source plus the task's constants and the camera:
+//! everything an environment is built from. The built-in presets are the
+//! TOML files under `configs/scenarios/`, compiled in, so the files users read
+//! are the defaults the code runs.
+
+use crate::scene::{file, nh_center, simple_avoid, Scene, SceneError};
+use crate::sensor::DepthCamera;
+use crate::task::TaskConfig;
+use serde::{Deserialize, Serialize};
+use std::path::{Path, PathBuf};
+
+const PRESETS: &[(&str, &str)] = &[
+    (
+        "simple-avoid",
+        include_str!("../../../configs/scenarios/simple-avoid.toml"),
+    ),
+    (
+        "nh-center",
+        include_str!("../../../configs/scenarios/nh-center.toml"),
+    ),
+];
+
+/// Names of the built-in scenarios.
+pub fn builtin_names() -> Vec<&'static str> {
+    PRESETS.iter().map(|(n, _)| *n).collect()
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ScenarioConfig {
+    pub name: String,
+    pub map: MapConfig,
+    pub task: TaskConfig,
+    pub camera: DepthCamera,
+}
+
+/// Where the map comes from: a generator and its seed, or a scene file.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct MapConfig {
+    /// `simple-avoid` or `nh-center`; exclusive with `file`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub generator: Option<Generator>,
+    /// A scene file (JSON, see `docs/scene-format.md`); exclusive with `generator`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub file: Option<PathBuf>,
+    /// The map seed; the default map of each scenario is its preset's seed.
+    #[serde(default)]
+    pub seed: u64,
+    /// Draw a fresh map from the episode seed at every reset (domain randomisation).
+    #[serde(default)]
+    pub randomize: bool,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "kebab-case")]
+pub enum Generator {
+    SimpleAvoid,
+    NhCenter,
+}
+
+impl Generator {
+    pub fn generate(self, seed: u64) -> Scene {
+        match self {
+            Generator::SimpleAvoid => simple_avoid::generate(seed),
+            Generator::NhCenter => nh_center::generate(seed),
+        }
+    }
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum ScenarioError {
+    #[error("unknown scenario `{name}`: allowed are {allowed}, or a path to a .toml scenario or .json scene file")]
+    Unknown { name: String, allowed: String },
+    #[error("{origin}: {message}")]
+    Parse { origin: String, message: String },
+    #[error("{origin}: {field} = {value} is not allowed: expected {allowed}")]
+    Invalid {
+        origin: String,
+        field: String,
+        value: String,
+        allowed: String,
+    },
+    #[error(transparent)]
+    Scene(#[from] SceneError),
+    #[error(transparent)]
+    File(#[from] file::SceneFileError),
+}
+
+impl ScenarioConfig {
+    /// A built-in preset by name.
+    pub fn builtin(name: &str) -> Result<Self, ScenarioError> {
+        let (_, text) =
+            PRESETS
+                .iter()
+                .find(|(n, _)| *n == name)
+                .ok_or_else(|| ScenarioError::Unknown {
+                    name: name.to_string(),
+                    allowed: builtin_names().join(", "),
+                })?;
+        Self::from_toml_str(text, &format!("built-in scenario {name}"))
+    }
+
+    /// A preset name, a scenario `.toml` file, or a scene `.json` file (which
+    /// takes the task constants of the preset named in the scene, or of
+    /// simple-avoid when it names none).
+    pub fn resolve(spec: &str) -> Result<Self, ScenarioError> {
+        if PRESETS.iter().any(|(n, _)| *n == spec) {
+            return Self::builtin(spec);
+        }
+        let path = Path::new(spec);
+        match path.extension().and_then(|e| e.to_str()) {
+            Some("toml") => {
+                let text = std::fs::read_to_string(path).map_err(|e| ScenarioError::Parse {
+                    origin: path.display().to_string(),
+                    message: format!("cannot read: {e}"),
+                })?;
+                let mut cfg = Self::from_toml_str(&text, &path.display().to_string())?;
+                // A relative scene file is relative to the scenario file.
+                if let (Some(f), Some(dir)) = (cfg.map.file.as_mut(), path.parent()) {
+                    if f.is_relative() {
+                        *f = dir.join(&*f);
+                    }
+                }
+                Ok(cfg)
+            }
+            Some("json") => {
+                let scene = file::load(path)?;
+                let preset = if PRESETS.iter().any(|(n, _)| *n == scene.name) {
+                    scene.name.as_str()
+                } else {
+                    "simple-avoid"
+                };
+                let mut cfg = Self::builtin(preset)?;
+                cfg.name = scene.name.clone();
+                cfg.map = MapConfig {
+                    generator: None,
+                    file: Some(path.to_path_buf()),
+                    seed: 0,
+                    randomize: false,
+                };
+                Ok(cfg)
+            }
+            _ => Err(ScenarioError::Unknown {
+                name: spec.to_string(),
+                allowed: builtin_names().join(", "),
+            }),
+        }
+    }
+
+    pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ScenarioError> {
+        let cfg: ScenarioConfig = toml::from_str(text).map_err(|e| ScenarioError::Parse {
+            origin: origin.to_string(),
+            message: one_line(&e.to_string()),
+        })?;
+        cfg.validate(origin)?;
+        Ok(cfg)
+    }
+
+    /// Checks every field; the error names the first bad one.
+    pub fn validate(&self, origin: &str) -> Result<(), ScenarioError> {
+        let bad = |field: &str, value: String, allowed: &str| ScenarioError::Invalid {
+            origin: origin.to_string(),
+            field: field.to_string(),
+            value,
+            allowed: allowed.to_string(),
+        };
+        match (&self.map.generator, &self.map.file) {
+            (Some(_), Some(_)) => {
+                return Err(bad(
+                    "map",
+                    "generator and file".into(),
+                    "exactly one of map.generator or map.file",
+                ))
+            }
+            (None, None) => {
+                return Err(bad(
+                    "map",
+                    "neither generator nor file".into(),
+                    "exactly one of map.generator or map.file",
+                ))
+            }
+            (None, Some(_)) if self.map.randomize => {
+                return Err(bad(
+                    "map.randomize",
+                    "true".into(),
+                    "false when the map is a file (only generators can draw new maps)",
+                ))
+            }
+            _ => {}
+        }
+        if let Some((field, value, allowed)) = self.task.invalid_field() {
+            return Err(bad(&field, value, allowed));
+        }
+        if let Some(why) = self.camera.invalid_reason() {
+            return Err(bad("camera", format!("{:?}", self.camera), &why));
+        }
+        Ok(())
+    }
+
+    /// The map of this scenario for a map seed (generator) or its file.
+    pub fn scene(&self, seed: u64) -> Result<Scene, ScenarioError> {
+        let scene = match (&self.map.generator, &self.map.file) {
+            (Some(g), _) => g.generate(seed),
+            (None, Some(path)) => file::load(path)?,
+            (None, None) => unreachable!("validated: a map has a generator or a file"),
+        };
+        scene.validate()?;
+        Ok(scene)
+    }
+}
+
+/// Parser messages can span lines; an error is one line.
+pub(crate) fn one_line(s: &str) -> String {
+    s.split('\n')
+        .map(str::trim)
+        .filter(|l| !l.is_empty() && !l.chars().all(|c| c == '|' || c == '^' || c == ' '))
+        .collect::<Vec<_>>()
+        .join(" ")
+}

@@ -1,0 +1,494 @@
+//! The forward depth camera and its five band risks (Eq. 7).
+//!
+//! The camera is fixed to the body at pitch 0: `width × height` pixels, a
+//! horizontal field of view `hfov`, the vertical one following from the
+//! aspect ratio, and *planar* depth (distance along the optical axis), capped
+//! at `range`. The image is cut into `bands` equal vertical bands and
+//! `p_i = 1 − min(d_min,i, range)/range`, `d_min,i` the smallest depth in band i
+//! (band 1 is the leftmost), exactly what the public SB3/AirSim code computes
+//! from AirSim's depth image.
+//!
+//! Pixel (column c, row r) looks along `forward + u_c·right + v_r·up` with
+//! `u_c = tan(hfov/2)·(2(c+½)/W − 1)` and `v_r = tan(vfov/2)·(1 − 2(r+½)/H)`;
+//! with the forward component 1, the ray parameter *is* the planar depth.
+//!
+//! Why this is fast: only the band minimum is needed, and a minimum of minima
+//! can be taken in any order, so occlusion never has to be resolved. For each
+//! obstacle near the view we take every image column it can cover; in that
+//! column's vertical plane an upright extrusion is a rectangle in
+//! (depth, height) and a sphere is a disc, and the smallest depth over the
+//! column's 60 rays follows in closed form from the one or two rows next to
+//! the rectangle's front edge (or the disc's nearest point). The brute-force
+//! per-pixel ray caster in the tests is the reference this must match.
+
+use crate::geometry::index::Visited;
+use crate::geometry::{GridIndex, Primitive};
+use glam::{DVec2, DVec3};
+use serde::{Deserialize, Serialize};
+
+/// Camera parameters (DESIGN §2 defaults).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthCamera {
+    pub width: usize,
+    pub height: usize,
+    pub hfov_deg: f64,
+    pub range: f64,
+    pub bands: usize,
+}
+
+impl Default for DepthCamera {
+    fn default() -> Self {
+        DepthCamera {
+            width: 90,
+            height: 60,
+            hfov_deg: 90.0,
+            range: 15.0,
+            bands: 5,
+        }
+    }
+}
+
+impl DepthCamera {
+    /// `tan(hfov/2)`: the largest |u| at the image edge.
+    pub fn tan_half_h(&self) -> f64 {
+        (0.5 * self.hfov_deg.to_radians()).tan()
+    }
+    /// `tan(vfov/2)`, from the aspect ratio.
+    pub fn tan_half_v(&self) -> f64 {
+        self.tan_half_h() * self.height as f64 / self.width as f64
+    }
+    /// Lateral slope of column `c` (negative = left).
+    pub fn column_u(&self, c: usize) -> f64 {
+        self.tan_half_h() * (2.0 * (c as f64 + 0.5) / self.width as f64 - 1.0)
+    }
+    /// Vertical slope of row `r` (row 0 is the top, looking up).
+    pub fn row_v(&self, r: usize) -> f64 {
+        self.tan_half_v() * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
+    }
+    /// Band of column `c`: bands are equal, so W must be a multiple of bands.
+    pub fn band_of(&self, c: usize) -> usize {
+        c * self.bands / self.width
+    }
+
+    /// What is wrong with these parameters, if anything.
+    pub fn invalid_reason(&self) -> Option<String> {
+        if self.width == 0 || self.height == 0 || self.bands == 0 {
+            return Some(format!(
+                "width, height and bands must be > 0, got {}x{} with {} bands",
+                self.width, self.height, self.bands
+            ));
+        }
+        if self.width % self.bands != 0 {
+            return Some(format!(
+                "width {} must be a multiple of bands {} (equal bands)",
+                self.width, self.bands
+            ));
+        }
+        if !(self.hfov_deg > 0.0 && self.hfov_deg < 180.0) {
+            return Some(format!(
+                "hfov_deg = {}: allowed 0 < hfov_deg < 180",
+                self.hfov_deg
+            ));
+        }
+        if !(self.range.is_finite() && self.range > 0.0) {
+            return Some(format!(
+                "range = {}: must be a finite number > 0",
+                self.range
+            ));
+        }
+        None
+    }
+}
+
+/// A primitive prepared for the camera: trigonometry done once per world.
+#[derive(Clone, Copy, Debug)]
+pub enum Solid {
+    Extrusion(Extrusion),
+    Ball { center: DVec3, radius: f64 },
+}
+
+/// An upright solid: a footprint (box or disc) between two heights.
+#[derive(Clone, Copy, Debug)]
+pub struct Extrusion {
+    pub footprint: Footprint,
+    pub z_min: f64,
+    pub z_max: f64,
+}
+
+#[derive(Clone, Copy, Debug)]
+pub enum Footprint {
+    /// Rectangle: centre, unit axes, half extents.
+    Rect {
+        center: DVec2,
+        ax: DVec2,
+        ay: DVec2,
+        hx: f64,
+        hy: f64,
+    },
+    Disc {
+        center: DVec2,
+        radius: f64,
+    },
+}
+
+impl From<&Primitive> for Solid {
+    fn from(p: &Primitive) -> Self {
+        match p {
+            Primitive::Box(b) => {
+                let (ax, ay) = b.axes();
+                Solid::Extrusion(Extrusion {
+                    footprint: Footprint::Rect {
+                        center: b.center.truncate(),
+                        ax,
+                        ay,
+                        hx: b.half_extents.x,
+                        hy: b.half_extents.y,
+                    },
+                    z_min: b.center.z - b.half_extents.z,
+                    z_max: b.center.z + b.half_extents.z,
+                })
+            }
+            Primitive::Cylinder(c) => Solid::Extrusion(Extrusion {
+                footprint: Footprint::Disc {
+                    center: c.center,
+                    radius: c.radius,
+                },
+                z_min: c.z_min,
+                z_max: c.z_max,
+            }),
+            Primitive::Sphere(s) => Solid::Ball {
+                center: s.center,
+                radius: s.radius,
+            },
+        }
+    }
+}
+
+/// Per-column minima and index marks, reused from step to step.
+#[derive(Clone, Debug, Default)]
+pub struct SensorScratch {
+    column_min: Vec<f64>,
+    candidates: Vec<u32>,
+    visited: Visited,
+}
+
+/// The camera's pose in the world frame for one frame.
+struct Frame {
+    pos: DVec3,
+    fwd: DVec2,
+    right: DVec2,
+}
+
+impl Frame {
+    /// World xy point to (forward, right) camera coordinates.
+    fn to_cam(&self, p: DVec2) -> (f64, f64) {
+        let d = p - self.pos.truncate();
+        (d.dot(self.fwd), d.dot(self.right))
+    }
+}
+
+impl DepthCamera {
+    /// The band risks `p_1..p_bands` seen from `pos` with heading `yaw`.
+    /// `solids` and `index` are the world's obstacles; the ground `z = 0` is
+    /// seen like any obstacle.
+    pub fn band_risks(
+        &self,
+        solids: &[Solid],
+        index: &GridIndex,
+        pos: DVec3,
+        yaw: f64,
+        scratch: &mut SensorScratch,
+        out: &mut [f64],
+    ) {
+        let (w, range) = (self.width, self.range);
+        let (s, c) = yaw.sin_cos();
+        let frame = Frame {
+            pos,
+            fwd: DVec2::new(c, s),
+            right: DVec2::new(s, -c),
+        };
+        let tu = self.tan_half_h();
+        let v_top = self.row_v(0);
+
+        // Ground: the steepest row (the bottom one) meets it first, in every column.
+        let ground = if pos.z <= 0.0 { 0.0 } else { pos.z / v_top };
+        scratch.column_min.clear();
+        scratch.column_min.resize(w, ground.min(range));
+
+        // Nothing beyond the ground's depth can lower a column's minimum, so
+        // the view wedge only needs to reach that far (7.6 m at 5 m altitude).
+        let reach_f = ground.min(range);
+        // Candidates: everything whose footprint box meets the view wedge's box.
+        let o = pos.truncate();
+        let far_l = o + frame.fwd * reach_f - frame.right * (reach_f * tu);
+        let far_r = o + frame.fwd * reach_f + frame.right * (reach_f * tu);
+        let lo = o.min(far_l).min(far_r);
+        let hi = o.max(far_l).max(far_r);
+        let mut candidates = std::mem::take(&mut scratch.candidates);
+        candidates.clear();
+        index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
+
+        let reach = v_top * reach_f; // highest |z| offset that can still matter
+        for &k in &candidates {
+            match &solids[k as usize] {
+                Solid::Extrusion(e) => {
+                    let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
+                    if zlo > reach || zhi < -reach {
+                        continue;
+                    }
+                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, reach_f)
+                    else {
+                        continue;
+                    };
+                    for col in c0..=c1 {
+                        let h = frame.fwd + frame.right * self.column_u(col);
+                        let Some((t_in, t_out)) = footprint_interval(o, h, &e.footprint) else {
+                            continue;
+                        };
+                        let a = t_in.max(0.0);
+                        let b = t_out.min(range);
+                        if a >= scratch.column_min[col] || b < a {
+                            continue;
+                        }
+                        let d = self.extrusion_column_min(a, b, zlo, zhi);
+                        if d < scratch.column_min[col] {
+                            scratch.column_min[col] = d;
+                        }
+                    }
+                }
+                Solid::Ball { center, radius } => {
+                    let rel = *center - pos;
+                    if rel.z - radius > reach || rel.z + radius < -reach {
+                        continue;
+                    }
+                    let fp = Footprint::Disc {
+                        center: center.truncate(),
+                        radius: *radius,
+                    };
+                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &fp, reach_f) else {
+                        continue;
+                    };
+                    let (cf, cl) = frame.to_cam(center.truncate());
+                    for col in c0..=c1 {
+                        let d = self.ball_column_min(self.column_u(col), cf, cl, rel.z, *radius);
+                        if d < scratch.column_min[col] {
+                            scratch.column_min[col] = d;
+                        }
+                    }
+                }
+            }
+        }
+        scratch.candidates = candidates;
+
+        out.iter_mut().for_each(|p| *p = range);
+        for (col, &d) in scratch.column_min.iter().enumerate() {
+            let b = self.band_of(col);
+            out[b] = out[b].min(d);
+        }
+        for p in out.iter_mut() {
+            *p = 1.0 - p.min(range) / range;
+        }
+    }
+
+    /// The image columns a footprint can cover (conservative), or `None` if it
+    /// is out of view or entirely farther than `reach` ahead.
+    fn columns_of_footprint(
+        &self,
+        frame: &Frame,
+        fp: &Footprint,
+        reach: f64,
+    ) -> Option<(usize, usize)> {
+        let corners: [DVec2; 4] = match *fp {
+            Footprint::Rect {
+                center,
+                ax,
+                ay,
+                hx,
+                hy,
+            } => [
+                center + ax * hx + ay * hy,
+                center - ax * hx + ay * hy,
+                center - ax * hx - ay * hy,
+                center + ax * hx - ay * hy,
+            ],
+            Footprint::Disc { center, radius } => {
+                // The disc's square in camera axes bounds it in every direction.
+                let (f, r) = (frame.fwd * radius, frame.right * radius);
+                [
+                    center + f + r,
+                    center + f - r,
+                    center - f + r,
+                    center - f - r,
+                ]
+            }
+        };
+        let tu = self.tan_half_h();
+        let (mut f_min, mut f_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        let (mut u_min, mut u_max) = (f64::INFINITY, f64::NEG_INFINITY);
+        for p in corners {
+            let (f, l) = frame.to_cam(p);
+            f_min = f_min.min(f);
+            f_max = f_max.max(f);
+            if f > 0.0 {
+                u_min = u_min.min(l / f);
+                u_max = u_max.max(l / f);
+            }
+        }
+        if f_max <= 0.0 || f_min >= reach {
+            return None;
+        }
+        let last = self.width - 1;
+        if f_min <= 0.0 {
+            // Part of it is beside or behind the camera: every column may see it.
+            return Some((0, last));
+        }
+        if u_max < -tu || u_min > tu {
+            return None;
+        }
+        let col = |u: f64| (u / tu + 1.0) * 0.5 * self.width as f64 - 0.5;
+        let c0 = (col(u_min).floor() - 1.0).max(0.0) as usize;
+        let c1 = ((col(u_max).ceil() + 1.0).max(0.0) as usize).min(last);
+        (c0 <= c1).then_some((c0, c1))
+    }
+
+    /// Index of the first row whose slope is `<= x` (rows go top to bottom,
+    /// slopes decrease), in `0..=height`.
+    fn first_row_at_or_below(&self, x: f64) -> usize {
+        let h = self.height as f64;
+        let r = ((h * (1.0 - x / self.tan_half_v()) - 1.0) * 0.5).ceil();
+        r.clamp(0.0, h) as usize
+    }
+
+    /// Smallest depth over one column's rows for an extrusion that the
+    /// column's ground track crosses over depths `[a, b]`, its heights being
+    /// `[lo, hi]` relative to the camera.
+    fn extrusion_column_min(&self, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
+        let last = self.height - 1;
+        let mut best = f64::INFINITY;
+        let mut try_row = |r: usize| {
+            let t = extrusion_row_hit(self.row_v(r), a, b, lo, hi);
+            if t < best {
+                best = t;
+            }
+        };
+        if a <= 0.0 {
+            // Over the footprint: the steepest rows up or down reach it first.
+            if lo <= 0.0 && hi >= 0.0 {
+                return 0.0;
+            }
+            try_row(0);
+            try_row(last);
+        } else {
+            // The rows on either side of the front edge's top (hi/a) and, in
+            // the same way, of its bottom; `r_hi` is the first row at or below hi/a.
+            let r_hi = self.first_row_at_or_below(hi / a);
+            for r in r_hi.saturating_sub(2)..=(r_hi + 1).min(last) {
+                try_row(r);
+            }
+        }
+        best
+    }
+
+    /// Smallest depth over one column's rows for a ball whose centre is at
+    /// (`cf` forward, `cl` right, `cz` up) from the camera.
+    fn ball_column_min(&self, u: f64, cf: f64, cl: f64, cz: f64, radius: f64) -> f64 {
+        // The column's rays lie in a vertical plane; `s` is horizontal
+        // distance along it, so a ray of vertical slope v has height (v/L)·s
+        // and planar depth s/L, where L = |forward + u·right|.
+        let l = (1.0 + u * u).sqrt();
+        let s_c = (cf + u * cl) / l;
+        let delta2 = cf * cf + cl * cl - s_c * s_c;
+        let rho2 = radius * radius - delta2;
+        if rho2 <= 0.0 {
+            return f64::INFINITY;
+        }
+        let c = cf * cf + cl * cl + cz * cz - radius * radius;
+        if c <= 0.0 {
+            return 0.0; // camera inside the ball
+        }
+        let rho = rho2.sqrt();
+        let row_hit = |v: f64| -> f64 {
+            let m = v / l;
+            let a = 1.0 + m * m;
+            let b = s_c + m * cz;
+            let disc = b * b - a * c;
+            if disc < 0.0 {
+                return f64::INFINITY;
+            }
+            let sq = disc.sqrt();
+            let (s_in, s_out) = ((b - sq) / a, (b + sq) / a);
+            if s_out < 0.0 {
+                f64::INFINITY
+            } else {
+                s_in.max(0.0) / l
+            }
+        };
+        let mut best = f64::INFINITY;
+        if s_c - rho > 1e-9 {
+            // The disc's nearest point (s_c − ρ, cz) is in view; the entry
+            // depth is unimodal in the slope, so the rows around it win.
+            let v_star = cz / (s_c - rho) * l;
+            let r = self.first_row_at_or_below(v_star);
+            for r in r.saturating_sub(2)..=(r + 1).min(self.height - 1) {
+                best = best.min(row_hit(self.row_v(r)));
+            }
+        } else {
+            for r in 0..self.height {
+                best = best.min(row_hit(self.row_v(r)));
+            }
+        }
+        best
+    }
+}
+
+/// Depth interval of a column's ground track over a footprint.
+fn footprint_interval(o: DVec2, h: DVec2, fp: &Footprint) -> Option<(f64, f64)> {
+    match *fp {
+        Footprint::Rect {
+            center,
+            ax,
+            ay,
+            hx,
+            hy,
+        } => {
+            let rel = o - center;
+            let (ox, oy, dx, dy) = (rel.dot(ax), rel.dot(ay), h.dot(ax), h.dot(ay));
+            let (a0, a1) = slab_1d(ox, dx, hx)?;
+            let (b0, b1) = slab_1d(oy, dy, hy)?;
+            let (t0, t1) = (a0.max(b0), a1.min(b1));
+            (t0 <= t1).then_some((t0, t1))
+        }
+        Footprint::Disc { center, radius } => {
+            crate::geometry::query::disc_interval(o - center, h, radius)
+        }
+    }
+}
+
+fn slab_1d(o: f64, d: f64, h: f64) -> Option<(f64, f64)> {
+    if d == 0.0 {
+        (o.abs() <= h).then_some((f64::NEG_INFINITY, f64::INFINITY))
+    } else {
+        let (a, b) = ((-h - o) / d, (h - o) / d);
+        Some((a.min(b), a.max(b)))
+    }
+}
+
+/// First depth in `[a, b]` at which a ray of slope `v` is within heights
+/// `[lo, hi]`, or infinity.
+fn extrusion_row_hit(v: f64, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
+    let (t0, t1) = if v > 0.0 {
+        (a.max(lo / v), b.min(hi / v))
+    } else if v < 0.0 {
+        (a.max(hi / v), b.min(lo / v))
+    } else if lo <= 0.0 && hi >= 0.0 {
+        (a, b)
+    } else {
+        return f64::INFINITY;
+    };
+    if t0 <= t1 {
+        t0
+    } else {
+        f64::INFINITY
+    }
+}

@@ -1,0 +1,67 @@
+//! `uavnav scene show|save`: look at a map, or write it as a scene file to
+//! edit and fly later.
+
+use crate::figures;
+use anyhow::{Context, Result};
+use clap::{Args, Subcommand};
+use std::path::PathBuf;
+use uavnav_sim::scene::file;
+use uavnav_sim::ScenarioConfig;
+
+#[derive(Subcommand)]
+pub enum SceneCmd {
+    /// Draw the top view of a map: obstacles shaded by height, start, goal region.
+    Show(ShowArgs),
+    /// Write a map as a scene file (JSON, docs/scene-format.md).
+    Save(SaveArgs),
+}
+
+#[derive(Args)]
+pub struct ShowArgs {
+    /// A built-in scenario, a scenario .toml, or a scene .json.
+    pub scenario: String,
+    /// Map seed for generated scenarios (default: the scenario's own map).
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Output figure: .svg or .png.
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+#[derive(Args)]
+pub struct SaveArgs {
+    pub scenario: String,
+    #[arg(long)]
+    pub seed: Option<u64>,
+    /// Output scene file (.json).
+    #[arg(long)]
+    pub out: PathBuf,
+}
+
+pub fn run(c: SceneCmd) -> Result<()> {
+    match c {
+        SceneCmd::Show(a) => {
+            let cfg = ScenarioConfig::resolve(&a.scenario)?;
+            let seed = a.seed.unwrap_or(cfg.map.seed);
+            let scene = cfg.scene(seed)?;
+            let title = match cfg.map.generator {
+                Some(_) => format!(
+                    "{} (map seed {seed}, {} obstacles)",
+                    cfg.name,
+                    scene.obstacles.len()
+                ),
+                None => format!("{} ({} obstacles)", cfg.name, scene.obstacles.len()),
+            };
+            figures::top_view(&scene, &[], &title, &a.out)?;
+            println!("wrote {}", a.out.display());
+            Ok(())
+        }
+        SceneCmd::Save(a) => {
+            let cfg = ScenarioConfig::resolve(&a.scenario)?;
+            let scene = cfg.scene(a.seed.unwrap_or(cfg.map.seed))?;
+            file::save(&scene, &a.out).context("--out")?;
+            println!("wrote {}", a.out.display());
+            Ok(())
+        }
+    }
+}

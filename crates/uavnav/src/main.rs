@@ -1,0 +1,53 @@
+//! The `uavnav` command line.
+mod cmd;
+mod figures;
+
+use clap::{Parser, Subcommand};
+use std::process::ExitCode;
+
+#[derive(Parser)]
+#[command(
+    name = "uavnav",
+    version,
+    about = "Train, evaluate and compare UAV navigation policies (DPCA-ARF-PER-SAC and baselines)"
+)]
+struct Cli {
+    #[command(subcommand)]
+    command: Command,
+}
+
+#[derive(Subcommand)]
+enum Command {
+    /// Look at scenes: draw a map.
+    #[command(subcommand)]
+    Scene(cmd::scene::SceneCmd),
+    /// Evaluate a policy on a scenario's fixed test set.
+    Eval(cmd::eval::EvalArgs),
+    /// Measure speed.
+    #[command(subcommand)]
+    Bench(cmd::bench::BenchCmd),
+}
+
+fn main() -> ExitCode {
+    let cli = match Cli::try_parse() {
+        Ok(c) => c,
+        Err(e) => {
+            // Help and version are successes; a usage error exits 2 with clap's message.
+            let code = if e.use_stderr() { 2 } else { 0 };
+            let _ = e.print();
+            return ExitCode::from(code);
+        }
+    };
+    let result = match cli.command {
+        Command::Scene(c) => cmd::scene::run(c),
+        Command::Eval(a) => cmd::eval::run(a),
+        Command::Bench(c) => cmd::bench::run(c),
+    };
+    match result {
+        Ok(()) => ExitCode::SUCCESS,
+        Err(e) => {
+            eprintln!("error: {}", cmd::one_line(&e));
+            ExitCode::from(2)
+        }
+    }
+}
