@@ -182,33 +182,15 @@ impl UavEnv {
 
     fn observe(&mut self) -> Relative {
         let rel = Relative::new(self.pos, self.yaw, self.goal);
-        self.world.band_risks(
-            &self.cfg.camera,
-            self.pos,
-            self.yaw,
-            &mut self.scratch,
-            &mut self.risks,
-        );
-        write_state(
-            &self.cfg.task,
-            &self.risks,
-            &rel,
-            self.d0,
-            self.cmd.v_xy,
-            self.cmd.v_z,
-            &mut self.obs,
-        );
+        self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+        write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
         rel
     }
 }
 
 fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3) -> bool {
     let need = cfg.task.crash_distance;
-    world
-        .scene
-        .workspace
-        .contains(g, cfg.task.mode == Mode::ThreeD)
-        && world.clearance_exact(g) > need
+    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance_exact(g) > need
 }
 
 /// Goals on a 0.1° grid of bearings that are clear of every obstacle.
@@ -219,11 +201,9 @@ fn clear_goals(world: &World, cfg: &ScenarioConfig) -> Vec<DVec3> {
             let b = (i as f64 / 10.0).to_radians();
             let (s, c) = b.sin_cos();
             let g = match scene.goal {
-                GoalSpec::Ring { radius, altitude } => DVec3::new(
-                    scene.start.x + radius * c,
-                    scene.start.y + radius * s,
-                    altitude,
-                ),
+                GoalSpec::Ring { radius, altitude } => {
+                    DVec3::new(scene.start.x + radius * c, scene.start.y + radius * s, altitude)
+                }
                 GoalSpec::SquareBoundary { half, altitude } => {
                     let k = half / c.abs().max(s.abs());
                     DVec3::new(scene.start.x + k * c, scene.start.y + k * s, altitude)
@@ -238,12 +218,7 @@ fn clear_goals(world: &World, cfg: &ScenarioConfig) -> Vec<DVec3> {
 /// The checks that need both the scene and the task: start and goals clear.
 fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
     let scene = &world.scene;
-    let invalid = |what: String| {
-        EnvError::Scene(SceneError::Invalid {
-            scene: scene.name.clone(),
-            what,
-        })
-    };
+    let invalid = |what: String| EnvError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
     let c = world.clearance_exact(scene.start);
     if c <= cfg.task.crash_distance {
         return Err(invalid(format!(
@@ -297,10 +272,7 @@ impl Env for UavEnv {
         }
         let n = self.spec.act_dim;
         if action.len() != n {
-            return Err(ActionError::WrongLength {
-                got: action.len(),
-                expected: n,
-            });
+            return Err(ActionError::WrongLength { got: action.len(), expected: n });
         }
         let mut a = [0.0f64; 3];
         for (i, &x) in action.iter().enumerate() {
@@ -319,34 +291,14 @@ impl Env for UavEnv {
         let rel = self.observe();
         let task = &self.cfg.task;
         let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
-        let mut terms = shaped_terms(
-            &task.reward,
-            task.mode,
-            self.d0,
-            self.d_prev,
-            rel.d_xy,
-            max_risk,
-            rel.dz,
-            rel.dpsi,
-        );
-        let clearance = self
-            .world
-            .clearance(self.pos, task.crash_distance, &mut self.scratch);
-        let inside = self
-            .world
-            .scene
-            .workspace
-            .contains(self.pos, task.mode == Mode::ThreeD);
+        let mut terms = shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk);
+        let clearance = self.world.clearance(self.pos, task.crash_distance, &mut self.scratch);
+        let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
         let (outcome, r_term) = judge(task, clearance, inside, rel.d_xy, self.steps);
         terms.terminal = r_term;
         self.d_prev = rel.d_xy;
         self.outcome = outcome;
-        Ok(Step {
-            terms,
-            terminated: outcome.terminated(),
-            truncated: outcome.truncated(),
-            outcome,
-        })
+        Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })
     }
 
     fn observation(&self) -> &[f32] {

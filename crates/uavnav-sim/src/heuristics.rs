@@ -19,12 +19,7 @@ pub fn by_name(name: &str, cfg: &ScenarioConfig) -> Option<Box<dyn Policy>> {
     let obs = ObsLayout::of(cfg);
     let task = cfg.task.clone();
     match name {
-        "straight" => Some(Box::new(Straight {
-            task,
-            obs,
-            climb_steps: 0,
-            step: 0,
-        })),
+        "straight" => Some(Box::new(Straight { task, obs, climb_steps: 0, step: 0 })),
         "straight-high" => {
             let climb_steps = match cfg.task.mode {
                 Mode::TwoD => 0,
@@ -35,12 +30,7 @@ pub fn by_name(name: &str, cfg: &ScenarioConfig) -> Option<Box<dyn Policy>> {
                     (climb / (cfg.task.v_z_max * cfg.task.dt)).round() as usize
                 }
             };
-            Some(Box::new(Straight {
-                task,
-                obs,
-                climb_steps,
-                step: 0,
-            }))
+            Some(Box::new(Straight { task, obs, climb_steps, step: 0 }))
         }
         "apf" => Some(Box::new(Apf { task, obs })),
         _ => None,
@@ -60,26 +50,15 @@ impl ObsLayout {
     fn of(cfg: &ScenarioConfig) -> Self {
         let b = cfg.camera.bands;
         match cfg.task.mode {
-            Mode::TwoD => ObsLayout {
-                bands: b,
-                dz: None,
-                dpsi: b + 1,
-                dz_scale: cfg.task.dz_scale,
-            },
-            Mode::ThreeD => ObsLayout {
-                bands: b,
-                dz: Some(b + 1),
-                dpsi: b + 2,
-                dz_scale: cfg.task.dz_scale,
-            },
+            Mode::TwoD => ObsLayout { bands: b, dz: None, dpsi: b + 1, dz_scale: cfg.task.dz_scale },
+            Mode::ThreeD => ObsLayout { bands: b, dz: Some(b + 1), dpsi: b + 2, dz_scale: cfg.task.dz_scale },
         }
     }
     fn dpsi(&self, obs: &[f32]) -> f64 {
         (obs[self.dpsi] as f64 - 0.5) * 2.0 * PI
     }
     fn dz(&self, obs: &[f32]) -> f64 {
-        self.dz
-            .map_or(0.0, |i| (obs[i] as f64 - 0.5) * 2.0 * self.dz_scale)
+        self.dz.map_or(0.0, |i| (obs[i] as f64 - 0.5) * 2.0 * self.dz_scale)
     }
 }
 
@@ -111,20 +90,8 @@ impl Policy for Straight {
         } else {
             (-self.obs.dz(obs) / self.task.dt).clamp(-self.task.v_z_max, self.task.v_z_max)
         };
-        let v_xy = if climbing {
-            0.0
-        } else {
-            self.task.v_xy_max * dpsi.cos().max(0.0)
-        };
-        action_of(
-            &self.task,
-            Command {
-                v_xy,
-                v_z,
-                omega: turn_towards(&self.task, dpsi),
-            },
-            action,
-        );
+        let v_xy = if climbing { 0.0 } else { self.task.v_xy_max * dpsi.cos().max(0.0) };
+        action_of(&self.task, Command { v_xy, v_z, omega: turn_towards(&self.task, dpsi) }, action);
     }
 }
 
@@ -139,10 +106,8 @@ const APF_THRESHOLD: f64 = 0.55;
 impl Policy for Apf {
     fn act(&mut self, obs: &[f32], action: &mut [f32]) {
         let b = self.obs.bands;
-        let push: Vec<f64> = obs[..b]
-            .iter()
-            .map(|&p| ((p as f64 - APF_THRESHOLD) / (1.0 - APF_THRESHOLD)).max(0.0))
-            .collect();
+        let push: Vec<f64> =
+            obs[..b].iter().map(|&p| ((p as f64 - APF_THRESHOLD) / (1.0 - APF_THRESHOLD)).max(0.0)).collect();
         // Lateral position of each band, −1 (left) .. 1 (right).
         let lateral = |i: usize| {
             if b == 1 {
@@ -165,9 +130,7 @@ impl Policy for Apf {
         }
         let dpsi = self.obs.dpsi(obs);
         let w = self.task.yaw_rate_max();
-        let omega = (turn_towards(&self.task, dpsi) / w * (1.0 - centre).max(0.2) + 2.0 * repulse)
-            .clamp(-1.0, 1.0)
-            * w;
+        let omega = (turn_towards(&self.task, dpsi) / w * (1.0 - centre).max(0.2) + 2.0 * repulse).clamp(-1.0, 1.0) * w;
         let v_xy = self.task.v_xy_max * dpsi.cos().max(0.0) * (1.0 - 0.8 * centre);
         let v_z = (-self.obs.dz(obs) / self.task.dt).clamp(-self.task.v_z_max, self.task.v_z_max);
         action_of(&self.task, Command { v_xy, v_z, omega }, action);

@@ -50,9 +50,7 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     loop {
         policy.act(&obs, &mut action);
         // A policy that emits NaN is a bug worth stopping for, not clipping.
-        let step = env
-            .step(&action)
-            .unwrap_or_else(|e| panic!("policy produced a bad action: {e}"));
+        let step = env.step(&action).unwrap_or_else(|e| panic!("policy produced a bad action: {e}"));
         length += 1;
         ret += step.terms.total(&RewardWeights::REFERENCE);
         if record {
@@ -111,8 +109,5 @@ pub fn evaluate(
     seeds: impl IntoIterator<Item = u64>,
     record: bool,
 ) -> Vec<Episode> {
-    seeds
-        .into_iter()
-        .map(|s| run_episode(env, policy, s, record))
-        .collect()
+    seeds.into_iter().map(|s| run_episode(env, policy, s, record)).collect()
 }

@@ -10,14 +10,8 @@ use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
 const PRESETS: &[(&str, &str)] = &[
-    (
-        "simple-avoid",
-        include_str!("../../../configs/scenarios/simple-avoid.toml"),
-    ),
-    (
-        "nh-center",
-        include_str!("../../../configs/scenarios/nh-center.toml"),
-    ),
+    ("simple-avoid", include_str!("../../../configs/scenarios/simple-avoid.toml")),
+    ("nh-center", include_str!("../../../configs/scenarios/nh-center.toml")),
 ];
 
 /// Names of the built-in scenarios.
@@ -75,12 +69,7 @@ pub enum ScenarioError {
     #[error("{origin}: {message}")]
     Parse { origin: String, message: String },
     #[error("{origin}: {field} = {value} is not allowed: expected {allowed}")]
-    Invalid {
-        origin: String,
-        field: String,
-        value: String,
-        allowed: String,
-    },
+    Invalid { origin: String, field: String, value: String, allowed: String },
     #[error(transparent)]
     Scene(#[from] SceneError),
     #[error(transparent)]
@@ -90,14 +79,10 @@ pub enum ScenarioError {
 impl ScenarioConfig {
     /// A built-in preset by name.
     pub fn builtin(name: &str) -> Result<Self, ScenarioError> {
-        let (_, text) =
-            PRESETS
-                .iter()
-                .find(|(n, _)| *n == name)
-                .ok_or_else(|| ScenarioError::Unknown {
-                    name: name.to_string(),
-                    allowed: builtin_names().join(", "),
-                })?;
+        let (_, text) = PRESETS
+            .iter()
+            .find(|(n, _)| *n == name)
+            .ok_or_else(|| ScenarioError::Unknown { name: name.to_string(), allowed: builtin_names().join(", ") })?;
         Self::from_toml_str(text, &format!("built-in scenario {name}"))
     }
 
@@ -126,33 +111,20 @@ impl ScenarioConfig {
             }
             Some("json") => {
                 let scene = file::load(path)?;
-                let preset = if PRESETS.iter().any(|(n, _)| *n == scene.name) {
-                    scene.name.as_str()
-                } else {
-                    "simple-avoid"
-                };
+                let preset =
+                    if PRESETS.iter().any(|(n, _)| *n == scene.name) { scene.name.as_str() } else { "simple-avoid" };
                 let mut cfg = Self::builtin(preset)?;
                 cfg.name = scene.name.clone();
-                cfg.map = MapConfig {
-                    generator: None,
-                    file: Some(path.to_path_buf()),
-                    seed: 0,
-                    randomize: false,
-                };
+                cfg.map = MapConfig { generator: None, file: Some(path.to_path_buf()), seed: 0, randomize: false };
                 Ok(cfg)
             }
-            _ => Err(ScenarioError::Unknown {
-                name: spec.to_string(),
-                allowed: builtin_names().join(", "),
-            }),
+            _ => Err(ScenarioError::Unknown { name: spec.to_string(), allowed: builtin_names().join(", ") }),
         }
     }
 
     pub fn from_toml_str(text: &str, origin: &str) -> Result<Self, ScenarioError> {
-        let cfg: ScenarioConfig = toml::from_str(text).map_err(|e| ScenarioError::Parse {
-            origin: origin.to_string(),
-            message: one_line(&e.to_string()),
-        })?;
+        let cfg: ScenarioConfig = toml::from_str(text)
+            .map_err(|e| ScenarioError::Parse { origin: origin.to_string(), message: one_line(&e.to_string()) })?;
         cfg.validate(origin)?;
         Ok(cfg)
     }
@@ -167,18 +139,10 @@ impl ScenarioConfig {
         };
         match (&self.map.generator, &self.map.file) {
             (Some(_), Some(_)) => {
-                return Err(bad(
-                    "map",
-                    "generator and file".into(),
-                    "exactly one of map.generator or map.file",
-                ))
+                return Err(bad("map", "generator and file".into(), "exactly one of map.generator or map.file"))
             }
             (None, None) => {
-                return Err(bad(
-                    "map",
-                    "neither generator nor file".into(),
-                    "exactly one of map.generator or map.file",
-                ))
+                return Err(bad("map", "neither generator nor file".into(), "exactly one of map.generator or map.file"))
             }
             (None, Some(_)) if self.map.randomize => {
                 return Err(bad(

@@ -61,10 +61,7 @@ impl<E: Env> VecEnv<E> {
         let spec = self.envs[0].spec();
         let (d, k, n) = (spec.obs_dim, spec.act_dim, self.envs.len());
         if actions.len() != n * k {
-            return Err(ActionError::WrongLength {
-                got: actions.len(),
-                expected: n * k,
-            });
+            return Err(ActionError::WrongLength { got: actions.len(), expected: n * k });
         }
         for (i, env) in self.envs.iter_mut().enumerate() {
             let s = env.step(&actions[i * k..(i + 1) * k])?;

@@ -27,18 +27,9 @@ pub struct Scratch {
 impl World {
     pub fn new(scene: Scene) -> Self {
         let aabbs: Vec<_> = scene.obstacles.iter().map(Primitive::aabb).collect();
-        let index = GridIndex::build(
-            &aabbs,
-            scene.workspace.min_xy(),
-            scene.workspace.max_xy(),
-            CELL,
-        );
+        let index = GridIndex::build(&aabbs, scene.workspace.min_xy(), scene.workspace.max_xy(), CELL);
         let solids = scene.obstacles.iter().map(Solid::from).collect();
-        World {
-            scene,
-            solids,
-            index,
-        }
+        World { scene, solids, index }
     }
 
     /// Distance from `p` to the nearest obstacle surface or the ground,
@@ -47,43 +38,20 @@ impl World {
         let mut best = query::ground_distance(p);
         let r = DVec2::splat(radius);
         let obstacles = &self.scene.obstacles;
-        self.index.for_each_in_rect(
-            p.truncate() - r,
-            p.truncate() + r,
-            &mut scratch.visited,
-            |k| {
-                best = best.min(query::signed_distance(p, &obstacles[k as usize]));
-            },
-        );
+        self.index.for_each_in_rect(p.truncate() - r, p.truncate() + r, &mut scratch.visited, |k| {
+            best = best.min(query::signed_distance(p, &obstacles[k as usize]));
+        });
         best
     }
 
     /// Exact distance to the nearest obstacle surface or ground, by checking
     /// every obstacle (for validation and tests, not the hot path).
     pub fn clearance_exact(&self, p: DVec3) -> f64 {
-        self.scene
-            .obstacles
-            .iter()
-            .map(|o| query::signed_distance(p, o))
-            .fold(query::ground_distance(p), f64::min)
+        self.scene.obstacles.iter().map(|o| query::signed_distance(p, o)).fold(query::ground_distance(p), f64::min)
     }
 
     /// Band risks seen from `pos` with heading `yaw`.
-    pub fn band_risks(
-        &self,
-        camera: &DepthCamera,
-        pos: DVec3,
-        yaw: f64,
-        scratch: &mut Scratch,
-        out: &mut [f64],
-    ) {
-        camera.band_risks(
-            &self.solids,
-            &self.index,
-            pos,
-            yaw,
-            &mut scratch.sensor,
-            out,
-        );
+    pub fn band_risks(&self, camera: &DepthCamera, pos: DVec3, yaw: f64, scratch: &mut Scratch, out: &mut [f64]) {
+        camera.band_risks(&self.solids, &self.index, pos, yaw, &mut scratch.sensor, out);
     }
 }

@@ -21,8 +21,7 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
     for col in 0..cam.width {
         for row in 0..cam.height {
             // Independent of the sensor's own helpers: the pinhole model written out.
-            let u = (cam.hfov_deg.to_radians() / 2.0).tan()
-                * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
+            let u = (cam.hfov_deg.to_radians() / 2.0).tan() * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
             let v = (cam.hfov_deg.to_radians() / 2.0).tan() * cam.height as f64 / cam.width as f64
                 * (1.0 - (2 * row + 1) as f64 / cam.height as f64);
             let dir = fwd + right * u + DVec3::Z * v; // forward component 1: t is planar depth
@@ -36,10 +35,7 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
             band_min[b] = band_min[b].min(depth);
         }
     }
-    band_min
-        .iter()
-        .map(|d| 1.0 - d.min(cam.range) / cam.range)
-        .collect()
+    band_min.iter().map(|d| 1.0 - d.min(cam.range) / cam.range).collect()
 }
 
 fn fast_risks(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64) -> Vec<f64> {
@@ -51,16 +47,10 @@ fn fast_risks(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64) -> Vec<f64
 fn scene_of(obstacles: Vec<Primitive>) -> Scene {
     Scene {
         name: "random".into(),
-        workspace: Workspace {
-            x: [-40.0, 40.0],
-            y: [-40.0, 40.0],
-            z: [0.0, 30.0],
-        },
+        workspace: Workspace { x: [-40.0, 40.0], y: [-40.0, 40.0], z: [0.0, 30.0] },
         start: DVec3::new(0.0, 0.0, 5.0),
         start_yaw: 0.0,
-        goal: GoalSpec::Fixed {
-            position: DVec3::new(30.0, 0.0, 5.0),
-        },
+        goal: GoalSpec::Fixed { position: DVec3::new(30.0, 0.0, 5.0) },
         obstacles,
     }
 }
@@ -82,27 +72,13 @@ fn random_primitive(rng: &mut Xoshiro256PlusPlus, near: DVec2) -> Primitive {
             ))
         }
         0 => {
-            let z0: f64 = if rng.random_bool(0.7) {
-                0.0
-            } else {
-                rng.random_range(0.0..12.0)
-            };
+            let z0: f64 = if rng.random_bool(0.7) { 0.0 } else { rng.random_range(0.0..12.0) };
             let h = rng.random_range(0.3..12.0);
             let half = DVec2::new(rng.random_range(0.05..5.0), rng.random_range(0.05..5.0));
-            Primitive::Box(OrientedBox::upright(
-                c,
-                half,
-                z0,
-                z0 + h,
-                rng.random_range(-3.2..3.2),
-            ))
+            Primitive::Box(OrientedBox::upright(c, half, z0, z0 + h, rng.random_range(-3.2..3.2)))
         }
         1 => {
-            let z0: f64 = if rng.random_bool(0.7) {
-                0.0
-            } else {
-                rng.random_range(0.0..12.0)
-            };
+            let z0: f64 = if rng.random_bool(0.7) { 0.0 } else { rng.random_range(0.0..12.0) };
             Primitive::Cylinder(Cylinder {
                 center: c,
                 radius: rng.random_range(0.1..3.0),
@@ -135,48 +111,25 @@ fn assert_agree(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64, case: &s
 fn agrees_with_ray_caster_on_random_scenes() {
     let cam = DepthCamera::default();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(42);
-    let kinds = [
-        "open",
-        "next to a wall",
-        "over a roof",
-        "low over ground",
-        "under a canopy",
-    ];
+    let kinds = ["open", "next to a wall", "over a roof", "low over ground", "under a canopy"];
     for case in 0..1000 {
         let kind = kinds[case % kinds.len()];
         let n = rng.random_range(1..12);
-        let mut obstacles: Vec<Primitive> = (0..n)
-            .map(|_| random_primitive(&mut rng, DVec2::ZERO))
-            .collect();
+        let mut obstacles: Vec<Primitive> = (0..n).map(|_| random_primitive(&mut rng, DVec2::ZERO)).collect();
         let yaw = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        let mut pos = DVec3::new(
-            rng.random_range(-3.0..3.0),
-            rng.random_range(-3.0..3.0),
-            rng.random_range(1.0..15.0),
-        );
+        let mut pos = DVec3::new(rng.random_range(-3.0..3.0), rng.random_range(-3.0..3.0), rng.random_range(1.0..15.0));
         match kind {
             "next to a wall" => {
                 // A long wall 0.5–2 m to one side or ahead, at any angle.
                 let off = rng.random_range(0.5..2.0);
                 let ang = yaw + rng.random_range(-2.0..2.0);
                 let at = pos.truncate() + DVec2::new(ang.cos(), ang.sin()) * (off + 0.15);
-                obstacles.push(Primitive::Box(OrientedBox::upright(
-                    at,
-                    DVec2::new(0.15, 8.0),
-                    0.0,
-                    12.0,
-                    ang,
-                )));
+                obstacles.push(Primitive::Box(OrientedBox::upright(at, DVec2::new(0.15, 8.0), 0.0, 12.0, ang)));
             }
             "over a roof" => {
                 let top = rng.random_range(3.0..10.0);
-                let roof = OrientedBox::upright(
-                    pos.truncate(),
-                    DVec2::new(4.0, 3.0),
-                    0.0,
-                    top,
-                    rng.random_range(0.0..3.0),
-                );
+                let roof =
+                    OrientedBox::upright(pos.truncate(), DVec2::new(4.0, 3.0), 0.0, top, rng.random_range(0.0..3.0));
                 obstacles.push(Primitive::Box(roof));
                 pos.z = top + rng.random_range(0.3..4.0);
             }
@@ -189,10 +142,7 @@ fn agrees_with_ray_caster_on_random_scenes() {
                         rng.random_range(-1.0..1.0),
                         r + rng.random_range(0.2..2.0),
                     );
-                obstacles.push(Primitive::Sphere(Sphere {
-                    center: c,
-                    radius: r,
-                }));
+                obstacles.push(Primitive::Sphere(Sphere { center: c, radius: r }));
             }
             _ => {}
         }
@@ -230,25 +180,17 @@ fn agrees_with_ray_caster_on_the_built_in_maps_at_every_yaw() {
 #[test]
 fn other_camera_shapes_agree_too() {
     // An odd-sized image and a narrow lens exercise the row/column formulas.
-    let cam = DepthCamera {
-        width: 64,
-        height: 37,
-        hfov_deg: 60.0,
-        range: 20.0,
-        bands: 4,
-    };
+    let cam = DepthCamera { width: 64, height: 37, hfov_deg: 60.0, range: 20.0, bands: 4 };
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
     for case in 0..100 {
-        let obstacles: Vec<Primitive> = (0..6)
-            .map(|_| random_primitive(&mut rng, DVec2::ZERO))
-            .collect();
+        let obstacles: Vec<Primitive> = (0..6).map(|_| random_primitive(&mut rng, DVec2::ZERO)).collect();
         let world = World::new(scene_of(obstacles));
         let pos = DVec3::new(0.0, 0.0, rng.random_range(0.5..14.0));
         assert_agree(
             &world,
             &cam,
             pos,
-            rng.random_range(-3.14..3.14),
+            rng.random_range(-std::f64::consts::PI..std::f64::consts::PI),
             &format!("camera case {case}"),
         );
     }
@@ -258,10 +200,8 @@ fn other_camera_shapes_agree_too() {
 fn open_ground_by_hand() {
     // Nothing but the ground (and an obstacle far behind): at 5 m every band's
     // nearest pixel is the bottom row, depth 5 / (tan(vfov/2)·(1 − 1/60)).
-    let world = World::new(scene_of(vec![Primitive::Sphere(Sphere {
-        center: DVec3::new(-30.0, 0.0, 5.0),
-        radius: 1.0,
-    })]));
+    let world =
+        World::new(scene_of(vec![Primitive::Sphere(Sphere { center: DVec3::new(-30.0, 0.0, 5.0), radius: 1.0 })]));
     let cam = DepthCamera::default();
     let risks = fast_risks(&world, &cam, DVec3::new(0.0, 0.0, 5.0), 0.0);
     let depth = 5.0 / ((2.0 / 3.0) * (59.0 / 60.0));
@@ -278,13 +218,7 @@ fn thin_slab_between_rows_is_seen_through_its_top() {
     // Camera at 12 m (ground out of range). A 5 cm slab whose front edge is
     // 10 m ahead and 3.1 m down spans less than one row, so no ray meets its
     // front face; the lowest ray above the edge lands on the top face.
-    let slab = Primitive::Box(OrientedBox::upright(
-        DVec2::new(12.0, 0.0),
-        DVec2::new(2.0, 30.0),
-        8.85,
-        8.9,
-        0.0,
-    ));
+    let slab = Primitive::Box(OrientedBox::upright(DVec2::new(12.0, 0.0), DVec2::new(2.0, 30.0), 8.85, 8.9, 0.0));
     let world = World::new(scene_of(vec![slab]));
     let cam = DepthCamera::default();
     let pos = DVec3::new(0.0, 0.0, 12.0);
@@ -298,10 +232,7 @@ fn thin_slab_between_rows_is_seen_through_its_top() {
     let depth = 3.1 / -v;
     assert!(depth > 10.0 && depth < 14.0);
     for p in &fast {
-        assert!(
-            (p - (1.0 - depth / 15.0)).abs() < 1e-12,
-            "{fast:?} expected depth {depth}"
-        );
+        assert!((p - (1.0 - depth / 15.0)).abs() < 1e-12, "{fast:?} expected depth {depth}");
     }
     assert_agree(&world, &cam, pos, 0.0, "thin slab");
 }
@@ -309,20 +240,9 @@ fn thin_slab_between_rows_is_seen_through_its_top() {
 #[test]
 fn wall_ahead_by_hand() {
     // A wide wall whose face is 6 m ahead, high above: the middle band sees 6 m.
-    let wall = Primitive::Box(OrientedBox::upright(
-        DVec2::new(6.5, 0.0),
-        DVec2::new(0.5, 30.0),
-        0.0,
-        20.0,
-        0.0,
-    ));
+    let wall = Primitive::Box(OrientedBox::upright(DVec2::new(6.5, 0.0), DVec2::new(0.5, 30.0), 0.0, 20.0, 0.0));
     let world = World::new(scene_of(vec![wall]));
-    let risks = fast_risks(
-        &world,
-        &DepthCamera::default(),
-        DVec3::new(0.0, 0.0, 12.0),
-        0.0,
-    );
+    let risks = fast_risks(&world, &DepthCamera::default(), DVec3::new(0.0, 0.0, 12.0), 0.0);
     for p in &risks {
         assert!((p - (1.0 - 6.0 / 15.0)).abs() < 1e-12, "{risks:?}");
     }

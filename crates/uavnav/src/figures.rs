@@ -48,19 +48,14 @@ pub fn top_view(scene: &Scene, tracks: &[Track], title: &str, path: &Path) -> Re
         "svg" => {
             let root = SVGBackend::new(path, size).into_drawing_area();
             draw_top(&root, scene, tracks, title)?;
-            root.present()
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            root.present().with_context(|| format!("cannot write {}", path.display()))?;
         }
         "png" => {
             let root = BitMapBackend::new(path, size).into_drawing_area();
             draw_top(&root, scene, tracks, title)?;
-            root.present()
-                .with_context(|| format!("cannot write {}", path.display()))?;
+            root.present().with_context(|| format!("cannot write {}", path.display()))?;
         }
-        _ => bail!(
-            "--out {}: unknown figure format `{ext}`; allowed are .svg and .png",
-            path.display()
-        ),
+        _ => bail!("--out {}: unknown figure format `{ext}`; allowed are .svg and .png", path.display()),
     }
     Ok(())
 }
@@ -84,31 +79,19 @@ where
         .y_label_area_size(44)
         .build_cartesian_2d(w.x[0]..w.x[1], w.y[0]..w.y[1])
         .map_err(e)?;
-    chart
-        .configure_mesh()
-        .x_desc("x (m)")
-        .y_desc("y (m)")
-        .light_line_style(WHITE.mix(0.0))
-        .draw()
-        .map_err(e)?;
+    chart.configure_mesh().x_desc("x (m)").y_desc("y (m)").light_line_style(WHITE.mix(0.0)).draw().map_err(e)?;
 
     let h_max = scene.obstacles.iter().map(|o| o.top()).fold(1.0, f64::max);
     let mut order: Vec<&Primitive> = scene.obstacles.iter().collect();
     order.sort_by(|a, b| a.top().total_cmp(&b.top()));
     for o in order {
         let c = height_colour(o.top(), h_max);
-        chart
-            .draw_series(std::iter::once(Polygon::new(outline(o), c.filled())))
-            .map_err(e)?;
+        chart.draw_series(std::iter::once(Polygon::new(outline(o), c.filled()))).map_err(e)?;
     }
 
     // The goal region: where goals are drawn, with the accept radius around it.
     let s = scene.start;
-    let goal_style = ShapeStyle {
-        color: RGBColor(30, 140, 60).to_rgba(),
-        filled: false,
-        stroke_width: 2,
-    };
+    let goal_style = ShapeStyle { color: RGBColor(30, 140, 60).to_rgba(), filled: false, stroke_width: 2 };
     match scene.goal {
         GoalSpec::Ring { radius, .. } => {
             let pts: Vec<_> = (0..=120)
@@ -117,9 +100,7 @@ where
                     (s.x + radius * a.cos(), s.y + radius * a.sin())
                 })
                 .collect();
-            chart
-                .draw_series(std::iter::once(PathElement::new(pts, goal_style)))
-                .map_err(e)?;
+            chart.draw_series(std::iter::once(PathElement::new(pts, goal_style))).map_err(e)?;
         }
         GoalSpec::SquareBoundary { half, .. } => {
             let pts = vec![
@@ -129,44 +110,21 @@ where
                 (s.x - half, s.y + half),
                 (s.x - half, s.y - half),
             ];
-            chart
-                .draw_series(std::iter::once(PathElement::new(pts, goal_style)))
-                .map_err(e)?;
+            chart.draw_series(std::iter::once(PathElement::new(pts, goal_style))).map_err(e)?;
         }
         GoalSpec::Fixed { position } => {
-            chart
-                .draw_series(std::iter::once(Circle::new(
-                    (position.x, position.y),
-                    6,
-                    goal_style,
-                )))
-                .map_err(e)?;
+            chart.draw_series(std::iter::once(Circle::new((position.x, position.y), 6, goal_style))).map_err(e)?;
         }
     }
     for t in tracks {
         let pts: Vec<(f64, f64)> = t.points.iter().map(|p| (p[0], p[1])).collect();
         if let Some(&end) = pts.last() {
-            chart
-                .draw_series(std::iter::once(PathElement::new(
-                    pts,
-                    t.colour.stroke_width(2),
-                )))
-                .map_err(e)?;
-            chart
-                .draw_series(std::iter::once(Cross::new(
-                    end,
-                    5,
-                    t.colour.stroke_width(2),
-                )))
-                .map_err(e)?;
+            chart.draw_series(std::iter::once(PathElement::new(pts, t.colour.stroke_width(2)))).map_err(e)?;
+            chart.draw_series(std::iter::once(Cross::new(end, 5, t.colour.stroke_width(2)))).map_err(e)?;
         }
     }
     chart
-        .draw_series(std::iter::once(TriangleMarker::new(
-            (s.x, s.y),
-            9,
-            RGBColor(200, 30, 30).filled(),
-        )))
+        .draw_series(std::iter::once(TriangleMarker::new((s.x, s.y), 9, RGBColor(200, 30, 30).filled())))
         .map_err(e)?;
     Ok(())
 }

@@ -58,15 +58,8 @@ impl GridIndex {
         }
         let nx = (((hi.x - lo.x) / cell).ceil() as usize).max(1);
         let ny = (((hi.y - lo.y) / cell).ceil() as usize).max(1);
-        let mut grid = GridIndex {
-            origin: lo,
-            cell,
-            nx,
-            ny,
-            starts: vec![0; nx * ny + 1],
-            items: Vec::new(),
-            count: aabbs.len(),
-        };
+        let mut grid =
+            GridIndex { origin: lo, cell, nx, ny, starts: vec![0; nx * ny + 1], items: Vec::new(), count: aabbs.len() };
         // Two passes: count, then fill (compressed rows, no Vec per cell).
         for b in aabbs {
             let (x0, y0, x1, y1) = grid.cell_range(b.min.truncate(), b.max.truncate());
@@ -104,23 +97,12 @@ impl GridIndex {
         };
         let a = (min - self.origin) / self.cell;
         let b = (max - self.origin) / self.cell;
-        (
-            clamp(a.x, self.nx),
-            clamp(a.y, self.ny),
-            clamp(b.x, self.nx),
-            clamp(b.y, self.ny),
-        )
+        (clamp(a.x, self.nx), clamp(a.y, self.ny), clamp(b.x, self.nx), clamp(b.y, self.ny))
     }
 
     /// Calls `f` once for every primitive whose footprint box may overlap the
     /// rectangle `min..max`.
-    pub fn for_each_in_rect(
-        &self,
-        min: DVec2,
-        max: DVec2,
-        visited: &mut Visited,
-        mut f: impl FnMut(u32),
-    ) {
+    pub fn for_each_in_rect(&self, min: DVec2, max: DVec2, visited: &mut Visited, mut f: impl FnMut(u32)) {
         visited.begin(self.count);
         let (x0, y0, x1, y1) = self.cell_range(min, max);
         for y in y0..=y1 {
@@ -142,10 +124,7 @@ mod tests {
     use glam::DVec3;
 
     fn square(x: f64, y: f64, h: f64) -> Aabb {
-        Aabb {
-            min: DVec3::new(x - h, y - h, 0.0),
-            max: DVec3::new(x + h, y + h, 1.0),
-        }
+        Aabb { min: DVec3::new(x - h, y - h, 0.0), max: DVec3::new(x + h, y + h, 1.0) }
     }
 
     #[test]
@@ -153,11 +132,7 @@ mod tests {
         let boxes: Vec<Aabb> = (0..200)
             .map(|i| {
                 let f = i as f64;
-                square(
-                    (f * 7.3) % 100.0 - 50.0,
-                    (f * 13.7) % 100.0 - 50.0,
-                    0.5 + (f % 5.0),
-                )
+                square((f * 7.3) % 100.0 - 50.0, (f * 13.7) % 100.0 - 50.0, 0.5 + (f % 5.0))
             })
             .collect();
         let grid = GridIndex::build(&boxes, DVec2::splat(-60.0), DVec2::splat(60.0), 8.0);
@@ -173,13 +148,9 @@ mod tests {
             sorted.dedup();
             assert_eq!(sorted.len(), got.len(), "reported twice");
             for (k, b) in boxes.iter().enumerate() {
-                let overlaps =
-                    b.min.x <= max.x && b.max.x >= min.x && b.min.y <= max.y && b.max.y >= min.y;
+                let overlaps = b.min.x <= max.x && b.max.x >= min.x && b.min.y <= max.y && b.max.y >= min.y;
                 if overlaps {
-                    assert!(
-                        got.contains(&(k as u32)),
-                        "missed primitive {k} in query {q}"
-                    );
+                    assert!(got.contains(&(k as u32)), "missed primitive {k} in query {q}");
                 }
             }
         }

@@ -163,11 +163,7 @@ mod tests {
     use crate::geometry::Sphere;
 
     fn unit_box() -> Primitive {
-        Primitive::Box(OrientedBox {
-            center: DVec3::ZERO,
-            half_extents: DVec3::ONE,
-            yaw: 0.0,
-        })
+        Primitive::Box(OrientedBox { center: DVec3::ZERO, half_extents: DVec3::ONE, yaw: 0.0 })
     }
 
     #[test]
@@ -188,19 +184,12 @@ mod tests {
             half_extents: DVec3::new(1.0, 1.0, 5.0),
             yaw: std::f64::consts::FRAC_PI_4,
         });
-        assert!(
-            (signed_distance(DVec3::new(3.0, 0.0, 0.0), &b) - (3.0 - 2f64.sqrt())).abs() < 1e-12
-        );
+        assert!((signed_distance(DVec3::new(3.0, 0.0, 0.0), &b) - (3.0 - 2f64.sqrt())).abs() < 1e-12);
     }
 
     #[test]
     fn cylinder_distance_by_hand() {
-        let c = Primitive::Cylinder(Cylinder {
-            center: DVec2::new(1.0, 1.0),
-            radius: 0.5,
-            z_min: 0.0,
-            z_max: 4.0,
-        });
+        let c = Primitive::Cylinder(Cylinder { center: DVec2::new(1.0, 1.0), radius: 0.5, z_min: 0.0, z_max: 4.0 });
         assert!((signed_distance(DVec3::new(4.0, 5.0, 2.0), &c) - 4.5).abs() < 1e-12);
         // Above the top cap: straight down to it.
         assert!((signed_distance(DVec3::new(1.0, 1.0, 7.0), &c) - 3.0).abs() < 1e-12);
@@ -216,25 +205,13 @@ mod tests {
         assert_eq!(ray_hit(DVec3::new(-5.0, 2.0, 0.0), DVec3::X, &b), None);
         assert_eq!(ray_hit(DVec3::new(5.0, 0.0, 0.0), DVec3::X, &b), None); // behind
         assert_eq!(ray_hit(DVec3::ZERO, DVec3::X, &b), Some(0.0)); // inside
-        let s = Primitive::Sphere(Sphere {
-            center: DVec3::new(0.0, 0.0, 10.0),
-            radius: 2.0,
-        });
+        let s = Primitive::Sphere(Sphere { center: DVec3::new(0.0, 0.0, 10.0), radius: 2.0 });
         let t = ray_hit(DVec3::ZERO, DVec3::Z, &s).unwrap();
         assert!((t - 8.0).abs() < 1e-12);
-        let c = Primitive::Cylinder(Cylinder {
-            center: DVec2::ZERO,
-            radius: 1.0,
-            z_min: 0.0,
-            z_max: 3.0,
-        });
+        let c = Primitive::Cylinder(Cylinder { center: DVec2::ZERO, radius: 1.0, z_min: 0.0, z_max: 3.0 });
         // From above, looking down: hits the top cap.
         let t = ray_hit(DVec3::new(0.5, 0.0, 10.0), DVec3::NEG_Z, &c).unwrap();
         assert!((t - 7.0).abs() < 1e-12);
-        assert!(
-            (ray_hit_ground(DVec3::new(0.0, 0.0, 5.0), DVec3::new(1.0, 0.0, -0.5)).unwrap() - 10.0)
-                .abs()
-                < 1e-12
-        );
+        assert!((ray_hit_ground(DVec3::new(0.0, 0.0, 5.0), DVec3::new(1.0, 0.0, -0.5)).unwrap() - 10.0).abs() < 1e-12);
     }
 }

@@ -82,12 +82,7 @@ impl OrientedBox {
         let (ax, ay) = self.axes();
         let c = self.center.truncate();
         let (hx, hy) = (self.half_extents.x, self.half_extents.y);
-        [
-            c + ax * hx + ay * hy,
-            c - ax * hx + ay * hy,
-            c - ax * hx - ay * hy,
-            c + ax * hx - ay * hy,
-        ]
+        [c + ax * hx + ay * hy, c - ax * hx + ay * hy, c - ax * hx - ay * hy, c + ax * hx - ay * hy]
     }
 }
 
@@ -100,19 +95,15 @@ impl Primitive {
                 let ex = c.abs() * h.x + s.abs() * h.y;
                 let ey = s.abs() * h.x + c.abs() * h.y;
                 let e = DVec3::new(ex, ey, h.z);
-                Aabb {
-                    min: b.center - e,
-                    max: b.center + e,
-                }
+                Aabb { min: b.center - e, max: b.center + e }
             }
             Primitive::Cylinder(c) => Aabb {
                 min: DVec3::new(c.center.x - c.radius, c.center.y - c.radius, c.z_min),
                 max: DVec3::new(c.center.x + c.radius, c.center.y + c.radius, c.z_max),
             },
-            Primitive::Sphere(s) => Aabb {
-                min: s.center - DVec3::splat(s.radius),
-                max: s.center + DVec3::splat(s.radius),
-            },
+            Primitive::Sphere(s) => {
+                Aabb { min: s.center - DVec3::splat(s.radius), max: s.center + DVec3::splat(s.radius) }
+            }
         }
     }
 
@@ -138,10 +129,7 @@ impl Primitive {
                     return Some("box has a non-finite number".into());
                 }
                 if b.half_extents.min_element() <= 0.0 {
-                    return Some(format!(
-                        "box half_extents must all be > 0, got {:?}",
-                        b.half_extents.to_array()
-                    ));
+                    return Some(format!("box half_extents must all be > 0, got {:?}", b.half_extents.to_array()));
                 }
             }
             Primitive::Cylinder(c) => {
@@ -152,10 +140,7 @@ impl Primitive {
                     return Some(format!("cylinder radius must be > 0, got {}", c.radius));
                 }
                 if c.z_max <= c.z_min {
-                    return Some(format!(
-                        "cylinder needs z_max > z_min, got z_min {} z_max {}",
-                        c.z_min, c.z_max
-                    ));
+                    return Some(format!("cylinder needs z_max > z_min, got z_min {} z_max {}", c.z_min, c.z_max));
                 }
             }
             Primitive::Sphere(s) => {

@@ -24,27 +24,16 @@ pub struct SceneFileError {
 }
 
 fn err(path: &Path, message: impl Into<String>) -> SceneFileError {
-    SceneFileError {
-        path: path.to_path_buf(),
-        message: message.into(),
-    }
+    SceneFileError { path: path.to_path_buf(), message: message.into() }
 }
 
 /// Parses scene JSON; `origin` names the source in errors.
 pub fn parse(text: &str, path: &Path) -> Result<Scene, SceneFileError> {
     let file: SceneFile = serde_json::from_str(text).map_err(|e| err(path, e.to_string()))?;
     if file.version != VERSION {
-        return Err(err(
-            path,
-            format!(
-                "version = {} is not supported: expected {VERSION}",
-                file.version
-            ),
-        ));
+        return Err(err(path, format!("version = {} is not supported: expected {VERSION}", file.version)));
     }
-    file.scene
-        .validate()
-        .map_err(|e| err(path, e.to_string()))?;
+    file.scene.validate().map_err(|e| err(path, e.to_string()))?;
     Ok(file.scene)
 }
 
@@ -54,29 +43,18 @@ pub fn load(path: &Path) -> Result<Scene, SceneFileError> {
 }
 
 pub fn to_json(scene: &Scene) -> String {
-    serde_json::to_string_pretty(&SceneFile {
-        version: VERSION,
-        scene: scene.clone(),
-    })
-    .expect("scenes serialise")
+    serde_json::to_string_pretty(&SceneFile { version: VERSION, scene: scene.clone() }).expect("scenes serialise")
 }
 
 pub fn save(scene: &Scene, path: &Path) -> Result<(), SceneFileError> {
-    write_atomic(path, to_json(scene).as_bytes())
-        .map_err(|e| err(path, format!("cannot write: {e}")))
+    write_atomic(path, to_json(scene).as_bytes()).map_err(|e| err(path, format!("cannot write: {e}")))
 }
 
 /// Writes `bytes` to `path` through a temporary file and a rename.
 pub fn write_atomic(path: &Path, bytes: &[u8]) -> std::io::Result<()> {
     use std::io::Write;
-    let dir = path
-        .parent()
-        .filter(|p| !p.as_os_str().is_empty())
-        .unwrap_or(Path::new("."));
-    let name = path
-        .file_name()
-        .map(|n| n.to_string_lossy().into_owned())
-        .unwrap_or_default();
+    let dir = path.parent().filter(|p| !p.as_os_str().is_empty()).unwrap_or(Path::new("."));
+    let name = path.file_name().map(|n| n.to_string_lossy().into_owned()).unwrap_or_default();
     let tmp = dir.join(format!(".{name}.tmp{}", std::process::id()));
     let result = (|| {
         let mut f = std::fs::File::create(&tmp)?;

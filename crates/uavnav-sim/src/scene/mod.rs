@@ -53,11 +53,7 @@ impl GoalSpec {
         match *self {
             GoalSpec::Ring { radius, altitude } => {
                 let b: f64 = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-                DVec3::new(
-                    start.x + radius * b.cos(),
-                    start.y + radius * b.sin(),
-                    altitude,
-                )
+                DVec3::new(start.x + radius * b.cos(), start.y + radius * b.sin(), altitude)
             }
             GoalSpec::SquareBoundary { half, altitude } => {
                 let b: f64 = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
@@ -94,10 +90,7 @@ pub enum SceneError {
 
 impl Scene {
     fn invalid(&self, what: impl Into<String>) -> SceneError {
-        SceneError::Invalid {
-            scene: self.name.clone(),
-            what: what.into(),
-        }
+        SceneError::Invalid { scene: self.name.clone(), what: what.into() }
     }
 
     /// Checks what does not depend on the task: finite numbers, a proper
@@ -127,9 +120,7 @@ impl Scene {
             )));
         }
         if self.obstacles.is_empty() {
-            return Err(
-                self.invalid("the scene has no obstacles; a navigation task needs at least one")
-            );
+            return Err(self.invalid("the scene has no obstacles; a navigation task needs at least one"));
         }
         for (i, o) in self.obstacles.iter().enumerate() {
             if let Some(why) = o.invalid_reason() {
@@ -137,19 +128,12 @@ impl Scene {
             }
         }
         let goal_ok = match self.goal {
-            GoalSpec::Ring { radius, altitude } => {
-                radius.is_finite() && radius > 0.0 && altitude.is_finite()
-            }
-            GoalSpec::SquareBoundary { half, altitude } => {
-                half.is_finite() && half > 0.0 && altitude.is_finite()
-            }
+            GoalSpec::Ring { radius, altitude } => radius.is_finite() && radius > 0.0 && altitude.is_finite(),
+            GoalSpec::SquareBoundary { half, altitude } => half.is_finite() && half > 0.0 && altitude.is_finite(),
             GoalSpec::Fixed { position } => position.is_finite(),
         };
         if !goal_ok {
-            return Err(self.invalid(format!(
-                "goal {:?}: distances must be finite and > 0",
-                self.goal
-            )));
+            return Err(self.invalid(format!("goal {:?}: distances must be finite and > 0", self.goal)));
         }
         Ok(())
     }

@@ -61,17 +61,10 @@ pub fn generate(seed: u64) -> Scene {
     }
     Scene {
         name: "nh-center".into(),
-        workspace: Workspace {
-            x: [-140.0, 140.0],
-            y: [-140.0, 140.0],
-            z: [0.5, 20.0],
-        },
+        workspace: Workspace { x: [-140.0, 140.0], y: [-140.0, 140.0], z: [0.5, 20.0] },
         start: DVec3::new(0.0, 0.0, 5.0),
         start_yaw: 0.0,
-        goal: GoalSpec::SquareBoundary {
-            half: GOAL_HALF,
-            altitude: 5.0,
-        },
+        goal: GoalSpec::SquareBoundary { half: GOAL_HALF, altitude: 5.0 },
         obstacles,
     }
 }
@@ -84,32 +77,16 @@ fn upright(c: DVec2, half: DVec2, z0: f64, z1: f64, yaw: f64) -> Primitive {
 fn house_lot(rng: &mut Xoshiro256PlusPlus, corner: DVec2, lot: f64, out: &mut Vec<Primitive>) {
     let centre = corner + DVec2::splat(lot / 2.0);
     let half = DVec2::new(rng.random_range(3.0..4.5), rng.random_range(2.8..4.0));
-    let yaw = if rng.random_bool(0.5) {
-        0.0
-    } else {
-        std::f64::consts::FRAC_PI_2
-    };
+    let yaw = if rng.random_bool(0.5) { 0.0 } else { std::f64::consts::FRAC_PI_2 };
     let jitter = DVec2::new(rng.random_range(-0.8..0.8), rng.random_range(-0.8..0.8));
     let c = centre + jitter;
     let eave = rng.random_range(4.0..6.5);
     let top = rng.random_range(6.0_f64.max(eave + 1.5)..10.0);
     out.push(upright(c, half, 0.0, eave, yaw));
     // Eave: the roof's overhanging lower part.
-    out.push(upright(
-        c,
-        half + DVec2::splat(0.4),
-        eave,
-        eave + 0.6 * (top - eave).min(1.2),
-        yaw,
-    ));
+    out.push(upright(c, half + DVec2::splat(0.4), eave, eave + 0.6 * (top - eave).min(1.2), yaw));
     // Ridge: a narrower block up to the roof top.
-    out.push(upright(
-        c,
-        DVec2::new(half.x * 0.9, half.y * 0.45),
-        eave,
-        top,
-        yaw,
-    ));
+    out.push(upright(c, DVec2::new(half.x * 0.9, half.y * 0.45), eave, top, yaw));
     if rng.random_bool(0.5) {
         let t = corner + DVec2::new(rng.random_range(1.5..3.0), rng.random_range(1.5..3.0));
         let (trunk, canopy) = (rng.random_range(2.5..4.0), rng.random_range(1.5..2.5));
@@ -117,20 +94,8 @@ fn house_lot(rng: &mut Xoshiro256PlusPlus, corner: DVec2, lot: f64, out: &mut Ve
     }
     // Fences on the lot's back and one side (1.2–1.8 m, 10 cm thick).
     let h = rng.random_range(1.2..1.8);
-    out.push(upright(
-        corner + DVec2::new(lot / 2.0, 0.2),
-        DVec2::new(lot / 2.0 - 0.3, 0.05),
-        0.0,
-        h,
-        0.0,
-    ));
-    out.push(upright(
-        corner + DVec2::new(0.2, lot / 2.0),
-        DVec2::new(0.05, lot / 2.0 - 0.3),
-        0.0,
-        h,
-        0.0,
-    ));
+    out.push(upright(corner + DVec2::new(lot / 2.0, 0.2), DVec2::new(lot / 2.0 - 0.3, 0.05), 0.0, h, 0.0));
+    out.push(upright(corner + DVec2::new(0.2, lot / 2.0), DVec2::new(0.05, lot / 2.0 - 0.3), 0.0, h, 0.0));
 }
 
 /// One or two apartment towers filling a block, 21–32 m: above the ceiling.
@@ -150,56 +115,27 @@ fn towers(rng: &mut Xoshiro256PlusPlus, corner: DVec2, side: f64, out: &mut Vec<
 
 /// A trunk with a canopy ball on top. Poplars get a tall, narrow canopy made
 /// of a cylinder capped by a ball.
-fn tree(
-    rng: &mut Xoshiro256PlusPlus,
-    at: DVec2,
-    trunk: f64,
-    canopy: f64,
-    out: &mut Vec<Primitive>,
-) {
+fn tree(rng: &mut Xoshiro256PlusPlus, at: DVec2, trunk: f64, canopy: f64, out: &mut Vec<Primitive>) {
     out.push(Primitive::Cylinder(Cylinder {
         center: at,
         radius: rng.random_range(0.2..0.35),
         z_min: 0.0,
         z_max: trunk + 0.5,
     }));
-    out.push(Primitive::Sphere(Sphere {
-        center: DVec3::new(at.x, at.y, trunk + canopy * 0.8),
-        radius: canopy,
-    }));
+    out.push(Primitive::Sphere(Sphere { center: DVec3::new(at.x, at.y, trunk + canopy * 0.8), radius: canopy }));
 }
 
 fn poplar(rng: &mut Xoshiro256PlusPlus, at: DVec2, out: &mut Vec<Primitive>) {
     let top = rng.random_range(18.0..23.0);
     let r = rng.random_range(1.5..2.2);
-    out.push(Primitive::Cylinder(Cylinder {
-        center: at,
-        radius: 0.3,
-        z_min: 0.0,
-        z_max: 4.0,
-    }));
-    out.push(Primitive::Cylinder(Cylinder {
-        center: at,
-        radius: r,
-        z_min: 3.5,
-        z_max: top - r,
-    }));
-    out.push(Primitive::Sphere(Sphere {
-        center: DVec3::new(at.x, at.y, top - r),
-        radius: r,
-    }));
+    out.push(Primitive::Cylinder(Cylinder { center: at, radius: 0.3, z_min: 0.0, z_max: 4.0 }));
+    out.push(Primitive::Cylinder(Cylinder { center: at, radius: r, z_min: 3.5, z_max: top - r }));
+    out.push(Primitive::Sphere(Sphere { center: DVec3::new(at.x, at.y, top - r), radius: r }));
 }
 
 /// Trees (in the front yards, 7 m from the centre line) and lamps (on the
 /// sidewalk, 5.5 m) along one side of one street.
-fn furniture_row(
-    rng: &mut Xoshiro256PlusPlus,
-    c: f64,
-    side: f64,
-    axis: usize,
-    limit: f64,
-    out: &mut Vec<Primitive>,
-) {
+fn furniture_row(rng: &mut Xoshiro256PlusPlus, c: f64, side: f64, axis: usize, limit: f64, out: &mut Vec<Primitive>) {
     let place = |along: f64, offset: f64| -> DVec2 {
         if axis == 0 {
             DVec2::new(along, c + side * offset)
@@ -210,7 +146,7 @@ fn furniture_row(
     // Nothing inside a crossing: keep intersections open.
     let in_crossing = |along: f64| {
         let m = along.rem_euclid(STREET_SPACING);
-        m < STREET_HALF + 1.5 || m > STREET_SPACING - STREET_HALF - 1.5
+        !(STREET_HALF + 1.5..=STREET_SPACING - STREET_HALF - 1.5).contains(&m)
     };
     let mut along = -limit + STREET_HALF + 3.0;
     while along < limit - STREET_HALF - 3.0 {
@@ -229,16 +165,8 @@ fn furniture_row(
     while along < limit - STREET_HALF {
         if !in_crossing(along) {
             let at = place(along, 5.5);
-            out.push(Primitive::Cylinder(Cylinder {
-                center: at,
-                radius: 0.12,
-                z_min: 0.0,
-                z_max: 6.0,
-            }));
-            out.push(Primitive::Sphere(Sphere {
-                center: DVec3::new(at.x, at.y, 6.2),
-                radius: 0.4,
-            }));
+            out.push(Primitive::Cylinder(Cylinder { center: at, radius: 0.12, z_min: 0.0, z_max: 6.0 }));
+            out.push(Primitive::Sphere(Sphere { center: DVec3::new(at.x, at.y, 6.2), radius: 0.4 }));
         }
         along += 24.0;
     }

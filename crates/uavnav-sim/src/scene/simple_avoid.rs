@@ -32,37 +32,20 @@ pub fn generate(seed: u64) -> Scene {
         let kind = rng.random_range(0..10);
         let (prim, bound) = if kind < 4 {
             let r = rng.random_range(1.0..2.5);
-            (
-                Primitive::Cylinder(Cylinder {
-                    center: DVec2::ZERO,
-                    radius: r,
-                    z_min: 0.0,
-                    z_max: height,
-                }),
-                r,
-            )
+            (Primitive::Cylinder(Cylinder { center: DVec2::ZERO, radius: r, z_min: 0.0, z_max: height }), r)
         } else if kind < 8 {
             let h = DVec2::new(rng.random_range(1.0..3.0), rng.random_range(1.0..3.0));
-            (
-                Primitive::Box(OrientedBox::upright(DVec2::ZERO, h, 0.0, height, yaw)),
-                h.length(),
-            )
+            (Primitive::Box(OrientedBox::upright(DVec2::ZERO, h, 0.0, height, yaw)), h.length())
         } else {
             let h = DVec2::new(rng.random_range(3.0..6.0), 0.3);
-            (
-                Primitive::Box(OrientedBox::upright(DVec2::ZERO, h, 0.0, height, yaw)),
-                h.length(),
-            )
+            (Primitive::Box(OrientedBox::upright(DVec2::ZERO, h, 0.0, height, yaw)), h.length())
         };
         // Uniform over the annulus area.
         let (lo, hi) = (INNER + bound, OUTER - bound);
-        let r = (rng.random_range(lo * lo..hi * hi) as f64).sqrt();
+        let r = rng.random_range(lo * lo..hi * hi).sqrt();
         let b = rng.random_range(-PI..PI);
         let c = DVec2::new(r * b.cos(), r * b.sin());
-        if placed
-            .iter()
-            .any(|(p, q)| (*p - c).length() < q + bound + MIN_GAP)
-        {
+        if placed.iter().any(|(p, q)| (*p - c).length() < q + bound + MIN_GAP) {
             continue;
         }
         placed.push((c, bound));
@@ -70,17 +53,10 @@ pub fn generate(seed: u64) -> Scene {
     }
     Scene {
         name: "simple-avoid".into(),
-        workspace: Workspace {
-            x: [-60.0, 60.0],
-            y: [-60.0, 60.0],
-            z: [0.0, 25.0],
-        },
+        workspace: Workspace { x: [-60.0, 60.0], y: [-60.0, 60.0], z: [0.0, 25.0] },
         start: DVec3::new(0.0, 0.0, 5.0),
         start_yaw: 0.0,
-        goal: GoalSpec::Ring {
-            radius: GOAL_RADIUS,
-            altitude: 5.0,
-        },
+        goal: GoalSpec::Ring { radius: GOAL_RADIUS, altitude: 5.0 },
         obstacles,
     }
 }

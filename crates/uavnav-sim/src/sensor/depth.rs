@@ -39,13 +39,7 @@ pub struct DepthCamera {
 
 impl Default for DepthCamera {
     fn default() -> Self {
-        DepthCamera {
-            width: 90,
-            height: 60,
-            hfov_deg: 90.0,
-            range: 15.0,
-            bands: 5,
-        }
+        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5 }
     }
 }
 
@@ -79,23 +73,14 @@ impl DepthCamera {
                 self.width, self.height, self.bands
             ));
         }
-        if self.width % self.bands != 0 {
-            return Some(format!(
-                "width {} must be a multiple of bands {} (equal bands)",
-                self.width, self.bands
-            ));
+        if !self.width.is_multiple_of(self.bands) {
+            return Some(format!("width {} must be a multiple of bands {} (equal bands)", self.width, self.bands));
         }
         if !(self.hfov_deg > 0.0 && self.hfov_deg < 180.0) {
-            return Some(format!(
-                "hfov_deg = {}: allowed 0 < hfov_deg < 180",
-                self.hfov_deg
-            ));
+            return Some(format!("hfov_deg = {}: allowed 0 < hfov_deg < 180", self.hfov_deg));
         }
         if !(self.range.is_finite() && self.range > 0.0) {
-            return Some(format!(
-                "range = {}: must be a finite number > 0",
-                self.range
-            ));
+            return Some(format!("range = {}: must be a finite number > 0", self.range));
         }
         None
     }
@@ -150,17 +135,11 @@ impl From<&Primitive> for Solid {
                 })
             }
             Primitive::Cylinder(c) => Solid::Extrusion(Extrusion {
-                footprint: Footprint::Disc {
-                    center: c.center,
-                    radius: c.radius,
-                },
+                footprint: Footprint::Disc { center: c.center, radius: c.radius },
                 z_min: c.z_min,
                 z_max: c.z_max,
             }),
-            Primitive::Sphere(s) => Solid::Ball {
-                center: s.center,
-                radius: s.radius,
-            },
+            Primitive::Sphere(s) => Solid::Ball { center: s.center, radius: s.radius },
         }
     }
 }
@@ -203,11 +182,7 @@ impl DepthCamera {
     ) {
         let (w, range) = (self.width, self.range);
         let (s, c) = yaw.sin_cos();
-        let frame = Frame {
-            pos,
-            fwd: DVec2::new(c, s),
-            right: DVec2::new(s, -c),
-        };
+        let frame = Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c) };
         let tu = self.tan_half_h();
         let v_top = self.row_v(0);
 
@@ -237,8 +212,7 @@ impl DepthCamera {
                     if zlo > reach || zhi < -reach {
                         continue;
                     }
-                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, reach_f)
-                    else {
+                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, reach_f) else {
                         continue;
                     };
                     for col in c0..=c1 {
@@ -262,10 +236,7 @@ impl DepthCamera {
                     if rel.z - radius > reach || rel.z + radius < -reach {
                         continue;
                     }
-                    let fp = Footprint::Disc {
-                        center: center.truncate(),
-                        radius: *radius,
-                    };
+                    let fp = Footprint::Disc { center: center.truncate(), radius: *radius };
                     let Some((c0, c1)) = self.columns_of_footprint(&frame, &fp, reach_f) else {
                         continue;
                     };
@@ -293,20 +264,9 @@ impl DepthCamera {
 
     /// The image columns a footprint can cover (conservative), or `None` if it
     /// is out of view or entirely farther than `reach` ahead.
-    fn columns_of_footprint(
-        &self,
-        frame: &Frame,
-        fp: &Footprint,
-        reach: f64,
-    ) -> Option<(usize, usize)> {
+    fn columns_of_footprint(&self, frame: &Frame, fp: &Footprint, reach: f64) -> Option<(usize, usize)> {
         let corners: [DVec2; 4] = match *fp {
-            Footprint::Rect {
-                center,
-                ax,
-                ay,
-                hx,
-                hy,
-            } => [
+            Footprint::Rect { center, ax, ay, hx, hy } => [
                 center + ax * hx + ay * hy,
                 center - ax * hx + ay * hy,
                 center - ax * hx - ay * hy,
@@ -315,12 +275,7 @@ impl DepthCamera {
             Footprint::Disc { center, radius } => {
                 // The disc's square in camera axes bounds it in every direction.
                 let (f, r) = (frame.fwd * radius, frame.right * radius);
-                [
-                    center + f + r,
-                    center + f - r,
-                    center - f + r,
-                    center - f - r,
-                ]
+                [center + f + r, center + f - r, center - f + r, center - f - r]
             }
         };
         let tu = self.tan_half_h();
@@ -445,13 +400,7 @@ impl DepthCamera {
 /// Depth interval of a column's ground track over a footprint.
 fn footprint_interval(o: DVec2, h: DVec2, fp: &Footprint) -> Option<(f64, f64)> {
     match *fp {
-        Footprint::Rect {
-            center,
-            ax,
-            ay,
-            hx,
-            hy,
-        } => {
+        Footprint::Rect { center, ax, ay, hx, hy } => {
             let rel = o - center;
             let (ox, oy, dx, dy) = (rel.dot(ax), rel.dot(ay), h.dot(ax), h.dot(ay));
             let (a0, a1) = slab_1d(ox, dx, hx)?;
@@ -459,9 +408,7 @@ fn footprint_interval(o: DVec2, h: DVec2, fp: &Footprint) -> Option<(f64, f64)> 
             let (t0, t1) = (a0.max(b0), a1.min(b1));
             (t0 <= t1).then_some((t0, t1))
         }
-        Footprint::Disc { center, radius } => {
-            crate::geometry::query::disc_interval(o - center, h, radius)
-        }
+        Footprint::Disc { center, radius } => crate::geometry::query::disc_interval(o - center, h, radius),
     }
 }
 

@@ -107,11 +107,7 @@ impl TaskConfig {
         ];
         for (name, v) in non_negative {
             if !(v.is_finite() && v >= 0.0) {
-                return Some((
-                    name.into(),
-                    v.to_string(),
-                    "a finite number >= 0 (penalties are stated as magnitudes)",
-                ));
+                return Some((name.into(), v.to_string(), "a finite number >= 0 (penalties are stated as magnitudes)"));
             }
         }
         None

@@ -1,6 +1,7 @@
 //! The reward of Eq. 19–24, kept as separate terms so that a schedule (the
 //! paper's ARF, Eq. 37–39) can weight them outside the simulator.
 
+use super::state::Relative;
 use super::{Mode, RewardConfig};
 use serde::{Deserialize, Serialize};
 
@@ -32,12 +33,7 @@ pub struct RewardWeights {
 impl RewardWeights {
     /// All λ = 1: the fixed reward of the non-ARF methods and the reference
     /// under which every evaluation return is also reported.
-    pub const REFERENCE: RewardWeights = RewardWeights {
-        goal: 1.0,
-        obstacle: 1.0,
-        altitude: 1.0,
-        heading: 1.0,
-    };
+    pub const REFERENCE: RewardWeights = RewardWeights { goal: 1.0, obstacle: 1.0, altitude: 1.0, heading: 1.0 };
 }
 
 impl Default for RewardWeights {
@@ -57,28 +53,27 @@ impl RewardTerms {
     }
 }
 
-/// The shaped terms (Eq. 20–23) of a step; the terminal term is set by the
+/// The shaped terms (Eq. 20–23) of a step that moved from horizontal goal
+/// distance `d_prev` to the state `rel`; the terminal term is set by the
 /// termination check.
 pub fn shaped_terms(
     cfg: &RewardConfig,
     mode: Mode,
     d0: f64,
     d_prev: f64,
-    d: f64,
+    rel: &Relative,
     max_risk: f64,
-    dz: f64,
-    dpsi: f64,
 ) -> RewardTerms {
     let c_g = cfg.c_g_total / d0;
     let c_psi = cfg.c_psi_at_90deg / std::f64::consts::FRAC_PI_2;
     RewardTerms {
-        goal: c_g * (d_prev - d),
+        goal: c_g * (d_prev - rel.d_xy),
         obstacle: -cfg.c_o * max_risk,
         altitude: match mode {
             Mode::TwoD => 0.0,
-            Mode::ThreeD => -cfg.c_z * dz.abs(),
+            Mode::ThreeD => -cfg.c_z * rel.dz.abs(),
         },
-        heading: -c_psi * dpsi.abs(),
+        heading: -c_psi * rel.dpsi.abs(),
         terminal: 0.0,
     }
 }

@@ -28,24 +28,12 @@ pub struct Relative {
 impl Relative {
     pub fn new(pos: DVec3, yaw: f64, goal: DVec3) -> Self {
         let d = goal - pos;
-        Relative {
-            d_xy: d.truncate().length(),
-            dz: pos.z - goal.z,
-            dpsi: wrap_angle(d.y.atan2(d.x) - yaw),
-        }
+        Relative { d_xy: d.truncate().length(), dz: pos.z - goal.z, dpsi: wrap_angle(d.y.atan2(d.x) - yaw) }
     }
 }
 
 /// Writes the normalised state into `out` (length `bands + 3` in 2D, `+ 5` in 3D).
-pub fn write_state(
-    cfg: &TaskConfig,
-    risks: &[f64],
-    rel: &Relative,
-    d0: f64,
-    v_xy: f64,
-    v_z: f64,
-    out: &mut [f32],
-) {
+pub fn write_state(cfg: &TaskConfig, risks: &[f64], rel: &Relative, d0: f64, v_xy: f64, v_z: f64, out: &mut [f32]) {
     let unit = |x: f64| x.clamp(0.0, 1.0) as f32;
     let n = risks.len();
     for (o, p) in out.iter_mut().zip(risks) {
@@ -92,11 +80,7 @@ mod tests {
     #[test]
     fn relative_by_hand() {
         // Goal 3 m east and 4 m north, 2 m below; heading north.
-        let r = Relative::new(
-            DVec3::new(0.0, 0.0, 7.0),
-            PI / 2.0,
-            DVec3::new(3.0, 4.0, 5.0),
-        );
+        let r = Relative::new(DVec3::new(0.0, 0.0, 7.0), PI / 2.0, DVec3::new(3.0, 4.0, 5.0));
         assert!((r.d_xy - 5.0).abs() < 1e-12);
         assert!((r.dz - 2.0).abs() < 1e-12);
         assert!((r.dpsi - ((4.0f64).atan2(3.0) - PI / 2.0)).abs() < 1e-12);

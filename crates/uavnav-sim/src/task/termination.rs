@@ -18,10 +18,7 @@ pub enum Outcome {
 
 impl Outcome {
     pub fn terminated(self) -> bool {
-        matches!(
-            self,
-            Outcome::Success | Outcome::Collision | Outcome::OutOfBounds
-        )
+        matches!(self, Outcome::Success | Outcome::Collision | Outcome::OutOfBounds)
     }
     pub fn truncated(self) -> bool {
         self == Outcome::Timeout
@@ -38,13 +35,7 @@ impl Outcome {
 }
 
 /// Decides the outcome of a step and its terminal reward `r^term` (Eq. 24).
-pub fn judge(
-    cfg: &TaskConfig,
-    clearance: f64,
-    in_workspace: bool,
-    d_xy: f64,
-    steps: usize,
-) -> (Outcome, f64) {
+pub fn judge(cfg: &TaskConfig, clearance: f64, in_workspace: bool, d_xy: f64, steps: usize) -> (Outcome, f64) {
     let r = &cfg.reward;
     if clearance < cfg.crash_distance {
         (Outcome::Collision, -r.r_col)

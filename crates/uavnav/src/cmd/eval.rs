@@ -30,27 +30,15 @@ pub fn run(a: EvalArgs) -> Result<()> {
     }
     let cfg = ScenarioConfig::resolve(&a.scenario).context("--scenario")?;
     let Some(mut policy) = heuristics::by_name(&a.policy, &cfg) else {
-        bail!(
-            "--policy = {}: unknown controller; allowed are {}",
-            a.policy,
-            heuristics::NAMES.join(", ")
-        );
+        bail!("--policy = {}: unknown controller; allowed are {}", a.policy, heuristics::NAMES.join(", "));
     };
     let mut env = UavEnv::new(&cfg)?;
-    let episodes = evaluate(
-        &mut env,
-        policy.as_mut(),
-        (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i),
-        false,
-    );
+    let episodes = evaluate(&mut env, policy.as_mut(), (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i), false);
     let s = Summary::of(&episodes);
     if a.json {
         println!("{}", serde_json::to_string(&s)?);
     } else {
-        println!(
-            "policy {} on {} ({} test episodes)",
-            a.policy, cfg.name, s.episodes
-        );
+        println!("policy {} on {} ({} test episodes)", a.policy, cfg.name, s.episodes);
         println!("  success rate        {:.3}", s.success_rate);
         println!("  collision rate      {:.3}", s.collision_rate);
         println!("  out-of-bounds rate  {:.3}", s.out_of_bounds_rate);

@@ -45,11 +45,7 @@ pub fn run(c: SceneCmd) -> Result<()> {
             let seed = a.seed.unwrap_or(cfg.map.seed);
             let scene = cfg.scene(seed)?;
             let title = match cfg.map.generator {
-                Some(_) => format!(
-                    "{} (map seed {seed}, {} obstacles)",
-                    cfg.name,
-                    scene.obstacles.len()
-                ),
+                Some(_) => format!("{} (map seed {seed}, {} obstacles)", cfg.name, scene.obstacles.len()),
                 None => format!("{} ({} obstacles)", cfg.name, scene.obstacles.len()),
             };
             figures::top_view(&scene, &[], &title, &a.out)?;
