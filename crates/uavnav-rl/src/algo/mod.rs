@@ -1,0 +1,54 @@
+//! The three learners. Each reads top to bottom as its paper does; the
+//! replay buffer, the actor body and the reward schedule are chosen outside.
+
+pub mod ddpg;
+pub mod sac;
+pub mod td3;
+
+use crate::nn::{Params, Scalar};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum AlgorithmKind {
+    Sac,
+    Td3,
+    Ddpg,
+}
+
+/// What one gradient step reports.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct UpdateStats {
+    pub critic_loss: f64,
+    /// `None` on TD3's delayed steps, where the actor is not updated.
+    pub actor_loss: Option<f64>,
+    pub alpha: Option<f64>,
+    pub alpha_loss: Option<f64>,
+    pub mean_q: f64,
+    /// `y − min_i Q_i(s, a)` after the critic update (Eq. 49), for PER.
+    pub td_error: Vec<f64>,
+}
+
+/// A single trainable scalar (SAC's log α).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Scalar1<T: Scalar> {
+    pub value: Vec<T>,
+    pub grad: Vec<T>,
+}
+
+impl<T: Scalar> Scalar1<T> {
+    pub fn new(v: T) -> Self {
+        Scalar1 { value: vec![v], grad: vec![T::zero()] }
+    }
+}
+
+impl<T: Scalar> Params<T> for Scalar1<T> {
+    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+        f(&format!("{prefix}log_ent_coef"), &mut self.value, &mut self.grad);
+    }
+}
+
+/// `mean` in f64 for logs.
+pub(crate) fn mean<T: Scalar>(v: &[T]) -> f64 {
+    v.iter().map(|x| x.f64()).sum::<f64>() / v.len().max(1) as f64
+}

@@ -1,0 +1,148 @@
+//! Soft Actor-Critic with automatic temperature (Section 4.5, Eq. 45–54), in
+//! Stable-Baselines3's update order: temperature, critics, actor, targets.
+//!
+//! Two conventions follow SB3, on which the paper's public code builds: the
+//! critic loss is `½ Σ_i` of the per-critic losses of Eq. 47/48, and the
+//! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
+
+use super::{mean, Scalar1, UpdateStats};
+use crate::nn::{Activation, Adam, Params, Scalar};
+use crate::policy::critic::Critics;
+use crate::policy::gaussian::GaussianActor;
+use crate::policy::BodyKind;
+use crate::replay::Batch;
+use rand::Rng;
+use rand_distr::{Distribution, StandardNormal};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct SacConfig {
+    pub gamma: f64,
+    pub tau: f64,
+    pub lr: f64,
+    /// H̄; SB3's "auto" is −dim(A).
+    pub target_entropy: f64,
+    pub initial_alpha: f64,
+}
+
+#[derive(Clone, Debug)]
+pub struct Sac<T: Scalar> {
+    pub cfg: SacConfig,
+    pub actor: GaussianActor<T>,
+    pub critics: Critics<T>,
+    pub critics_target: Critics<T>,
+    pub log_alpha: Scalar1<T>,
+    pub actor_opt: Adam<T>,
+    pub critic_opt: Adam<T>,
+    pub alpha_opt: Adam<T>,
+}
+
+impl<T: Scalar> Sac<T> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(cfg: SacConfig, obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, body: BodyKind, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
+        let mut actor = GaussianActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
+        let mut critics = Critics::new(2, obs_dim, act_dim, hidden, activation, rng);
+        let mut critics_target = critics.clone();
+        critics_target.copy_from(&mut critics);
+        let mut log_alpha = Scalar1::new(T::of(cfg.initial_alpha.ln()));
+        let actor_opt = Adam::new(cfg.lr, &mut actor);
+        let critic_opt = Adam::new(cfg.lr, &mut critics);
+        let alpha_opt = Adam::new(cfg.lr, &mut log_alpha);
+        Sac { cfg, actor, critics, critics_target, log_alpha, actor_opt, critic_opt, alpha_opt }
+    }
+
+    pub fn alpha(&self) -> f64 {
+        self.log_alpha.value[0].f64().exp()
+    }
+
+    /// One gradient step with noise drawn from `rng`.
+    pub fn update(&mut self, batch: &Batch<T>, rng: &mut impl Rng) -> UpdateStats {
+        let n = batch.len * self.actor.act_dim;
+        let mut normal = || -> Vec<T> { (0..n).map(|_| T::of(StandardNormal.sample(rng))).collect() };
+        let eps_pi = normal();
+        let eps_next = normal();
+        self.update_with_noise(batch, &eps_pi, &eps_next)
+    }
+
+    /// One gradient step with the reparameterisation noise given: `eps_pi`
+    /// for a^π (Eq. 51), `eps_next` for a' (Eq. 45).
+    pub fn update_with_noise(&mut self, batch: &Batch<T>, eps_pi: &[T], eps_next: &[T]) -> UpdateStats {
+        let b = batch.len;
+        let inv_b = T::one() / T::of(b as f64);
+        let gamma = T::of(self.cfg.gamma);
+
+        // Eq. 45: a' ~ π(·|s'), and its log-probability.
+        self.actor.forward(b, &batch.next_obs, eps_next);
+        let next_actions = self.actor.actions.clone();
+        let next_log_prob = self.actor.log_prob.clone();
+
+        // Eq. 51: a^π ~ π(·|s), kept in the actor for its update below.
+        self.actor.forward(b, &batch.obs, eps_pi);
+
+        // Eq. 53 on log α; α for this step is the value before the update.
+        let alpha = T::of(self.alpha());
+        let h_bar = T::of(self.cfg.target_entropy);
+        let alpha_loss = -self.log_alpha.value[0].f64() * mean(&self.actor.log_prob.iter().map(|&l| l + h_bar).collect::<Vec<_>>());
+        self.log_alpha.grad[0] = -self.actor.log_prob.iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
+        self.alpha_opt.step(&mut self.log_alpha);
+
+        // Eq. 46: y = r + γ(1 − d)[min_i Q̄_i(s', a') − α log π(a'|s')].
+        let q_next = self.critics_target.forward(b, &batch.next_obs, &next_actions);
+        let y: Vec<T> = (0..b)
+            .map(|j| {
+                let min_q = q_next[0][j].min(q_next[1][j]);
+                batch.rewards[j] + gamma * (T::one() - batch.dones[j]) * (min_q - alpha * next_log_prob[j])
+            })
+            .collect();
+
+        // Eq. 47/48: ½ Σ_i (1/B) Σ_b w_b (Q_i(s_b, a_b) − y_b)².
+        let q = self.critics.forward(b, &batch.obs, &batch.actions);
+        let mut critic_loss = 0.0;
+        let dq: Vec<Vec<T>> = q
+            .iter()
+            .map(|qi| {
+                (0..b)
+                    .map(|j| {
+                        let e = qi[j] - y[j];
+                        critic_loss += 0.5 * (batch.weights[j] * e * e).f64() / b as f64;
+                        batch.weights[j] * e * inv_b
+                    })
+                    .collect()
+            })
+            .collect();
+        self.critics.zero_grad();
+        self.critics.backward(&dq);
+        self.critic_opt.step(&mut self.critics);
+
+        // Eq. 49: δ = y − min_i Q_i(s, a) with the updated critics.
+        let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+        let td_error = (0..b).map(|j| (y[j] - q_after[0][j].min(q_after[1][j])).f64()).collect();
+
+        // Eq. 52: L_π = (1/B) Σ_b [α log π(a^π_b|s_b) − min_i Q_i(s_b, a^π_b)].
+        let actions_pi = self.actor.actions.clone();
+        let q_pi = self.critics.forward(b, &batch.obs, &actions_pi);
+        let mut dq_pi = vec![vec![T::zero(); b]; 2];
+        let mut actor_loss = 0.0;
+        for j in 0..b {
+            let i = if q_pi[0][j] <= q_pi[1][j] { 0 } else { 1 };
+            dq_pi[i][j] = -inv_b;
+            actor_loss += (alpha * self.actor.log_prob[j] - q_pi[i][j]).f64() / b as f64;
+        }
+        let d_actions = self.critics.action_gradient(b, &dq_pi);
+        let d_log_prob = vec![alpha * inv_b; b];
+        self.actor.zero_grad();
+        self.actor.backward(&d_actions, &d_log_prob);
+        self.actor_opt.step(&mut self.actor);
+
+        // Eq. 54.
+        self.critics_target.polyak_from(&mut self.critics, T::of(self.cfg.tau));
+
+        UpdateStats {
+            critic_loss,
+            actor_loss: Some(actor_loss),
+            alpha: Some(alpha.f64()),
+            alpha_loss: Some(alpha_loss),
+            mean_q: mean(&q[0]),
+            td_error,
+        }
+    }
+}

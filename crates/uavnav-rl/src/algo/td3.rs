@@ -1,0 +1,131 @@
+//! TD3 (Fujimoto et al.), as Stable-Baselines3 implements it: clipped double
+//! Q targets with target-policy smoothing, delayed actor and target updates.
+//! DDPG is this algorithm with one critic, no delay and no smoothing (`ddpg`).
+
+use super::{mean, UpdateStats};
+use crate::nn::{Activation, Adam, Params, Scalar};
+use crate::policy::critic::Critics;
+use crate::policy::deterministic::DeterministicActor;
+use crate::policy::BodyKind;
+use crate::replay::Batch;
+use rand::Rng;
+use rand_distr::{Distribution, Normal};
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Td3Config {
+    pub gamma: f64,
+    pub tau: f64,
+    pub lr: f64,
+    pub n_critics: usize,
+    pub policy_delay: u64,
+    /// Std of the smoothing noise on target actions, and its clip.
+    pub target_noise: f64,
+    pub target_noise_clip: f64,
+}
+
+impl Td3Config {
+    /// Table 1 with TD3's own defaults (DESIGN §4).
+    pub fn td3(gamma: f64, tau: f64, lr: f64) -> Self {
+        Td3Config { gamma, tau, lr, n_critics: 2, policy_delay: 2, target_noise: 0.2, target_noise_clip: 0.5 }
+    }
+}
+
+#[derive(Clone, Debug)]
+pub struct Td3<T: Scalar> {
+    pub cfg: Td3Config,
+    pub actor: DeterministicActor<T>,
+    pub actor_target: DeterministicActor<T>,
+    pub critics: Critics<T>,
+    pub critics_target: Critics<T>,
+    pub actor_opt: Adam<T>,
+    pub critic_opt: Adam<T>,
+    pub updates: u64,
+}
+
+impl<T: Scalar> Td3<T> {
+    #[allow(clippy::too_many_arguments)]
+    pub fn new(cfg: Td3Config, obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, body: BodyKind, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
+        let mut actor = DeterministicActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
+        let mut critics = Critics::new(cfg.n_critics, obs_dim, act_dim, hidden, activation, rng);
+        let actor_target = actor.clone();
+        let critics_target = critics.clone();
+        let actor_opt = Adam::new(cfg.lr, &mut actor);
+        let critic_opt = Adam::new(cfg.lr, &mut critics);
+        Td3 { cfg, actor, actor_target, critics, critics_target, actor_opt, critic_opt, updates: 0 }
+    }
+
+    pub fn update(&mut self, batch: &Batch<T>, rng: &mut impl Rng) -> UpdateStats {
+        let n = batch.len * self.actor.act_dim;
+        let noise: Vec<T> = if self.cfg.target_noise > 0.0 {
+            let d = Normal::new(0.0, self.cfg.target_noise).expect("positive std");
+            (0..n).map(|_| T::of(d.sample(rng))).collect()
+        } else {
+            vec![T::zero(); n]
+        };
+        self.update_with_noise(batch, &noise)
+    }
+
+    /// One gradient step with the (unclipped) target smoothing noise given.
+    pub fn update_with_noise(&mut self, batch: &Batch<T>, noise: &[T]) -> UpdateStats {
+        let b = batch.len;
+        let inv_b = T::one() / T::of(b as f64);
+        self.updates += 1;
+        let c = T::of(self.cfg.target_noise_clip);
+
+        // a' = clip(μ̄(s') + clip(ε, −c, c), −1, 1); y = r + γ(1 − d) min_i Q̄_i(s', a').
+        let mut next_actions = self.actor_target.forward(b, &batch.next_obs);
+        for (a, e) in next_actions.iter_mut().zip(noise) {
+            *a = (*a + e.max(-c).min(c)).max(-T::one()).min(T::one());
+        }
+        let q_next = self.critics_target.forward(b, &batch.next_obs, &next_actions);
+        let gamma = T::of(self.cfg.gamma);
+        let y: Vec<T> = (0..b)
+            .map(|j| {
+                let min_q = q_next.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x));
+                batch.rewards[j] + gamma * (T::one() - batch.dones[j]) * min_q
+            })
+            .collect();
+
+        // Σ_i (1/B) Σ_b w_b (Q_i − y)² (SB3 sums the per-critic MSEs).
+        let q = self.critics.forward(b, &batch.obs, &batch.actions);
+        let mut critic_loss = 0.0;
+        let two = T::of(2.0);
+        let dq: Vec<Vec<T>> = q
+            .iter()
+            .map(|qi| {
+                (0..b)
+                    .map(|j| {
+                        let e = qi[j] - y[j];
+                        critic_loss += (batch.weights[j] * e * e).f64() / b as f64;
+                        two * batch.weights[j] * e * inv_b
+                    })
+                    .collect()
+            })
+            .collect();
+        self.critics.zero_grad();
+        self.critics.backward(&dq);
+        self.critic_opt.step(&mut self.critics);
+
+        let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+        let td_error =
+            (0..b).map(|j| (y[j] - q_after.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x))).f64()).collect();
+
+        // Every `policy_delay` steps: L = −(1/B) Σ_b Q_1(s_b, μ(s_b)), then the targets.
+        let mut actor_loss = None;
+        if self.updates % self.cfg.policy_delay == 0 {
+            let actions = self.actor.forward(b, &batch.obs);
+            let q_pi = self.critics.forward(b, &batch.obs, &actions);
+            actor_loss = Some(-mean(&q_pi[0]));
+            let mut dq_pi = vec![vec![T::zero(); b]; self.cfg.n_critics];
+            dq_pi[0] = vec![-inv_b; b];
+            let d_actions = self.critics.action_gradient(b, &dq_pi);
+            self.actor.zero_grad();
+            self.actor.backward(&d_actions, &actions);
+            self.actor_opt.step(&mut self.actor);
+            let tau = T::of(self.cfg.tau);
+            self.critics_target.polyak_from(&mut self.critics, tau);
+            self.actor_target.polyak_from(&mut self.actor, tau);
+        }
+        UpdateStats { critic_loss, actor_loss, alpha: None, alpha_loss: None, mean_q: mean(&q[0]), td_error }
+    }
+}

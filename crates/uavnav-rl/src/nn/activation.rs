@@ -1,0 +1,96 @@
+//! Element-wise activations with their backward passes, and the fast tanh.
+
+use super::Scalar;
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Activation {
+    Tanh,
+    Relu,
+}
+
+impl Activation {
+    pub fn forward<T: Scalar>(self, x: &mut [T]) {
+        match self {
+            Activation::Tanh => x.iter_mut().for_each(|v| *v = v.fast_tanh()),
+            Activation::Relu => x.iter_mut().for_each(|v| *v = v.max(T::zero())),
+        }
+    }
+
+    /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`.
+    pub fn backward<T: Scalar>(self, y: &[T], dy: &mut [T]) {
+        match self {
+            Activation::Tanh => dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y),
+            Activation::Relu => dy.iter_mut().zip(y).for_each(|(d, &y)| {
+                if y <= T::zero() {
+                    *d = T::zero()
+                }
+            }),
+        }
+    }
+}
+
+pub fn sigmoid<T: Scalar>(x: T) -> T {
+    if x >= T::zero() {
+        T::one() / (T::one() + (-x).exp())
+    } else {
+        let e = x.exp();
+        e / (T::one() + e)
+    }
+}
+
+/// `e^x` for f32 by range reduction `x = n·ln2 + r`, |r| ≤ ln2/2, and a
+/// degree-6 Taylor polynomial for `e^r` (relative error below 1e-7).
+#[inline]
+fn exp_f32(x: f32) -> f32 {
+    let x = x.clamp(-87.0, 88.0);
+    let n = (x * std::f32::consts::LOG2_E).round();
+    // ln2 split as 0.693359375 (exact in f32) − 2.12194440e-4, so that n·ln2
+    // is subtracted without rounding loss.
+    let r = x - n * 0.693_359_4 + n * 2.121_944_4e-4;
+    let p = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
+    p * f32::from_bits(((n as i32 + 127) as u32) << 23)
+}
+
+/// `tanh(x) = sign(x)·(1 − 2/(e^{2|x|} + 1))`, absolute error below 1e-6.
+/// Small arguments use the odd Taylor series, which avoids the cancellation.
+#[inline]
+pub fn tanh_f32(x: f32) -> f32 {
+    let a = x.abs();
+    let t = if a < 0.125 {
+        let a2 = a * a;
+        a * (1.0 - a2 * (1.0 / 3.0 - a2 * (2.0 / 15.0 - a2 * (17.0 / 315.0))))
+    } else if a > 9.0 {
+        1.0
+    } else {
+        1.0 - 2.0 / (exp_f32(2.0 * a) + 1.0)
+    };
+    t.copysign(x)
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn fast_tanh_is_within_1e_6_everywhere() {
+        let mut worst = 0.0f64;
+        let mut x = -20.0f64;
+        while x <= 20.0 {
+            let e = (tanh_f32(x as f32) as f64 - x.tanh()).abs();
+            worst = worst.max(e);
+            x += 1e-4;
+        }
+        assert!(worst <= 1e-6, "worst error {worst}");
+        assert_eq!(tanh_f32(0.0), 0.0);
+        assert_eq!(tanh_f32(-0.0).to_bits(), (-0.0f32).to_bits());
+    }
+
+    #[test]
+    fn sigmoid_is_stable_at_the_extremes() {
+        assert_eq!(sigmoid(-1000.0f64), 0.0);
+        assert_eq!(sigmoid(1000.0f64), 1.0);
+        assert!((sigmoid(0.3f64) - 1.0 / (1.0 + (-0.3f64).exp())).abs() < 1e-15);
+    }
+}

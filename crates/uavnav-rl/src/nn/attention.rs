@@ -1,0 +1,123 @@
+//! Feature-token self-attention for AM-SAC. The paper does not define it;
+//! ours (DESIGN §4): each state feature is a token, `q, k, v = W_q s, W_k s,
+//! W_v s` (n×n each, no bias), `A_ij = softmax_j(q_i k_j / √n)`, and the body
+//! passes `s + A v` on to the MLP.
+
+use super::{Linear, Params, Scalar};
+use rand::Rng;
+
+#[derive(Clone, Debug)]
+pub struct SelfAttention<T: Scalar> {
+    pub wq: Linear<T>,
+    pub wk: Linear<T>,
+    pub wv: Linear<T>,
+    pub dim: usize,
+    s: Vec<T>,
+    q: Vec<T>,
+    k: Vec<T>,
+    v: Vec<T>,
+    /// Attention weights of the last forward pass, `[batch × n × n]`.
+    pub attn: Vec<T>,
+    batch: usize,
+}
+
+impl<T: Scalar> SelfAttention<T> {
+    pub fn new(dim: usize, rng: &mut impl Rng) -> Self {
+        SelfAttention {
+            wq: Linear::new(dim, dim, false, rng),
+            wk: Linear::new(dim, dim, false, rng),
+            wv: Linear::new(dim, dim, false, rng),
+            dim,
+            s: Vec::new(),
+            q: Vec::new(),
+            k: Vec::new(),
+            v: Vec::new(),
+            attn: Vec::new(),
+            batch: 0,
+        }
+    }
+
+    pub fn forward(&mut self, batch: usize, s: &[T]) -> Vec<T> {
+        let n = self.dim;
+        self.batch = batch;
+        self.s.clear();
+        self.s.extend_from_slice(s);
+        self.wq.forward(batch, s, &mut self.q);
+        self.wk.forward(batch, s, &mut self.k);
+        self.wv.forward(batch, s, &mut self.v);
+        let scale = T::one() / T::of(n as f64).sqrt();
+        self.attn.clear();
+        self.attn.resize(batch * n * n, T::zero());
+        let mut out = s.to_vec();
+        // Per sample: the scores are an outer product q kᵀ, so the row
+        // softmax and A·v are small element-wise loops, not layer products.
+        for b in 0..batch {
+            let (q, k, v) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n], &self.v[b * n..(b + 1) * n]);
+            for i in 0..n {
+                let row = &mut self.attn[(b * n + i) * n..(b * n + i + 1) * n];
+                let mut mx = T::neg_infinity();
+                for j in 0..n {
+                    row[j] = q[i] * k[j] * scale;
+                    mx = mx.max(row[j]);
+                }
+                let mut sum = T::zero();
+                for r in row.iter_mut() {
+                    *r = (*r - mx).exp();
+                    sum += *r;
+                }
+                let mut acc = T::zero();
+                for j in 0..n {
+                    row[j] = row[j] / sum;
+                    acc += row[j] * v[j];
+                }
+                out[b * n + i] += acc;
+            }
+        }
+        out
+    }
+
+    /// Accumulates the gradients of W_q, W_k, W_v and returns `∂L/∂s`.
+    pub fn backward(&mut self, d_out: &[T]) -> Vec<T> {
+        let (batch, n) = (self.batch, self.dim);
+        let scale = T::one() / T::of(n as f64).sqrt();
+        let mut dq = vec![T::zero(); batch * n];
+        let mut dk = vec![T::zero(); batch * n];
+        let mut dv = vec![T::zero(); batch * n];
+        for b in 0..batch {
+            let (q, k, v) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n], &self.v[b * n..(b + 1) * n]);
+            for i in 0..n {
+                let a = &self.attn[(b * n + i) * n..(b * n + i + 1) * n];
+                let g = d_out[b * n + i];
+                // out_i = Σ_j a_ij v_j: dv_j += g a_ij; da_ij = g v_j.
+                let mut dot = T::zero();
+                for j in 0..n {
+                    dv[b * n + j] += g * a[j];
+                    dot += a[j] * g * v[j];
+                }
+                // Softmax backward: ds_ij = a_ij (da_ij − Σ_l a_il da_il); s_ij = q_i k_j·scale.
+                for j in 0..n {
+                    let ds = a[j] * (g * v[j] - dot) * scale;
+                    dq[b * n + i] += ds * k[j];
+                    dk[b * n + j] += ds * q[i];
+                }
+            }
+        }
+        let mut ds = d_out.to_vec(); // the residual path
+        let mut tmp = Vec::new();
+        for (lin, d) in [(&mut self.wq, &dq), (&mut self.wk, &dk), (&mut self.wv, &dv)] {
+            lin.backward(batch, &self.s, d, Some(&mut tmp));
+            for (x, y) in ds.iter_mut().zip(&tmp) {
+                *x += *y;
+            }
+        }
+        ds
+    }
+}
+
+impl<T: Scalar> Params<T> for SelfAttention<T> {
+    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+        self.wq.visit(&format!("{prefix}q."), f);
+        self.wk.visit(&format!("{prefix}k."), f);
+        self.wv.visit(&format!("{prefix}v."), f);
+    }
+}

@@ -1,0 +1,135 @@
+//! The few layers the paper's networks need, written out with explicit
+//! forward and backward passes (the RL-core issue explains why: at this size
+//! frameworks spend their time in per-op overhead). Matrix products go
+//! through `matrixmultiply`; everything is generic over `f32` (training) and
+//! `f64` (checking against finite differences and PyTorch).
+//!
+//! Layout: a batch is row-major, one sample per row. Weights are stored as
+//! PyTorch does, `[out, in]`, so checkpoints load there unchanged.
+
+pub mod activation;
+pub mod adam;
+pub mod attention;
+pub mod dpca;
+pub mod linear;
+pub mod mlp;
+
+pub use activation::Activation;
+pub use adam::Adam;
+pub use linear::Linear;
+pub use mlp::Mlp;
+
+use num_traits::Float;
+use std::fmt::Debug;
+use std::iter::Sum;
+use std::ops::{AddAssign, MulAssign, SubAssign};
+
+/// A floating-point type the networks run in.
+pub trait Scalar:
+    Float + Debug + Default + Send + Sync + 'static + AddAssign + SubAssign + MulAssign + Sum + std::fmt::Display
+{
+    const NAME: &'static str;
+    fn of(x: f64) -> Self;
+    fn f64(self) -> f64;
+    /// `tanh` to within 1e-6: glibc's `tanhf` alone was over half of a step.
+    fn fast_tanh(self) -> Self;
+    /// `C = alpha·A·B + beta·C` with arbitrary strides (matrixmultiply).
+    #[allow(clippy::too_many_arguments)]
+    fn gemm(m: usize, k: usize, n: usize, alpha: Self, a: &[Self], rsa: isize, csa: isize, b: &[Self], rsb: isize, csb: isize, beta: Self, c: &mut [Self], rsc: isize, csc: isize);
+    fn to_le_bytes_vec(v: &[Self]) -> Vec<u8>;
+    fn from_le_bytes_slice(b: &[u8]) -> Vec<Self>;
+    const DTYPE: safetensors::Dtype;
+}
+
+/// Checks that a strided `rows × cols` operand fits in `len` elements, so the
+/// unsafe product below never reads or writes out of bounds.
+fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
+    rows == 0 || cols == 0 || ((rows - 1) as isize * rs + (cols - 1) as isize * cs) < len as isize
+}
+
+macro_rules! scalar_impl {
+    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr) => {
+        impl Scalar for $t {
+            const NAME: &'static str = $name;
+            const DTYPE: safetensors::Dtype = $dtype;
+            fn of(x: f64) -> Self {
+                x as $t
+            }
+            fn f64(self) -> f64 {
+                self as f64
+            }
+            fn fast_tanh(self) -> Self {
+                $tanh(self)
+            }
+            fn gemm(m: usize, k: usize, n: usize, alpha: Self, a: &[Self], rsa: isize, csa: isize, b: &[Self], rsb: isize, csb: isize, beta: Self, c: &mut [Self], rsc: isize, csc: isize) {
+                assert!(fits(m, k, rsa, csa, a.len()) && fits(k, n, rsb, csb, b.len()) && fits(m, n, rsc, csc, c.len()), "gemm operand out of bounds");
+                // SAFETY: the assertion above keeps every strided access in bounds.
+                unsafe { matrixmultiply::$gemm(m, k, n, alpha, a.as_ptr(), rsa, csa, b.as_ptr(), rsb, csb, beta, c.as_mut_ptr(), rsc, csc) }
+            }
+            fn to_le_bytes_vec(v: &[Self]) -> Vec<u8> {
+                v.iter().flat_map(|x| x.to_le_bytes()).collect()
+            }
+            fn from_le_bytes_slice(b: &[u8]) -> Vec<Self> {
+                b.chunks_exact(std::mem::size_of::<$t>()).map(|c| <$t>::from_le_bytes(c.try_into().expect("chunk size"))).collect()
+            }
+        }
+    };
+}
+
+scalar_impl!(f32, "f32", sgemm, safetensors::Dtype::F32, activation::tanh_f32);
+scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh);
+
+/// `y[b×n] = x[b×k] · w[n×k]ᵀ` (+ `beta·y`).
+pub fn matmul_nt<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta: T, y: &mut [T]) {
+    T::gemm(b, k, n, T::one(), x, k as isize, 1, w, 1, k as isize, beta, y, n as isize, 1);
+}
+
+/// `y[b×n] = x[b×k] · w[k×n]` (+ `beta·y`).
+pub fn matmul_nn<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta: T, y: &mut [T]) {
+    T::gemm(b, k, n, T::one(), x, k as isize, 1, w, n as isize, 1, beta, y, n as isize, 1);
+}
+
+/// `g[n×k] += dy[b×n]ᵀ · x[b×k]`: the weight gradient of a linear layer.
+pub fn matmul_tn_acc<T: Scalar>(b: usize, n: usize, k: usize, dy: &[T], x: &[T], g: &mut [T]) {
+    T::gemm(n, b, k, T::one(), dy, 1, n as isize, x, k as isize, 1, T::one(), g, k as isize, 1);
+}
+
+/// Something with parameters and their gradients, visited in a fixed order
+/// (that order is the optimizer's state layout and the checkpoint's names).
+pub trait Params<T: Scalar> {
+    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>));
+
+    fn zero_grad(&mut self) {
+        self.visit("", &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
+    }
+
+    fn param_count(&mut self) -> usize {
+        let mut n = 0;
+        self.visit("", &mut |_, p, _| n += p.len());
+        n
+    }
+
+    /// Named copies of every parameter tensor (for checkpoints).
+    fn named(&mut self, prefix: &str) -> Vec<(String, Vec<T>)> {
+        let mut out = Vec::new();
+        self.visit(prefix, &mut |n, p, _| out.push((n.to_string(), p.clone())));
+        out
+    }
+
+    /// `self ← τ·src + (1 − τ)·self` (Eq. 54), for target networks.
+    fn polyak_from(&mut self, src: &mut dyn Params<T>, tau: T) {
+        let mut values = Vec::new();
+        src.visit("", &mut |_, p, _| values.push(p.clone()));
+        let mut i = 0;
+        self.visit("", &mut |_, p, _| {
+            for (t, s) in p.iter_mut().zip(&values[i]) {
+                *t = tau * *s + (T::one() - tau) * *t;
+            }
+            i += 1;
+        });
+    }
+
+    fn copy_from(&mut self, src: &mut dyn Params<T>) {
+        self.polyak_from(src, T::one());
+    }
+}

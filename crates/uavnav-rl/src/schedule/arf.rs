@@ -1,0 +1,85 @@
+//! Adaptive reward feedback (Eq. 37–39): `ρ = min(n/N_train, 1)` and
+//! `λ_i(ρ) = λ_i⁰ + k_i ρ`, with k_g < 0 and k_o, k_z, k_ψ > 0: first reach the
+//! goal, later fly safely and steadily. Without ARF every λ is 1.
+
+use serde::{Deserialize, Serialize};
+use uavnav_sim::RewardWeights;
+
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
+pub enum RewardSchedule {
+    Fixed,
+    Arf { lambda0: RewardWeights, k: RewardWeights },
+}
+
+/// Eq. 37.
+pub fn progress(step: u64, total: u64) -> f64 {
+    (step as f64 / total.max(1) as f64).min(1.0)
+}
+
+impl RewardSchedule {
+    /// The default ARF: each λ averages 1 over training (DESIGN §2):
+    /// λ_g 1.25 → 0.75, λ_o, λ_z, λ_ψ 0.5 → 1.5.
+    pub fn default_arf() -> Self {
+        RewardSchedule::Arf {
+            lambda0: RewardWeights { goal: 1.25, obstacle: 0.5, altitude: 0.5, heading: 0.5 },
+            k: RewardWeights { goal: -0.5, obstacle: 1.0, altitude: 1.0, heading: 1.0 },
+        }
+    }
+
+    /// Eq. 38 at progress ρ.
+    pub fn weights(&self, rho: f64) -> RewardWeights {
+        match self {
+            RewardSchedule::Fixed => RewardWeights::REFERENCE,
+            RewardSchedule::Arf { lambda0: l, k } => RewardWeights {
+                goal: l.goal + k.goal * rho,
+                obstacle: l.obstacle + k.obstacle * rho,
+                altitude: l.altitude + k.altitude * rho,
+                heading: l.heading + k.heading * rho,
+            },
+        }
+    }
+
+    /// Why these coefficients break the paper's sign rule, if they do.
+    pub fn invalid_reason(&self) -> Option<String> {
+        match self {
+            RewardSchedule::Fixed => None,
+            RewardSchedule::Arf { lambda0, k } => {
+                let all = [lambda0.goal, lambda0.obstacle, lambda0.altitude, lambda0.heading, k.goal, k.obstacle, k.altitude, k.heading];
+                if all.iter().any(|x| !x.is_finite()) {
+                    return Some("ARF coefficients must be finite".into());
+                }
+                if k.goal >= 0.0 || k.obstacle <= 0.0 || k.altitude <= 0.0 || k.heading <= 0.0 {
+                    return Some(format!(
+                        "ARF needs k_g < 0 and k_o, k_z, k_psi > 0 (Eq. 38), got k = ({}, {}, {}, {})",
+                        k.goal, k.obstacle, k.altitude, k.heading
+                    ));
+                }
+                None
+            }
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    #[test]
+    fn default_arf_by_hand() {
+        let s = RewardSchedule::default_arf();
+        assert_eq!(s.weights(0.0).goal, 1.25);
+        assert_eq!(s.weights(1.0).goal, 0.75);
+        assert_eq!(s.weights(0.5).obstacle, 1.0);
+        assert_eq!(s.weights(1.0).heading, 1.5);
+        assert_eq!(progress(150_000, 200_000), 0.75);
+        assert_eq!(progress(300_000, 200_000), 1.0);
+        // The average over training is 1 for every weight (trapezoid rule is exact for lines).
+        let w0 = s.weights(0.0);
+        let w1 = s.weights(1.0);
+        for (a, b) in [(w0.goal, w1.goal), (w0.obstacle, w1.obstacle), (w0.altitude, w1.altitude), (w0.heading, w1.heading)] {
+            assert_eq!((a + b) / 2.0, 1.0);
+        }
+        assert!(RewardSchedule::Fixed.weights(0.3) == RewardWeights::REFERENCE);
+    }
+}

@@ -1,0 +1,3 @@
+//! Reward-weight schedules over training progress.
+pub mod arf;
+pub use arf::RewardSchedule;

@@ -1,0 +1,250 @@
+//! Every backward pass against central finite differences, in f64.
+
+use rand::{RngExt, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use uavnav_rl::nn::attention::SelfAttention;
+use uavnav_rl::nn::dpca::Dpca;
+use uavnav_rl::nn::{Activation, Linear, Mlp, Params};
+use uavnav_rl::policy::critic::Critics;
+use uavnav_rl::policy::deterministic::DeterministicActor;
+use uavnav_rl::policy::gaussian::GaussianActor;
+use uavnav_rl::policy::BodyKind;
+
+const H: f64 = 1e-6;
+
+fn rng() -> Xoshiro256PlusPlus {
+    Xoshiro256PlusPlus::seed_from_u64(17)
+}
+
+fn randv(r: &mut Xoshiro256PlusPlus, n: usize) -> Vec<f64> {
+    (0..n).map(|_| r.random_range(-1.0..1.0)).collect()
+}
+
+/// Compares the analytic parameter gradients of `m` (after `backward` filled
+/// them) with central differences of `loss(m)`.
+fn check_params<M: Params<f64>>(m: &mut M, loss: &mut dyn FnMut(&mut M) -> f64, what: &str) {
+    let mut analytic = Vec::new();
+    m.visit("", &mut |n, _, g| analytic.push((n.to_string(), g.clone())));
+    let mut worst = 0.0f64;
+    for (t, (name, grads)) in analytic.iter().enumerate() {
+        for i in 0..grads.len() {
+            let mut bump = |m: &mut M, d: f64| {
+                let mut k = 0;
+                m.visit("", &mut |_, p, _| {
+                    if k == t {
+                        p[i] += d;
+                    }
+                    k += 1;
+                });
+            };
+            bump(m, H);
+            let up = loss(m);
+            bump(m, -2.0 * H);
+            let down = loss(m);
+            bump(m, H);
+            let fd = (up - down) / (2.0 * H);
+            let err = (fd - grads[i]).abs() / (1.0 + fd.abs());
+            worst = worst.max(err);
+            assert!(err < 1e-6, "{what}: {name}[{i}] analytic {} finite difference {fd}", grads[i]);
+        }
+    }
+    assert!(worst < 1e-6);
+}
+
+fn check_input(x: &mut [f64], analytic: &[f64], loss: &mut dyn FnMut(&[f64]) -> f64, what: &str) {
+    for i in 0..x.len() {
+        x[i] += H;
+        let up = loss(x);
+        x[i] -= 2.0 * H;
+        let down = loss(x);
+        x[i] += H;
+        let fd = (up - down) / (2.0 * H);
+        assert!((fd - analytic[i]).abs() / (1.0 + fd.abs()) < 1e-6, "{what}: input[{i}] analytic {} fd {fd}", analytic[i]);
+    }
+}
+
+fn dot(a: &[f64], b: &[f64]) -> f64 {
+    a.iter().zip(b).map(|(x, y)| x * y).sum()
+}
+
+#[test]
+fn linear() {
+    let mut r = rng();
+    let (b, i, o) = (5, 4, 3);
+    let mut l = Linear::<f64>::new(i, o, true, &mut r);
+    let mut x = randv(&mut r, b * i);
+    let c = randv(&mut r, b * o);
+    let mut y = Vec::new();
+    l.forward(b, &x, &mut y);
+    // By hand for one entry: y[0][0] = b_0 + Σ_j x[0][j] w[0][j].
+    let by_hand = l.b[0] + (0..i).map(|j| x[j] * l.w[j]).sum::<f64>();
+    assert!((y[0] - by_hand).abs() < 1e-14);
+    let mut dx = Vec::new();
+    l.zero_grad();
+    l.backward(b, &x, &c, Some(&mut dx));
+    let xx = x.clone();
+    check_params(&mut l, &mut |l| {
+        let mut y = Vec::new();
+        l.forward(b, &xx, &mut y);
+        dot(&y, &c)
+    }, "linear");
+    let l2 = l.clone();
+    check_input(&mut x, &dx, &mut |x| {
+        let mut y = Vec::new();
+        l2.forward(b, x, &mut y);
+        dot(&y, &c)
+    }, "linear");
+}
+
+#[test]
+fn mlp_tanh_and_relu() {
+    for act in [Activation::Tanh, Activation::Relu] {
+        for last in [false, true] {
+            let mut r = rng();
+            let mut m = Mlp::<f64>::new(&[6, 8, 5, 3], act, last, &mut r);
+            let b = 7;
+            let mut x = randv(&mut r, b * 6);
+            let c = randv(&mut r, b * 3);
+            m.forward(b, &x);
+            m.zero_grad();
+            let dx = m.backward(&c, true, true).unwrap();
+            let xx = x.clone();
+            check_params(&mut m, &mut |m| dot(m.forward(b, &xx), &c), &format!("mlp {act:?} last={last}"));
+            let mut m2 = m.clone();
+            check_input(&mut x, &dx, &mut |x| dot(m2.forward(b, x), &c), "mlp");
+        }
+    }
+}
+
+#[test]
+fn dpca_gate() {
+    let mut r = rng();
+    let d = 10;
+    let mut g = Dpca::<f64>::new(d, 5, &mut r);
+    let b = 6;
+    let mut f: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
+    let c = randv(&mut r, b * d);
+    let out = g.forward(b, &f);
+    // Eq. 29-30 by hand for sample 0: g = σ(Φ(f) + Φ(max(f)·1)), f̃ = f ⊙ g.
+    let phi = |x: &[f64], m: &mut Mlp<f64>| m.forward(1, x).to_vec();
+    let mut phi_net = g.phi.clone();
+    let f0 = &f[..d];
+    let m0 = f0.iter().cloned().fold(f64::MIN, f64::max);
+    let z1 = phi(f0, &mut phi_net);
+    let z2 = phi(&vec![m0; d], &mut phi_net);
+    for j in 0..d {
+        let gate = 1.0 / (1.0 + (-(z1[j] + z2[j])).exp());
+        assert!((out[j] - f0[j] * gate).abs() < 1e-14);
+        assert!((g.gate[j] - gate).abs() < 1e-14 && gate > 0.0 && gate < 1.0);
+    }
+    g.zero_grad();
+    let df = g.backward(&c);
+    let ff = f.clone();
+    check_params(&mut g, &mut |g| dot(&g.forward(b, &ff), &c), "dpca");
+    let mut g2 = g.clone();
+    check_input(&mut f, &df, &mut |x| dot(&g2.forward(b, x), &c), "dpca");
+}
+
+#[test]
+fn self_attention() {
+    let mut r = rng();
+    let n = 8;
+    let mut a = SelfAttention::<f64>::new(n, &mut r);
+    let b = 4;
+    let mut s = randv(&mut r, b * n);
+    let c = randv(&mut r, b * n);
+    let out = a.forward(b, &s);
+    // Rows of A are distributions.
+    for row in a.attn.chunks(n) {
+        assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-12);
+    }
+    assert_eq!(out.len(), b * n);
+    a.zero_grad();
+    let ds = a.backward(&c);
+    let ss = s.clone();
+    check_params(&mut a, &mut |a| dot(&a.forward(b, &ss), &c), "attention");
+    let mut a2 = a.clone();
+    check_input(&mut s, &ds, &mut |x| dot(&a2.forward(b, x), &c), "attention");
+}
+
+#[test]
+fn gaussian_actor_all_bodies() {
+    for body in [BodyKind::Mlp, BodyKind::Dpca, BodyKind::Attention] {
+        let mut r = rng();
+        let (d, k, b) = (10, 3, 5);
+        let mut actor = GaussianActor::<f64>::new(d, k, &[8, 6], Activation::Tanh, body, 5, &mut r);
+        let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
+        let eps = randv(&mut r, b * k);
+        let ca = randv(&mut r, b * k);
+        let cl = randv(&mut r, b);
+        actor.forward(b, &obs, &eps);
+        // log π by hand for sample 0 (Eq. 34-35 with the tanh correction).
+        {
+            let mut mu = Vec::new();
+            let mut ls = Vec::new();
+            let mut a2 = actor.clone();
+            let f = a2.body.forward(b, &obs);
+            let h = a2.latent.forward(b, &f).to_vec();
+            a2.mu.forward(b, &h, &mut mu);
+            a2.log_std.forward(b, &h, &mut ls);
+            let mut lp = 0.0;
+            for i in 0..k {
+                let l = ls[i].clamp(-20.0, 2.0);
+                let u = mu[i] + l.exp() * eps[i];
+                assert!((actor.actions[i] - u.tanh()).abs() < 1e-14);
+                lp += -0.5 * ((u - mu[i]) / l.exp()).powi(2) - l - 0.5 * (2.0 * std::f64::consts::PI).ln();
+                lp -= (1.0 - u.tanh().powi(2) + 1e-6).ln();
+            }
+            assert!((actor.log_prob[0] - lp).abs() < 1e-12);
+        }
+        actor.zero_grad();
+        actor.backward(&ca, &cl);
+        let (oo, ee) = (obs.clone(), eps.clone());
+        check_params(&mut actor, &mut |a| {
+            a.forward(b, &oo, &ee);
+            dot(&a.actions, &ca) + dot(&a.log_prob, &cl)
+        }, &format!("gaussian actor {body:?}"));
+    }
+}
+
+#[test]
+fn deterministic_actor_and_critics() {
+    let mut r = rng();
+    let (d, k, b) = (8, 2, 6);
+    for act in [Activation::Tanh, Activation::Relu] {
+        let mut actor = DeterministicActor::<f64>::new(d, k, &[7, 5], act, BodyKind::Dpca, 4, &mut r);
+        let obs = randv(&mut r, b * d);
+        let c = randv(&mut r, b * k);
+        let a = actor.forward(b, &obs);
+        assert!(a.iter().all(|x| x.abs() < 1.0));
+        actor.zero_grad();
+        actor.backward(&c, &a);
+        let oo = obs.clone();
+        check_params(&mut actor, &mut |m| dot(&m.forward(b, &oo), &c), &format!("deterministic {act:?}"));
+    }
+    let mut critics = Critics::<f64>::new(2, d, k, &[7, 5], Activation::Tanh, &mut r);
+    let obs = randv(&mut r, b * d);
+    let mut act = randv(&mut r, b * k);
+    let c: Vec<Vec<f64>> = (0..2).map(|_| randv(&mut r, b)).collect();
+    critics.forward(b, &obs, &act);
+    critics.zero_grad();
+    critics.backward(&c);
+    let (oo, aa) = (obs.clone(), act.clone());
+    check_params(&mut critics, &mut |m| {
+        let q = m.forward(b, &oo, &aa);
+        dot(&q[0], &c[0]) + dot(&q[1], &c[1])
+    }, "critics");
+    // The action gradient leaves parameter gradients alone.
+    let mut before = Vec::new();
+    critics.visit("", &mut |_, _, g| before.push(g.clone()));
+    critics.forward(b, &obs, &act);
+    let da = critics.action_gradient(b, &c);
+    let mut after = Vec::new();
+    critics.visit("", &mut |_, _, g| after.push(g.clone()));
+    assert_eq!(before, after);
+    let mut c2 = critics.clone();
+    check_input(&mut act, &da, &mut |a| {
+        let q = c2.forward(b, &oo, a);
+        dot(&q[0], &c[0]) + dot(&q[1], &c[1])
+    }, "critic action gradient");
+}
