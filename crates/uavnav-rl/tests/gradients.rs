@@ -59,7 +59,11 @@ fn check_input(x: &mut [f64], analytic: &[f64], loss: &mut dyn FnMut(&[f64]) -> 
         let down = loss(x);
         x[i] += H;
         let fd = (up - down) / (2.0 * H);
-        assert!((fd - analytic[i]).abs() / (1.0 + fd.abs()) < 1e-6, "{what}: input[{i}] analytic {} fd {fd}", analytic[i]);
+        assert!(
+            (fd - analytic[i]).abs() / (1.0 + fd.abs()) < 1e-6,
+            "{what}: input[{i}] analytic {} fd {fd}",
+            analytic[i]
+        );
     }
 }
 
@@ -83,17 +87,26 @@ fn linear() {
     l.zero_grad();
     l.backward(b, &x, &c, Some(&mut dx));
     let xx = x.clone();
-    check_params(&mut l, &mut |l| {
-        let mut y = Vec::new();
-        l.forward(b, &xx, &mut y);
-        dot(&y, &c)
-    }, "linear");
+    check_params(
+        &mut l,
+        &mut |l| {
+            let mut y = Vec::new();
+            l.forward(b, &xx, &mut y);
+            dot(&y, &c)
+        },
+        "linear",
+    );
     let l2 = l.clone();
-    check_input(&mut x, &dx, &mut |x| {
-        let mut y = Vec::new();
-        l2.forward(b, x, &mut y);
-        dot(&y, &c)
-    }, "linear");
+    check_input(
+        &mut x,
+        &dx,
+        &mut |x| {
+            let mut y = Vec::new();
+            l2.forward(b, x, &mut y);
+            dot(&y, &c)
+        },
+        "linear",
+    );
 }
 
 #[test]
@@ -200,10 +213,14 @@ fn gaussian_actor_all_bodies() {
         actor.zero_grad();
         actor.backward(&ca, &cl);
         let (oo, ee) = (obs.clone(), eps.clone());
-        check_params(&mut actor, &mut |a| {
-            a.forward(b, &oo, &ee);
-            dot(&a.actions, &ca) + dot(&a.log_prob, &cl)
-        }, &format!("gaussian actor {body:?}"));
+        check_params(
+            &mut actor,
+            &mut |a| {
+                a.forward(b, &oo, &ee);
+                dot(&a.actions, &ca) + dot(&a.log_prob, &cl)
+            },
+            &format!("gaussian actor {body:?}"),
+        );
     }
 }
 
@@ -230,10 +247,14 @@ fn deterministic_actor_and_critics() {
     critics.zero_grad();
     critics.backward(&c);
     let (oo, aa) = (obs.clone(), act.clone());
-    check_params(&mut critics, &mut |m| {
-        let q = m.forward(b, &oo, &aa);
-        dot(&q[0], &c[0]) + dot(&q[1], &c[1])
-    }, "critics");
+    check_params(
+        &mut critics,
+        &mut |m| {
+            let q = m.forward(b, &oo, &aa);
+            dot(&q[0], &c[0]) + dot(&q[1], &c[1])
+        },
+        "critics",
+    );
     // The action gradient leaves parameter gradients alone.
     let mut before = Vec::new();
     critics.visit("", &mut |_, _, g| before.push(g.clone()));
@@ -243,8 +264,13 @@ fn deterministic_actor_and_critics() {
     critics.visit("", &mut |_, _, g| after.push(g.clone()));
     assert_eq!(before, after);
     let mut c2 = critics.clone();
-    check_input(&mut act, &da, &mut |a| {
-        let q = c2.forward(b, &oo, a);
-        dot(&q[0], &c[0]) + dot(&q[1], &c[1])
-    }, "critic action gradient");
+    check_input(
+        &mut act,
+        &da,
+        &mut |a| {
+            let q = c2.forward(b, &oo, a);
+            dot(&q[0], &c[0]) + dot(&q[1], &c[1])
+        },
+        "critic action gradient",
+    );
 }

@@ -91,6 +91,24 @@ pub struct UavEnv {
     outcome: Outcome,
     risks: Vec<f64>,
     obs: Vec<f32>,
+    /// The seed of the current map when maps are randomised.
+    map_seed: Option<u64>,
+}
+
+/// Everything that changes while an episode runs: with the scenario config,
+/// enough to continue the env exactly where it was (checkpoints).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+pub struct EnvSnapshot {
+    pub rng: Xoshiro256PlusPlus,
+    pub map_seed: Option<u64>,
+    pub pos: [f64; 3],
+    pub yaw: f64,
+    pub cmd: [f64; 3],
+    pub goal: [f64; 3],
+    pub d0: f64,
+    pub d_prev: f64,
+    pub steps: usize,
+    pub outcome: Outcome,
 }
 
 /// Draws to try before falling back to a clear bearing found on a grid.
@@ -135,6 +153,7 @@ impl UavEnv {
             outcome: Outcome::Running,
             risks: vec![0.0; bands],
             obs: vec![0.0; obs_dim],
+            map_seed: None,
         };
         env.reset(Some(0));
         Ok(env)
@@ -161,6 +180,41 @@ impl UavEnv {
     pub fn steps(&self) -> usize {
         self.steps
     }
+    pub fn snapshot(&self) -> EnvSnapshot {
+        EnvSnapshot {
+            rng: self.rng.clone(),
+            map_seed: self.map_seed,
+            pos: self.pos.to_array(),
+            yaw: self.yaw,
+            cmd: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
+            goal: self.goal.to_array(),
+            d0: self.d0,
+            d_prev: self.d_prev,
+            steps: self.steps,
+            outcome: self.outcome,
+        }
+    }
+
+    /// Continues from a snapshot taken on an env of the same scenario.
+    pub fn restore(&mut self, s: &EnvSnapshot) {
+        if let (Some(seed), Some(g)) = (s.map_seed, self.cfg.map.generator) {
+            if self.map_seed != Some(seed) {
+                self.world = Arc::new(World::new(g.generate(seed)));
+            }
+        }
+        self.rng = s.rng.clone();
+        self.map_seed = s.map_seed;
+        self.pos = DVec3::from_array(s.pos);
+        self.yaw = s.yaw;
+        self.cmd = Command { v_xy: s.cmd[0], v_z: s.cmd[1], omega: s.cmd[2] };
+        self.goal = DVec3::from_array(s.goal);
+        self.d0 = s.d0;
+        self.d_prev = s.d_prev;
+        self.steps = s.steps;
+        self.outcome = s.outcome;
+        self.observe();
+    }
+
     /// Band risks p_1..p_5 of the current state, unclipped.
     pub fn risks(&self) -> &[f64] {
         &self.risks
@@ -171,12 +225,12 @@ impl UavEnv {
         let spec = self.world.scene.goal;
         for _ in 0..GOAL_TRIES {
             let g = spec.sample(start, &mut self.rng);
-            if goal_is_clear(&self.world, &self.cfg, g) {
+            if goal_is_clear(&self.world, &self.cfg, g, &mut self.scratch) {
                 return g;
             }
         }
         // A crowded user map: choose among the clear bearings of a fine grid.
-        let clear = clear_goals(&self.world, &self.cfg);
+        let clear = clear_goals(&self.world, &self.cfg, &mut self.scratch);
         clear[self.rng.random_range(0..clear.len())]
     }
 
@@ -188,13 +242,14 @@ impl UavEnv {
     }
 }
 
-fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3) -> bool {
+fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
+    // `clearance` is exact below its radius, which is all this test needs.
     let need = cfg.task.crash_distance;
-    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance_exact(g) > need
+    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance(g, 2.0 * need, scratch) > need
 }
 
 /// Goals on a 0.1° grid of bearings that are clear of every obstacle.
-fn clear_goals(world: &World, cfg: &ScenarioConfig) -> Vec<DVec3> {
+fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scratch) -> Vec<DVec3> {
     let scene = &world.scene;
     (0..3600)
         .filter_map(|i| {
@@ -210,7 +265,7 @@ fn clear_goals(world: &World, cfg: &ScenarioConfig) -> Vec<DVec3> {
                 }
                 GoalSpec::Fixed { position } => position,
             };
-            goal_is_clear(world, cfg, g).then_some(g)
+            goal_is_clear(world, cfg, g, scratch).then_some(g)
         })
         .collect()
 }
@@ -228,7 +283,7 @@ fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
             cfg.task.crash_distance
         )));
     }
-    if clear_goals(world, cfg).is_empty() {
+    if clear_goals(world, cfg, &mut Scratch::default()).is_empty() {
         return Err(invalid(format!(
             "no goal of {:?} is clear: every goal point is outside the workspace or within {} m of an obstacle",
             scene.goal, cfg.task.crash_distance
@@ -251,6 +306,7 @@ impl Env for UavEnv {
             if let Some(g) = self.cfg.map.generator {
                 // Generated maps keep the start and goals clear by construction.
                 self.world = Arc::new(World::new(g.generate(map_seed)));
+                self.map_seed = Some(map_seed);
             }
         }
         let scene = &self.world.scene;

@@ -21,7 +21,11 @@ enum Command {
     /// Look at scenes: draw a map.
     #[command(subcommand)]
     Scene(cmd::scene::SceneCmd),
-    /// Evaluate a policy on a scenario's fixed test set.
+    /// Train one method on one scenario and seed.
+    Train(cmd::train::TrainArgs),
+    /// Continue an interrupted run exactly where it stopped.
+    Resume(cmd::train::ResumeArgs),
+    /// Evaluate a run (or a classical controller) on the fixed test set.
     Eval(cmd::eval::EvalArgs),
     /// Measure speed.
     #[command(subcommand)]
@@ -40,6 +44,8 @@ fn main() -> ExitCode {
     };
     let result = match cli.command {
         Command::Scene(c) => cmd::scene::run(c),
+        Command::Train(a) => cmd::train::run(a),
+        Command::Resume(a) => cmd::train::resume(a),
         Command::Eval(a) => cmd::eval::run(a),
         Command::Bench(c) => cmd::bench::run(c),
     };

@@ -38,7 +38,16 @@ pub struct Sac<T: Scalar> {
 
 impl<T: Scalar> Sac<T> {
     #[allow(clippy::too_many_arguments)]
-    pub fn new(cfg: SacConfig, obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, body: BodyKind, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
+    pub fn new(
+        cfg: SacConfig,
+        obs_dim: usize,
+        act_dim: usize,
+        hidden: &[usize],
+        activation: Activation,
+        body: BodyKind,
+        dpca_hidden: usize,
+        rng: &mut impl Rng,
+    ) -> Self {
         let mut actor = GaussianActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
         let mut critics = Critics::new(2, obs_dim, act_dim, hidden, activation, rng);
         let mut critics_target = critics.clone();
@@ -55,17 +64,18 @@ impl<T: Scalar> Sac<T> {
     }
 
     /// One gradient step with noise drawn from `rng`.
-    pub fn update(&mut self, batch: &Batch<T>, rng: &mut impl Rng) -> UpdateStats {
+    /// `want_td`: compute the post-update TD errors of Eq. 49 (PER needs them).
+    pub fn update(&mut self, batch: &Batch<T>, want_td: bool, rng: &mut impl Rng) -> UpdateStats {
         let n = batch.len * self.actor.act_dim;
         let mut normal = || -> Vec<T> { (0..n).map(|_| T::of(StandardNormal.sample(rng))).collect() };
         let eps_pi = normal();
         let eps_next = normal();
-        self.update_with_noise(batch, &eps_pi, &eps_next)
+        self.update_with_noise(batch, &eps_pi, &eps_next, want_td)
     }
 
     /// One gradient step with the reparameterisation noise given: `eps_pi`
     /// for a^π (Eq. 51), `eps_next` for a' (Eq. 45).
-    pub fn update_with_noise(&mut self, batch: &Batch<T>, eps_pi: &[T], eps_next: &[T]) -> UpdateStats {
+    pub fn update_with_noise(&mut self, batch: &Batch<T>, eps_pi: &[T], eps_next: &[T], want_td: bool) -> UpdateStats {
         let b = batch.len;
         let inv_b = T::one() / T::of(b as f64);
         let gamma = T::of(self.cfg.gamma);
@@ -81,7 +91,8 @@ impl<T: Scalar> Sac<T> {
         // Eq. 53 on log α; α for this step is the value before the update.
         let alpha = T::of(self.alpha());
         let h_bar = T::of(self.cfg.target_entropy);
-        let alpha_loss = -self.log_alpha.value[0].f64() * mean(&self.actor.log_prob.iter().map(|&l| l + h_bar).collect::<Vec<_>>());
+        let alpha_loss =
+            -self.log_alpha.value[0].f64() * mean(&self.actor.log_prob.iter().map(|&l| l + h_bar).collect::<Vec<_>>());
         self.log_alpha.grad[0] = -self.actor.log_prob.iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
         self.alpha_opt.step(&mut self.log_alpha);
 
@@ -114,8 +125,12 @@ impl<T: Scalar> Sac<T> {
         self.critic_opt.step(&mut self.critics);
 
         // Eq. 49: δ = y − min_i Q_i(s, a) with the updated critics.
-        let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
-        let td_error = (0..b).map(|j| (y[j] - q_after[0][j].min(q_after[1][j])).f64()).collect();
+        let td_error = if want_td {
+            let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+            (0..b).map(|j| (y[j] - q_after[0][j].min(q_after[1][j])).f64()).collect()
+        } else {
+            Vec::new()
+        };
 
         // Eq. 52: L_π = (1/B) Σ_b [α log π(a^π_b|s_b) − min_i Q_i(s_b, a^π_b)].
         let actions_pi = self.actor.actions.clone();

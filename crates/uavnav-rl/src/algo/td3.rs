@@ -44,7 +44,16 @@ pub struct Td3<T: Scalar> {
 
 impl<T: Scalar> Td3<T> {
     #[allow(clippy::too_many_arguments)]
-    pub fn new(cfg: Td3Config, obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, body: BodyKind, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
+    pub fn new(
+        cfg: Td3Config,
+        obs_dim: usize,
+        act_dim: usize,
+        hidden: &[usize],
+        activation: Activation,
+        body: BodyKind,
+        dpca_hidden: usize,
+        rng: &mut impl Rng,
+    ) -> Self {
         let mut actor = DeterministicActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
         let mut critics = Critics::new(cfg.n_critics, obs_dim, act_dim, hidden, activation, rng);
         let actor_target = actor.clone();
@@ -54,7 +63,8 @@ impl<T: Scalar> Td3<T> {
         Td3 { cfg, actor, actor_target, critics, critics_target, actor_opt, critic_opt, updates: 0 }
     }
 
-    pub fn update(&mut self, batch: &Batch<T>, rng: &mut impl Rng) -> UpdateStats {
+    /// `want_td`: compute the post-update TD errors (PER needs them).
+    pub fn update(&mut self, batch: &Batch<T>, want_td: bool, rng: &mut impl Rng) -> UpdateStats {
         let n = batch.len * self.actor.act_dim;
         let noise: Vec<T> = if self.cfg.target_noise > 0.0 {
             let d = Normal::new(0.0, self.cfg.target_noise).expect("positive std");
@@ -62,11 +72,11 @@ impl<T: Scalar> Td3<T> {
         } else {
             vec![T::zero(); n]
         };
-        self.update_with_noise(batch, &noise)
+        self.update_with_noise(batch, &noise, want_td)
     }
 
     /// One gradient step with the (unclipped) target smoothing noise given.
-    pub fn update_with_noise(&mut self, batch: &Batch<T>, noise: &[T]) -> UpdateStats {
+    pub fn update_with_noise(&mut self, batch: &Batch<T>, noise: &[T], want_td: bool) -> UpdateStats {
         let b = batch.len;
         let inv_b = T::one() / T::of(b as f64);
         self.updates += 1;
@@ -106,9 +116,12 @@ impl<T: Scalar> Td3<T> {
         self.critics.backward(&dq);
         self.critic_opt.step(&mut self.critics);
 
-        let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
-        let td_error =
-            (0..b).map(|j| (y[j] - q_after.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x))).f64()).collect();
+        let td_error = if want_td {
+            let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+            (0..b).map(|j| (y[j] - q_after.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x))).f64()).collect()
+        } else {
+            Vec::new()
+        };
 
         // Every `policy_delay` steps: L = −(1/B) Σ_b Q_1(s_b, μ(s_b)), then the targets.
         let mut actor_loss = None;

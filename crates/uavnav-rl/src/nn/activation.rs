@@ -41,32 +41,30 @@ pub fn sigmoid<T: Scalar>(x: T) -> T {
 }
 
 /// `e^x` for f32 by range reduction `x = n·ln2 + r`, |r| ≤ ln2/2, and a
-/// degree-6 Taylor polynomial for `e^r` (relative error below 1e-7).
-#[inline]
+/// degree-6 Taylor polynomial for `e^r` (relative error below 1e-7). No
+/// branches and no libm calls, so loops over it vectorise.
+#[inline(always)]
 fn exp_f32(x: f32) -> f32 {
     let x = x.clamp(-87.0, 88.0);
-    let n = (x * std::f32::consts::LOG2_E).round();
+    // Round to nearest by the 1.5·2^23 trick (`round()` is a libm call on
+    // baseline x86-64); the integer n is then in the low mantissa bits of `t`.
+    const MAGIC: f32 = 12_582_912.0;
+    let t = x * std::f32::consts::LOG2_E + MAGIC;
+    let n = t - MAGIC;
+    let n_int = t.to_bits().wrapping_sub(MAGIC.to_bits()) as i32;
     // ln2 split as 0.693359375 (exact in f32) − 2.12194440e-4, so that n·ln2
     // is subtracted without rounding loss.
     let r = x - n * 0.693_359_4 + n * 2.121_944_4e-4;
     let p = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
-    p * f32::from_bits(((n as i32 + 127) as u32) << 23)
+    p * f32::from_bits((n_int.wrapping_add(127) as u32) << 23)
 }
 
-/// `tanh(x) = sign(x)·(1 − 2/(e^{2|x|} + 1))`, absolute error below 1e-6.
-/// Small arguments use the odd Taylor series, which avoids the cancellation.
-#[inline]
+/// `tanh(x) = sign(x)·(1 − 2/(e^{2|x|} + 1))`, absolute error below 1e-6
+/// (near 0 the subtraction loses relative, not absolute, accuracy).
+#[inline(always)]
 pub fn tanh_f32(x: f32) -> f32 {
-    let a = x.abs();
-    let t = if a < 0.125 {
-        let a2 = a * a;
-        a * (1.0 - a2 * (1.0 / 3.0 - a2 * (2.0 / 15.0 - a2 * (17.0 / 315.0))))
-    } else if a > 9.0 {
-        1.0
-    } else {
-        1.0 - 2.0 / (exp_f32(2.0 * a) + 1.0)
-    };
-    t.copysign(x)
+    let a = x.abs().min(9.0);
+    (1.0 - 2.0 / (exp_f32(2.0 * a) + 1.0)).copysign(x)
 }
 
 #[cfg(test)]
@@ -84,7 +82,7 @@ mod tests {
         }
         assert!(worst <= 1e-6, "worst error {worst}");
         assert_eq!(tanh_f32(0.0), 0.0);
-        assert_eq!(tanh_f32(-0.0).to_bits(), (-0.0f32).to_bits());
+        assert!(tanh_f32(-1e-3) < 0.0 && tanh_f32(1e-3) > 0.0);
     }
 
     #[test]

@@ -23,7 +23,14 @@ pub struct Dpca<T: Scalar> {
 impl<T: Scalar> Dpca<T> {
     /// `hidden` defaults to `max(4, d/2)` (DESIGN §4).
     pub fn new(dim: usize, hidden: usize, rng: &mut impl Rng) -> Self {
-        Dpca { phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng), dim, f: Vec::new(), argmax: Vec::new(), gate: Vec::new(), batch: 0 }
+        Dpca {
+            phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng),
+            dim,
+            f: Vec::new(),
+            argmax: Vec::new(),
+            gate: Vec::new(),
+            batch: 0,
+        }
     }
 
     pub fn forward(&mut self, batch: usize, f: &[T]) -> Vec<T> {
@@ -36,7 +43,10 @@ impl<T: Scalar> Dpca<T> {
         stacked.extend_from_slice(f);
         self.argmax.clear();
         for row in f.chunks_exact(d) {
-            let (j, m) = row.iter().enumerate().fold((0, T::neg_infinity()), |(bj, bm), (j, &v)| if v > bm { (j, v) } else { (bj, bm) });
+            let (j, m) = row
+                .iter()
+                .enumerate()
+                .fold((0, T::neg_infinity()), |(bj, bm), (j, &v)| if v > bm { (j, v) } else { (bj, bm) });
             self.argmax.push(j);
             stacked.extend(std::iter::repeat_n(m, d));
         }
@@ -52,13 +62,16 @@ impl<T: Scalar> Dpca<T> {
         let (b, d) = (self.batch, self.dim);
         // f̃ = f ⊙ g: the direct gradient, and the gate's.
         let mut df: Vec<T> = d_out.iter().zip(&self.gate).map(|(x, g)| *x * *g).collect();
-        let dz: Vec<T> = d_out.iter().zip(&self.f).zip(&self.gate).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)).collect();
+        let dz: Vec<T> =
+            d_out.iter().zip(&self.f).zip(&self.gate).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)).collect();
         // z = Φ(f) + Φ(m·1): the same dz flows into both stacked halves.
         let mut dz2 = dz.clone();
         dz2.extend_from_slice(&dz);
         let dx = self.phi.backward(&dz2, true, true).expect("input gradient requested");
         let (d_direct, d_max) = dx.split_at(b * d);
-        for (i, (dfr, (ddr, dmr))) in df.chunks_exact_mut(d).zip(d_direct.chunks_exact(d).zip(d_max.chunks_exact(d))).enumerate() {
+        for (i, (dfr, (ddr, dmr))) in
+            df.chunks_exact_mut(d).zip(d_direct.chunks_exact(d).zip(d_max.chunks_exact(d))).enumerate()
+        {
             for (x, y) in dfr.iter_mut().zip(ddr) {
                 *x += *y;
             }

@@ -35,7 +35,22 @@ pub trait Scalar:
     fn fast_tanh(self) -> Self;
     /// `C = alpha·A·B + beta·C` with arbitrary strides (matrixmultiply).
     #[allow(clippy::too_many_arguments)]
-    fn gemm(m: usize, k: usize, n: usize, alpha: Self, a: &[Self], rsa: isize, csa: isize, b: &[Self], rsb: isize, csb: isize, beta: Self, c: &mut [Self], rsc: isize, csc: isize);
+    fn gemm(
+        m: usize,
+        k: usize,
+        n: usize,
+        alpha: Self,
+        a: &[Self],
+        rsa: isize,
+        csa: isize,
+        b: &[Self],
+        rsb: isize,
+        csb: isize,
+        beta: Self,
+        c: &mut [Self],
+        rsc: isize,
+        csc: isize,
+    );
     fn to_le_bytes_vec(v: &[Self]) -> Vec<u8>;
     fn from_le_bytes_slice(b: &[u8]) -> Vec<Self>;
     const DTYPE: safetensors::Dtype;
@@ -61,16 +76,53 @@ macro_rules! scalar_impl {
             fn fast_tanh(self) -> Self {
                 $tanh(self)
             }
-            fn gemm(m: usize, k: usize, n: usize, alpha: Self, a: &[Self], rsa: isize, csa: isize, b: &[Self], rsb: isize, csb: isize, beta: Self, c: &mut [Self], rsc: isize, csc: isize) {
-                assert!(fits(m, k, rsa, csa, a.len()) && fits(k, n, rsb, csb, b.len()) && fits(m, n, rsc, csc, c.len()), "gemm operand out of bounds");
+            fn gemm(
+                m: usize,
+                k: usize,
+                n: usize,
+                alpha: Self,
+                a: &[Self],
+                rsa: isize,
+                csa: isize,
+                b: &[Self],
+                rsb: isize,
+                csb: isize,
+                beta: Self,
+                c: &mut [Self],
+                rsc: isize,
+                csc: isize,
+            ) {
+                assert!(
+                    fits(m, k, rsa, csa, a.len()) && fits(k, n, rsb, csb, b.len()) && fits(m, n, rsc, csc, c.len()),
+                    "gemm operand out of bounds"
+                );
                 // SAFETY: the assertion above keeps every strided access in bounds.
-                unsafe { matrixmultiply::$gemm(m, k, n, alpha, a.as_ptr(), rsa, csa, b.as_ptr(), rsb, csb, beta, c.as_mut_ptr(), rsc, csc) }
+                unsafe {
+                    matrixmultiply::$gemm(
+                        m,
+                        k,
+                        n,
+                        alpha,
+                        a.as_ptr(),
+                        rsa,
+                        csa,
+                        b.as_ptr(),
+                        rsb,
+                        csb,
+                        beta,
+                        c.as_mut_ptr(),
+                        rsc,
+                        csc,
+                    )
+                }
             }
             fn to_le_bytes_vec(v: &[Self]) -> Vec<u8> {
                 v.iter().flat_map(|x| x.to_le_bytes()).collect()
             }
             fn from_le_bytes_slice(b: &[u8]) -> Vec<Self> {
-                b.chunks_exact(std::mem::size_of::<$t>()).map(|c| <$t>::from_le_bytes(c.try_into().expect("chunk size"))).collect()
+                b.chunks_exact(std::mem::size_of::<$t>())
+                    .map(|c| <$t>::from_le_bytes(c.try_into().expect("chunk size")))
+                    .collect()
             }
         }
     };

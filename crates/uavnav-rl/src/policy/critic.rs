@@ -13,11 +13,23 @@ pub struct Critics<T: Scalar> {
 }
 
 impl<T: Scalar> Critics<T> {
-    pub fn new(n: usize, obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, rng: &mut impl Rng) -> Self {
+    pub fn new(
+        n: usize,
+        obs_dim: usize,
+        act_dim: usize,
+        hidden: &[usize],
+        activation: Activation,
+        rng: &mut impl Rng,
+    ) -> Self {
         let mut sizes = vec![obs_dim + act_dim];
         sizes.extend_from_slice(hidden);
         sizes.push(1);
-        Critics { nets: (0..n).map(|_| Mlp::new(&sizes, activation, false, rng)).collect(), obs_dim, act_dim, input: Vec::new() }
+        Critics {
+            nets: (0..n).map(|_| Mlp::new(&sizes, activation, false, rng)).collect(),
+            obs_dim,
+            act_dim,
+            input: Vec::new(),
+        }
     }
 
     fn concat(&mut self, batch: usize, obs: &[T], act: &[T]) {

@@ -15,7 +15,15 @@ pub struct DeterministicActor<T: Scalar> {
 }
 
 impl<T: Scalar> DeterministicActor<T> {
-    pub fn new(obs_dim: usize, act_dim: usize, hidden: &[usize], activation: Activation, body: BodyKind, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
+    pub fn new(
+        obs_dim: usize,
+        act_dim: usize,
+        hidden: &[usize],
+        activation: Activation,
+        body: BodyKind,
+        dpca_hidden: usize,
+        rng: &mut impl Rng,
+    ) -> Self {
         let body = Body::new(body, obs_dim, dpca_hidden, rng);
         let mut sizes = vec![obs_dim];
         sizes.extend_from_slice(hidden);

@@ -45,7 +45,16 @@ impl RewardSchedule {
         match self {
             RewardSchedule::Fixed => None,
             RewardSchedule::Arf { lambda0, k } => {
-                let all = [lambda0.goal, lambda0.obstacle, lambda0.altitude, lambda0.heading, k.goal, k.obstacle, k.altitude, k.heading];
+                let all = [
+                    lambda0.goal,
+                    lambda0.obstacle,
+                    lambda0.altitude,
+                    lambda0.heading,
+                    k.goal,
+                    k.obstacle,
+                    k.altitude,
+                    k.heading,
+                ];
                 if all.iter().any(|x| !x.is_finite()) {
                     return Some("ARF coefficients must be finite".into());
                 }
@@ -77,7 +86,9 @@ mod tests {
         // The average over training is 1 for every weight (trapezoid rule is exact for lines).
         let w0 = s.weights(0.0);
         let w1 = s.weights(1.0);
-        for (a, b) in [(w0.goal, w1.goal), (w0.obstacle, w1.obstacle), (w0.altitude, w1.altitude), (w0.heading, w1.heading)] {
+        for (a, b) in
+            [(w0.goal, w1.goal), (w0.obstacle, w1.obstacle), (w0.altitude, w1.altitude), (w0.heading, w1.heading)]
+        {
             assert_eq!((a + b) / 2.0, 1.0);
         }
         assert!(RewardSchedule::Fixed.weights(0.3) == RewardWeights::REFERENCE);

@@ -10,6 +10,35 @@ use uavnav_sim::ScenarioConfig;
 pub enum BenchCmd {
     /// Env steps per second on one core, random actions, full sensor.
     Env(EnvBench),
+    /// Whole training loop: env steps per second after learning starts.
+    Train(TrainBench),
+    /// Microseconds per action of a policy at batch 1, as onboard inference runs.
+    Policy(PolicyBench),
+}
+
+#[derive(Args)]
+pub struct TrainBench {
+    #[arg(long, default_value = "sac")]
+    pub method: String,
+    #[arg(long, default_value = "nh-center")]
+    pub scenario: String,
+    /// Steps to time after the learning_starts warm-up.
+    #[arg(long, default_value_t = 20_000)]
+    pub steps: u64,
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+pub struct PolicyBench {
+    #[arg(long, default_value = "dpca-arf-per-sac")]
+    pub method: String,
+    #[arg(long, default_value = "nh-center")]
+    pub scenario: String,
+    #[arg(long, default_value_t = 200_000)]
+    pub actions: u64,
+    #[arg(long)]
+    pub json: bool,
 }
 
 #[derive(Args)]
@@ -27,6 +56,8 @@ pub struct EnvBench {
 pub fn run(c: BenchCmd) -> Result<()> {
     match c {
         BenchCmd::Env(b) => bench_env(b),
+        BenchCmd::Train(b) => bench_train(b),
+        BenchCmd::Policy(b) => bench_policy(b),
     }
 }
 
@@ -79,6 +110,75 @@ fn bench_env(b: EnvBench) -> Result<()> {
             "{}: {:.0} env steps/s on one core ({} steps, {} episodes, {:.2} s)",
             cfg.name, sps, b.steps, episodes, secs
         );
+    }
+    Ok(())
+}
+
+fn bench_config(method: &str, scenario: &str, steps: u64) -> Result<uavnav_rl::method::RunConfig> {
+    let mut t = uavnav_rl::method::RunConfig::base_table(method)?;
+    t.insert("scenario".into(), toml_string(scenario));
+    t.insert("seed".into(), toml::Value::Integer(0));
+    let mut cfg = uavnav_rl::method::RunConfig::from_table(t, "benchmark")?;
+    cfg.train.steps = cfg.train.learning_starts + steps + 1;
+    cfg.train.eval_every = u64::MAX;
+    Ok(cfg)
+}
+
+fn toml_string(s: &str) -> toml::Value {
+    toml::Value::String(s.to_string())
+}
+
+fn bench_train(b: TrainBench) -> Result<()> {
+    let cfg = bench_config(&b.method, &b.scenario, b.steps)?;
+    let dir = std::env::temp_dir().join(format!("uavnav-bench-{}", std::process::id()));
+    std::fs::create_dir_all(&dir)?;
+    let mut trainer = uavnav_rl::trainer::Trainer::new(cfg.clone(), &dir)?;
+    for _ in 0..cfg.train.learning_starts {
+        trainer.collect_and_train()?;
+    }
+    let t = Instant::now();
+    for _ in 0..b.steps {
+        trainer.collect_and_train()?;
+    }
+    let secs = t.elapsed().as_secs_f64();
+    std::fs::remove_dir_all(&dir).ok();
+    let sps = b.steps as f64 / secs;
+    if b.json {
+        println!(
+            "{}",
+            serde_json::json!({ "steps_per_sec": sps, "steps": b.steps, "method": b.method, "scenario": b.scenario })
+        );
+    } else {
+        println!(
+            "{} on {}: {:.0} env steps/s with training ({} steps after learning starts, {:.2} s)",
+            b.method, b.scenario, sps, b.steps, secs
+        );
+    }
+    Ok(())
+}
+
+fn bench_policy(b: PolicyBench) -> Result<()> {
+    use uavnav_sim::env::Env;
+    let cfg = bench_config(&b.method, &b.scenario, 1)?;
+    let scen = ScenarioConfig::resolve(&cfg.scenario)?;
+    let mut env = UavEnv::new(&scen)?;
+    let spec = env.spec().clone();
+    let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(0);
+    let mut agent = uavnav_rl::agent::Agent::<f32>::new(&cfg, spec.obs_dim, spec.act_dim, &mut rng);
+    let obs = env.reset(Some(0)).to_vec();
+    let mut out = Vec::new();
+    for _ in 0..b.actions / 10 {
+        agent.act_greedy(1, &obs, &mut out);
+    }
+    let t = Instant::now();
+    for _ in 0..b.actions {
+        agent.act_greedy(1, std::hint::black_box(&obs), &mut out);
+    }
+    let us = t.elapsed().as_secs_f64() * 1e6 / b.actions as f64;
+    if b.json {
+        println!("{}", serde_json::json!({ "us_per_action": us, "method": b.method, "scenario": b.scenario }));
+    } else {
+        println!("{} policy ({} -> {}): {:.2} us per action at batch 1", b.method, spec.obs_dim, spec.act_dim, us);
     }
     Ok(())
 }

@@ -1,21 +1,26 @@
-//! `uavnav eval --policy straight|straight-high|apf --scenario S`: the classical
-//! controllers on the fixed test set.
+//! `uavnav eval RUN_DIR` (a trained policy) or `uavnav eval --policy P
+//! --scenario S` (a classical controller), on the fixed test set.
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
+use std::path::PathBuf;
+use uavnav_rl::evaluate::Greedy;
+use uavnav_rl::trainer::load_agent;
 use uavnav_sim::env::UavEnv;
 use uavnav_sim::heuristics;
-use uavnav_sim::rollout::{evaluate, Summary, TEST_SEED_BASE};
+use uavnav_sim::rollout::{evaluate, Episode, Summary, TEST_SEED_BASE};
 use uavnav_sim::ScenarioConfig;
 
 #[derive(Args)]
 pub struct EvalArgs {
-    /// A built-in controller: straight, straight-high or apf.
+    /// A run directory to evaluate (its newest checkpoint).
+    pub run_dir: Option<PathBuf>,
+    /// Instead of a run: a built-in controller (straight, straight-high, apf).
     #[arg(long)]
-    pub policy: String,
-    /// A built-in scenario (simple-avoid, nh-center), a scenario .toml or a scene .json.
+    pub policy: Option<String>,
+    /// With --policy: a built-in scenario, a scenario .toml or a scene .json.
     #[arg(long)]
-    pub scenario: String,
+    pub scenario: Option<String>,
     /// Test episodes (seeds 1000000, 1000001, ...).
     #[arg(long, default_value_t = 50)]
     pub episodes: usize,
@@ -24,21 +29,11 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-pub fn run(a: EvalArgs) -> Result<()> {
-    if a.episodes == 0 {
-        bail!("--episodes = 0 is not allowed: expected a whole number >= 1");
-    }
-    let cfg = ScenarioConfig::resolve(&a.scenario).context("--scenario")?;
-    let Some(mut policy) = heuristics::by_name(&a.policy, &cfg) else {
-        bail!("--policy = {}: unknown controller; allowed are {}", a.policy, heuristics::NAMES.join(", "));
-    };
-    let mut env = UavEnv::new(&cfg)?;
-    let episodes = evaluate(&mut env, policy.as_mut(), (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i), false);
-    let s = Summary::of(&episodes);
-    if a.json {
-        println!("{}", serde_json::to_string(&s)?);
+fn report(label: &str, scenario: &str, s: &Summary, json: bool) -> Result<()> {
+    if json {
+        println!("{}", serde_json::to_string(s)?);
     } else {
-        println!("policy {} on {} ({} test episodes)", a.policy, cfg.name, s.episodes);
+        println!("{label} on {scenario} ({} test episodes)", s.episodes);
         println!("  success rate        {:.3}", s.success_rate);
         println!("  collision rate      {:.3}", s.collision_rate);
         println!("  out-of-bounds rate  {:.3}", s.out_of_bounds_rate);
@@ -47,4 +42,47 @@ pub fn run(a: EvalArgs) -> Result<()> {
         println!("  normalized return   {:.3}", s.normalized_return);
     }
     Ok(())
+}
+
+pub fn run(a: EvalArgs) -> Result<()> {
+    if a.episodes == 0 {
+        bail!("--episodes = 0 is not allowed: expected a whole number >= 1");
+    }
+    let seeds = (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i);
+    match (&a.run_dir, &a.policy) {
+        (Some(dir), None) => {
+            if a.scenario.is_some() {
+                bail!("--scenario goes with --policy; a run is evaluated on its own scenario");
+            }
+            let (cfg, scenario, mut agent, _) = load_agent(dir)?;
+            let mut env = UavEnv::new(&scenario)?;
+            let episodes = evaluate(&mut env, &mut Greedy::new(&mut agent), seeds, true);
+            write_episodes(dir, &episodes)?;
+            report(&format!("{} (seed {})", cfg.method, cfg.seed), &scenario.name, &Summary::of(&episodes), a.json)
+        }
+        (None, Some(policy)) => {
+            let Some(scen) = &a.scenario else { bail!("--policy needs --scenario") };
+            let cfg = ScenarioConfig::resolve(scen).context("--scenario")?;
+            let Some(mut p) = heuristics::by_name(policy, &cfg) else {
+                bail!("--policy = {policy}: unknown controller; allowed are {}", heuristics::NAMES.join(", "));
+            };
+            let mut env = UavEnv::new(&cfg)?;
+            let episodes = evaluate(&mut env, p.as_mut(), seeds, false);
+            report(&format!("policy {policy}"), &cfg.name, &Summary::of(&episodes), a.json)
+        }
+        (Some(_), Some(_)) => bail!("give either a run directory or --policy, not both"),
+        (None, None) => bail!("nothing to evaluate: give a run directory, or --policy P --scenario S"),
+    }
+}
+
+/// Per-episode outcomes with trajectories, next to the run's own files.
+fn write_episodes(dir: &std::path::Path, episodes: &[Episode]) -> Result<()> {
+    let mut text = String::new();
+    for e in episodes {
+        text.push_str(&serde_json::to_string(e)?);
+        text.push('\n');
+    }
+    let path = dir.join("eval_episodes.jsonl");
+    uavnav_sim::scene::file::write_atomic(&path, text.as_bytes())
+        .with_context(|| format!("cannot write {}", path.display()))
 }

@@ -2,6 +2,7 @@
 pub mod bench;
 pub mod eval;
 pub mod scene;
+pub mod train;
 
 /// An error and its causes on one line: `what: because: because`.
 pub fn one_line(e: &anyhow::Error) -> String {

@@ -1,0 +1,173 @@
+//! One learner behind one interface: SAC, or TD3 (DDPG being a TD3
+//! configuration), built from a run's switches.
+
+use crate::algo::sac::{Sac, SacConfig};
+use crate::algo::td3::Td3;
+use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
+use crate::method::RunConfig;
+use crate::nn::{Adam, Params, Scalar};
+use crate::replay::Batch;
+use rand::{Rng, RngExt};
+use rand_distr::{Distribution, Normal, StandardNormal};
+
+#[derive(Clone, Debug)]
+pub enum Agent<T: Scalar> {
+    Sac(Sac<T>),
+    Td3(Td3<T>),
+}
+
+impl<T: Scalar> Agent<T> {
+    pub fn new(cfg: &RunConfig, obs_dim: usize, act_dim: usize, rng: &mut impl Rng) -> Self {
+        let t = &cfg.train;
+        let dpca_hidden = if t.dpca_hidden == 0 { (obs_dim / 2).max(4) } else { t.dpca_hidden };
+        match cfg.algorithm {
+            AlgorithmKind::Sac => Agent::Sac(Sac::new(
+                SacConfig {
+                    gamma: t.gamma,
+                    tau: t.tau,
+                    lr: t.lr,
+                    target_entropy: t.target_entropy.unwrap_or(-(act_dim as f64)),
+                    initial_alpha: t.initial_alpha,
+                },
+                obs_dim,
+                act_dim,
+                &t.hidden,
+                t.activation,
+                cfg.actor_body,
+                dpca_hidden,
+                rng,
+            )),
+            AlgorithmKind::Td3 | AlgorithmKind::Ddpg => {
+                let c = if cfg.algorithm == AlgorithmKind::Td3 {
+                    Td3Config {
+                        policy_delay: t.policy_delay,
+                        target_noise: t.target_noise,
+                        target_noise_clip: t.target_noise_clip,
+                        ..Td3Config::td3(t.gamma, t.tau, t.lr)
+                    }
+                } else {
+                    ddpg::config(t.gamma, t.tau, t.lr)
+                };
+                Agent::Td3(Td3::new(c, obs_dim, act_dim, &t.hidden, t.activation, cfg.actor_body, dpca_hidden, rng))
+            }
+        }
+    }
+
+    pub fn act_dim(&self) -> usize {
+        match self {
+            Agent::Sac(s) => s.actor.act_dim,
+            Agent::Td3(t) => t.actor.act_dim,
+        }
+    }
+
+    /// An exploration action for one observation: a sample of the policy
+    /// (SAC), or μ(s) plus Gaussian noise of std `noise`, clipped (TD3/DDPG).
+    pub fn explore(&mut self, obs: &[T], noise: f64, rng: &mut impl Rng) -> Vec<T> {
+        let k = self.act_dim();
+        match self {
+            Agent::Sac(s) => {
+                let eps: Vec<T> = (0..k).map(|_| T::of(StandardNormal.sample(rng))).collect();
+                s.actor.forward(1, obs, &eps);
+                s.actor.actions.clone()
+            }
+            Agent::Td3(t) => {
+                let mut a = t.actor.forward(1, obs);
+                if noise > 0.0 {
+                    let d = Normal::new(0.0, noise).expect("noise std >= 0");
+                    for x in a.iter_mut() {
+                        *x = (*x + T::of(d.sample(rng))).max(-T::one()).min(T::one());
+                    }
+                }
+                a
+            }
+        }
+    }
+
+    /// The deterministic action for a batch of observations (evaluation).
+    pub fn act_greedy(&mut self, batch: usize, obs: &[T], out: &mut Vec<T>) {
+        match self {
+            Agent::Sac(s) => s.actor.act_mean(batch, obs, out),
+            Agent::Td3(t) => *out = t.actor.forward(batch, obs),
+        }
+    }
+
+    pub fn update(&mut self, batch: &Batch<T>, want_td: bool, rng: &mut impl Rng) -> UpdateStats {
+        match self {
+            Agent::Sac(s) => s.update(batch, want_td, rng),
+            Agent::Td3(t) => t.update(batch, want_td, rng),
+        }
+    }
+
+    /// The DPCA gate of the last forward pass, if the actor has one.
+    pub fn gate(&self) -> Option<Vec<f64>> {
+        let g = match self {
+            Agent::Sac(s) => s.actor.body.gate(),
+            Agent::Td3(t) => t.actor.body.gate(),
+        }?;
+        Some(g.iter().map(|x| x.f64()).collect())
+    }
+
+    /// Visits every tensor of the learner's state under a stable name:
+    /// the networks (PyTorch/SB3 names), their targets, and the optimizer
+    /// moments. Checkpoints are written and read through this one list.
+    pub fn visit_state(&mut self, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+        fn nets<T: Scalar>(prefix: &str, p: &mut dyn Params<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+            p.visit(prefix, &mut |n, v, _| f(n, v));
+        }
+        fn opt<T: Scalar>(prefix: &str, o: &mut Adam<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+            for (i, m) in o.m.iter_mut().enumerate() {
+                f(&format!("{prefix}.exp_avg.{i}"), m);
+            }
+            for (i, v) in o.v.iter_mut().enumerate() {
+                f(&format!("{prefix}.exp_avg_sq.{i}"), v);
+            }
+        }
+        match self {
+            Agent::Sac(s) => {
+                nets("actor.", &mut s.actor, f);
+                nets("critic.", &mut s.critics, f);
+                nets("critic_target.", &mut s.critics_target, f);
+                nets("", &mut s.log_alpha, f);
+                opt("optim.actor", &mut s.actor_opt, f);
+                opt("optim.critic", &mut s.critic_opt, f);
+                opt("optim.ent_coef", &mut s.alpha_opt, f);
+            }
+            Agent::Td3(t) => {
+                nets("actor.", &mut t.actor, f);
+                nets("actor_target.", &mut t.actor_target, f);
+                nets("critic.", &mut t.critics, f);
+                nets("critic_target.", &mut t.critics_target, f);
+                opt("optim.actor", &mut t.actor_opt, f);
+                opt("optim.critic", &mut t.critic_opt, f);
+            }
+        }
+    }
+
+    /// Optimizer step counters and TD3's update count (the scalar state).
+    pub fn counters(&self) -> Vec<u64> {
+        match self {
+            Agent::Sac(s) => vec![s.actor_opt.step, s.critic_opt.step, s.alpha_opt.step],
+            Agent::Td3(t) => vec![t.actor_opt.step, t.critic_opt.step, t.updates],
+        }
+    }
+
+    pub fn set_counters(&mut self, c: &[u64]) {
+        match self {
+            Agent::Sac(s) => {
+                s.actor_opt.step = c[0];
+                s.critic_opt.step = c[1];
+                s.alpha_opt.step = c[2];
+            }
+            Agent::Td3(t) => {
+                t.actor_opt.step = c[0];
+                t.critic_opt.step = c[1];
+                t.updates = c[2];
+            }
+        }
+    }
+}
+
+/// A uniform random action in [−1, 1]^k (before learning starts, as SB3).
+pub fn random_action<T: Scalar>(k: usize, rng: &mut impl Rng) -> Vec<T> {
+    (0..k).map(|_| T::of(rng.random_range(-1.0..1.0))).collect()
+}

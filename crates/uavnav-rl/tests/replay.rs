@@ -1,0 +1,143 @@
+//! Replay buffers against brute force: tree sums, sampling frequencies
+//! (chi-square), importance weights (Eq. 43) and stale priorities.
+
+use proptest::prelude::*;
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use uavnav_rl::replay::sum_tree::SumTree;
+use uavnav_rl::replay::{Per, Transitions};
+
+fn store_with(n: usize, cap: usize) -> Transitions<f64> {
+    let mut s = Transitions::new(cap, 2, 1);
+    for i in 0..n {
+        let f = i as f64;
+        s.push(&[f, -f], &[0.5], f, &[f + 1.0, 0.0], i % 7 == 0);
+    }
+    s
+}
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(200))]
+
+    #[test]
+    fn tree_sum_and_min_equal_brute_force(cap in 1usize..200, updates in prop::collection::vec((0usize..200, 0.0f64..10.0), 1..300)) {
+        let mut t = SumTree::new(cap);
+        let mut brute = vec![None; cap];
+        for (i, v) in updates {
+            let i = i % cap;
+            t.set(i, v);
+            brute[i] = Some(v);
+        }
+        let set: Vec<f64> = brute.iter().flatten().copied().collect();
+        let sum: f64 = set.iter().sum();
+        prop_assert!((t.total() - sum).abs() <= 1e-9 * (1.0 + sum));
+        prop_assert_eq!(t.min(), set.iter().copied().fold(f64::INFINITY, f64::min));
+        // find(u) returns the slot whose prefix range holds u.
+        if sum > 0.0 {
+            for k in 0..20 {
+                let u = sum * (k as f64 + 0.5) / 20.0;
+                let j = t.find(u);
+                let before: f64 = (0..j).map(|i| brute[i].unwrap_or(0.0)).sum();
+                prop_assert!(before <= u + 1e-9 && u < before + brute[j].unwrap_or(0.0) + 1e-9);
+            }
+        }
+    }
+
+    #[test]
+    fn weights_are_eq_43_by_brute_force(prios in prop::collection::vec(0.0f64..5.0, 4..60), beta in 0.0f64..1.0) {
+        let n = prios.len();
+        let store = store_with(n, n);
+        let mut per = Per::new(n, 0.6, 1e-6);
+        for i in 0..n {
+            per.on_push(i);
+        }
+        // Set priorities through the update path: p = |δ| + ε.
+        let all = store.gather((0..n).collect());
+        per.update(&store, &all, &prios);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+        let b = per.sample(&store, 16, beta, &mut rng);
+        let p: Vec<f64> = prios.iter().map(|d| (d.abs() + 1e-6f64).powf(0.6)).collect();
+        let total: f64 = p.iter().sum();
+        let w = |j: usize| (n as f64 * p[j] / total).powf(-beta);
+        let w_max = (0..n).map(w).fold(0.0, f64::max);
+        for (k, &j) in b.index.iter().enumerate() {
+            prop_assert!((b.weights[k] - w(j) / w_max).abs() < 1e-9, "slot {} weight {} vs {}", j, b.weights[k], w(j) / w_max);
+        }
+    }
+}
+
+#[test]
+fn sampling_frequencies_match_p_j_chi_square() {
+    let n = 20;
+    let store = store_with(n, n);
+    let mut per = Per::new(n, 0.6, 1e-6);
+    for i in 0..n {
+        per.on_push(i);
+    }
+    let td: Vec<f64> = (0..n).map(|i| 0.1 + i as f64 * 0.3).collect();
+    per.update(&store, &store.gather((0..n).collect()), &td);
+    let p: Vec<f64> = td.iter().map(|d| (d + 1e-6f64).powf(0.6)).collect();
+    let total: f64 = p.iter().sum();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+    let mut counts = vec![0u64; n];
+    let draws = 4000;
+    for _ in 0..draws {
+        for j in per.sample(&store, 32, 0.4, &mut rng).index {
+            counts[j] += 1;
+        }
+    }
+    let total_draws = (draws * 32) as f64;
+    let chi2: f64 = (0..n)
+        .map(|j| {
+            let e = total_draws * p[j] / total;
+            (counts[j] as f64 - e).powi(2) / e
+        })
+        .sum();
+    // 19 degrees of freedom: the 99.9% quantile is 43.8. Stratified sampling
+    // is less variable than independent draws, so this is conservative.
+    assert!(chi2 < 43.8, "chi-square {chi2}, counts {counts:?}");
+}
+
+#[test]
+fn new_transitions_enter_at_the_max_priority_and_stale_updates_are_dropped() {
+    let cap = 4;
+    let mut store = store_with(cap, cap);
+    let mut per = Per::new(cap, 1.0, 0.0);
+    for i in 0..cap {
+        per.on_push(i);
+    }
+    assert_eq!(per.tree.total(), 4.0); // initial max priority 1
+    let batch = store.gather(vec![0, 1]);
+    per.update(&store, &batch, &[3.0, 0.5]);
+    assert_eq!((per.tree.get(0), per.tree.get(1), per.max_priority), (3.0, 0.5, 3.0));
+    // Slot 0 is overwritten (the ring wraps); then a late update for the old
+    // slot-0 sample arrives and must be ignored.
+    let slot = store.push(&[9.0, 9.0], &[0.0], 1.0, &[0.0, 0.0], false);
+    assert_eq!(slot, 0);
+    per.on_push(slot);
+    assert_eq!(per.tree.get(0), 3.0); // the new transition has the max priority
+    per.update(&store, &batch, &[100.0, 2.0]);
+    assert_eq!(per.tree.get(0), 3.0, "stale priority written into an overwritten slot");
+    assert_eq!(per.tree.get(1), 2.0);
+    assert_eq!(per.max_priority, 3.0);
+}
+
+#[test]
+fn the_ring_buffer_overwrites_the_oldest_and_samples_uniformly() {
+    let mut s = store_with(10, 4);
+    assert_eq!((s.len, s.pos), (4, 2));
+    // Slots hold transitions 8, 9, 6, 7.
+    assert_eq!(s.rewards, vec![8.0, 9.0, 6.0, 7.0]);
+    assert_eq!(s.dones, vec![0.0, 0.0, 0.0, 1.0]);
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(5);
+    let mut counts = [0u32; 4];
+    for _ in 0..4000 {
+        for &j in &s.sample_uniform(8, &mut rng).index {
+            counts[j] += 1;
+        }
+    }
+    let chi2: f64 = counts.iter().map(|&c| (c as f64 - 8000.0).powi(2) / 8000.0).sum();
+    assert!(chi2 < 16.3, "{counts:?}"); // 3 dof, 99.9%
+    s.push(&[0.0, 0.0], &[0.0], 42.0, &[0.0, 0.0], true);
+    assert_eq!(s.rewards[2], 42.0);
+}

@@ -1,0 +1,186 @@
+//! `uavnav train` and `uavnav resume`: one run, with a progress bar, a
+//! checkpoint on Ctrl-C, and the test metrics at the end.
+
+use anyhow::{bail, Context, Result};
+use clap::Args;
+use indicatif::{ProgressBar, ProgressStyle};
+use std::path::{Path, PathBuf};
+use std::sync::atomic::{AtomicBool, Ordering};
+use std::sync::Arc;
+use uavnav_rl::method::{merge, parse_set, RunConfig};
+use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
+use uavnav_sim::rollout::Summary;
+
+#[derive(Args)]
+pub struct TrainArgs {
+    /// One of: sac, per-sac, arf-sac, arf-per-sac, dpca-arf-per-sac, am-sac, td3, ddpg.
+    #[arg(long)]
+    pub method: String,
+    /// A built-in scenario (simple-avoid, nh-center), a scenario .toml or a scene .json.
+    #[arg(long)]
+    pub scenario: String,
+    /// Total env steps (default: 200000, Table 1).
+    #[arg(long)]
+    pub steps: Option<u64>,
+    #[arg(long, default_value_t = 0)]
+    pub seed: u64,
+    /// Run directory (default: runs/SCENARIO/METHOD/seedN).
+    #[arg(long)]
+    pub out: Option<PathBuf>,
+    /// A TOML file with [train] / [arf] settings (same layout as a run's config.toml).
+    #[arg(long)]
+    pub config: Option<PathBuf>,
+    /// Override one setting, e.g. --set train.lr=1e-3 (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
+    /// Replace an existing run directory.
+    #[arg(long)]
+    pub force: bool,
+    /// Print the test metrics as JSON.
+    #[arg(long)]
+    pub json: bool,
+}
+
+#[derive(Args)]
+pub struct ResumeArgs {
+    pub run_dir: PathBuf,
+    #[arg(long)]
+    pub json: bool,
+}
+
+/// The resolved config of `uavnav train` arguments.
+pub fn resolve(a: &TrainArgs) -> Result<RunConfig> {
+    let mut table = RunConfig::base_table(&a.method)?;
+    table.insert("scenario".into(), toml::Value::String(a.scenario.clone()));
+    table.insert("seed".into(), toml::Value::Integer(a.seed as i64));
+    if let Some(path) = &a.config {
+        let text =
+            std::fs::read_to_string(path).with_context(|| format!("--config {}: cannot read", path.display()))?;
+        let over: toml::Table = text.parse().map_err(|e: toml::de::Error| {
+            anyhow::anyhow!("--config {}: {}", path.display(), e.to_string().replace('\n', " "))
+        })?;
+        merge(&mut table, &over);
+    }
+    if let Some(steps) = a.steps {
+        let mut t = toml::Table::new();
+        t.insert("steps".into(), toml::Value::Integer(steps as i64));
+        let mut over = toml::Table::new();
+        over.insert("train".into(), toml::Value::Table(t));
+        merge(&mut table, &over);
+    }
+    for kv in &a.set {
+        merge(&mut table, &parse_set(kv)?);
+    }
+    let cfg = RunConfig::from_table(table, "configuration")?;
+    // Fail on a bad scenario before anything is written.
+    uavnav_sim::ScenarioConfig::resolve(&cfg.scenario).context("--scenario")?;
+    Ok(cfg)
+}
+
+/// Makes `dir` ready for a new run: refuses to overwrite without `force`,
+/// and checks it can be written before any training starts.
+pub fn prepare_dir(dir: &Path, force: bool) -> Result<()> {
+    if dir.join("config.toml").exists() || dir.join("checkpoint").exists() {
+        if !force {
+            bail!(
+                "{} already holds a run: use `uavnav resume {}` to continue it, or --force to replace it",
+                dir.display(),
+                dir.display()
+            );
+        }
+        std::fs::remove_dir_all(dir).with_context(|| format!("cannot clear {}", dir.display()))?;
+    }
+    std::fs::create_dir_all(dir).with_context(|| format!("cannot create run directory {}", dir.display()))?;
+    let probe = dir.join(".write-test");
+    std::fs::write(&probe, vec![0u8; 1 << 20])
+        .with_context(|| format!("run directory {} is not writable", dir.display()))?;
+    std::fs::remove_file(&probe).ok();
+    Ok(())
+}
+
+pub fn default_dir(cfg: &RunConfig) -> PathBuf {
+    let scen = Path::new(&cfg.scenario)
+        .file_stem()
+        .map(|s| s.to_string_lossy().into_owned())
+        .unwrap_or_else(|| cfg.scenario.clone());
+    PathBuf::from("runs").join(scen).join(&cfg.method).join(format!("seed{}", cfg.seed))
+}
+
+struct Bar(ProgressBar);
+
+impl Progress for Bar {
+    fn step(&mut self, step: u64, _total: u64) {
+        self.0.set_position(step);
+    }
+    fn eval(&mut self, step: u64, s: &Summary) {
+        self.0.set_message(format!(
+            "eval @{step}: success {:.2} collision {:.2} len {:.0}",
+            s.success_rate, s.collision_rate, s.avg_episode_length
+        ));
+    }
+}
+
+fn interrupt_flag() -> Arc<AtomicBool> {
+    let flag = Arc::new(AtomicBool::new(false));
+    let f = flag.clone();
+    // A second handler registration fails only if one exists; then the first one stays.
+    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
+    flag
+}
+
+pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
+    let total = trainer.cfg.train.steps;
+    let bar = ProgressBar::new(total);
+    bar.set_style(
+        ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} steps {per_sec} ETA {eta} {msg}")
+            .expect("template")
+            .progress_chars("=> "),
+    );
+    bar.set_prefix(format!("{} {} seed {}", trainer.cfg.method, trainer.scenario.name, trainer.cfg.seed));
+    bar.set_position(trainer.step());
+    let flag = interrupt_flag();
+    let outcome = trainer.run(&flag, &mut Bar(bar.clone()));
+    bar.finish_and_clear();
+    match outcome? {
+        RunOutcome::Interrupted { step } => {
+            eprintln!(
+                "interrupted at step {step}; checkpoint saved. Continue with: uavnav resume {}",
+                trainer.dir.display()
+            );
+            std::process::exit(130);
+        }
+        RunOutcome::Finished(s) => {
+            if json {
+                println!("{}", serde_json::to_string(&s)?);
+            } else {
+                println!(
+                    "{} on {} (seed {}): {} test episodes",
+                    trainer.cfg.method, trainer.scenario.name, trainer.cfg.seed, s.episodes
+                );
+                println!(
+                    "  success rate {:.3}  collision rate {:.3}  avg length {:.1}  normalized return {:.3}",
+                    s.success_rate, s.collision_rate, s.avg_episode_length, s.normalized_return
+                );
+                println!("  run directory: {}", trainer.dir.display());
+            }
+        }
+    }
+    Ok(())
+}
+
+pub fn run(a: TrainArgs) -> Result<()> {
+    let cfg = resolve(&a)?;
+    let dir = a.out.clone().unwrap_or_else(|| default_dir(&cfg));
+    prepare_dir(&dir, a.force)?;
+    let trainer = Trainer::new(cfg, &dir)?;
+    drive(trainer, a.json)
+}
+
+pub fn resume(a: ResumeArgs) -> Result<()> {
+    if Trainer::is_finished(&a.run_dir) {
+        println!("{} is finished (test.json exists); nothing to resume", a.run_dir.display());
+        return Ok(());
+    }
+    let trainer = Trainer::resume(&a.run_dir)?;
+    drive(trainer, a.json)
+}
