@@ -26,9 +26,9 @@ use std::io::Write;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
-use uavnav_sim::env::{Env, EnvSnapshot, UavEnv};
+use uavnav_sim::env::{make_envs, Env};
 use uavnav_sim::rollout::{self, Episode, Policy, Summary, EVAL_SEED_BASE, TEST_SEED_BASE};
-use uavnav_sim::{RewardWeights, ScenarioConfig};
+use uavnav_sim::RewardWeights;
 
 #[derive(Debug, thiserror::Error)]
 pub enum TrainError {
@@ -64,7 +64,7 @@ struct State {
     step: u64,
     policy_rng: Xoshiro256PlusPlus,
     replay_rng: Xoshiro256PlusPlus,
-    env: EnvSnapshot,
+    env: serde_json::Value,
     obs: Vec<f32>,
     ep_return: f64,
     ep_reference: f64,
@@ -97,10 +97,11 @@ pub enum RunOutcome {
 
 pub struct Trainer {
     pub cfg: RunConfig,
-    pub scenario: ScenarioConfig,
+    /// The scenario's own name (`simple-avoid`, `nh-center`, `pendulum`, ...).
+    pub scenario_name: String,
     pub dir: PathBuf,
-    env: UavEnv,
-    eval_env: UavEnv,
+    env: Box<dyn Env>,
+    eval_env: Box<dyn Env>,
     pub agent: Agent<f32>,
     store: Transitions<f32>,
     per: Option<Per>,
@@ -123,9 +124,8 @@ pub const EVALS_LOG: &str = "evals.jsonl";
 impl Trainer {
     /// A fresh run in `dir` (which must exist and be empty of a previous run).
     pub fn new(cfg: RunConfig, dir: &Path) -> Result<Self, TrainError> {
-        let scenario = ScenarioConfig::resolve(&cfg.scenario)?;
-        let mut env = UavEnv::new(&scenario)?;
-        let eval_env = UavEnv::with_world(&scenario, env.world().clone())?;
+        let (mut env, eval_env) = env_pair(&cfg.scenario)?;
+        let scenario_name = env.spec().name.clone();
         let (d, k) = (env.spec().obs_dim, env.spec().act_dim);
         let mut init_rng = Xoshiro256PlusPlus::seed_from_u64(stream(cfg.seed, 1));
         let agent = Agent::new(&cfg, d, k, &mut init_rng);
@@ -155,7 +155,7 @@ impl Trainer {
         let schedule = cfg.schedule();
         let t = Trainer {
             cfg,
-            scenario,
+            scenario_name,
             dir: dir.to_path_buf(),
             env,
             eval_env,
@@ -221,7 +221,7 @@ impl Trainer {
             self.st.obs.clear();
             self.st.obs.extend_from_slice(self.env.observation());
         }
-        if self.st.step > learning_starts && self.st.step % train_freq == 0 {
+        if self.st.step > learning_starts && self.st.step.is_multiple_of(train_freq) {
             for _ in 0..gradient_steps {
                 self.train_once(rho)?;
             }
@@ -297,7 +297,8 @@ impl Trainer {
     /// The deterministic policy on the fixed evaluation episodes.
     pub fn evaluate(&mut self, episodes: usize, seed_base: u64, record: bool) -> (Vec<Episode>, Option<Vec<f64>>) {
         let mut gate = GateMean { inner: Greedy::new(&mut self.agent), sum: Vec::new(), n: 0 };
-        let eps = rollout::evaluate(&mut self.eval_env, &mut gate, (0..episodes as u64).map(|i| seed_base + i), record);
+        let eps =
+            rollout::evaluate(self.eval_env.as_mut(), &mut gate, (0..episodes as u64).map(|i| seed_base + i), record);
         let mean = (gate.n > 0).then(|| gate.sum.iter().map(|s| s / gate.n as f64).collect());
         (eps, mean)
     }
@@ -350,10 +351,10 @@ impl Trainer {
                 return Ok(RunOutcome::Interrupted { step: self.st.step });
             }
             self.collect_and_train()?;
-            if self.st.step % 1000 == 0 {
+            if self.st.step.is_multiple_of(1000) {
                 progress_cb.step(self.st.step, total);
             }
-            if self.st.step % self.cfg.train.eval_every == 0 || self.st.step == total {
+            if self.st.step.is_multiple_of(self.cfg.train.eval_every) || self.st.step == total {
                 self.eval_and_log(progress_cb)?;
                 self.save_checkpoint()?;
             }
@@ -447,9 +448,9 @@ impl Trainer {
 
     /// Re-opens a run from its newest complete checkpoint.
     pub fn resume(dir: &Path) -> Result<Self, TrainError> {
-        let (cfg, scenario, mut agent, ck) = load_agent(dir)?;
-        let mut env = UavEnv::new(&scenario)?;
-        let eval_env = UavEnv::with_world(&scenario, env.world().clone())?;
+        let (cfg, mut agent, ck) = load_agent(dir)?;
+        let (mut env, eval_env) = env_pair(&cfg.scenario)?;
+        let scenario_name = env.spec().name.clone();
         let (d, k) = (env.spec().obs_dim, env.spec().act_dim);
         let state_path = ck.join("state.json");
         let text = std::fs::read_to_string(&state_path).map_err(|e| err(&state_path, format!("cannot read: {e}")))?;
@@ -487,7 +488,7 @@ impl Trainer {
             }
             ReplayKind::Uniform => None,
         };
-        env.restore(&st.env);
+        env.restore(&st.env).map_err(|e| err(&state_path, format!("env state: {e}")))?;
         // The logs continue from exactly where the checkpoint left them.
         for (log, bytes) in [EPISODES_LOG, EVALS_LOG].iter().zip(st.log_bytes) {
             let path = dir.join(log);
@@ -501,7 +502,7 @@ impl Trainer {
         let schedule = cfg.schedule();
         Ok(Trainer {
             cfg,
-            scenario,
+            scenario_name,
             dir: dir.to_path_buf(),
             env,
             eval_env,
@@ -520,9 +521,18 @@ impl Trainer {
     }
 }
 
-/// A run's config, scenario and learner as of its newest complete checkpoint
-/// (and that checkpoint's folder).
-pub fn load_agent(dir: &Path) -> Result<(RunConfig, ScenarioConfig, Agent<f32>, PathBuf), TrainError> {
+type BoxedEnv = Box<dyn Env>;
+
+/// The training env and the evaluation env of a scenario.
+fn env_pair(spec: &str) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
+    let mut envs = make_envs(spec, 2)?;
+    let eval = envs.pop().expect("two envs");
+    Ok((envs.pop().expect("two envs"), eval))
+}
+
+/// A run's config and learner as of its newest complete checkpoint (and that
+/// checkpoint's folder).
+pub fn load_agent(dir: &Path) -> Result<(RunConfig, Agent<f32>, PathBuf), TrainError> {
     let cfg_path = dir.join("config.toml");
     let text = std::fs::read_to_string(&cfg_path).map_err(|e| io(&cfg_path, format!("cannot read: {e}")))?;
     let table: toml::Table =
@@ -530,8 +540,7 @@ pub fn load_agent(dir: &Path) -> Result<(RunConfig, ScenarioConfig, Agent<f32>, 
     let cfg = RunConfig::from_table(table, &cfg_path.display().to_string()).map_err(|e| io(&cfg_path, e))?;
     let ck = checkpoint::find(dir)
         .ok_or_else(|| err(&dir.join("checkpoint"), "no complete checkpoint in this run directory"))?;
-    let scenario = ScenarioConfig::resolve(&cfg.scenario)?;
-    let spec = UavEnv::new(&scenario)?.spec().clone();
+    let spec = make_envs(&cfg.scenario, 1)?.remove(0).spec().clone();
     let mut agent = Agent::new(&cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
     let file = Loaded::open(&ck.join("agent.safetensors"))?;
     let mut failure = None;
@@ -546,7 +555,7 @@ pub fn load_agent(dir: &Path) -> Result<(RunConfig, ScenarioConfig, Agent<f32>, 
     if let Some(e) = failure {
         return Err(e.into());
     }
-    Ok((cfg, scenario, agent, ck))
+    Ok((cfg, agent, ck))
 }
 
 /// The greedy policy, averaging the DPCA gate over every action taken.

@@ -67,6 +67,10 @@ pub trait Env: Send {
     /// The return of a perfect straight flight, `R_goal + c_g·d_0`, that
     /// normalises evaluation returns (DESIGN §2); 1 where no such scale exists.
     fn return_scale(&self) -> f64;
+    /// Everything that changes while an episode runs, for checkpoints.
+    fn snapshot(&self) -> serde_json::Value;
+    /// Continues from a [`Env::snapshot`] of an env built the same way.
+    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String>;
 }
 
 /// Environment errors at construction.
@@ -368,4 +372,30 @@ impl Env for UavEnv {
     fn return_scale(&self) -> f64 {
         self.cfg.task.reward.r_goal + self.cfg.task.reward.c_g_total
     }
+
+    fn snapshot(&self) -> serde_json::Value {
+        serde_json::to_value(UavEnv::snapshot(self)).expect("snapshots serialise")
+    }
+
+    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String> {
+        let s: EnvSnapshot = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
+        UavEnv::restore(self, &s);
+        Ok(())
+    }
+}
+
+/// Builds `n` environments of a scenario: `pendulum`, a built-in UAV
+/// scenario, or a scenario/scene file. UAV envs share one world.
+pub fn make_envs(spec: &str, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
+    if spec == "pendulum" {
+        return Ok((0..n).map(|_| Box::new(crate::pendulum::Pendulum::new()) as Box<dyn Env>).collect());
+    }
+    let cfg = ScenarioConfig::resolve(spec)?;
+    let first = UavEnv::new(&cfg)?;
+    let world = first.world().clone();
+    let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];
+    for _ in 1..n {
+        out.push(Box::new(UavEnv::with_world(&cfg, world.clone())?));
+    }
+    Ok(out)
 }

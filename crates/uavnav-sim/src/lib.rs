@@ -7,6 +7,7 @@ pub mod dynamics;
 pub mod env;
 pub mod geometry;
 pub mod heuristics;
+pub mod pendulum;
 pub mod rollout;
 pub mod scenario;
 pub mod scene;

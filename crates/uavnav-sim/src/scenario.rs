@@ -118,7 +118,10 @@ impl ScenarioConfig {
                 cfg.map = MapConfig { generator: None, file: Some(path.to_path_buf()), seed: 0, randomize: false };
                 Ok(cfg)
             }
-            _ => Err(ScenarioError::Unknown { name: spec.to_string(), allowed: builtin_names().join(", ") }),
+            _ => Err(ScenarioError::Unknown {
+                name: spec.to_string(),
+                allowed: builtin_names().join(", ") + ", pendulum",
+            }),
         }
     }
 

@@ -5,7 +5,7 @@ pub mod ddpg;
 pub mod sac;
 pub mod td3;
 
-use crate::nn::{Params, Scalar};
+use crate::nn::{Params, Scalar, Visitor};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -43,7 +43,7 @@ impl<T: Scalar> Scalar1<T> {
 }
 
 impl<T: Scalar> Params<T> for Scalar1<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         f(&format!("{prefix}log_ent_coef"), &mut self.value, &mut self.grad);
     }
 }

@@ -125,7 +125,7 @@ impl<T: Scalar> Td3<T> {
 
         // Every `policy_delay` steps: L = −(1/B) Σ_b Q_1(s_b, μ(s_b)), then the targets.
         let mut actor_loss = None;
-        if self.updates % self.cfg.policy_delay == 0 {
+        if self.updates.is_multiple_of(self.cfg.policy_delay) {
             let actions = self.actor.forward(b, &batch.obs);
             let q_pi = self.critics.forward(b, &batch.obs, &actions);
             actor_loss = Some(-mean(&q_pi[0]));

@@ -1,7 +1,7 @@
 //! `y = x Wᵀ + b`, PyTorch's `nn.Linear`, with its default initialisation
 //! U(−1/√in, 1/√in) for both weights and bias.
 
-use super::{matmul_nn, matmul_nt, matmul_tn_acc, Params, Scalar};
+use super::{matmul_nn, matmul_nt, matmul_tn_acc, Params, Scalar, Visitor};
 use rand::{Rng, RngExt};
 
 #[derive(Clone, Debug)]
@@ -65,7 +65,7 @@ impl<T: Scalar> Linear<T> {
 }
 
 impl<T: Scalar> Params<T> for Linear<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         f(&format!("{prefix}weight"), &mut self.w, &mut self.gw);
         if self.bias {
             f(&format!("{prefix}bias"), &mut self.b, &mut self.gb);

@@ -1,7 +1,7 @@
 //! A stack of Linear layers with an activation after each hidden layer and,
 //! optionally, after the last one (SB3's `create_mlp` and the actor latent).
 
-use super::{Activation, Linear, Params, Scalar};
+use super::{Activation, Linear, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -95,7 +95,7 @@ impl<T: Scalar> Mlp<T> {
 }
 
 impl<T: Scalar> Params<T> for Mlp<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         for (i, l) in self.layers.iter_mut().enumerate() {
             l.visit(&format!("{prefix}{i}."), f);
         }

@@ -146,10 +146,13 @@ pub fn matmul_tn_acc<T: Scalar>(b: usize, n: usize, k: usize, dy: &[T], x: &[T],
     T::gemm(n, b, k, T::one(), dy, 1, n as isize, x, k as isize, 1, T::one(), g, k as isize, 1);
 }
 
+/// Called with (name, parameter, gradient) for every parameter tensor.
+pub type Visitor<'a, T> = dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>) + 'a;
+
 /// Something with parameters and their gradients, visited in a fixed order
 /// (that order is the optimizer's state layout and the checkpoint's names).
 pub trait Params<T: Scalar> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>));
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>);
 
     fn zero_grad(&mut self) {
         self.visit("", &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));

@@ -1,7 +1,7 @@
 //! Q critics `Q(s, a) = MLP([s, a])` (SB3's `ContinuousCritic`): `n` of them
 //! side by side (twin for SAC and TD3, one for DDPG).
 
-use crate::nn::{Activation, Mlp, Params, Scalar};
+use crate::nn::{Activation, Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -77,7 +77,7 @@ impl<T: Scalar> Critics<T> {
 }
 
 impl<T: Scalar> Params<T> for Critics<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         for (i, n) in self.nets.iter_mut().enumerate() {
             n.visit(&format!("{prefix}qf{i}."), f);
         }

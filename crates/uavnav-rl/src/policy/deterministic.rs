@@ -2,7 +2,7 @@
 //! TD3 actor (an MLP whose output is squashed).
 
 use super::{Body, BodyKind};
-use crate::nn::{Activation, Mlp, Params, Scalar};
+use crate::nn::{Activation, Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -56,7 +56,7 @@ impl<T: Scalar> DeterministicActor<T> {
 }
 
 impl<T: Scalar> Params<T> for DeterministicActor<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         self.body.visit(prefix, f);
         self.net.visit(&format!("{prefix}mu."), f);
     }

@@ -4,7 +4,7 @@
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
 use super::{Body, BodyKind};
-use crate::nn::{Activation, Linear, Mlp, Params, Scalar};
+use crate::nn::{Activation, Linear, Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
@@ -102,6 +102,7 @@ impl<T: Scalar> GaussianActor<T> {
     }
 
     /// Backward of a loss given `∂L/∂a` `[batch × k]` and `∂L/∂log π` `[batch]`.
+    #[allow(clippy::needless_range_loop)] // b and i index several arrays, as in the equations
     pub fn backward(&mut self, d_actions: &[T], d_log_prob: &[T]) {
         let k = self.act_dim;
         let mut d_mu = vec![T::zero(); self.batch * k];
@@ -144,7 +145,7 @@ impl<T: Scalar> GaussianActor<T> {
 }
 
 impl<T: Scalar> Params<T> for GaussianActor<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         self.body.visit(prefix, f);
         self.latent.visit(&format!("{prefix}latent_pi."), f);
         self.mu.visit(&format!("{prefix}mu."), f);

@@ -8,7 +8,7 @@ pub mod gaussian;
 
 use crate::nn::attention::SelfAttention;
 use crate::nn::dpca::Dpca;
-use crate::nn::{Params, Scalar};
+use crate::nn::{Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -24,6 +24,7 @@ pub enum BodyKind {
 /// The actor's feature stage: the extractor E is the identity over the state
 /// (SB3's flatten extractor, DESIGN §4), followed by the chosen transform.
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // one body per actor: size does not matter
 pub enum Body<T: Scalar> {
     Identity,
     Dpca(Dpca<T>),
@@ -69,7 +70,7 @@ impl<T: Scalar> Body<T> {
 }
 
 impl<T: Scalar> Params<T> for Body<T> {
-    fn visit(&mut self, prefix: &str, f: &mut dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>)) {
+    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
         match self {
             Body::Identity => {}
             Body::Dpca(d) => d.visit(&format!("{prefix}dpca."), f),

@@ -54,11 +54,16 @@ pub fn run(a: EvalArgs) -> Result<()> {
             if a.scenario.is_some() {
                 bail!("--scenario goes with --policy; a run is evaluated on its own scenario");
             }
-            let (cfg, scenario, mut agent, _) = load_agent(dir)?;
-            let mut env = UavEnv::new(&scenario)?;
-            let episodes = evaluate(&mut env, &mut Greedy::new(&mut agent), seeds, true);
+            let (cfg, mut agent, _) = load_agent(dir)?;
+            let mut env = uavnav_sim::env::make_envs(&cfg.scenario, 1)?.remove(0);
+            let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true);
             write_episodes(dir, &episodes)?;
-            report(&format!("{} (seed {})", cfg.method, cfg.seed), &scenario.name, &Summary::of(&episodes), a.json)
+            report(
+                &format!("{} (seed {})", cfg.method, cfg.seed),
+                &env.spec().name.clone(),
+                &Summary::of(&episodes),
+                a.json,
+            )
         }
         (None, Some(policy)) => {
             let Some(scen) = &a.scenario else { bail!("--policy needs --scenario") };

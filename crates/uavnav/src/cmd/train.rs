@@ -73,7 +73,7 @@ pub fn resolve(a: &TrainArgs) -> Result<RunConfig> {
     }
     let cfg = RunConfig::from_table(table, "configuration")?;
     // Fail on a bad scenario before anything is written.
-    uavnav_sim::ScenarioConfig::resolve(&cfg.scenario).context("--scenario")?;
+    uavnav_sim::env::make_envs(&cfg.scenario, 1).context("--scenario")?;
     Ok(cfg)
 }
 
@@ -136,7 +136,7 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
             .expect("template")
             .progress_chars("=> "),
     );
-    bar.set_prefix(format!("{} {} seed {}", trainer.cfg.method, trainer.scenario.name, trainer.cfg.seed));
+    bar.set_prefix(format!("{} {} seed {}", trainer.cfg.method, trainer.scenario_name, trainer.cfg.seed));
     bar.set_position(trainer.step());
     let flag = interrupt_flag();
     let outcome = trainer.run(&flag, &mut Bar(bar.clone()));
@@ -155,7 +155,7 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
             } else {
                 println!(
                     "{} on {} (seed {}): {} test episodes",
-                    trainer.cfg.method, trainer.scenario.name, trainer.cfg.seed, s.episodes
+                    trainer.cfg.method, trainer.scenario_name, trainer.cfg.seed, s.episodes
                 );
                 println!(
                     "  success rate {:.3}  collision rate {:.3}  avg length {:.1}  normalized return {:.3}",
