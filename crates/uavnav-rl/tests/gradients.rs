@@ -28,7 +28,7 @@ fn check_params<M: Params<f64>>(m: &mut M, loss: &mut dyn FnMut(&mut M) -> f64, 
     let mut worst = 0.0f64;
     for (t, (name, grads)) in analytic.iter().enumerate() {
         for i in 0..grads.len() {
-            let mut bump = |m: &mut M, d: f64| {
+            let bump = |m: &mut M, d: f64| {
                 let mut k = 0;
                 m.visit("", &mut |_, p, _| {
                     if k == t {
