@@ -138,3 +138,116 @@ fn bad_input_is_one_line_and_exit_code_2() {
     }
     std::fs::remove_dir_all(&d).unwrap();
 }
+
+fn small_train(out: &std::path::Path, extra: &[&str]) -> Output {
+    let mut args = vec![
+        "train",
+        "--method",
+        "dpca-arf-per-sac",
+        "--scenario",
+        "simple-avoid",
+        "--steps",
+        "1500",
+        "--seed",
+        "2",
+        "--out",
+        out.to_str().unwrap(),
+    ];
+    for kv in [
+        "train.learning_starts=300",
+        "train.batch_size=32",
+        "train.buffer_size=2000",
+        "train.eval_every=500",
+        "train.eval_episodes=2",
+        "train.test_episodes=4",
+    ] {
+        args.push("--set");
+        args.push(kv);
+    }
+    args.extend_from_slice(extra);
+    uavnav(&args)
+}
+
+#[test]
+fn train_then_eval_a_run_directory() {
+    let d = tmp("train");
+    let run = d.join("run");
+    let o = small_train(&run, &["--json"]);
+    let test: serde_json::Value = json(&o);
+    // The metrics printed are the ones in test.json, and eval RUN_DIR reproduces them.
+    let saved: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("test.json")).unwrap()).unwrap();
+    assert_eq!(saved["summary"], test);
+    let e = json(&uavnav(&["eval", run.to_str().unwrap(), "--episodes", "4", "--json"]));
+    assert_eq!(e["success_rate"], test["success_rate"]);
+    assert_eq!(e["avg_episode_length"], test["avg_episode_length"]);
+    assert_eq!(std::fs::read_to_string(run.join("eval_episodes.jsonl")).unwrap().lines().count(), 4);
+    // The resolved config records the switches and the override.
+    let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
+    assert!(cfg.contains("actor_body = \"dpca\"") && cfg.contains("batch_size = 32"), "{cfg}");
+    // A second train into the same directory is refused before anything runs.
+    let again = small_train(&run, &[]);
+    assert_eq!(again.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a run"));
+    // Resuming a finished run does nothing and says so.
+    let r = uavnav(&["resume", run.to_str().unwrap()]);
+    assert!(r.status.success() && String::from_utf8_lossy(&r.stdout).contains("finished"));
+    std::fs::remove_dir_all(&d).unwrap();
+}
+
+#[test]
+fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
+    let d = tmp("sigint");
+    let (a, b) = (d.join("a"), d.join("b"));
+    let full = json(&small_train(&a, &["--json", "--set", "train.steps=6000"]));
+    // Same run, interrupted with SIGINT once its first evaluation is logged.
+    let mut args = vec![
+        "train",
+        "--method",
+        "dpca-arf-per-sac",
+        "--scenario",
+        "simple-avoid",
+        "--steps",
+        "6000",
+        "--seed",
+        "2",
+        "--out",
+        b.to_str().unwrap(),
+        "--json",
+    ];
+    for kv in [
+        "train.learning_starts=300",
+        "train.batch_size=32",
+        "train.buffer_size=2000",
+        "train.eval_every=500",
+        "train.eval_episodes=2",
+        "train.test_episodes=4",
+    ] {
+        args.push("--set");
+        args.push(kv);
+    }
+    let mut child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
+        .args(&args)
+        .stdout(std::process::Stdio::piped())
+        .stderr(std::process::Stdio::piped())
+        .spawn()
+        .unwrap();
+    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+    while std::fs::read_to_string(b.join("evals.jsonl")).map(|s| s.is_empty()).unwrap_or(true) {
+        assert!(std::time::Instant::now() < deadline, "no evaluation logged");
+        std::thread::sleep(std::time::Duration::from_millis(20));
+    }
+    Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
+    let out = child.wait_with_output().unwrap();
+    // 5 500 steps remain after the first evaluation: the signal lands mid-run.
+    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stderr).contains("uavnav resume"));
+    assert!(b.join("checkpoint/COMPLETE").exists());
+    assert!(!b.join("test.json").exists());
+    let r = json(&uavnav(&["resume", b.to_str().unwrap(), "--json"]));
+    assert_eq!(r, full, "resumed run differs from the uninterrupted one");
+    let wa = std::fs::read(a.join("model.safetensors")).unwrap();
+    let wb = std::fs::read(b.join("model.safetensors")).unwrap();
+    assert!(wa == wb, "final weights differ");
+    std::fs::remove_dir_all(&d).unwrap();
+}

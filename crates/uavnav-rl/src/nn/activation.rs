@@ -13,7 +13,7 @@ pub enum Activation {
 impl Activation {
     pub fn forward<T: Scalar>(self, x: &mut [T]) {
         match self {
-            Activation::Tanh => x.iter_mut().for_each(|v| *v = v.fast_tanh()),
+            Activation::Tanh => T::tanh_slice(x),
             Activation::Relu => x.iter_mut().for_each(|v| *v = v.max(T::zero())),
         }
     }
@@ -65,6 +65,34 @@ fn exp_f32(x: f32) -> f32 {
 pub fn tanh_f32(x: f32) -> f32 {
     let a = x.abs().min(9.0);
     (1.0 - 2.0 / (exp_f32(2.0 * a) + 1.0)).copysign(x)
+}
+
+/// `tanh_f32` over a slice. On x86-64 CPUs with AVX2 and FMA (detected once,
+/// at run time) the same code is compiled 8 lanes wide; elsewhere the portable
+/// build runs. Rust never fuses `a·b + c` on its own, so both give the same bits.
+pub fn tanh_slice_f32(x: &mut [f32]) {
+    #[cfg(target_arch = "x86_64")]
+    {
+        if avx2_fma() {
+            // SAFETY: the CPU supports the features the function is compiled for.
+            unsafe { tanh_slice_avx2(x) };
+            return;
+        }
+    }
+    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
+}
+
+#[cfg(target_arch = "x86_64")]
+fn avx2_fma() -> bool {
+    use std::sync::OnceLock;
+    static HAS: OnceLock<bool> = OnceLock::new();
+    *HAS.get_or_init(|| is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"))
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn tanh_slice_avx2(x: &mut [f32]) {
+    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
 }
 
 #[cfg(test)]

@@ -33,6 +33,10 @@ pub trait Scalar:
     fn f64(self) -> f64;
     /// `tanh` to within 1e-6: glibc's `tanhf` alone was over half of a step.
     fn fast_tanh(self) -> Self;
+    /// `fast_tanh` over a slice, as fast as the CPU allows.
+    fn tanh_slice(x: &mut [Self]) {
+        x.iter_mut().for_each(|v| *v = v.fast_tanh());
+    }
     /// `C = alpha·A·B + beta·C` with arbitrary strides (matrixmultiply).
     #[allow(clippy::too_many_arguments)]
     fn gemm(
@@ -63,7 +67,7 @@ fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
 }
 
 macro_rules! scalar_impl {
-    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr) => {
+    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr) => {
         impl Scalar for $t {
             const NAME: &'static str = $name;
             const DTYPE: safetensors::Dtype = $dtype;
@@ -75,6 +79,9 @@ macro_rules! scalar_impl {
             }
             fn fast_tanh(self) -> Self {
                 $tanh(self)
+            }
+            fn tanh_slice(x: &mut [Self]) {
+                $tanh_slice(x)
             }
             fn gemm(
                 m: usize,
@@ -128,8 +135,12 @@ macro_rules! scalar_impl {
     };
 }
 
-scalar_impl!(f32, "f32", sgemm, safetensors::Dtype::F32, activation::tanh_f32);
-scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh);
+scalar_impl!(f32, "f32", sgemm, safetensors::Dtype::F32, activation::tanh_f32, activation::tanh_slice_f32);
+scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64);
+
+fn tanh_slice_f64(x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = v.tanh());
+}
 
 /// `y[b×n] = x[b×k] · w[n×k]ᵀ` (+ `beta·y`).
 pub fn matmul_nt<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta: T, y: &mut [T]) {
