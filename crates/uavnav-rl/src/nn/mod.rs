@@ -1,7 +1,7 @@
 //! The few layers the paper's networks need, written out with explicit
 //! forward and backward passes (the RL-core issue explains why: at this size
 //! frameworks spend their time in per-op overhead). Matrix products go
-//! through `matrixmultiply`; everything is generic over `f32` (training) and
+//! through the `gemm` crate (faster than `matrixmultiply` at these sizes); everything is generic over `f32` (training) and
 //! `f64` (checking against finite differences and PyTorch).
 //!
 //! Layout: a batch is row-major, one sample per row. Weights are stored as
@@ -37,7 +37,7 @@ pub trait Scalar:
     fn tanh_slice(x: &mut [Self]) {
         x.iter_mut().for_each(|v| *v = v.fast_tanh());
     }
-    /// `C = alpha·A·B + beta·C` with arbitrary strides (matrixmultiply).
+    /// `C = alpha·A·B + beta·C` with arbitrary strides (the `gemm` crate).
     #[allow(clippy::too_many_arguments)]
     fn gemm(
         m: usize,
@@ -104,22 +104,28 @@ macro_rules! scalar_impl {
                     "gemm operand out of bounds"
                 );
                 // SAFETY: the assertion above keeps every strided access in bounds.
+                // gemm's convention: dst := alpha·dst + beta·lhs·rhs.
                 unsafe {
-                    matrixmultiply::$gemm(
+                    gemm::gemm(
                         m,
-                        k,
                         n,
-                        alpha,
-                        a.as_ptr(),
-                        rsa,
-                        csa,
-                        b.as_ptr(),
-                        rsb,
-                        csb,
-                        beta,
+                        k,
                         c.as_mut_ptr(),
-                        rsc,
                         csc,
+                        rsc,
+                        beta != 0.0,
+                        a.as_ptr(),
+                        csa,
+                        rsa,
+                        b.as_ptr(),
+                        csb,
+                        rsb,
+                        beta,
+                        alpha,
+                        false,
+                        false,
+                        false,
+                        gemm::Parallelism::None,
                     )
                 }
             }
