@@ -226,7 +226,7 @@ fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
         args.push("--set");
         args.push(kv);
     }
-    let mut child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
+    let child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
         .args(&args)
         .stdout(std::process::Stdio::piped())
         .stderr(std::process::Stdio::piped())

@@ -40,53 +40,58 @@ pub fn sigmoid<T: Scalar>(x: T) -> T {
     }
 }
 
-/// `e^x` for f32 by range reduction `x = n·ln2 + r`, |r| ≤ ln2/2, and a
-/// degree-6 Taylor polynomial for `e^r` (relative error below 1e-7). No
-/// branches and no libm calls, so loops over it vectorise.
-#[inline(always)]
-fn exp_f32(x: f32) -> f32 {
-    let x = x.clamp(-87.0, 88.0);
-    // Round to nearest by the 1.5·2^23 trick (`round()` is a libm call on
-    // baseline x86-64); the integer n is then in the low mantissa bits of `t`.
-    const MAGIC: f32 = 12_582_912.0;
-    let t = x * std::f32::consts::LOG2_E + MAGIC;
-    let n = t - MAGIC;
-    let n_int = t.to_bits().wrapping_sub(MAGIC.to_bits()) as i32;
-    // ln2 split as 0.693359375 (exact in f32) − 2.12194440e-4, so that n·ln2
-    // is subtracted without rounding loss.
-    let r = x - n * 0.693_359_4 + n * 2.121_944_4e-4;
-    let p = 1.0 + r * (1.0 + r * (0.5 + r * (1.0 / 6.0 + r * (1.0 / 24.0 + r * (1.0 / 120.0 + r * (1.0 / 720.0))))));
-    p * f32::from_bits((n_int.wrapping_add(127) as u32) << 23)
-}
-
-/// `tanh(x) = sign(x)·(1 − 2/(e^{2|x|} + 1))`, absolute error below 1e-6
-/// (near 0 the subtraction loses relative, not absolute, accuracy).
+/// `tanh(x) ≈ x·P(x²)/Q(x²)` for |x| ≤ 7.9 (beyond, tanh is 1 to within
+/// 3e-7), with P and Q of degree 4 in x². The coefficients were fitted for
+/// this project (iterated weighted least squares on [0, 7.9]); evaluated in
+/// f32 the absolute error stays below 3.5e-7 (the test checks 1e-6). One
+/// division and no branches, so loops over it vectorise.
 #[inline(always)]
 pub fn tanh_f32(x: f32) -> f32 {
-    let a = x.abs().min(9.0);
-    (1.0 - 2.0 / (exp_f32(2.0 * a) + 1.0)).copysign(x)
+    const P: [f32; 5] = [1.0, 0.134_539_1, 0.003_583_086_2, 2.209_999e-5, 1.555_824_6e-8];
+    const Q: [f32; 5] = [1.0, 0.467_872_35, 0.026_207_315, 0.000_343_072, 8.646_614_4e-7];
+    let x = x.clamp(-7.9, 7.9);
+    let x2 = x * x;
+    let p = P[0] + x2 * (P[1] + x2 * (P[2] + x2 * (P[3] + x2 * P[4])));
+    let q = Q[0] + x2 * (Q[1] + x2 * (Q[2] + x2 * (Q[3] + x2 * Q[4])));
+    (x * p / q).clamp(-1.0, 1.0)
 }
 
-/// `tanh_f32` over a slice. On x86-64 CPUs with AVX2 and FMA (detected once,
-/// at run time) the same code is compiled 8 lanes wide; elsewhere the portable
-/// build runs. Rust never fuses `a·b + c` on its own, so both give the same bits.
+/// `tanh_f32` over a slice. On x86-64 CPUs with AVX-512 or AVX2 (detected
+/// once, at run time) the same code is compiled 16 or 8 lanes wide; elsewhere
+/// the portable build runs. Rust never fuses `a·b + c` on its own, so both give the same bits.
 pub fn tanh_slice_f32(x: &mut [f32]) {
     #[cfg(target_arch = "x86_64")]
     {
-        if avx2_fma() {
-            // SAFETY: the CPU supports the features the function is compiled for.
-            unsafe { tanh_slice_avx2(x) };
-            return;
+        match simd_level() {
+            // SAFETY: the CPU supports the features each function is compiled for.
+            2 => return unsafe { tanh_slice_avx512(x) },
+            1 => return unsafe { tanh_slice_avx2(x) },
+            _ => {}
         }
     }
     x.iter_mut().for_each(|v| *v = tanh_f32(*v));
 }
 
+/// 2 with AVX-512F, 1 with AVX2 and FMA, else 0; detected once.
 #[cfg(target_arch = "x86_64")]
-fn avx2_fma() -> bool {
+fn simd_level() -> u8 {
     use std::sync::OnceLock;
-    static HAS: OnceLock<bool> = OnceLock::new();
-    *HAS.get_or_init(|| is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma"))
+    static LEVEL: OnceLock<u8> = OnceLock::new();
+    *LEVEL.get_or_init(|| {
+        if is_x86_feature_detected!("avx512f") {
+            2
+        } else if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+            1
+        } else {
+            0
+        }
+    })
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn tanh_slice_avx512(x: &mut [f32]) {
+    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
 }
 
 #[cfg(target_arch = "x86_64")]
