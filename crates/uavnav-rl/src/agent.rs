@@ -6,6 +6,7 @@ use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
 use crate::method::RunConfig;
 use crate::nn::{Adam, Params, Scalar};
+use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, Normal, StandardNormal};
@@ -19,7 +20,14 @@ pub enum Agent<T: Scalar> {
 impl<T: Scalar> Agent<T> {
     pub fn new(cfg: &RunConfig, obs_dim: usize, act_dim: usize, rng: &mut impl Rng) -> Self {
         let t = &cfg.train;
-        let dpca_hidden = if t.dpca_hidden == 0 { (obs_dim / 2).max(4) } else { t.dpca_hidden };
+        let spec = NetSpec {
+            obs_dim,
+            act_dim,
+            hidden: t.hidden.clone(),
+            activation: t.activation,
+            body: cfg.actor_body,
+            dpca_hidden: if t.dpca_hidden == 0 { (obs_dim / 2).max(4) } else { t.dpca_hidden },
+        };
         match cfg.algorithm {
             AlgorithmKind::Sac => Agent::Sac(Sac::new(
                 SacConfig {
@@ -29,12 +37,7 @@ impl<T: Scalar> Agent<T> {
                     target_entropy: t.target_entropy.unwrap_or(-(act_dim as f64)),
                     initial_alpha: t.initial_alpha,
                 },
-                obs_dim,
-                act_dim,
-                &t.hidden,
-                t.activation,
-                cfg.actor_body,
-                dpca_hidden,
+                &spec,
                 rng,
             )),
             AlgorithmKind::Td3 | AlgorithmKind::Ddpg => {
@@ -48,7 +51,7 @@ impl<T: Scalar> Agent<T> {
                 } else {
                     ddpg::config(t.gamma, t.tau, t.lr)
                 };
-                Agent::Td3(Td3::new(c, obs_dim, act_dim, &t.hidden, t.activation, cfg.actor_body, dpca_hidden, rng))
+                Agent::Td3(Td3::new(c, &spec, rng))
             }
         }
     }

@@ -8,7 +8,18 @@ use uavnav_rl::nn::{Activation, Linear, Mlp, Params};
 use uavnav_rl::policy::critic::Critics;
 use uavnav_rl::policy::deterministic::DeterministicActor;
 use uavnav_rl::policy::gaussian::GaussianActor;
-use uavnav_rl::policy::BodyKind;
+use uavnav_rl::policy::{BodyKind, NetSpec};
+
+fn spec(
+    obs_dim: usize,
+    act_dim: usize,
+    hidden: &[usize],
+    activation: Activation,
+    body: BodyKind,
+    dpca_hidden: usize,
+) -> NetSpec {
+    NetSpec { obs_dim, act_dim, hidden: hidden.to_vec(), activation, body, dpca_hidden }
+}
 
 const H: f64 = 1e-6;
 
@@ -185,7 +196,7 @@ fn gaussian_actor_all_bodies() {
     for body in [BodyKind::Mlp, BodyKind::Dpca, BodyKind::Attention] {
         let mut r = rng();
         let (d, k, b) = (10, 3, 5);
-        let mut actor = GaussianActor::<f64>::new(d, k, &[8, 6], Activation::Tanh, body, 5, &mut r);
+        let mut actor = GaussianActor::<f64>::new(&spec(d, k, &[8, 6], Activation::Tanh, body, 5), &mut r);
         let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
         let eps = randv(&mut r, b * k);
         let ca = randv(&mut r, b * k);
@@ -229,7 +240,7 @@ fn deterministic_actor_and_critics() {
     let mut r = rng();
     let (d, k, b) = (8, 2, 6);
     for act in [Activation::Tanh, Activation::Relu] {
-        let mut actor = DeterministicActor::<f64>::new(d, k, &[7, 5], act, BodyKind::Dpca, 4, &mut r);
+        let mut actor = DeterministicActor::<f64>::new(&spec(d, k, &[7, 5], act, BodyKind::Dpca, 4), &mut r);
         let obs = randv(&mut r, b * d);
         let c = randv(&mut r, b * k);
         let a = actor.forward(b, &obs);
@@ -239,7 +250,7 @@ fn deterministic_actor_and_critics() {
         let oo = obs.clone();
         check_params(&mut actor, &mut |m| dot(&m.forward(b, &oo), &c), &format!("deterministic {act:?}"));
     }
-    let mut critics = Critics::<f64>::new(2, d, k, &[7, 5], Activation::Tanh, &mut r);
+    let mut critics = Critics::<f64>::new(2, &spec(d, k, &[7, 5], Activation::Tanh, BodyKind::Mlp, 4), &mut r);
     let obs = randv(&mut r, b * d);
     let mut act = randv(&mut r, b * k);
     let c: Vec<Vec<f64>> = (0..2).map(|_| randv(&mut r, b)).collect();

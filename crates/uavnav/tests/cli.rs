@@ -139,20 +139,24 @@ fn bad_input_is_one_line_and_exit_code_2() {
     std::fs::remove_dir_all(&d).unwrap();
 }
 
-fn small_train(out: &std::path::Path, extra: &[&str]) -> Output {
-    let mut args = vec![
+/// A small dpca-arf-per-sac run's arguments: `steps` steps into `out`.
+fn small_args(out: &std::path::Path, steps: &str) -> Vec<String> {
+    let mut args: Vec<String> = [
         "train",
         "--method",
         "dpca-arf-per-sac",
         "--scenario",
         "simple-avoid",
         "--steps",
-        "1500",
+        steps,
         "--seed",
         "2",
         "--out",
-        out.to_str().unwrap(),
-    ];
+    ]
+    .iter()
+    .map(|s| s.to_string())
+    .collect();
+    args.push(out.to_str().unwrap().to_string());
     for kv in [
         "train.learning_starts=300",
         "train.batch_size=32",
@@ -161,18 +165,23 @@ fn small_train(out: &std::path::Path, extra: &[&str]) -> Output {
         "train.eval_episodes=2",
         "train.test_episodes=4",
     ] {
-        args.push("--set");
-        args.push(kv);
+        args.push("--set".into());
+        args.push(kv.into());
     }
-    args.extend_from_slice(extra);
-    uavnav(&args)
+    args
+}
+
+fn small_train(out: &std::path::Path, steps: &str, extra: &[&str]) -> Output {
+    let mut args = small_args(out, steps);
+    args.extend(extra.iter().map(|s| s.to_string()));
+    uavnav(&args.iter().map(String::as_str).collect::<Vec<_>>())
 }
 
 #[test]
 fn train_then_eval_a_run_directory() {
     let d = tmp("train");
     let run = d.join("run");
-    let o = small_train(&run, &["--json"]);
+    let o = small_train(&run, "1500", &["--json"]);
     let test: serde_json::Value = json(&o);
     // The metrics printed are the ones in test.json, and eval RUN_DIR reproduces them.
     let saved: serde_json::Value =
@@ -186,7 +195,7 @@ fn train_then_eval_a_run_directory() {
     let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
     assert!(cfg.contains("actor_body = \"dpca\"") && cfg.contains("batch_size = 32"), "{cfg}");
     // A second train into the same directory is refused before anything runs.
-    let again = small_train(&run, &[]);
+    let again = small_train(&run, "1500", &[]);
     assert_eq!(again.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&again.stderr).contains("already holds a run"));
     // Resuming a finished run does nothing and says so.
@@ -199,33 +208,10 @@ fn train_then_eval_a_run_directory() {
 fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
     let d = tmp("sigint");
     let (a, b) = (d.join("a"), d.join("b"));
-    let full = json(&small_train(&a, &["--json", "--set", "train.steps=6000"]));
+    let full = json(&small_train(&a, "6000", &["--json"]));
     // Same run, interrupted with SIGINT once its first evaluation is logged.
-    let mut args = vec![
-        "train",
-        "--method",
-        "dpca-arf-per-sac",
-        "--scenario",
-        "simple-avoid",
-        "--steps",
-        "6000",
-        "--seed",
-        "2",
-        "--out",
-        b.to_str().unwrap(),
-        "--json",
-    ];
-    for kv in [
-        "train.learning_starts=300",
-        "train.batch_size=32",
-        "train.buffer_size=2000",
-        "train.eval_every=500",
-        "train.eval_episodes=2",
-        "train.test_episodes=4",
-    ] {
-        args.push("--set");
-        args.push(kv);
-    }
+    let mut args = small_args(&b, "6000");
+    args.push("--json".into());
     let child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
         .args(&args)
         .stdout(std::process::Stdio::piped())

@@ -6,10 +6,10 @@
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
 use super::{mean, Scalar1, UpdateStats};
-use crate::nn::{Activation, Adam, Params, Scalar};
+use crate::nn::{Adam, Params, Scalar};
 use crate::policy::critic::Critics;
 use crate::policy::gaussian::GaussianActor;
-use crate::policy::BodyKind;
+use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
@@ -37,19 +37,9 @@ pub struct Sac<T: Scalar> {
 }
 
 impl<T: Scalar> Sac<T> {
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        cfg: SacConfig,
-        obs_dim: usize,
-        act_dim: usize,
-        hidden: &[usize],
-        activation: Activation,
-        body: BodyKind,
-        dpca_hidden: usize,
-        rng: &mut impl Rng,
-    ) -> Self {
-        let mut actor = GaussianActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
-        let mut critics = Critics::new(2, obs_dim, act_dim, hidden, activation, rng);
+    pub fn new(cfg: SacConfig, spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let mut actor = GaussianActor::new(spec, rng);
+        let mut critics = Critics::new(2, spec, rng);
         let mut critics_target = critics.clone();
         critics_target.copy_from(&mut critics);
         let mut log_alpha = Scalar1::new(T::of(cfg.initial_alpha.ln()));

@@ -3,10 +3,10 @@
 //! DDPG is this algorithm with one critic, no delay and no smoothing (`ddpg`).
 
 use super::{mean, UpdateStats};
-use crate::nn::{Activation, Adam, Params, Scalar};
+use crate::nn::{Adam, Params, Scalar};
 use crate::policy::critic::Critics;
 use crate::policy::deterministic::DeterministicActor;
-use crate::policy::BodyKind;
+use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
@@ -43,19 +43,9 @@ pub struct Td3<T: Scalar> {
 }
 
 impl<T: Scalar> Td3<T> {
-    #[allow(clippy::too_many_arguments)]
-    pub fn new(
-        cfg: Td3Config,
-        obs_dim: usize,
-        act_dim: usize,
-        hidden: &[usize],
-        activation: Activation,
-        body: BodyKind,
-        dpca_hidden: usize,
-        rng: &mut impl Rng,
-    ) -> Self {
-        let mut actor = DeterministicActor::new(obs_dim, act_dim, hidden, activation, body, dpca_hidden, rng);
-        let mut critics = Critics::new(cfg.n_critics, obs_dim, act_dim, hidden, activation, rng);
+    pub fn new(cfg: Td3Config, spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let mut actor = DeterministicActor::new(spec, rng);
+        let mut critics = Critics::new(cfg.n_critics, spec, rng);
         let actor_target = actor.clone();
         let critics_target = critics.clone();
         let actor_opt = Adam::new(cfg.lr, &mut actor);

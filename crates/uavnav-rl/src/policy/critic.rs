@@ -1,7 +1,8 @@
 //! Q critics `Q(s, a) = MLP([s, a])` (SB3's `ContinuousCritic`): `n` of them
 //! side by side (twin for SAC and TD3, one for DDPG).
 
-use crate::nn::{Activation, Mlp, Params, Scalar, Visitor};
+use super::NetSpec;
+use crate::nn::{Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -13,16 +14,10 @@ pub struct Critics<T: Scalar> {
 }
 
 impl<T: Scalar> Critics<T> {
-    pub fn new(
-        n: usize,
-        obs_dim: usize,
-        act_dim: usize,
-        hidden: &[usize],
-        activation: Activation,
-        rng: &mut impl Rng,
-    ) -> Self {
+    pub fn new(n: usize, spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let (obs_dim, act_dim, activation) = (spec.obs_dim, spec.act_dim, spec.activation);
         let mut sizes = vec![obs_dim + act_dim];
-        sizes.extend_from_slice(hidden);
+        sizes.extend_from_slice(&spec.hidden);
         sizes.push(1);
         Critics {
             nets: (0..n).map(|_| Mlp::new(&sizes, activation, false, rng)).collect(),

@@ -1,7 +1,7 @@
 //! The deterministic actor of TD3 and DDPG: `a = tanh(F(body(s)))`, as SB3's
 //! TD3 actor (an MLP whose output is squashed).
 
-use super::{Body, BodyKind};
+use super::{Body, NetSpec};
 use crate::nn::{Activation, Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
@@ -15,18 +15,11 @@ pub struct DeterministicActor<T: Scalar> {
 }
 
 impl<T: Scalar> DeterministicActor<T> {
-    pub fn new(
-        obs_dim: usize,
-        act_dim: usize,
-        hidden: &[usize],
-        activation: Activation,
-        body: BodyKind,
-        dpca_hidden: usize,
-        rng: &mut impl Rng,
-    ) -> Self {
-        let body = Body::new(body, obs_dim, dpca_hidden, rng);
+    pub fn new(spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let (obs_dim, act_dim, activation) = (spec.obs_dim, spec.act_dim, spec.activation);
+        let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
         let mut sizes = vec![obs_dim];
-        sizes.extend_from_slice(hidden);
+        sizes.extend_from_slice(&spec.hidden);
         sizes.push(act_dim);
         // With tanh hidden layers the MLP's own "activate last" is the squash.
         let same = activation == Activation::Tanh;

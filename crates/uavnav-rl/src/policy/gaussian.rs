@@ -3,8 +3,8 @@
 //! `u = μ + σ ⊙ ε`, `a = tanh(u)`, and
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
-use super::{Body, BodyKind};
-use crate::nn::{Activation, Linear, Mlp, Params, Scalar, Visitor};
+use super::{Body, NetSpec};
+use crate::nn::{Linear, Mlp, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
@@ -32,19 +32,12 @@ pub struct GaussianActor<T: Scalar> {
 }
 
 impl<T: Scalar> GaussianActor<T> {
-    pub fn new(
-        obs_dim: usize,
-        act_dim: usize,
-        hidden: &[usize],
-        activation: Activation,
-        body: BodyKind,
-        dpca_hidden: usize,
-        rng: &mut impl Rng,
-    ) -> Self {
-        let body = Body::new(body, obs_dim, dpca_hidden, rng);
+    pub fn new(spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let (obs_dim, act_dim) = (spec.obs_dim, spec.act_dim);
+        let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
         let mut sizes = vec![obs_dim];
-        sizes.extend_from_slice(hidden);
-        let latent = Mlp::new(&sizes, activation, true, rng);
+        sizes.extend_from_slice(&spec.hidden);
+        let latent = Mlp::new(&sizes, spec.activation, true, rng);
         let last = *sizes.last().expect("sizes has the input");
         GaussianActor {
             body,

@@ -12,6 +12,19 @@ use crate::nn::{Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
+/// The shape of an actor-critic pair: sizes, hidden layers, activation, and
+/// the actor's body.
+#[derive(Clone, Debug, PartialEq)]
+pub struct NetSpec {
+    pub obs_dim: usize,
+    pub act_dim: usize,
+    pub hidden: Vec<usize>,
+    pub activation: crate::nn::Activation,
+    pub body: BodyKind,
+    /// Width of the DPCA gate's hidden layer (Φ).
+    pub dpca_hidden: usize,
+}
+
 /// Which transform the actor applies to the state before its MLP.
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]
