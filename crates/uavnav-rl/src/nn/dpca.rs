@@ -14,6 +14,8 @@ pub struct Dpca<T: Scalar> {
     pub phi: Mlp<T>,
     pub dim: usize,
     f: Vec<T>,
+    /// Φ's input of the last forward: rows 0..B are f, rows B..2B are m·1.
+    stacked: Vec<T>,
     argmax: Vec<usize>,
     /// g of the last forward pass, `[batch × dim]`.
     pub gate: Vec<T>,
@@ -27,6 +29,7 @@ impl<T: Scalar> Dpca<T> {
             phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng),
             dim,
             f: Vec::new(),
+            stacked: Vec::new(),
             argmax: Vec::new(),
             gate: Vec::new(),
             batch: 0,
@@ -39,7 +42,8 @@ impl<T: Scalar> Dpca<T> {
         self.f.clear();
         self.f.extend_from_slice(f);
         // Both paths through Φ in one pass: rows 0..B are f, rows B..2B are m·1.
-        let mut stacked = Vec::with_capacity(2 * batch * d);
+        let mut stacked = std::mem::take(&mut self.stacked);
+        stacked.clear();
         stacked.extend_from_slice(f);
         self.argmax.clear();
         for row in f.chunks_exact(d) {
@@ -54,6 +58,7 @@ impl<T: Scalar> Dpca<T> {
         let (direct, maxpath) = z.split_at(batch * d);
         self.gate.clear();
         self.gate.extend(direct.iter().zip(maxpath).map(|(a, b)| sigmoid(*a + *b)));
+        self.stacked = stacked;
         f.iter().zip(&self.gate).map(|(x, g)| *x * *g).collect()
     }
 
@@ -67,7 +72,7 @@ impl<T: Scalar> Dpca<T> {
         // z = Φ(f) + Φ(m·1): the same dz flows into both stacked halves.
         let mut dz2 = dz.clone();
         dz2.extend_from_slice(&dz);
-        let dx = self.phi.backward(&dz2, true, true).expect("input gradient requested");
+        let dx = self.phi.backward(&self.stacked, &dz2, true, true).expect("input gradient requested");
         let (d_direct, d_max) = dx.split_at(b * d);
         for (i, (dfr, (ddr, dmr))) in
             df.chunks_exact_mut(d).zip(d_direct.chunks_exact(d).zip(d_max.chunks_exact(d))).enumerate()

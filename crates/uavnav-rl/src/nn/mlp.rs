@@ -10,9 +10,9 @@ pub struct Mlp<T: Scalar> {
     pub activation: Activation,
     /// Whether the last layer is followed by the activation too.
     pub activate_last: bool,
-    /// Per-layer outputs of the last forward pass (post-activation), kept for backward.
+    /// Per-layer outputs of the last forward pass (post-activation), kept for
+    /// backward. The input is not copied: `backward` is given it again.
     outs: Vec<Vec<T>>,
-    input: Vec<T>,
     batch: usize,
 }
 
@@ -21,7 +21,7 @@ impl<T: Scalar> Mlp<T> {
     pub fn new(sizes: &[usize], activation: Activation, activate_last: bool, rng: &mut impl Rng) -> Self {
         let layers = sizes.windows(2).map(|w| Linear::new(w[0], w[1], true, rng)).collect::<Vec<_>>();
         let n = layers.len();
-        Mlp { layers, activation, activate_last, outs: vec![Vec::new(); n], input: Vec::new(), batch: 0 }
+        Mlp { layers, activation, activate_last, outs: vec![Vec::new(); n], batch: 0 }
     }
 
     pub fn n_in(&self) -> usize {
@@ -34,12 +34,10 @@ impl<T: Scalar> Mlp<T> {
     /// Forward pass; the result is `self.output()`.
     pub fn forward(&mut self, batch: usize, x: &[T]) -> &[T] {
         self.batch = batch;
-        self.input.clear();
-        self.input.extend_from_slice(x);
         let n = self.layers.len();
         for i in 0..n {
             let (prev, rest) = self.outs.split_at_mut(i);
-            let src: &[T] = if i == 0 { &self.input } else { &prev[i - 1] };
+            let src: &[T] = if i == 0 { x } else { &prev[i - 1] };
             self.layers[i].forward(batch, src, &mut rest[0]);
             if i + 1 < n || self.activate_last {
                 self.activation.forward(&mut rest[0]);
@@ -68,10 +66,11 @@ impl<T: Scalar> Mlp<T> {
         a.clone()
     }
 
-    /// Backward from `dy` (gradient w.r.t. the output). Accumulates parameter
-    /// gradients when `params` is true; returns the input gradient if asked.
-    pub fn backward(&mut self, dy: &[T], params: bool, want_dx: bool) -> Option<Vec<T>> {
-        let Mlp { layers, activation, activate_last, outs, input, batch } = self;
+    /// Backward from `dy` (gradient w.r.t. the output), given the input `x`
+    /// of the last forward pass. Accumulates parameter gradients when
+    /// `params` is true; returns the input gradient if asked.
+    pub fn backward(&mut self, x: &[T], dy: &[T], params: bool, want_dx: bool) -> Option<Vec<T>> {
+        let Mlp { layers, activation, activate_last, outs, batch } = self;
         let n = layers.len();
         let mut d = dy.to_vec();
         let mut next = Vec::new();
@@ -79,10 +78,10 @@ impl<T: Scalar> Mlp<T> {
             if i + 1 < n || *activate_last {
                 activation.backward(&outs[i], &mut d);
             }
-            let x: &[T] = if i == 0 { input } else { &outs[i - 1] };
+            let xi: &[T] = if i == 0 { x } else { &outs[i - 1] };
             let need_dx = i > 0 || want_dx;
             if params {
-                layers[i].backward(*batch, x, &d, if need_dx { Some(&mut next) } else { None });
+                layers[i].backward(*batch, xi, &d, if need_dx { Some(&mut next) } else { None });
             } else if need_dx {
                 layers[i].backward_input(*batch, &d, &mut next);
             }

@@ -48,7 +48,7 @@ impl<T: Scalar> Critics<T> {
     /// Accumulates parameter gradients from `∂L/∂Q_i` `dq[i][b]`.
     pub fn backward(&mut self, dq: &[Vec<T>]) {
         for (net, d) in self.nets.iter_mut().zip(dq) {
-            net.backward(d, true, false);
+            net.backward(&self.input, d, true, false);
         }
     }
 
@@ -60,7 +60,7 @@ impl<T: Scalar> Critics<T> {
             if g.iter().all(|x| *x == T::zero()) {
                 continue;
             }
-            let dx = net.backward(g, false, true).expect("input gradient requested");
+            let dx = net.backward(&self.input, g, false, true).expect("input gradient requested");
             for b in 0..batch {
                 for i in 0..k {
                     da[b * k + i] += dx[b * (d + k) + d + i];

@@ -12,6 +12,8 @@ pub struct DeterministicActor<T: Scalar> {
     pub net: Mlp<T>,
     pub act_dim: usize,
     out_layer_tanh: bool,
+    /// The body's output (the MLP's input) of the last forward.
+    f: Vec<T>,
 }
 
 impl<T: Scalar> DeterministicActor<T> {
@@ -23,13 +25,19 @@ impl<T: Scalar> DeterministicActor<T> {
         sizes.push(act_dim);
         // With tanh hidden layers the MLP's own "activate last" is the squash.
         let same = activation == Activation::Tanh;
-        DeterministicActor { body, net: Mlp::new(&sizes, activation, same, rng), act_dim, out_layer_tanh: !same }
+        DeterministicActor {
+            body,
+            net: Mlp::new(&sizes, activation, same, rng),
+            act_dim,
+            out_layer_tanh: !same,
+            f: Vec::new(),
+        }
     }
 
     /// `a = μ(s)` `[batch × k]`, kept for backward.
     pub fn forward(&mut self, batch: usize, obs: &[T]) -> Vec<T> {
-        let f = self.body.forward(batch, obs);
-        let mut a = self.net.forward(batch, &f).to_vec();
+        self.f = self.body.forward(batch, obs);
+        let mut a = self.net.forward(batch, &self.f).to_vec();
         if self.out_layer_tanh {
             a.iter_mut().for_each(|x| *x = x.tanh());
         }
@@ -42,7 +50,7 @@ impl<T: Scalar> DeterministicActor<T> {
             d.iter_mut().zip(actions).for_each(|(d, a)| *d *= T::one() - *a * *a);
         }
         let want = !matches!(self.body, Body::Identity);
-        if let Some(df) = self.net.backward(&d, true, want) {
+        if let Some(df) = self.net.backward(&self.f, &d, true, want) {
             self.body.backward(&df);
         }
     }

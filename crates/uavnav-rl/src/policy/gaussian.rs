@@ -21,6 +21,8 @@ pub struct GaussianActor<T: Scalar> {
     pub act_dim: usize,
     // Kept from the last `forward` for `backward`.
     batch: usize,
+    /// The body's output (the latent MLP's input) of the last forward.
+    f: Vec<T>,
     h: Vec<T>,
     eps: Vec<T>,
     std: Vec<T>,
@@ -46,6 +48,7 @@ impl<T: Scalar> GaussianActor<T> {
             log_std: Linear::new(last, act_dim, true, rng),
             act_dim,
             batch: 0,
+            f: Vec::new(),
             h: Vec::new(),
             eps: Vec::new(),
             std: Vec::new(),
@@ -60,8 +63,9 @@ impl<T: Scalar> GaussianActor<T> {
     pub fn forward(&mut self, batch: usize, obs: &[T], eps: &[T]) {
         let k = self.act_dim;
         self.batch = batch;
-        let f = self.body.forward(batch, obs);
-        self.h = self.latent.forward(batch, &f).to_vec();
+        self.f = self.body.forward(batch, obs);
+        self.h.clear();
+        self.h.extend_from_slice(self.latent.forward(batch, &self.f));
         let mut mu = Vec::new();
         let mut ls = Vec::new();
         self.mu.forward(batch, &self.h, &mut mu);
@@ -123,7 +127,7 @@ impl<T: Scalar> GaussianActor<T> {
             *x += *y;
         }
         let want = !matches!(self.body, Body::Identity);
-        if let Some(df) = self.latent.backward(&dh, true, want) {
+        if let Some(df) = self.latent.backward(&self.f, &dh, true, want) {
             self.body.backward(&df);
         }
     }
