@@ -264,7 +264,9 @@ impl RunConfig {
         if t.hidden.is_empty() || t.hidden.contains(&0) {
             return bad("train.hidden", format!("{:?}", t.hidden), "a non-empty list of layer widths > 0");
         }
-        if let Some(why) = self.schedule().invalid_reason() {
+        // Checked whether or not this method uses ARF: a bad value is bad input.
+        let arf = RewardSchedule::Arf { lambda0: self.arf.lambda0, k: self.arf.k };
+        if let Some(why) = arf.invalid_reason() {
             return bad("arf", format!("{:?}", self.arf), &why);
         }
         Ok(())

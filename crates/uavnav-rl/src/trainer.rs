@@ -79,6 +79,7 @@ struct State {
     log_bytes: [u64; 2],
     wall_seconds: f64,
     steps_at_last_eval: u64,
+    wall_at_last_eval: f64,
 }
 
 /// Where progress goes (the CLI draws a bar; tests stay quiet).
@@ -151,6 +152,7 @@ impl Trainer {
             log_bytes: [0, 0],
             wall_seconds: 0.0,
             steps_at_last_eval: 0,
+            wall_at_last_eval: 0.0,
         };
         let schedule = cfg.schedule();
         let t = Trainer {
@@ -322,23 +324,15 @@ impl Trainer {
             "alpha": (a.updates > 0 && a.alpha > 0.0).then(|| a.alpha / a.updates as f64),
             "critic_loss": (a.updates > 0).then(|| a.critic_loss / a.updates as f64),
             "actor_loss": (a.actor_updates > 0).then(|| a.actor_loss / a.actor_updates as f64),
-            "steps_per_sec": (self.st.step - self.st.steps_at_last_eval) as f64 / (wall - self.last_eval_wall()).max(1e-9),
+            "steps_per_sec": (self.st.step - self.st.steps_at_last_eval) as f64 / (wall - self.st.wall_at_last_eval).max(1e-9),
             "wall_seconds": wall,
             "gate": gate,
         });
         self.st.steps_at_last_eval = self.st.step;
+        self.st.wall_at_last_eval = wall;
         self.append(EVALS_LOG, &line)?;
         progress_cb.eval(self.st.step, &s);
         Ok(())
-    }
-
-    fn last_eval_wall(&self) -> f64 {
-        // Read back from the log's last line; cheap (once per evaluation).
-        std::fs::read_to_string(self.dir.join(EVALS_LOG))
-            .ok()
-            .and_then(|t| t.lines().last().and_then(|l| serde_json::from_str::<serde_json::Value>(l).ok()))
-            .and_then(|v| v["wall_seconds"].as_f64())
-            .unwrap_or(0.0)
     }
 
     /// Trains to the end (or until `stop` is set), with evaluations and

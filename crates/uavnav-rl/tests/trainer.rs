@@ -189,6 +189,12 @@ fn bad_settings_name_the_field_value_and_allowed() {
         assert!(e.contains(needle), "{kv}: `{e}` lacks `{needle}`");
         assert!(!e.contains('\n'));
     }
+    // ARF coefficients are checked even for a method that does not use them.
+    let mut t = RunConfig::base_table("sac").unwrap();
+    t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
+    t.insert("seed".into(), toml::Value::Integer(0));
+    merge(&mut t, &parse_set("arf.k.obstacle=-1").unwrap());
+    assert!(RunConfig::from_table(t, "config").unwrap_err().to_string().contains("k_o"));
     assert!(matches!(RunConfig::base_table("ppo"), Err(ConfigError::UnknownMethod(..))));
     assert!(matches!(parse_set("novalue"), Err(ConfigError::BadSet(_))));
 }

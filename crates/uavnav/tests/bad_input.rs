@@ -1,0 +1,120 @@
+//! Bad input through the real binary: every case exits with code 2 and one
+//! line that names the field or file, its value, and what is allowed, and no
+//! run directory is left behind.
+
+use std::process::Command;
+
+#[test]
+fn every_bad_input_is_one_clear_line_and_exit_code_2() {
+    let d = std::env::temp_dir().join(format!("uavnav-bad-{}", std::process::id()));
+    std::fs::create_dir_all(&d).unwrap();
+    let p = |n: &str| d.join(n).to_str().unwrap().to_string();
+    std::fs::write(d.join("lr0.toml"), "[train]\nlr = 0.0\n").unwrap();
+    std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
+    std::fs::write(d.join("trunc.json"), "{\"version\":1").unwrap();
+    std::fs::write(d.join("partial.toml"), "name=\"x\"\n[map]\ngenerator=\"simple-avoid\"\n").unwrap();
+    let out = p("run");
+    let train = |extra: &[&str]| -> Vec<String> {
+        let mut v: Vec<String> = ["train", "--method", "sac", "--scenario", "simple-avoid", "--out", &out]
+            .iter()
+            .map(|s| s.to_string())
+            .collect();
+        v.extend(extra.iter().map(|s| s.to_string()));
+        v
+    };
+    let set = |kv: &str| train(&["--set", kv]);
+    let cases: Vec<(Vec<String>, &str)> = vec![
+        (
+            vec![
+                "train".into(),
+                "--method".into(),
+                "nope".into(),
+                "--scenario".into(),
+                "simple-avoid".into(),
+                "--out".into(),
+                out.clone(),
+            ],
+            "unknown method `nope`: allowed are sac,",
+        ),
+        (
+            vec![
+                "train".into(),
+                "--method".into(),
+                "sac".into(),
+                "--scenario".into(),
+                "nowhere".into(),
+                "--out".into(),
+                out.clone(),
+            ],
+            "unknown scenario `nowhere`: allowed are simple-avoid, nh-center, pendulum",
+        ),
+        (train(&["--steps", "0"]), "train.steps = 0 is not allowed: expected a whole number > 0"),
+        (set("train.lr=-1"), "train.lr = -1 is not allowed: expected a finite number > 0"),
+        (set("train.lr=0"), "train.lr = 0 is not allowed"),
+        (set("train.lr=nan"), "train.lr = NaN is not allowed"),
+        (set("train.lr=inf"), "train.lr = inf is not allowed"),
+        (set("train.batch_size=0"), "train.batch_size = 0"),
+        (set("train.batch_size=100000"), "expected at most train.buffer_size (50000)"),
+        (set("train.learning_starts=999999"), "expected less than train.steps (200000)"),
+        (set("train.learning_starts=10"), "at least train.batch_size (128)"),
+        (set("train.gamma=0"), "train.gamma = 0 is not allowed: expected a number in (0, 1]"),
+        (set("train.gamma=1.01"), "train.gamma = 1.01"),
+        (set("train.tau=2"), "train.tau = 2"),
+        (set("train.hidden=[0]"), "train.hidden = [0]"),
+        (set("train.hidden=[]"), "train.hidden = []"),
+        (set("train.steps=-5"), "integer `-5`, expected u64 in `train.steps`"),
+        (set("train.lr=\"fast\""), "invalid type"),
+        (set("nonsense"), "--set nonsense: expected key=value"),
+        (set("train.bogus=1"), "unknown field `bogus`"),
+        (set("replay=fifo"), "unknown variant `fifo`, expected `uniform` or `per`"),
+        (set("actor_body=cnn"), "unknown variant `cnn`"),
+        (set("train.eval_every=0"), "train.eval_every = 0"),
+        (set("train.test_episodes=0"), "train.test_episodes = 0"),
+        (set("train.per_beta0=2"), "train.per_beta0 = 2 is not allowed: expected a number in [0, 1]"),
+        (set("train.action_noise=-0.1"), "train.action_noise = -0.1"),
+        (set("arf.k.goal=0.5"), "k_g < 0"),
+        (set("arf.k.obstacle=-1"), "k_o"),
+        (train(&["--config", &p("lr0.toml")]), "train.lr = 0 is not allowed"),
+        (train(&["--config", &p("junk.toml")]), "junk.toml"),
+        (train(&["--config", &p("missing.toml")]), "missing.toml: cannot read"),
+        (
+            vec![
+                "train".into(),
+                "--method".into(),
+                "sac".into(),
+                "--scenario".into(),
+                p("trunc.json"),
+                "--out".into(),
+                out.clone(),
+            ],
+            "trunc.json: EOF while parsing",
+        ),
+        (
+            vec![
+                "train".into(),
+                "--method".into(),
+                "sac".into(),
+                "--scenario".into(),
+                p("partial.toml"),
+                "--out".into(),
+                out.clone(),
+            ],
+            "missing field `task`",
+        ),
+        (vec!["eval".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
+        (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
+        (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),
+        (vec!["bench".into(), "train".into(), "--method".into(), "nope".into()], "unknown method `nope`"),
+    ];
+    assert!(cases.len() >= 30);
+    for (args, needle) in cases {
+        let o = Command::new(env!("CARGO_BIN_EXE_uavnav")).args(&args).output().unwrap();
+        let err = String::from_utf8_lossy(&o.stderr);
+        assert_eq!(o.status.code(), Some(2), "{args:?}: {err}");
+        assert!(err.contains(needle), "{args:?}: `{err}` lacks `{needle}`");
+        assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
+        assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
+        assert!(!d.join("run").join("config.toml").exists(), "{args:?} left a run behind");
+    }
+    std::fs::remove_dir_all(&d).unwrap();
+}
