@@ -1,6 +1,7 @@
 //! The `uavnav` command line.
 mod cmd;
 mod figures;
+mod report;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
@@ -27,6 +28,10 @@ enum Command {
     Resume(cmd::train::ResumeArgs),
     /// Evaluate a run (or a classical controller) on the fixed test set.
     Eval(cmd::eval::EvalArgs),
+    /// Run a whole study: every (method, seed) pair, J at a time, then its report.
+    Experiment(cmd::experiment::ExperimentArgs),
+    /// Build the statistical report of an experiment directory.
+    Report(cmd::report::ReportArgs),
     /// Measure speed.
     #[command(subcommand)]
     Bench(cmd::bench::BenchCmd),
@@ -47,6 +52,8 @@ fn main() -> ExitCode {
         Command::Train(a) => cmd::train::run(a),
         Command::Resume(a) => cmd::train::resume(a),
         Command::Eval(a) => cmd::eval::run(a),
+        Command::Experiment(a) => cmd::experiment::run(a),
+        Command::Report(a) => cmd::report::run(a),
         Command::Bench(c) => cmd::bench::run(c),
     };
     match result {

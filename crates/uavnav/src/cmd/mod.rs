@@ -1,6 +1,8 @@
 //! One file per subcommand.
 pub mod bench;
 pub mod eval;
+pub mod experiment;
+pub mod report;
 pub mod scene;
 pub mod train;
 

@@ -1,0 +1,205 @@
+//! `uavnav report DIR`: the statistical report of an experiment directory,
+//! built from its run directories alone: per metric, mean with a 95%
+//! bootstrap interval over seeds, IQM and per-seed values beside the paper's
+//! single-seed numbers; the probability that the proposed method beats each
+//! baseline; and a paired comparison on the shared test episodes.
+
+use crate::cmd::experiment::Study;
+use crate::report::stats::{bootstrap_ci, iqm, mean, probability_of_improvement};
+use anyhow::{Context, Result};
+use clap::Args;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use uavnav_sim::rollout::{Episode, Summary};
+use uavnav_sim::Outcome;
+
+#[derive(Args)]
+pub struct ReportArgs {
+    /// An experiment directory (holds experiment.toml).
+    pub dir: PathBuf,
+}
+
+pub fn run(a: ReportArgs) -> Result<()> {
+    build(&a.dir)?;
+    println!("wrote {}", a.dir.join("report.md").display());
+    Ok(())
+}
+
+/// A reported metric: its name, how to read it from a `Summary`, and
+/// whether higher is better.
+type Metric = (&'static str, fn(&Summary) -> f64, bool);
+
+const METRICS: [Metric; 4] = [
+    ("Success rate", |s| s.success_rate, true),
+    ("Collision rate", |s| s.collision_rate, false),
+    ("Average episode length", |s| s.avg_episode_length, false),
+    ("Normalized return", |s| s.normalized_return, true),
+];
+
+fn read_summary(run: &Path) -> Result<Option<Summary>> {
+    let path = run.join("test.json");
+    if !path.exists() {
+        return Ok(None);
+    }
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    let v: serde_json::Value = serde_json::from_str(&text).with_context(|| format!("{}: damaged", path.display()))?;
+    Ok(Some(serde_json::from_value(v["summary"].clone()).with_context(|| format!("{}: no summary", path.display()))?))
+}
+
+fn read_episodes(run: &Path) -> Result<Vec<Episode>> {
+    let path = run.join("test_episodes.jsonl");
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| serde_json::from_str(l).with_context(|| format!("{} line {}: damaged", path.display(), i + 1)))
+        .collect()
+}
+
+fn fmt(x: f64, length: bool) -> String {
+    if length {
+        format!("{x:.1}")
+    } else {
+        format!("{x:.3}")
+    }
+}
+
+pub fn build(dir: &Path) -> Result<()> {
+    let record = dir.join("experiment.toml");
+    let text = std::fs::read_to_string(&record).with_context(|| {
+        format!("{}: cannot read (is {} an experiment directory?)", record.display(), dir.display())
+    })?;
+    let study = Study::parse(&text, &record.display().to_string())?;
+    // summaries[m][s]
+    let mut summaries: Vec<Vec<Option<Summary>>> = Vec::new();
+    let mut missing = Vec::new();
+    for m in &study.methods {
+        let mut row = Vec::new();
+        for s in 0..study.seeds {
+            let r = read_summary(&study.run_dir(dir, m, s))?;
+            if r.is_none() {
+                missing.push(format!("{m}/seed{s}"));
+            }
+            row.push(r);
+        }
+        summaries.push(row);
+    }
+    let values = |mi: usize, f: fn(&Summary) -> f64| -> Vec<f64> { summaries[mi].iter().flatten().map(f).collect() };
+
+    let mut md = String::new();
+    let _ = writeln!(
+        md,
+        "# {}: {} methods on {}, {} seeds × {} steps\n",
+        study.name,
+        study.methods.len(),
+        study.scenario,
+        study.seeds,
+        study.steps
+    );
+    let _ = writeln!(md, "Built by `uavnav report {}` from the run directories alone. Each value is one run's result on the fixed test episodes shared by all methods (seeds from 1000000); intervals are 95% percentile-bootstrap intervals of the mean over seeds (exact enumeration for ≤ 6 seeds); IQM is the interquartile mean. The paper's column is its own single-seed AirSim result.\n", dir.display());
+    if !missing.is_empty() {
+        let _ = writeln!(md, "**Missing runs** (not finished, left out of every statistic): {}.\n", missing.join(", "));
+    }
+    for (name, f, higher) in METRICS {
+        let length = name.starts_with("Average");
+        let _ = writeln!(md, "## {name} ({} is better)\n", if higher { "higher" } else { "lower" });
+        if length {
+            let _ = writeln!(md, "Collisions end episodes early too: read lengths together with the success rate.\n");
+        }
+        let _ = writeln!(md, "| method | mean [95% CI] | IQM | per seed | paper (1 seed) |\n|---|---|---|---|---|");
+        for (mi, m) in study.methods.iter().enumerate() {
+            let v = values(mi, f);
+            let paper = study.paper.get(m).and_then(|p| match name {
+                "Success rate" => p.success_rate,
+                "Collision rate" => p.collision_rate,
+                "Average episode length" => p.avg_episode_length,
+                _ => None,
+            });
+            let paper = paper.map_or("—".to_string(), |x| fmt(x, length));
+            if v.is_empty() {
+                let _ = writeln!(md, "| `{m}` | no finished run | | | {paper} |");
+                continue;
+            }
+            let (lo, hi) = bootstrap_ci(&v);
+            let per_seed: Vec<String> =
+                summaries[mi].iter().map(|s| s.as_ref().map_or("–".into(), |s| fmt(f(s), length))).collect();
+            let _ = writeln!(
+                md,
+                "| `{m}` | {} [{}, {}] | {} | {} | {paper} |",
+                fmt(mean(&v), length),
+                fmt(lo, length),
+                fmt(hi, length),
+                fmt(iqm(&v), length),
+                per_seed.join(", ")
+            );
+        }
+        md.push('\n');
+    }
+
+    let p = study.methods.iter().position(|m| *m == study.proposed).expect("validated: proposed is a method");
+    let _ = writeln!(md, "## Probability that `{}` beats each baseline\n", study.proposed);
+    let _ = writeln!(md, "P(X > Y) + ½ P(X = Y) over pairs of runs (the Mann–Whitney statistic as rliable defines it); 0.5 means no difference, and with few seeds values near 0.5 say nothing either way.\n");
+    let _ = writeln!(
+        md,
+        "| baseline | success rate | collision rate | episode length | normalized return |\n|---|---|---|---|---|"
+    );
+    for (mi, m) in study.methods.iter().enumerate() {
+        if mi == p {
+            continue;
+        }
+        let cells: Vec<String> = METRICS
+            .iter()
+            .map(|(_, f, higher)| {
+                let (x, y) = (values(p, *f), values(mi, *f));
+                if x.is_empty() || y.is_empty() {
+                    "—".into()
+                } else {
+                    format!("{:.2}", probability_of_improvement(&x, &y, *higher))
+                }
+            })
+            .collect();
+        let _ = writeln!(md, "| `{m}` | {} |", cells.join(" | "));
+    }
+
+    let _ = writeln!(md, "\n## Paired comparison on the shared test episodes\n");
+    let _ = writeln!(md, "Test episode i of seed s of `{}` against the same episode (same start, goal and map) of the same seed of each baseline, pooled over seeds.\n", study.proposed);
+    let _ = writeln!(
+        md,
+        "| baseline | pairs | both succeed | only `{}` | only baseline | neither |\n|---|---|---|---|---|---|",
+        study.proposed
+    );
+    for (mi, m) in study.methods.iter().enumerate() {
+        if mi == p {
+            continue;
+        }
+        let (mut n, mut both, mut only_p, mut only_b, mut neither) = (0, 0, 0, 0, 0);
+        for s in 0..study.seeds {
+            let (rp, rb) = (study.run_dir(dir, &study.proposed, s), study.run_dir(dir, m, s));
+            if summaries[p][s as usize].is_none() || summaries[mi][s as usize].is_none() {
+                continue;
+            }
+            let (ep, eb) = (read_episodes(&rp)?, read_episodes(&rb)?);
+            for (a, b) in ep.iter().zip(&eb) {
+                if a.seed != b.seed {
+                    anyhow::bail!(
+                        "{} and {}: test episodes differ (seed {} vs {})",
+                        rp.display(),
+                        rb.display(),
+                        a.seed,
+                        b.seed
+                    );
+                }
+                n += 1;
+                match (a.outcome == Outcome::Success, b.outcome == Outcome::Success) {
+                    (true, true) => both += 1,
+                    (true, false) => only_p += 1,
+                    (false, true) => only_b += 1,
+                    (false, false) => neither += 1,
+                }
+            }
+        }
+        let _ = writeln!(md, "| `{m}` | {n} | {both} | {only_p} | {only_b} | {neither} |");
+    }
+    let path = dir.join("report.md");
+    uavnav_sim::scene::file::write_atomic(&path, md.as_bytes())
+        .with_context(|| format!("cannot write {}", path.display()))
+}

@@ -1,0 +1,2 @@
+//! The statistical report of an experiment, built from run directories alone.
+pub mod stats;

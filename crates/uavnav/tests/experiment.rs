@@ -1,0 +1,65 @@
+//! A tiny study end to end through the binary: every run directory and the
+//! report exist, a second invocation skips finished runs, and an unfinished
+//! run is resumed to the same result.
+
+use std::process::Command;
+
+fn uavnav(args: &[&str]) -> std::process::Output {
+    Command::new(env!("CARGO_BIN_EXE_uavnav")).args(args).output().unwrap()
+}
+
+#[test]
+fn tiny_experiment_runs_reports_skips_and_resumes() {
+    let d = std::env::temp_dir().join(format!("uavnav-exp-{}", std::process::id()));
+    let _ = std::fs::remove_dir_all(&d);
+    std::fs::create_dir_all(&d).unwrap();
+    let study = d.join("tiny.toml");
+    std::fs::write(
+        &study,
+        "name = \"tiny\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"dpca-arf-per-sac\"]\nproposed = \"dpca-arf-per-sac\"\nseeds = 2\nsteps = 2500\n\
+         set = [\"train.learning_starts=400\", \"train.eval_every=1000\", \"train.eval_episodes=2\", \"train.test_episodes=6\", \"train.batch_size=64\"]\n\
+         [paper.sac]\nsuccess_rate = 1.0\n",
+    )
+    .unwrap();
+    let out = d.join("exp");
+    let (s, o) = (study.to_str().unwrap(), out.to_str().unwrap());
+    let first = uavnav(&["experiment", s, "--out", o, "--jobs", "2"]);
+    assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
+    assert!(String::from_utf8_lossy(&first.stdout).contains("4 runs finished"));
+    for m in ["sac", "dpca-arf-per-sac"] {
+        for seed in 0..2 {
+            let r = out.join(m).join(format!("seed{seed}"));
+            for f in ["config.toml", "evals.jsonl", "test.json", "test_episodes.jsonl", "checkpoint/COMPLETE"] {
+                assert!(r.join(f).exists(), "{m} seed {seed}: {f} missing");
+            }
+        }
+    }
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    for needle in [
+        "## Success rate",
+        "## Probability that `dpca-arf-per-sac` beats each baseline",
+        "| `sac` | 12 |",
+        "paper (1 seed)",
+    ] {
+        assert!(report.contains(needle), "report lacks {needle}:\n{report}");
+    }
+    // Again: nothing to do.
+    let second = uavnav(&["experiment", s, "--out", o]);
+    assert!(String::from_utf8_lossy(&second.stdout).contains("0 runs finished, 4 already done"));
+    // An unfinished run (its test result gone) is resumed from its checkpoint to the same result.
+    let run = out.join("sac").join("seed1");
+    let before = std::fs::read_to_string(run.join("test.json")).unwrap();
+    std::fs::remove_file(run.join("test.json")).unwrap();
+    let third = uavnav(&["experiment", s, "--out", o]);
+    assert!(
+        String::from_utf8_lossy(&third.stdout).contains("1 runs finished, 3 already done"),
+        "{}",
+        String::from_utf8_lossy(&third.stdout)
+    );
+    assert_eq!(std::fs::read_to_string(run.join("test.json")).unwrap(), before);
+    // A different study into the same directory is refused.
+    let other = uavnav(&["experiment", s, "--out", o, "--steps", "3000"]);
+    assert_eq!(other.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&other.stderr).contains("holds a different experiment"));
+    std::fs::remove_dir_all(&d).unwrap();
+}
