@@ -128,3 +128,233 @@ where
         .map_err(e)?;
     Ok(())
 }
+
+/// Colours for methods, in study order.
+pub const PALETTE: [RGBColor; 8] = [
+    RGBColor(31, 119, 180),
+    RGBColor(255, 127, 14),
+    RGBColor(44, 160, 44),
+    RGBColor(148, 103, 189),
+    RGBColor(214, 39, 40),
+    RGBColor(140, 86, 75),
+    RGBColor(227, 119, 194),
+    RGBColor(127, 127, 127),
+];
+
+/// Draws `draw` into `stem.svg` and `stem.png`.
+fn svg_and_png(
+    stem: &Path,
+    size: (u32, u32),
+    draw: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
+    draw_png: &dyn Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+) -> Result<()> {
+    let svg = stem.with_extension("svg");
+    let root = SVGBackend::new(&svg, size).into_drawing_area();
+    draw(&root)?;
+    root.present().with_context(|| format!("cannot write {}", svg.display()))?;
+    drop(root);
+    let png = stem.with_extension("png");
+    let root = BitMapBackend::new(&png, size).into_drawing_area();
+    draw_png(&root)?;
+    root.present().with_context(|| format!("cannot write {}", png.display()))?;
+    Ok(())
+}
+
+/// One method's curve in one panel: x, mean and its interval at each x.
+pub struct Curve {
+    pub label: String,
+    pub colour: RGBColor,
+    pub x: Vec<f64>,
+    pub mean: Vec<f64>,
+    pub lo: Vec<f64>,
+    pub hi: Vec<f64>,
+}
+
+/// Four panels (as the paper's Figures 5 and 8) of curves with CI bands.
+pub fn curve_panels(panels: &[(String, Vec<Curve>)], title: &str, stem: &Path) -> Result<()> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        panels: &[(String, Vec<Curve>)],
+        title: &str,
+    ) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        root.fill(&WHITE).map_err(e)?;
+        let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
+        for (area, (name, curves)) in root.split_evenly((2, 2)).iter().zip(panels) {
+            let x_max = curves.iter().flat_map(|c| c.x.iter().copied()).fold(1.0, f64::max);
+            let (mut y_lo, mut y_hi) = (f64::INFINITY, f64::NEG_INFINITY);
+            for c in curves {
+                for v in c.lo.iter().chain(&c.hi) {
+                    y_lo = y_lo.min(*v);
+                    y_hi = y_hi.max(*v);
+                }
+            }
+            if !y_lo.is_finite() {
+                (y_lo, y_hi) = (0.0, 1.0);
+            }
+            let pad = ((y_hi - y_lo) * 0.05).max(1e-3);
+            let mut chart = ChartBuilder::on(area)
+                .caption(name, ("sans-serif", 16))
+                .margin(8)
+                .x_label_area_size(30)
+                .y_label_area_size(50)
+                .build_cartesian_2d(0.0..x_max, (y_lo - pad)..(y_hi + pad))
+                .map_err(e)?;
+            chart
+                .configure_mesh()
+                .x_desc("env steps")
+                .x_label_formatter(&|x| format!("{}k", (x / 1000.0).round()))
+                .max_light_lines(2)
+                .draw()
+                .map_err(e)?;
+            for c in curves {
+                let mut band: Vec<(f64, f64)> = c.x.iter().zip(&c.hi).map(|(x, y)| (*x, *y)).collect();
+                band.extend(c.x.iter().zip(&c.lo).rev().map(|(x, y)| (*x, *y)));
+                chart.draw_series(std::iter::once(Polygon::new(band, c.colour.mix(0.18).filled()))).map_err(e)?;
+                chart
+                    .draw_series(LineSeries::new(
+                        c.x.iter().zip(&c.mean).map(|(x, y)| (*x, *y)),
+                        c.colour.stroke_width(2),
+                    ))
+                    .map_err(e)?
+                    .label(&c.label)
+                    .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], c.colour.stroke_width(3)));
+            }
+            chart
+                .configure_series_labels()
+                .background_style(WHITE.mix(0.8))
+                .border_style(BLACK)
+                .label_font(("sans-serif", 12))
+                .draw()
+                .map_err(e)?;
+        }
+        Ok(())
+    }
+    svg_and_png(stem, (1300, 900), &|r| draw(r, panels, title), &|r| draw(r, panels, title))
+}
+
+/// One bar: label, colour, mean and interval.
+pub struct Bar {
+    pub label: String,
+    pub colour: RGBColor,
+    pub mean: f64,
+    pub lo: f64,
+    pub hi: f64,
+}
+
+/// Panels of bars with CI whiskers (as the paper's Figures 6 and 10).
+pub fn bar_panels(panels: &[(String, Vec<Bar>)], title: &str, stem: &Path) -> Result<()> {
+    fn draw<DB: DrawingBackend>(root: &DrawingArea<DB, Shift>, panels: &[(String, Vec<Bar>)], title: &str) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        root.fill(&WHITE).map_err(e)?;
+        let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
+        for (area, (name, bars)) in root.split_evenly((2, 2)).iter().zip(panels) {
+            let y_hi = bars.iter().map(|b| b.hi.max(b.mean)).fold(0.0, f64::max);
+            let y_lo = bars.iter().map(|b| b.lo.min(b.mean)).fold(0.0, f64::min);
+            let pad = ((y_hi - y_lo) * 0.08).max(1e-3);
+            let n = bars.len();
+            let labels: Vec<String> = bars.iter().map(|b| b.label.clone()).collect();
+            let mut chart = ChartBuilder::on(area)
+                .caption(name, ("sans-serif", 16))
+                .margin(8)
+                .x_label_area_size(40)
+                .y_label_area_size(50)
+                .build_cartesian_2d(-0.5..(n as f64 - 0.5), (y_lo - pad.min(y_lo.abs()))..(y_hi + pad))
+                .map_err(e)?;
+            chart
+                .configure_mesh()
+                .disable_x_mesh()
+                .x_labels(n)
+                .x_label_formatter(&|x| {
+                    let i = x.round();
+                    if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < labels.len() {
+                        labels[i as usize].clone()
+                    } else {
+                        String::new()
+                    }
+                })
+                .draw()
+                .map_err(e)?;
+            for (i, b) in bars.iter().enumerate() {
+                let x = i as f64;
+                chart
+                    .draw_series(std::iter::once(Rectangle::new(
+                        [(x - 0.35, 0.0), (x + 0.35, b.mean)],
+                        b.colour.mix(0.8).filled(),
+                    )))
+                    .map_err(e)?;
+                let whisker = vec![(x, b.lo), (x, b.hi)];
+                chart.draw_series(std::iter::once(PathElement::new(whisker, BLACK.stroke_width(2)))).map_err(e)?;
+                for y in [b.lo, b.hi] {
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(
+                            vec![(x - 0.1, y), (x + 0.1, y)],
+                            BLACK.stroke_width(2),
+                        )))
+                        .map_err(e)?;
+                }
+            }
+        }
+        Ok(())
+    }
+    svg_and_png(stem, (1300, 900), &|r| draw(r, panels, title), &|r| draw(r, panels, title))
+}
+
+/// Colour of an episode outcome in trajectory figures.
+pub fn outcome_colour(o: uavnav_sim::Outcome) -> RGBColor {
+    match o {
+        uavnav_sim::Outcome::Success => RGBColor(30, 150, 60),
+        uavnav_sim::Outcome::Collision => RGBColor(210, 40, 40),
+        uavnav_sim::Outcome::OutOfBounds => RGBColor(240, 150, 20),
+        _ => RGBColor(120, 120, 120),
+    }
+}
+
+/// Altitude against distance flown (the side view of 3D trajectories).
+pub fn side_view(tracks: &[Track], ceiling: f64, title: &str, path: &Path) -> Result<()> {
+    fn draw<DB: DrawingBackend>(
+        root: &DrawingArea<DB, Shift>,
+        tracks: &[Track],
+        ceiling: f64,
+        title: &str,
+    ) -> Result<()>
+    where
+        DB::ErrorType: 'static,
+    {
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        root.fill(&WHITE).map_err(e)?;
+        let along = |t: &Track| -> Vec<(f64, f64)> {
+            let mut s = 0.0;
+            let mut out = Vec::with_capacity(t.points.len());
+            for (i, p) in t.points.iter().enumerate() {
+                if i > 0 {
+                    let q = t.points[i - 1];
+                    s += ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
+                }
+                out.push((s, p[2]));
+            }
+            out
+        };
+        let s_max = tracks.iter().map(|t| along(t).last().map_or(0.0, |p| p.0)).fold(1.0, f64::max);
+        let mut chart = ChartBuilder::on(root)
+            .caption(title, ("sans-serif", 20))
+            .margin(12)
+            .x_label_area_size(36)
+            .y_label_area_size(44)
+            .build_cartesian_2d(0.0..s_max, 0.0..ceiling)
+            .map_err(e)?;
+        chart.configure_mesh().x_desc("distance flown (m)").y_desc("altitude (m)").draw().map_err(e)?;
+        for t in tracks {
+            chart.draw_series(LineSeries::new(along(t), t.colour.stroke_width(2))).map_err(e)?;
+        }
+        Ok(())
+    }
+    let stem = path.with_extension("");
+    svg_and_png(&stem, (1100, 450), &|r| draw(r, tracks, ceiling, title), &|r| draw(r, tracks, ceiling, title))
+}

@@ -43,6 +43,17 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     ] {
         assert!(report.contains(needle), "report lacks {needle}:\n{report}");
     }
+    for f in ["training_curves", "test_metrics", "trajectories_sac", "trajectories_dpca-arf-per-sac"] {
+        for ext in ["svg", "png"] {
+            let path = out.join("figures").join(format!("{f}.{ext}"));
+            assert!(
+                std::fs::metadata(&path).map(|m| m.len() > 1000).unwrap_or(false),
+                "{} missing or empty",
+                path.display()
+            );
+        }
+        assert!(report.contains(&format!("figures/{f}.svg")), "report does not show {f}");
+    }
     // Again: nothing to do.
     let second = uavnav(&["experiment", s, "--out", o]);
     assert!(String::from_utf8_lossy(&second.stdout).contains("0 runs finished, 4 already done"));

@@ -5,6 +5,7 @@
 //! baseline; and a paired comparison on the shared test episodes.
 
 use crate::cmd::experiment::Study;
+use crate::figures::{self, Bar, Curve, Track, PALETTE};
 use crate::report::stats::{bootstrap_ci, iqm, mean, probability_of_improvement};
 use anyhow::{Context, Result};
 use clap::Args;
@@ -199,7 +200,100 @@ pub fn build(dir: &Path) -> Result<()> {
         }
         let _ = writeln!(md, "| `{m}` | {n} | {both} | {only_p} | {only_b} | {neither} |");
     }
+    draw_figures(dir, &study, &summaries, &mut md)?;
     let path = dir.join("report.md");
     uavnav_sim::scene::file::write_atomic(&path, md.as_bytes())
         .with_context(|| format!("cannot write {}", path.display()))
+}
+
+/// The evaluation curves of one run: (step, success, collision, length, normalized return).
+fn read_evals(run: &Path) -> Result<Vec<[f64; 5]>> {
+    let path = run.join("evals.jsonl");
+    let text = std::fs::read_to_string(&path).with_context(|| format!("cannot read {}", path.display()))?;
+    text.lines()
+        .enumerate()
+        .map(|(i, l)| {
+            let v: serde_json::Value =
+                serde_json::from_str(l).with_context(|| format!("{} line {}: damaged", path.display(), i + 1))?;
+            let f = |k: &str| v[k].as_f64().with_context(|| format!("{} line {}: no `{k}`", path.display(), i + 1));
+            Ok([
+                f("step")?,
+                f("success_rate")?,
+                f("collision_rate")?,
+                f("avg_episode_length")?,
+                f("normalized_return")?,
+            ])
+        })
+        .collect()
+}
+
+/// Training curves with CI bands, bar charts of the test metrics, and test
+/// trajectories over the map; links are appended to the report.
+fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], md: &mut String) -> Result<()> {
+    let fig = dir.join("figures");
+    std::fs::create_dir_all(&fig).with_context(|| format!("cannot create {}", fig.display()))?;
+    let names = ["Success rate", "Collision rate", "Episode length", "Normalized return"];
+    let mut curve_panels: Vec<(String, Vec<Curve>)> = names.iter().map(|n| (n.to_string(), Vec::new())).collect();
+    let mut bar_panels: Vec<(String, Vec<Bar>)> = names.iter().map(|n| (n.to_string(), Vec::new())).collect();
+    for (mi, m) in study.methods.iter().enumerate() {
+        let colour = PALETTE[mi % PALETTE.len()];
+        let runs: Vec<Vec<[f64; 5]>> = (0..study.seeds)
+            .filter(|&s| summaries[mi][s as usize].is_some())
+            .map(|s| read_evals(&study.run_dir(dir, m, s)))
+            .collect::<Result<_>>()?;
+        let n_points = runs.iter().map(Vec::len).min().unwrap_or(0);
+        for (k, (_, curves)) in curve_panels.iter_mut().enumerate() {
+            let mut c =
+                Curve { label: m.clone(), colour, x: Vec::new(), mean: Vec::new(), lo: Vec::new(), hi: Vec::new() };
+            for j in 0..n_points {
+                let v: Vec<f64> = runs.iter().map(|r| r[j][k + 1]).collect();
+                let (lo, hi) = bootstrap_ci(&v);
+                c.x.push(runs[0][j][0]);
+                c.mean.push(mean(&v));
+                c.lo.push(lo);
+                c.hi.push(hi);
+            }
+            if n_points > 0 {
+                curves.push(c);
+            }
+        }
+        for (k, (_, bars)) in bar_panels.iter_mut().enumerate() {
+            let v: Vec<f64> = summaries[mi].iter().flatten().map(METRICS[k].1).collect();
+            if !v.is_empty() {
+                let (lo, hi) = bootstrap_ci(&v);
+                bars.push(Bar { label: m.clone(), colour, mean: mean(&v), lo, hi });
+            }
+        }
+    }
+    let title = format!("{} on {} ({} seeds, mean and 95% CI)", study.name, study.scenario, study.seeds);
+    figures::curve_panels(&curve_panels, &format!("Training: {title}"), &fig.join("training_curves"))?;
+    figures::bar_panels(&bar_panels, &format!("Test: {title}"), &fig.join("test_metrics"))?;
+    let _ = writeln!(md, "\n## Figures\n");
+    let _ =
+        writeln!(md, "![training curves](figures/training_curves.svg)\n\n![test metrics](figures/test_metrics.svg)\n");
+
+    // Trajectories of each method's first finished seed over the map, coloured
+    // by outcome (green success, red collision, orange out of bounds, grey timeout).
+    let Ok(cfg) = uavnav_sim::ScenarioConfig::resolve(&study.scenario) else { return Ok(()) };
+    let scene = cfg.scene(cfg.map.seed)?;
+    let three_d = cfg.task.mode == uavnav_sim::task::Mode::ThreeD;
+    for (mi, m) in study.methods.iter().enumerate() {
+        let Some(seed) = (0..study.seeds).find(|&s| summaries[mi][s as usize].is_some()) else { continue };
+        let episodes = read_episodes(&study.run_dir(dir, m, seed))?;
+        let shown: Vec<&Episode> = episodes.iter().take(12).collect();
+        let tracks: Vec<Track> =
+            shown.iter().map(|e| Track { points: &e.trajectory, colour: figures::outcome_colour(e.outcome) }).collect();
+        let stem = fig.join(format!("trajectories_{m}"));
+        let caption = format!("{m} (seed {seed}): first {} test episodes", shown.len());
+        figures::top_view(&scene, &tracks, &caption, &stem.with_extension("svg"))?;
+        figures::top_view(&scene, &tracks, &caption, &stem.with_extension("png"))?;
+        let _ = write!(md, "![{m} trajectories](figures/trajectories_{m}.svg)");
+        if three_d {
+            let side = fig.join(format!("trajectories_{m}_side.svg"));
+            figures::side_view(&tracks, scene.workspace.z[1], &format!("{m} (seed {seed}): altitude"), &side)?;
+            let _ = write!(md, " ![{m} altitude](figures/trajectories_{m}_side.svg)");
+        }
+        md.push_str("\n\n");
+    }
+    Ok(())
 }
