@@ -151,13 +151,14 @@ fn run_one(study: &Study, out: &Path, method: &str, seed: u64, stop: &AtomicBool
     };
     let start = trainer.step();
     bar.inc(start);
-    match trainer.run(stop, &mut Shared { bar: bar.clone(), last: start })? {
-        RunOutcome::Finished(_) => {
-            // Count what the last partial thousand steps did not report.
-            Ok(Done::Finished)
-        }
-        RunOutcome::Interrupted { .. } => Ok(Done::Interrupted),
-    }
+    let mut progress = Shared { bar: bar.clone(), last: start };
+    let outcome = trainer.run(stop, &mut progress)?;
+    // Progress is reported every 1 000 steps; add what the last report missed.
+    bar.inc(trainer.step().saturating_sub(progress.last));
+    Ok(match outcome {
+        RunOutcome::Finished(_) => Done::Finished,
+        RunOutcome::Interrupted { .. } => Done::Interrupted,
+    })
 }
 
 pub fn run(a: ExperimentArgs) -> Result<()> {
