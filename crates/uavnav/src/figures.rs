@@ -42,17 +42,26 @@ fn outline(p: &Primitive) -> Vec<(f64, f64)> {
 
 /// Draws the top view of `scene` with `tracks` into `path` (.svg or .png).
 pub fn top_view(scene: &Scene, tracks: &[Track], title: &str, path: &Path) -> Result<()> {
+    render(path, (900, 900), &|r| draw_top(r, scene, tracks, title), &|r| draw_top(r, scene, tracks, title))
+}
+
+/// Renders into `path`, SVG or PNG by its extension.
+fn render(
+    path: &Path,
+    size: (u32, u32),
+    draw_svg: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
+    draw_png: &dyn Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+) -> Result<()> {
     let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-    let size = (900, 900);
     match ext {
         "svg" => {
             let root = SVGBackend::new(path, size).into_drawing_area();
-            draw_top(&root, scene, tracks, title)?;
+            draw_svg(&root)?;
             root.present().with_context(|| format!("cannot write {}", path.display()))?;
         }
         "png" => {
             let root = BitMapBackend::new(path, size).into_drawing_area();
-            draw_top(&root, scene, tracks, title)?;
+            draw_png(&root)?;
             root.present().with_context(|| format!("cannot write {}", path.display()))?;
         }
         _ => bail!("--out {}: unknown figure format `{ext}`; allowed are .svg and .png", path.display()),
@@ -141,23 +150,15 @@ pub const PALETTE: [RGBColor; 8] = [
     RGBColor(127, 127, 127),
 ];
 
-/// Draws `draw` into `stem.svg` and `stem.png`.
+/// Draws into `stem.svg` and `stem.png`.
 fn svg_and_png(
     stem: &Path,
     size: (u32, u32),
-    draw: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
+    draw_svg: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
     draw_png: &dyn Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
 ) -> Result<()> {
-    let svg = stem.with_extension("svg");
-    let root = SVGBackend::new(&svg, size).into_drawing_area();
-    draw(&root)?;
-    root.present().with_context(|| format!("cannot write {}", svg.display()))?;
-    drop(root);
-    let png = stem.with_extension("png");
-    let root = BitMapBackend::new(&png, size).into_drawing_area();
-    draw_png(&root)?;
-    root.present().with_context(|| format!("cannot write {}", png.display()))?;
-    Ok(())
+    render(&stem.with_extension("svg"), size, draw_svg, draw_png)?;
+    render(&stem.with_extension("png"), size, draw_svg, draw_png)
 }
 
 /// One method's curve in one panel: x, mean and its interval at each x.
