@@ -68,6 +68,13 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
         String::from_utf8_lossy(&third.stdout)
     );
     assert_eq!(std::fs::read_to_string(run.join("test.json")).unwrap(), before);
+    // More seeds extend the study: only the new runs are trained.
+    let more = uavnav(&["experiment", s, "--out", o, "--seeds", "3"]);
+    assert!(
+        String::from_utf8_lossy(&more.stdout).contains("2 runs finished, 4 already done"),
+        "{}",
+        String::from_utf8_lossy(&more.stdout)
+    );
     // A different study into the same directory is refused.
     let other = uavnav(&["experiment", s, "--out", o, "--steps", "3000"]);
     assert_eq!(other.status.code(), Some(2));

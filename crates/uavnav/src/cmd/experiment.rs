@@ -196,17 +196,20 @@ pub fn run(a: ExperimentArgs) -> Result<()> {
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create experiment directory {}", out.display()))?;
     let record = out.join("experiment.toml");
     let text = toml::to_string(&study).expect("studies serialise");
-    match std::fs::read_to_string(&record) {
-        Ok(old) if Study::parse(&old, &record.display().to_string())? != study => {
+    // The same study again continues it; more seeds extend it (each seed is
+    // an independent run); anything else would mix two experiments.
+    if let Ok(old) = std::fs::read_to_string(&record) {
+        let old = Study::parse(&old, &record.display().to_string())?;
+        let same_but_seeds = Study { seeds: study.seeds, ..old.clone() } == study;
+        if !same_but_seeds || study.seeds < old.seeds {
             bail!(
-                "{} holds a different experiment (other methods, seeds, steps or settings): choose another --out",
+                "{} holds a different experiment (other methods, steps or settings, or fewer seeds): choose another --out",
                 out.display()
             )
         }
-        _ => uavnav_sim::scene::file::write_atomic(&record, text.as_bytes())
-            .with_context(|| format!("cannot write {}", record.display()))?,
     }
-
+    uavnav_sim::scene::file::write_atomic(&record, text.as_bytes())
+        .with_context(|| format!("cannot write {}", record.display()))?;
     let pairs: Vec<(String, u64)> =
         study.methods.iter().flat_map(|m| (0..study.seeds).map(move |s| (m.clone(), s))).collect();
     let bar = ProgressBar::new(study.steps * pairs.len() as u64);
