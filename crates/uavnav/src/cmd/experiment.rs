@@ -83,6 +83,21 @@ impl Study {
     pub fn run_dir(&self, out: &Path, method: &str, seed: u64) -> PathBuf {
         out.join(method).join(format!("seed{seed}"))
     }
+
+    /// The `uavnav train` arguments of one run of this study.
+    fn train_args(&self, method: &str, seed: u64, out: Option<PathBuf>) -> TrainArgs {
+        TrainArgs {
+            method: method.to_string(),
+            scenario: self.scenario.clone(),
+            steps: Some(self.steps),
+            seed,
+            out,
+            config: None,
+            set: self.set.clone(),
+            force: false,
+            json: false,
+        }
+    }
 }
 
 #[derive(Args)]
@@ -134,18 +149,7 @@ fn run_one(study: &Study, out: &Path, method: &str, seed: u64, stop: &AtomicBool
     let mut trainer = if uavnav_rl::checkpoint::find(&dir).is_some() {
         Trainer::resume(&dir)?
     } else {
-        let a = TrainArgs {
-            method: method.to_string(),
-            scenario: study.scenario.clone(),
-            steps: Some(study.steps),
-            seed,
-            out: Some(dir.clone()),
-            config: None,
-            set: study.set.clone(),
-            force: true,
-            json: false,
-        };
-        let cfg = resolve(&a)?;
+        let cfg = resolve(&study.train_args(method, seed, Some(dir.clone())))?;
         prepare_dir(&dir, true)?;
         Trainer::new(cfg, &dir)?
     };
@@ -180,18 +184,7 @@ pub fn run(a: ExperimentArgs) -> Result<()> {
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from("runs/experiments").join(&study.name));
     // Every run's config must resolve before anything starts.
     for m in &study.methods {
-        let probe = TrainArgs {
-            method: m.clone(),
-            scenario: study.scenario.clone(),
-            steps: Some(study.steps),
-            seed: 0,
-            out: None,
-            config: None,
-            set: study.set.clone(),
-            force: false,
-            json: false,
-        };
-        resolve(&probe).with_context(|| format!("study {}, method {m}", study.name))?;
+        resolve(&study.train_args(m, 0, None)).with_context(|| format!("study {}, method {m}", study.name))?;
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create experiment directory {}", out.display()))?;
     let record = out.join("experiment.toml");
