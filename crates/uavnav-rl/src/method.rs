@@ -91,6 +91,56 @@ pub enum ConfigError {
     Invalid { field: String, value: String, allowed: String },
     #[error("--set {0}: expected key=value, e.g. train.lr=1e-3")]
     BadSet(String),
+    #[error("--config {path}: {message}")]
+    ConfigFile { path: String, message: String },
+    #[error("--scenario: {0}")]
+    Scenario(String),
+}
+
+/// What a user asks for when starting one run. The CLI, the experiment
+/// runner and the Python binding all build their runs through this.
+#[derive(Clone, Debug, Default, PartialEq)]
+pub struct RunRequest {
+    pub method: String,
+    pub scenario: String,
+    pub seed: u64,
+    /// Total env steps; `None` keeps the method's (Table 1: 200 000).
+    pub steps: Option<u64>,
+    /// A TOML file with `[train]` / `[arf]` settings.
+    pub config: Option<std::path::PathBuf>,
+    /// `key=value` overrides, applied last.
+    pub set: Vec<String>,
+}
+
+impl RunRequest {
+    /// The validated config: method defaults, then the config file, then
+    /// `steps`, then each `set`. The scenario is built once so that a bad
+    /// one fails before anything is written.
+    pub fn resolve(&self) -> Result<RunConfig, ConfigError> {
+        let mut table = RunConfig::base_table(&self.method)?;
+        table.insert("scenario".into(), toml::Value::String(self.scenario.clone()));
+        table.insert("seed".into(), toml::Value::Integer(self.seed as i64));
+        if let Some(path) = &self.config {
+            let file_err = |message: String| ConfigError::ConfigFile { path: path.display().to_string(), message };
+            let text = std::fs::read_to_string(path).map_err(|e| file_err(format!("cannot read: {e}")))?;
+            let over: toml::Table =
+                text.parse().map_err(|e: toml::de::Error| file_err(e.to_string().replace('\n', " ")))?;
+            merge(&mut table, &over);
+        }
+        if let Some(steps) = self.steps {
+            let mut t = toml::Table::new();
+            t.insert("steps".into(), toml::Value::Integer(steps as i64));
+            let mut over = toml::Table::new();
+            over.insert("train".into(), toml::Value::Table(t));
+            merge(&mut table, &over);
+        }
+        for kv in &self.set {
+            merge(&mut table, &parse_set(kv)?);
+        }
+        let cfg = RunConfig::from_table(table, "configuration")?;
+        uavnav_sim::env::make_envs(&cfg.scenario, 1).map_err(|e| ConfigError::Scenario(e.to_string()))?;
+        Ok(cfg)
+    }
 }
 
 fn methods_table() -> toml::Table {
@@ -171,6 +221,13 @@ impl RunConfig {
         })?;
         cfg.validate()?;
         Ok(cfg)
+    }
+
+    /// `runs/SCENARIO/METHOD/seedN`, the directory a run gets by default.
+    pub fn default_dir(&self) -> std::path::PathBuf {
+        let path = std::path::Path::new(&self.scenario);
+        let scen = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| self.scenario.clone());
+        std::path::PathBuf::from("runs").join(scen).join(&self.method).join(format!("seed{}", self.seed))
     }
 
     pub fn to_toml(&self) -> String {

@@ -518,6 +518,28 @@ impl Trainer {
 type BoxedEnv = Box<dyn Env>;
 
 /// The training env and the evaluation env of a scenario.
+/// Makes `dir` ready for a new run: refuses to replace a run without
+/// `force`, and checks that the directory can take a write of 1 MiB before
+/// any training starts (an unwritable or full disk fails here, not at the
+/// first checkpoint).
+pub fn prepare_run_dir(dir: &Path, force: bool) -> Result<(), TrainError> {
+    if dir.join("config.toml").exists() || dir.join("checkpoint").exists() {
+        if !force {
+            return Err(TrainError::Config(format!(
+                "{} already holds a run: use `uavnav resume {}` to continue it, or --force to replace it",
+                dir.display(),
+                dir.display()
+            )));
+        }
+        std::fs::remove_dir_all(dir).map_err(|e| io(dir, format!("cannot clear: {e}")))?;
+    }
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, format!("cannot create run directory: {e}")))?;
+    let probe = dir.join(".write-test");
+    std::fs::write(&probe, vec![0u8; 1 << 20]).map_err(|e| io(dir, format!("run directory is not writable: {e}")))?;
+    std::fs::remove_file(&probe).ok();
+    Ok(())
+}
+
 fn env_pair(spec: &str) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
     let mut envs = make_envs(spec, 2)?;
     let eval = envs.pop().expect("two envs");

@@ -1,6 +1,7 @@
 //! The `Env` interface the learners see, and `UavEnv`, the paper's task.
 
 use crate::dynamics::{self, Command};
+use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
 use crate::task::reward::{shaped_terms, RewardTerms};
@@ -71,6 +72,39 @@ pub trait Env: Send {
     fn snapshot(&self) -> serde_json::Value;
     /// Continues from a [`Env::snapshot`] of an env built the same way.
     fn restore(&mut self, state: &serde_json::Value) -> Result<(), String>;
+    /// A picture of the current state (`rgb_array` rendering).
+    fn render(&self, width: usize, height: usize) -> Image;
+}
+
+/// Boxed envs are envs, so a `VecEnv` can hold any mix of them.
+impl<E: Env + ?Sized> Env for Box<E> {
+    fn spec(&self) -> &EnvSpec {
+        (**self).spec()
+    }
+    fn reset(&mut self, seed: Option<u64>) -> &[f32] {
+        (**self).reset(seed)
+    }
+    fn step(&mut self, action: &[f32]) -> Result<Step, ActionError> {
+        (**self).step(action)
+    }
+    fn observation(&self) -> &[f32] {
+        (**self).observation()
+    }
+    fn position(&self) -> [f64; 3] {
+        (**self).position()
+    }
+    fn return_scale(&self) -> f64 {
+        (**self).return_scale()
+    }
+    fn snapshot(&self) -> serde_json::Value {
+        (**self).snapshot()
+    }
+    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String> {
+        (**self).restore(state)
+    }
+    fn render(&self, width: usize, height: usize) -> Image {
+        (**self).render(width, height)
+    }
 }
 
 /// Environment errors at construction.
@@ -381,6 +415,10 @@ impl Env for UavEnv {
         let s: EnvSnapshot = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
         UavEnv::restore(self, &s);
         Ok(())
+    }
+
+    fn render(&self, width: usize, height: usize) -> Image {
+        render::top_view(&self.world, self.pos, self.yaw, self.goal, self.cfg.task.accept_radius, width, height)
     }
 }
 

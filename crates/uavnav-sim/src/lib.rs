@@ -8,6 +8,7 @@ pub mod env;
 pub mod geometry;
 pub mod heuristics;
 pub mod pendulum;
+pub mod render;
 pub mod rollout;
 pub mod scenario;
 pub mod scene;

@@ -11,6 +11,7 @@
 //! reproduced).
 
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step};
+use crate::render::Image;
 use crate::task::reward::RewardTerms;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -135,6 +136,17 @@ impl Env for Pendulum {
 
     fn position(&self) -> [f64; 3] {
         [L * self.s.th.sin(), L * self.s.th.cos(), 0.0]
+    }
+
+    /// The rod seen from the front, upright = up, as Gymnasium draws it.
+    fn render(&self, width: usize, height: usize) -> Image {
+        let mut img = Image::new(width, height, [255, 255, 255]);
+        let c = glam::DVec2::new(width as f64, height as f64) / 2.0;
+        let r = 0.4 * width.min(height) as f64;
+        let [x, y, _] = self.position();
+        img.line(c, c + glam::DVec2::new(x, -y) * r, (0.08 * r).max(2.0), [204, 77, 77]);
+        img.disc(c, (0.05 * r).max(1.5), [0, 0, 0]);
+        img
     }
 
     fn return_scale(&self) -> f64 {

@@ -20,23 +20,35 @@ pub struct VecEnv<E: Env> {
 impl<E: Env> VecEnv<E> {
     /// Envs reset with seeds `seed, seed + 1, ...`; later episodes of each
     /// env continue that env's own random stream.
-    pub fn new(mut envs: Vec<E>, seed: u64) -> Self {
+    pub fn new(envs: Vec<E>, seed: u64) -> Self {
         assert!(!envs.is_empty(), "a VecEnv needs at least one env");
-        let d = envs[0].spec().obs_dim;
         let n = envs.len();
-        let mut obs = vec![0.0; n * d];
-        for (i, e) in envs.iter_mut().enumerate() {
-            obs[i * d..(i + 1) * d].copy_from_slice(e.reset(Some(seed + i as u64)));
-        }
-        VecEnv {
+        let d = envs[0].spec().obs_dim;
+        let mut v = VecEnv {
             envs,
-            final_obs: obs.clone(),
-            obs,
+            obs: vec![0.0; n * d],
+            final_obs: vec![0.0; n * d],
             terms: vec![RewardTerms::default(); n],
             terminated: vec![false; n],
             truncated: vec![false; n],
             outcomes: vec![Outcome::Running; n],
+        };
+        v.reset(Some(seed));
+        v
+    }
+
+    /// Starts a new episode in every env: with seeds `seed, seed + 1, ...`,
+    /// or, for `None`, from each env's own random stream.
+    pub fn reset(&mut self, seed: Option<u64>) {
+        let d = self.envs[0].spec().obs_dim;
+        for (i, e) in self.envs.iter_mut().enumerate() {
+            self.obs[i * d..(i + 1) * d].copy_from_slice(e.reset(seed.map(|s| s.wrapping_add(i as u64))));
         }
+        self.final_obs.copy_from_slice(&self.obs);
+        self.terms.fill(RewardTerms::default());
+        self.terminated.fill(false);
+        self.truncated.fill(false);
+        self.outcomes.fill(Outcome::Running);
     }
 
     pub fn len(&self) -> usize {

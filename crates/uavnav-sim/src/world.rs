@@ -50,6 +50,21 @@ impl World {
         self.scene.obstacles.iter().map(|o| query::signed_distance(p, o)).fold(query::ground_distance(p), f64::min)
     }
 
+    /// The height of the tallest obstacle top over the ground point `xy`
+    /// (0 where there is none): a ray cast straight down from high above.
+    pub fn top_height(&self, xy: DVec2, scratch: &mut Scratch) -> f64 {
+        const FROM: f64 = 1.0e4;
+        let origin = xy.extend(FROM);
+        let mut top = 0.0f64;
+        let obstacles = &self.scene.obstacles;
+        self.index.for_each_in_rect(xy, xy, &mut scratch.visited, |k| {
+            if let Some(t) = query::ray_hit(origin, DVec3::NEG_Z, &obstacles[k as usize]) {
+                top = top.max(FROM - t);
+            }
+        });
+        top
+    }
+
     /// Band risks seen from `pos` with heading `yaw`.
     pub fn band_risks(&self, camera: &DepthCamera, pos: DVec3, yaw: f64, scratch: &mut Scratch, out: &mut [f64]) {
         camera.band_risks(&self.solids, &self.index, pos, yaw, &mut scratch.sensor, out);

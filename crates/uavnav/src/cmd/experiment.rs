@@ -5,7 +5,8 @@
 //! The report is built at the end.
 
 use crate::cmd::report;
-use crate::cmd::train::{prepare_dir, resolve, TrainArgs};
+use uavnav_rl::method::RunRequest;
+
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -15,7 +16,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
+use uavnav_rl::trainer::{prepare_run_dir, Progress, RunOutcome, Trainer};
 
 const STUDIES: &[(&str, &str)] = &[
     ("ablation-2d", include_str!("../../../../configs/experiments/ablation-2d.toml")),
@@ -84,18 +85,15 @@ impl Study {
         out.join(method).join(format!("seed{seed}"))
     }
 
-    /// The `uavnav train` arguments of one run of this study.
-    fn train_args(&self, method: &str, seed: u64, out: Option<PathBuf>) -> TrainArgs {
-        TrainArgs {
+    /// One run of this study, as `uavnav train` would ask for it.
+    fn request(&self, method: &str, seed: u64) -> RunRequest {
+        RunRequest {
             method: method.to_string(),
             scenario: self.scenario.clone(),
-            steps: Some(self.steps),
             seed,
-            out,
+            steps: Some(self.steps),
             config: None,
             set: self.set.clone(),
-            force: false,
-            json: false,
         }
     }
 }
@@ -149,8 +147,8 @@ fn run_one(study: &Study, out: &Path, method: &str, seed: u64, stop: &AtomicBool
     let mut trainer = if uavnav_rl::checkpoint::find(&dir).is_some() {
         Trainer::resume(&dir)?
     } else {
-        let cfg = resolve(&study.train_args(method, seed, Some(dir.clone())))?;
-        prepare_dir(&dir, true)?;
+        let cfg = study.request(method, seed).resolve()?;
+        prepare_run_dir(&dir, true)?;
         Trainer::new(cfg, &dir)?
     };
     let start = trainer.step();
@@ -184,7 +182,7 @@ pub fn run(a: ExperimentArgs) -> Result<()> {
     let out = a.out.clone().unwrap_or_else(|| PathBuf::from("runs/experiments").join(&study.name));
     // Every run's config must resolve before anything starts.
     for m in &study.methods {
-        resolve(&study.train_args(m, 0, None)).with_context(|| format!("study {}, method {m}", study.name))?;
+        study.request(m, 0).resolve().with_context(|| format!("study {}, method {m}", study.name))?;
     }
     std::fs::create_dir_all(&out).with_context(|| format!("cannot create experiment directory {}", out.display()))?;
     let record = out.join("experiment.toml");

@@ -1,14 +1,14 @@
 //! `uavnav train` and `uavnav resume`: one run, with a progress bar, a
 //! checkpoint on Ctrl-C, and the test metrics at the end.
 
-use anyhow::{bail, Context, Result};
+use anyhow::Result;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use std::path::{Path, PathBuf};
+use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use uavnav_rl::method::{merge, parse_set, RunConfig};
-use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
+use uavnav_rl::method::RunRequest;
+use uavnav_rl::trainer::{prepare_run_dir, Progress, RunOutcome, Trainer};
 use uavnav_sim::rollout::Summary;
 
 #[derive(Args)]
@@ -48,62 +48,17 @@ pub struct ResumeArgs {
     pub json: bool,
 }
 
-/// The resolved config of `uavnav train` arguments.
-pub fn resolve(a: &TrainArgs) -> Result<RunConfig> {
-    let mut table = RunConfig::base_table(&a.method)?;
-    table.insert("scenario".into(), toml::Value::String(a.scenario.clone()));
-    table.insert("seed".into(), toml::Value::Integer(a.seed as i64));
-    if let Some(path) = &a.config {
-        let text =
-            std::fs::read_to_string(path).with_context(|| format!("--config {}: cannot read", path.display()))?;
-        let over: toml::Table = text.parse().map_err(|e: toml::de::Error| {
-            anyhow::anyhow!("--config {}: {}", path.display(), e.to_string().replace('\n', " "))
-        })?;
-        merge(&mut table, &over);
-    }
-    if let Some(steps) = a.steps {
-        let mut t = toml::Table::new();
-        t.insert("steps".into(), toml::Value::Integer(steps as i64));
-        let mut over = toml::Table::new();
-        over.insert("train".into(), toml::Value::Table(t));
-        merge(&mut table, &over);
-    }
-    for kv in &a.set {
-        merge(&mut table, &parse_set(kv)?);
-    }
-    let cfg = RunConfig::from_table(table, "configuration")?;
-    // Fail on a bad scenario before anything is written.
-    uavnav_sim::env::make_envs(&cfg.scenario, 1).context("--scenario")?;
-    Ok(cfg)
-}
-
-/// Makes `dir` ready for a new run: refuses to overwrite without `force`,
-/// and checks it can be written before any training starts.
-pub fn prepare_dir(dir: &Path, force: bool) -> Result<()> {
-    if dir.join("config.toml").exists() || dir.join("checkpoint").exists() {
-        if !force {
-            bail!(
-                "{} already holds a run: use `uavnav resume {}` to continue it, or --force to replace it",
-                dir.display(),
-                dir.display()
-            );
+impl TrainArgs {
+    pub fn request(&self) -> RunRequest {
+        RunRequest {
+            method: self.method.clone(),
+            scenario: self.scenario.clone(),
+            seed: self.seed,
+            steps: self.steps,
+            config: self.config.clone(),
+            set: self.set.clone(),
         }
-        std::fs::remove_dir_all(dir).with_context(|| format!("cannot clear {}", dir.display()))?;
     }
-    std::fs::create_dir_all(dir).with_context(|| format!("cannot create run directory {}", dir.display()))?;
-    let probe = dir.join(".write-test");
-    std::fs::write(&probe, vec![0u8; 1 << 20])
-        .with_context(|| format!("run directory {} is not writable", dir.display()))?;
-    std::fs::remove_file(&probe).ok();
-    Ok(())
-}
-
-pub fn default_dir(cfg: &RunConfig) -> PathBuf {
-    let scen = Path::new(&cfg.scenario)
-        .file_stem()
-        .map(|s| s.to_string_lossy().into_owned())
-        .unwrap_or_else(|| cfg.scenario.clone());
-    PathBuf::from("runs").join(scen).join(&cfg.method).join(format!("seed{}", cfg.seed))
 }
 
 struct Bar(ProgressBar);
@@ -169,9 +124,9 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
 }
 
 pub fn run(a: TrainArgs) -> Result<()> {
-    let cfg = resolve(&a)?;
-    let dir = a.out.clone().unwrap_or_else(|| default_dir(&cfg));
-    prepare_dir(&dir, a.force)?;
+    let cfg = a.request().resolve()?;
+    let dir = a.out.clone().unwrap_or_else(|| cfg.default_dir());
+    prepare_run_dir(&dir, a.force)?;
     let trainer = Trainer::new(cfg, &dir)?;
     drive(trainer, a.json)
 }

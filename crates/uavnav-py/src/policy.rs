@@ -1,0 +1,68 @@
+//! A trained policy as a Python callable: observations in, greedy actions
+//! out (the deterministic action, `tanh(μ)` for SAC), as onboard inference
+//! would run it.
+
+use crate::value_error;
+use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
+use pyo3::prelude::*;
+use std::path::PathBuf;
+use std::sync::Mutex;
+use uavnav_rl::agent::Agent;
+
+#[pyclass(module = "uavnav._native")]
+pub struct NativePolicy {
+    agent: Mutex<Agent<f32>>,
+    out: Vec<f32>,
+    #[pyo3(get)]
+    obs_dim: usize,
+    #[pyo3(get)]
+    act_dim: usize,
+    #[pyo3(get)]
+    method: String,
+    #[pyo3(get)]
+    scenario: String,
+}
+
+/// Loads the latest complete checkpoint of a run directory.
+#[pyfunction]
+pub fn load_policy(run_dir: PathBuf) -> PyResult<NativePolicy> {
+    let (cfg, agent, _) = uavnav_rl::trainer::load_agent(&run_dir).map_err(crate::train::to_py)?;
+    let spec = uavnav_sim::env::make_envs(&cfg.scenario, 1).map_err(value_error)?.remove(0).spec().clone();
+    let (obs_dim, act_dim) = (spec.obs_dim, agent.act_dim());
+    Ok(NativePolicy {
+        agent: Mutex::new(agent),
+        out: Vec::new(),
+        obs_dim,
+        act_dim,
+        method: cfg.method,
+        scenario: cfg.scenario,
+    })
+}
+
+#[pymethods]
+impl NativePolicy {
+    /// `obs`: float32, shape `(obs_dim,)` or `(n, obs_dim)`; returns actions
+    /// of shape `(act_dim,)` or `(n, act_dim)`.
+    fn __call__<'py>(&mut self, py: Python<'py>, obs: PyReadonlyArrayDyn<'py, f32>) -> PyResult<Bound<'py, PyAny>> {
+        let shape = obs.shape().to_vec();
+        let (n, d) = match shape[..] {
+            [d] => (1, d),
+            [n, d] => (n, d),
+            _ => (0, 0),
+        };
+        if d != self.obs_dim || n == 0 {
+            return Err(value_error(format!(
+                "observations have shape {shape:?}: expected ({},) or (n, {}) with n >= 1",
+                self.obs_dim, self.obs_dim
+            )));
+        }
+        let x = obs.as_slice()?;
+        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
+            return Err(value_error(format!("observation value {} at flat index {i} is not finite", x[i])));
+        }
+        let agent = self.agent.get_mut().unwrap_or_else(|p| p.into_inner());
+        agent.act_greedy(n, x, &mut self.out);
+        let a = PyArray1::from_slice(py, &self.out[..n * self.act_dim]);
+        Ok(if shape.len() == 1 { a.into_any() } else { a.reshape([n, self.act_dim])?.into_any() })
+    }
+}

@@ -1,0 +1,127 @@
+"""The Gymnasium environments: API conformance, and values checked against
+independent implementations (Gymnasium's own Pendulum-v1; single envs
+against the Rust vector env)."""
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.envs.classic_control.pendulum import PendulumEnv
+from gymnasium.utils.env_checker import check_env
+
+import uavnav
+
+IDS = list(uavnav.ENV_IDS)
+
+
+@pytest.mark.parametrize("env_id", IDS)
+def test_passes_gymnasium_env_checker_without_warnings(env_id):
+    env = gym.make(env_id, render_mode="rgb_array")
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        check_env(env.unwrapped)
+
+
+@pytest.mark.parametrize("env_id,obs_dim,act_dim", [
+    ("uavnav/SimpleAvoid-v0", 8, 2),  # DESIGN §2: 2D state (5 bands + 3), (v_xy, yaw rate)
+    ("uavnav/NHCenter-v0", 10, 3),  # 3D state adds Δz; action adds v_z
+    ("uavnav/Pendulum-v1", 3, 1),
+])
+def test_spaces_are_float32_boxes_of_the_design_dimensions(env_id, obs_dim, act_dim):
+    env = gym.make(env_id)
+    assert env.observation_space.dtype == np.float32 and env.observation_space.shape == (obs_dim,)
+    assert env.action_space.dtype == np.float32 and env.action_space.shape == (act_dim,)
+    assert np.all(env.action_space.low == -1.0) and np.all(env.action_space.high == 1.0)
+    obs, info = env.reset(seed=5)
+    assert obs.dtype == np.float32 and obs in env.observation_space
+    assert info == {"outcome": "running"}
+
+
+def test_pendulum_matches_gymnasiums_own_pendulum_v1():
+    ours = gym.make("uavnav/Pendulum-v1").unwrapped
+    ref = PendulumEnv()
+    ref.reset(seed=0)
+    rng = np.random.default_rng(1)
+    obs, _ = ours.reset(seed=11)
+    # Put Gymnasium's pendulum in our start state, read back from the observation.
+    ref.state = np.array([np.arctan2(obs[1], obs[0]), obs[2]], dtype=np.float64)
+    for t in range(200):
+        a = rng.uniform(-1, 1, size=1).astype(np.float32)
+        obs, r, term, trunc, info = ours.step(a)
+        # Our action a is torque 2a (the Box [-1, 1] SB3 would rescale to [-2, 2]).
+        ref_obs, ref_r, _, _, _ = ref.step(np.array([2.0 * float(a[0])], dtype=np.float32))
+        np.testing.assert_allclose(obs, ref_obs, rtol=0, atol=2e-5)
+        assert r == pytest.approx(float(ref_r), rel=1e-5, abs=1e-5)
+        assert info["reward_terms"]["terminal"] == r
+        assert term is False
+        assert trunc is (t == 199)  # Pendulum-v1's 200-step limit
+    assert info["outcome"] == "timeout"
+
+
+@pytest.mark.parametrize("env_id", ["uavnav/SimpleAvoid-v0", "uavnav/NHCenter-v0"])
+def test_reward_is_the_unit_weight_sum_of_the_terms_and_flags_follow_the_outcome(env_id):
+    env = gym.make(env_id).unwrapped
+    env.reset(seed=2)
+    env.action_space.seed(2)
+    ends = {"success": (True, False), "collision": (True, False), "out_of_bounds": (True, False),
+            "timeout": (False, True), "running": (False, False)}
+    seen = set()
+    for _ in range(3000):
+        _, r, term, trunc, info = env.step(env.action_space.sample())
+        terms = info["reward_terms"]
+        assert set(terms) == {"goal", "obstacle", "altitude", "heading", "terminal"}
+        assert r == pytest.approx(sum(terms.values()), abs=1e-12)  # Eq. 19, every λ = 1
+        assert (term, trunc) == ends[info["outcome"]]
+        if env_id == "uavnav/SimpleAvoid-v0":
+            assert terms["altitude"] == 0.0  # no altitude term in 2D
+        seen.add(info["outcome"])
+        if term or trunc:
+            env.reset()
+    assert "collision" in seen or "out_of_bounds" in seen
+
+
+def test_same_seed_same_episode_and_seedless_resets_continue_the_stream():
+    a = gym.make("uavnav/NHCenter-v0").unwrapped
+    b = gym.make("uavnav/NHCenter-v0").unwrapped
+    for env in (a, b):
+        env.reset(seed=42)
+    oa, _ = a.reset()
+    ob, _ = b.reset()
+    np.testing.assert_array_equal(oa, ob)
+    o1, _ = a.reset(seed=7)
+    o2, _ = a.reset(seed=8)
+    assert not np.array_equal(o1, o2)  # goals are drawn per seed
+
+
+def test_bad_actions_raise_value_error_naming_the_problem():
+    env = gym.make("uavnav/SimpleAvoid-v0").unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="action component 1 is NaN"):
+        env.step(np.array([0.0, np.nan], dtype=np.float32))
+    with pytest.raises(ValueError, match="expects 2"):
+        env._native.step(np.zeros(3, dtype=np.float32))
+    with pytest.raises(ValueError, match="unknown scenario|no such|cannot"):
+        uavnav.UavNavEnv("no-such-scenario")
+
+
+def test_stepping_after_the_end_is_an_error_until_reset():
+    env = gym.make("uavnav/Pendulum-v1").unwrapped
+    env.reset(seed=0)
+    for _ in range(200):
+        env.step(np.zeros(1, np.float32))
+    with pytest.raises(ValueError, match="call reset"):
+        env.step(np.zeros(1, np.float32))
+    env.reset()
+    env.step(np.zeros(1, np.float32))
+
+
+def test_rgb_array_render_draws_the_vehicle_and_goal():
+    env = gym.make("uavnav/SimpleAvoid-v0", render_mode="rgb_array")
+    env.reset(seed=0)
+    img = env.render()
+    assert img.shape == (400, 400, 3) and img.dtype == np.uint8
+    colours = {tuple(c) for c in img.reshape(-1, 3)}
+    assert (210, 40, 40) in colours  # the vehicle (render.rs VEHICLE)
+    assert (40, 160, 60) in colours  # the goal
+    assert gym.make("uavnav/SimpleAvoid-v0").unwrapped.render() is None  # no render_mode: nothing

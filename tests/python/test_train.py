@@ -1,0 +1,113 @@
+"""The trainer from Python against the `uavnav` binary, and the loaded
+policy against the trainer's own recorded test episodes."""
+
+import json
+import subprocess
+import threading
+import time
+
+import gymnasium as gym
+import numpy as np
+import pytest
+
+import uavnav
+
+STEPS = 3000
+ARGS = dict(method="sac", scenario="simple-avoid", steps=STEPS, seed=3)
+# A short run: learning after 1 000 steps, test on 5 episodes.
+SETS = ["train.learning_starts=1000", "train.eval_every=1500", "train.test_episodes=5", "train.eval_episodes=2"]
+
+
+@pytest.fixture(scope="module")
+def py_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("py") / "run"
+    return out, uavnav.train(**ARGS, out=out, set=SETS)
+
+
+def test_python_train_is_the_binary_train_bit_for_bit(py_run, uavnav_bin, tmp_path):
+    out, metrics = py_run
+    cli = tmp_path / "cli"
+    cmd = [uavnav_bin, "train", "--method", "sac", "--scenario", "simple-avoid", "--steps", str(STEPS),
+           "--seed", "3", "--out", str(cli), "--json"] + [a for s in SETS for a in ("--set", s)]
+    res = subprocess.run(cmd, capture_output=True, text=True, check=True)
+    cli_metrics = json.loads(res.stdout)
+    assert metrics["run_dir"] == str(out)
+    assert {k: v for k, v in metrics.items() if k != "run_dir"} == cli_metrics
+    assert (out / "model.safetensors").read_bytes() == (cli / "model.safetensors").read_bytes()
+    assert (out / "test_episodes.jsonl").read_text() == (cli / "test_episodes.jsonl").read_text()
+
+
+def test_loaded_policy_replays_the_recorded_test_episodes(py_run):
+    out, metrics = py_run
+    policy = uavnav.load_policy(out)
+    assert (policy.obs_dim, policy.act_dim, policy.method) == (8, 2, "sac")
+    episodes = [json.loads(line) for line in (out / "test_episodes.jsonl").read_text().splitlines()]
+    assert len(episodes) == 5 and metrics["episodes"] == 5
+    env = gym.make("uavnav/SimpleAvoid-v0").unwrapped
+    for ep in episodes:
+        obs, _ = env.reset(seed=ep["seed"])
+        positions = [env.position()]
+        total, length = 0.0, 0
+        while True:
+            obs, r, term, trunc, info = env.step(policy(obs))
+            total += r
+            length += 1
+            positions.append(env.position())
+            if term or trunc:
+                break
+        assert info["outcome"] == ep["outcome"] and length == ep["length"]
+        assert total == pytest.approx(ep["reference_return"], rel=1e-12, abs=1e-9)
+        np.testing.assert_allclose(np.array(positions), np.array(ep["trajectory"]), rtol=0, atol=1e-12)
+    success = sum(ep["outcome"] == "success" for ep in episodes) / 5
+    assert metrics["success_rate"] == success
+
+
+def test_policy_takes_batches_and_rejects_bad_shapes(py_run):
+    out, _ = py_run
+    policy = uavnav.load_policy(out)
+    obs = np.random.default_rng(0).uniform(0, 1, size=(7, 8)).astype(np.float32)
+    batch = policy(obs)
+    assert batch.shape == (7, 2) and np.all(np.abs(batch) <= 1)
+    for i in range(7):
+        np.testing.assert_allclose(policy(obs[i]), batch[i], rtol=0, atol=1e-6)
+    with pytest.raises(ValueError, match=r"expected \(8,\)"):
+        policy(np.zeros(5, dtype=np.float32))
+    with pytest.raises(ValueError, match="not finite"):
+        policy(np.full(8, np.nan, dtype=np.float32))
+
+
+def test_train_releases_the_gil(tmp_path):
+    ticks = 0
+    done = threading.Event()
+
+    def count():
+        nonlocal ticks
+        while not done.is_set():
+            ticks += 1
+            time.sleep(0.001)
+
+    t = threading.Thread(target=count)
+    t.start()
+    start = time.monotonic()
+    uavnav.train(method="sac", scenario="pendulum", steps=2000, seed=0, out=tmp_path / "r",
+                 set=["train.learning_starts=500", "train.eval_every=2000", "train.test_episodes=1",
+                      "train.eval_episodes=1"])
+    elapsed = time.monotonic() - start
+    done.set()
+    t.join()
+    # With the GIL held the thread could not tick at all during training.
+    assert ticks > 0.3 * elapsed / 0.001 * 0.5
+
+
+def test_bad_config_and_existing_run_are_clear_errors(py_run):
+    out, _ = py_run
+    with pytest.raises(ValueError, match="unknown method `nope`"):
+        uavnav.train(method="nope", scenario="simple-avoid", out=out / "x")
+    with pytest.raises(ValueError, match="train.lr = -1 is not allowed"):
+        uavnav.train(method="sac", scenario="simple-avoid", set=["train.lr=-1"], out=out / "x")
+    with pytest.raises(ValueError, match="already holds a run"):
+        uavnav.train(**ARGS, out=out, set=SETS)
+    with pytest.raises(ValueError, match="nothing to resume"):
+        uavnav.resume(out)
+    with pytest.raises(OSError, match="config.toml"):
+        uavnav.load_policy(out / "missing")
