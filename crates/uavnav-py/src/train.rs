@@ -75,7 +75,7 @@ pub fn train(
 ) -> PyResult<Py<PyAny>> {
     let cfg = RunRequest { method, scenario, seed, steps, config, set }.resolve().map_err(value_error)?;
     let dir = out.unwrap_or_else(|| cfg.default_dir());
-    prepare_run_dir(&dir, force).map_err(to_py)?;
+    prepare_run_dir(&dir, force, &cfg).map_err(to_py)?;
     let trainer = Trainer::new(cfg, &dir).map_err(to_py)?;
     drive(py, trainer)
 }

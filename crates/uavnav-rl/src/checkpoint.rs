@@ -3,7 +3,8 @@
 //! - `agent.safetensors`: networks (SB3/PyTorch names), targets, Adam moments;
 //! - `replay.safetensors`: the transitions, their write counts, PER priorities;
 //! - `state.json`: step, RNG states, the env mid-episode, counters, log sizes;
-//! - `COMPLETE`: written last.
+//! - `COMPLETE`: written last; a manifest of every other file's CRC-32, so a
+//!   file damaged on disk later is named at load instead of loading garbage.
 //!
 //! It is written as `checkpoint.tmp/`, then swapped in by renames, so a kill
 //! at any moment leaves a complete checkpoint (the new or the previous one).
@@ -113,10 +114,42 @@ pub fn dirs(run: &Path) -> (PathBuf, PathBuf, PathBuf) {
     (run.join("checkpoint"), run.join("checkpoint.tmp"), run.join("checkpoint.old"))
 }
 
+const MANIFEST: &str = "COMPLETE";
+
+/// One `crc32 NAME` line per file of a staged checkpoint folder.
+fn manifest(dir: &Path) -> std::io::Result<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect::<Result<_, _>>()?;
+    names.sort();
+    let mut out = String::new();
+    for n in names.iter().filter(|n| *n != MANIFEST) {
+        out.push_str(&format!("{:08x} {n}\n", crc32fast::hash(&std::fs::read(dir.join(n))?)));
+    }
+    Ok(out)
+}
+
+/// Checks every file of a complete checkpoint folder against its manifest.
+pub fn verify(dir: &Path) -> Result<(), CheckpointError> {
+    let path = dir.join(MANIFEST);
+    let text = std::fs::read_to_string(&path).map_err(|e| err(&path, format!("cannot read: {e}")))?;
+    for line in text.lines() {
+        let Some((crc, name)) = line.split_once(' ') else {
+            return Err(err(&path, format!("damaged manifest line `{line}`")));
+        };
+        let file = dir.join(name);
+        let bytes = std::fs::read(&file).map_err(|e| err(&file, format!("cannot read: {e}")))?;
+        if format!("{:08x}", crc32fast::hash(&bytes)) != crc {
+            return Err(err(&file, "damaged: its contents do not match the checksum written with it"));
+        }
+    }
+    Ok(())
+}
+
 /// Swaps a fully written `checkpoint.tmp/` in as `checkpoint/`.
 pub fn commit(run: &Path) -> std::io::Result<()> {
     let (cur, tmp, old) = dirs(run);
-    std::fs::write(tmp.join("COMPLETE"), b"ok")?;
+    write_synced(&tmp.join(MANIFEST), manifest(&tmp)?.as_bytes())?;
     if old.exists() {
         std::fs::remove_dir_all(&old)?;
     }
@@ -138,5 +171,5 @@ pub fn commit(run: &Path) -> std::io::Result<()> {
 /// after a kill between the two renames of [`commit`], the staged or the old one.
 pub fn find(run: &Path) -> Option<PathBuf> {
     let (cur, tmp, old) = dirs(run);
-    [cur, tmp, old].into_iter().find(|d| d.join("COMPLETE").exists())
+    [cur, tmp, old].into_iter().find(|d| d.join(MANIFEST).exists())
 }

@@ -91,6 +91,9 @@ pub trait Progress {
 pub struct Quiet;
 impl Progress for Quiet {}
 
+/// Episodes of an evaluation and the mean DPCA gate over its actions.
+pub type Evaluated = (Vec<Episode>, Option<Vec<f64>>);
+
 pub enum RunOutcome {
     Finished(Summary),
     Interrupted { step: u64 },
@@ -168,10 +171,13 @@ impl Trainer {
             st,
             started: Instant::now(),
         };
-        std::fs::write(dir.join("config.toml"), t.cfg.to_toml()).map_err(|e| io(&dir.join("config.toml"), e))?;
         for log in [EPISODES_LOG, EVALS_LOG] {
             std::fs::write(dir.join(log), b"").map_err(|e| io(&dir.join(log), e))?;
         }
+        // Written whole or not at all: a kill leaves no half config.
+        let (path, tmp) = (dir.join("config.toml"), dir.join(".config.toml.tmp"));
+        checkpoint::write_synced(&tmp, t.cfg.to_toml().as_bytes()).map_err(|e| io(&tmp, e))?;
+        std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
         Ok(t)
     }
 
@@ -242,20 +248,19 @@ impl Trainer {
         };
         let stats = self.agent.update(&batch, self.per.is_some(), &mut self.st.replay_rng);
         let checks = [
-            ("the critic loss", Some(stats.critic_loss)),
-            ("the actor loss", stats.actor_loss),
-            ("alpha", stats.alpha),
+            ("the critic loss".to_string(), Some(stats.critic_loss)),
+            ("the actor loss".to_string(), stats.actor_loss),
+            ("alpha".to_string(), stats.alpha),
+            stats.non_finite.map(|(t, v)| (format!("weight tensor {t}"), Some(v))).unwrap_or_default(),
         ];
-        for (name, v) in checks {
-            if let Some(v) = v {
-                if !v.is_finite() {
-                    return Err(TrainError::Diverged {
-                        step: self.st.step,
-                        quantity: name.into(),
-                        value: v,
-                        dir: self.dir.join("checkpoint"),
-                    });
-                }
+        for (quantity, v) in checks {
+            if let Some(value) = v.filter(|v| !v.is_finite()) {
+                return Err(TrainError::Diverged {
+                    step: self.st.step,
+                    quantity,
+                    value,
+                    dir: self.dir.join("checkpoint"),
+                });
             }
         }
         if let Some(p) = self.per.as_mut() {
@@ -297,16 +302,22 @@ impl Trainer {
     }
 
     /// The deterministic policy on the fixed evaluation episodes.
-    pub fn evaluate(&mut self, episodes: usize, seed_base: u64, record: bool) -> (Vec<Episode>, Option<Vec<f64>>) {
+    pub fn evaluate(&mut self, episodes: usize, seed_base: u64, record: bool) -> Result<Evaluated, TrainError> {
         let mut gate = GateMean { inner: Greedy::new(&mut self.agent), sum: Vec::new(), n: 0 };
         let eps =
-            rollout::evaluate(self.eval_env.as_mut(), &mut gate, (0..episodes as u64).map(|i| seed_base + i), record);
+            rollout::evaluate(self.eval_env.as_mut(), &mut gate, (0..episodes as u64).map(|i| seed_base + i), record)
+                .map_err(|e| TrainError::Diverged {
+                step: self.st.step,
+                quantity: format!("the greedy action in evaluation ({e})"),
+                value: f64::NAN,
+                dir: self.dir.join("checkpoint"),
+            })?;
         let mean = (gate.n > 0).then(|| gate.sum.iter().map(|s| s / gate.n as f64).collect());
-        (eps, mean)
+        Ok((eps, mean))
     }
 
     fn eval_and_log(&mut self, progress_cb: &mut dyn Progress) -> Result<(), TrainError> {
-        let (eps, gate) = self.evaluate(self.cfg.train.eval_episodes, EVAL_SEED_BASE, false);
+        let (eps, gate) = self.evaluate(self.cfg.train.eval_episodes, EVAL_SEED_BASE, false)?;
         let s = Summary::of(&eps);
         let w = self.weights();
         let a = std::mem::take(&mut self.st.acc);
@@ -359,7 +370,7 @@ impl Trainer {
 
     /// The 50 test episodes shared by all methods, with trajectories.
     pub fn final_test(&mut self) -> Result<Summary, TrainError> {
-        let (eps, _) = self.evaluate(self.cfg.train.test_episodes, TEST_SEED_BASE, true);
+        let (eps, _) = self.evaluate(self.cfg.train.test_episodes, TEST_SEED_BASE, true)?;
         let s = Summary::of(&eps);
         let mut lines = String::new();
         for e in &eps {
@@ -441,7 +452,15 @@ impl Trainer {
     }
 
     /// Re-opens a run from its newest complete checkpoint.
+    ///
+    /// A run killed before its first checkpoint kept nothing but its config;
+    /// it starts again from step 0, which gives the same run (all of it is a
+    /// function of the config and the seed).
     pub fn resume(dir: &Path) -> Result<Self, TrainError> {
+        if checkpoint::find(dir).is_none() {
+            let cfg = read_config(dir)?;
+            return Trainer::new(cfg, dir);
+        }
         let (cfg, mut agent, ck) = load_agent(dir)?;
         let (mut env, eval_env) = env_pair(&cfg.scenario)?;
         let scenario_name = env.spec().name.clone();
@@ -518,11 +537,34 @@ impl Trainer {
 type BoxedEnv = Box<dyn Env>;
 
 /// The training env and the evaluation env of a scenario.
-/// Makes `dir` ready for a new run: refuses to replace a run without
-/// `force`, and checks that the directory can take a write of 1 MiB before
-/// any training starts (an unwritable or full disk fails here, not at the
-/// first checkpoint).
-pub fn prepare_run_dir(dir: &Path, force: bool) -> Result<(), TrainError> {
+/// The run's `config.toml`, validated.
+pub fn read_config(dir: &Path) -> Result<RunConfig, TrainError> {
+    let cfg_path = dir.join("config.toml");
+    let text = std::fs::read_to_string(&cfg_path).map_err(|e| io(&cfg_path, format!("cannot read: {e}")))?;
+    let table: toml::Table =
+        text.parse().map_err(|e: toml::de::Error| io(&cfg_path, e.to_string().replace('\n', " ")))?;
+    RunConfig::from_table(table, &cfg_path.display().to_string()).map_err(|e| io(&cfg_path, e))
+}
+
+/// About how many bytes a checkpoint of `cfg` takes: the replay buffer at
+/// full capacity (observations twice, actions, reward, done, write count,
+/// priority) plus the networks with their targets and Adam moments.
+pub fn checkpoint_bytes(cfg: &RunConfig) -> Result<u64, TrainError> {
+    let spec = make_envs(&cfg.scenario, 1)?.remove(0).spec().clone();
+    let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
+    let row = 4 * (2 * d + k + 2) + 8 + 8;
+    let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
+    let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
+    // Generously: every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
+    let nets = 7 * 3 * 4 * (d + k + h) * widest;
+    Ok(cfg.train.buffer_size as u64 * row + nets)
+}
+
+/// Makes `dir` ready for a new run of `cfg`: refuses to replace a run
+/// without `force`, and checks that the disk takes two checkpoints (the
+/// current one and the next, staged) before any training starts, so an
+/// unwritable or full directory fails here and not hours later.
+pub fn prepare_run_dir(dir: &Path, force: bool, cfg: &RunConfig) -> Result<(), TrainError> {
     if dir.join("config.toml").exists() || dir.join("checkpoint").exists() {
         if !force {
             return Err(TrainError::Config(format!(
@@ -534,10 +576,23 @@ pub fn prepare_run_dir(dir: &Path, force: bool) -> Result<(), TrainError> {
         std::fs::remove_dir_all(dir).map_err(|e| io(dir, format!("cannot clear: {e}")))?;
     }
     std::fs::create_dir_all(dir).map_err(|e| io(dir, format!("cannot create run directory: {e}")))?;
-    let probe = dir.join(".write-test");
-    std::fs::write(&probe, vec![0u8; 1 << 20]).map_err(|e| io(dir, format!("run directory is not writable: {e}")))?;
+    let need = 2 * checkpoint_bytes(cfg)? + (1 << 20);
+    let probe = dir.join(".space-check");
+    let written = std::fs::File::create(&probe).and_then(|mut f| {
+        use std::io::Write;
+        let chunk = vec![0u8; 1 << 20];
+        let mut left = need;
+        while left > 0 {
+            let n = left.min(chunk.len() as u64) as usize;
+            f.write_all(&chunk[..n])?;
+            left -= n as u64;
+        }
+        f.sync_all()
+    });
     std::fs::remove_file(&probe).ok();
-    Ok(())
+    written.map_err(|e| {
+        io(dir, format!("run directory cannot take this run's checkpoints ({} MiB needed): {e}", need >> 20))
+    })
 }
 
 fn env_pair(spec: &str) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
@@ -549,13 +604,10 @@ fn env_pair(spec: &str) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
 /// A run's config and learner as of its newest complete checkpoint (and that
 /// checkpoint's folder).
 pub fn load_agent(dir: &Path) -> Result<(RunConfig, Agent<f32>, PathBuf), TrainError> {
-    let cfg_path = dir.join("config.toml");
-    let text = std::fs::read_to_string(&cfg_path).map_err(|e| io(&cfg_path, format!("cannot read: {e}")))?;
-    let table: toml::Table =
-        text.parse().map_err(|e: toml::de::Error| io(&cfg_path, e.to_string().replace('\n', " ")))?;
-    let cfg = RunConfig::from_table(table, &cfg_path.display().to_string()).map_err(|e| io(&cfg_path, e))?;
+    let cfg = read_config(dir)?;
     let ck = checkpoint::find(dir)
         .ok_or_else(|| err(&dir.join("checkpoint"), "no complete checkpoint in this run directory"))?;
+    checkpoint::verify(&ck)?;
     let spec = make_envs(&cfg.scenario, 1)?.remove(0).spec().clone();
     let mut agent = Agent::new(&cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
     let file = Loaded::open(&ck.join("agent.safetensors"))?;

@@ -35,8 +35,18 @@ pub struct Episode {
     pub trajectory: Vec<[f64; 3]>,
 }
 
+/// A policy that emitted an action the env refuses (NaN, infinite, wrong
+/// length): a diverged network, worth stopping for rather than clipping.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("episode with seed {seed}, step {step}: the policy's action was refused: {error}")]
+pub struct BadAction {
+    pub seed: u64,
+    pub step: usize,
+    pub error: crate::env::ActionError,
+}
+
 /// Runs one episode from `seed` to its end.
-pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record: bool) -> Episode {
+pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record: bool) -> Result<Episode, BadAction> {
     let k = env.spec().act_dim;
     let mut obs = env.reset(Some(seed)).to_vec();
     policy.reset();
@@ -49,22 +59,21 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     let mut length = 0;
     loop {
         policy.act(&obs, &mut action);
-        // A policy that emits NaN is a bug worth stopping for, not clipping.
-        let step = env.step(&action).unwrap_or_else(|e| panic!("policy produced a bad action: {e}"));
+        let step = env.step(&action).map_err(|error| BadAction { seed, step: length, error })?;
         length += 1;
         ret += step.terms.total(&RewardWeights::REFERENCE);
         if record {
             trajectory.push(env.position());
         }
         if step.terminated || step.truncated {
-            return Episode {
+            return Ok(Episode {
                 seed,
                 outcome: step.outcome,
                 length,
                 reference_return: ret,
                 normalized_return: ret / env.return_scale(),
                 trajectory,
-            };
+            });
         }
         obs.clear();
         obs.extend_from_slice(env.observation());
@@ -108,6 +117,6 @@ pub fn evaluate(
     policy: &mut dyn Policy,
     seeds: impl IntoIterator<Item = u64>,
     record: bool,
-) -> Vec<Episode> {
+) -> Result<Vec<Episode>, BadAction> {
     seeds.into_iter().map(|s| run_episode(env, policy, s, record)).collect()
 }

@@ -188,7 +188,7 @@ fn measure(name: &str, policy: &str) -> Summary {
     let cfg = ScenarioConfig::builtin(name).unwrap();
     let mut env = UavEnv::new(&cfg).unwrap();
     let mut p = heuristics::by_name(policy, &cfg).unwrap();
-    Summary::of(&evaluate(&mut env, p.as_mut(), (0..50).map(|i| TEST_SEED_BASE + i), false))
+    Summary::of(&evaluate(&mut env, p.as_mut(), (0..50).map(|i| TEST_SEED_BASE + i), false).unwrap())
 }
 
 #[test]

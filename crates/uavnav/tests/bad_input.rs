@@ -13,6 +13,33 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
     std::fs::write(d.join("trunc.json"), "{\"version\":1").unwrap();
     std::fs::write(d.join("partial.toml"), "name=\"x\"\n[map]\ngenerator=\"simple-avoid\"\n").unwrap();
+    // Scene files: the built-in map saved, then broken one way each.
+    let base = d.join("base.json");
+    let saved = Command::new(env!("CARGO_BIN_EXE_uavnav"))
+        .args(["scene", "save", "simple-avoid", "--out", base.to_str().unwrap()])
+        .output()
+        .unwrap();
+    assert!(saved.status.success());
+    let scene: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(&base).unwrap()).unwrap();
+    let broken = |name: &str, edit: &dyn Fn(&mut serde_json::Value)| -> String {
+        let mut v = scene.clone();
+        edit(&mut v["scene"]);
+        std::fs::write(d.join(name), serde_json::to_string(&v).unwrap()).unwrap();
+        p(name)
+    };
+    let pillar = |x: f64, y: f64| serde_json::json!({"type": "cylinder", "center": [x, y], "radius": 2.0, "z_min": 0.0, "z_max": 20.0});
+    let empty = broken("empty.json", &|s| s["obstacles"] = serde_json::json!([]));
+    let on_start = broken("on_start.json", &|s| s["obstacles"].as_array_mut().unwrap().push(pillar(0.5, 0.0)));
+    let on_goal = broken("on_goal.json", &|s| {
+        s["goal"] = serde_json::json!({"type": "fixed", "position": [40.0, 40.0, 5.0]});
+        s["obstacles"].as_array_mut().unwrap().push(pillar(40.0, 40.0));
+    });
+    let outside = broken("outside.json", &|s| s["start"] = serde_json::json!([500.0, 0.0, 5.0]));
+    let neg_radius = broken("neg_radius.json", &|s| s["obstacles"][1]["radius"] = serde_json::json!(-1.0));
+    let zero_ws = broken("zero_ws.json", &|s| s["workspace"]["x"] = serde_json::json!([10.0, 10.0]));
+    let extra_key = broken("extra_key.json", &|s| s["colour"] = serde_json::json!("red"));
+    let huge = d.join("huge.json");
+    std::fs::write(&huge, std::fs::read_to_string(&base).unwrap().replacen("60.0", "1e999", 1)).unwrap();
     let out = p("run");
     let train = |extra: &[&str]| -> Vec<String> {
         let mut v: Vec<String> = ["train", "--method", "sac", "--scenario", "simple-avoid", "--out", &out]
@@ -23,6 +50,9 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         v
     };
     let set = |kv: &str| train(&["--set", kv]);
+    let on_scene = |scene: &str| -> Vec<String> {
+        ["train", "--method", "sac", "--scenario", scene, "--out", &out].iter().map(|s| s.to_string()).collect()
+    };
     let cases: Vec<(Vec<String>, &str)> = vec![
         (
             vec![
@@ -101,6 +131,20 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             ],
             "missing field `task`",
         ),
+        (on_scene(&empty), "empty.json"),
+        (on_scene(&empty), "no obstacles"),
+        (on_scene(&on_start), "start"),
+        (on_scene(&on_start), "crash distance"),
+        (on_scene(&on_goal), "no goal of"),
+        (on_scene(&outside), "outside the workspace"),
+        (on_scene(&neg_radius), "radius must be > 0"),
+        (on_scene(&zero_ws), "workspace"),
+        (on_scene(&extra_key), "unknown field `colour`"),
+        (on_scene(huge.to_str().unwrap()), "huge.json"),
+        (set("train.gradient_steps=0"), "train.gradient_steps = 0"),
+        (set("train.buffer_size=-1"), "train.buffer_size"),
+        (set("train.tau=nan"), "train.tau = NaN is not allowed"),
+        (set("train.initial_alpha=-inf"), "train.initial_alpha = -inf is not allowed"),
         (vec!["eval".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),

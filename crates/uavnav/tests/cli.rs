@@ -27,7 +27,7 @@ fn eval_reports_the_same_metrics_as_the_library() {
     let cfg = uavnav_sim::ScenarioConfig::builtin("simple-avoid").unwrap();
     let mut env = UavEnv::new(&cfg).unwrap();
     let mut p = uavnav_sim::heuristics::by_name("apf", &cfg).unwrap();
-    let s = Summary::of(&evaluate(&mut env, p.as_mut(), (0..20).map(|i| TEST_SEED_BASE + i), false));
+    let s = Summary::of(&evaluate(&mut env, p.as_mut(), (0..20).map(|i| TEST_SEED_BASE + i), false).unwrap());
     assert_eq!(v["success_rate"].as_f64().unwrap(), s.success_rate);
     assert_eq!(v["collision_rate"].as_f64().unwrap(), s.collision_rate);
     assert_eq!(v["avg_episode_length"].as_f64().unwrap(), s.avg_episode_length);

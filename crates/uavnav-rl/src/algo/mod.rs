@@ -27,6 +27,16 @@ pub struct UpdateStats {
     pub mean_q: f64,
     /// `y − min_i Q_i(s, a)` after the critic update (Eq. 49), for PER.
     pub td_error: Vec<f64>,
+    /// The first weight tensor that became NaN or infinite in this update
+    /// (`network.tensor`, value), if any.
+    pub non_finite: Option<(String, f64)>,
+}
+
+/// Keeps the first non-finite tensor report, naming its network.
+pub fn first_non_finite(acc: &mut Option<(String, f64)>, network: &str, found: Option<(String, f64)>) {
+    if acc.is_none() {
+        *acc = found.map(|(t, v)| (format!("{network}.{t}"), v));
+    }
 }
 
 /// A single trainable scalar (SAC's log α).

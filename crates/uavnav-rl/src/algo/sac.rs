@@ -5,7 +5,7 @@
 //! critic loss is `½ Σ_i` of the per-critic losses of Eq. 47/48, and the
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
-use super::{mean, Scalar1, UpdateStats};
+use super::{first_non_finite, mean, Scalar1, UpdateStats};
 use crate::nn::{Adam, Params, Scalar};
 use crate::policy::critic::Critics;
 use crate::policy::gaussian::GaussianActor;
@@ -84,7 +84,8 @@ impl<T: Scalar> Sac<T> {
         let alpha_loss =
             -self.log_alpha.value[0].f64() * mean(&self.actor.log_prob.iter().map(|&l| l + h_bar).collect::<Vec<_>>());
         self.log_alpha.grad[0] = -self.actor.log_prob.iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
-        self.alpha_opt.step(&mut self.log_alpha);
+        let mut non_finite = None;
+        first_non_finite(&mut non_finite, "log_alpha", self.alpha_opt.step(&mut self.log_alpha));
 
         // Eq. 46: y = r + γ(1 − d)[min_i Q̄_i(s', a') − α log π(a'|s')].
         let q_next = self.critics_target.forward(b, &batch.next_obs, &next_actions);
@@ -112,7 +113,7 @@ impl<T: Scalar> Sac<T> {
             .collect();
         self.critics.zero_grad();
         self.critics.backward(&dq);
-        self.critic_opt.step(&mut self.critics);
+        first_non_finite(&mut non_finite, "critic", self.critic_opt.step(&mut self.critics));
 
         // Eq. 49: δ = y − min_i Q_i(s, a) with the updated critics.
         let td_error = if want_td {
@@ -136,7 +137,7 @@ impl<T: Scalar> Sac<T> {
         let d_log_prob = vec![alpha * inv_b; b];
         self.actor.zero_grad();
         self.actor.backward(&d_actions, &d_log_prob);
-        self.actor_opt.step(&mut self.actor);
+        first_non_finite(&mut non_finite, "actor", self.actor_opt.step(&mut self.actor));
 
         // Eq. 54.
         self.critics_target.polyak_from(&mut self.critics, T::of(self.cfg.tau));
@@ -148,6 +149,7 @@ impl<T: Scalar> Sac<T> {
             alpha_loss: Some(alpha_loss),
             mean_q: mean(&q[0]),
             td_error,
+            non_finite,
         }
     }
 }

@@ -2,7 +2,7 @@
 //! Q targets with target-policy smoothing, delayed actor and target updates.
 //! DDPG is this algorithm with one critic, no delay and no smoothing (`ddpg`).
 
-use super::{mean, UpdateStats};
+use super::{first_non_finite, mean, UpdateStats};
 use crate::nn::{Adam, Params, Scalar};
 use crate::policy::critic::Critics;
 use crate::policy::deterministic::DeterministicActor;
@@ -104,7 +104,8 @@ impl<T: Scalar> Td3<T> {
             .collect();
         self.critics.zero_grad();
         self.critics.backward(&dq);
-        self.critic_opt.step(&mut self.critics);
+        let mut non_finite = None;
+        first_non_finite(&mut non_finite, "critic", self.critic_opt.step(&mut self.critics));
 
         let td_error = if want_td {
             let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
@@ -124,11 +125,19 @@ impl<T: Scalar> Td3<T> {
             let d_actions = self.critics.action_gradient(b, &dq_pi);
             self.actor.zero_grad();
             self.actor.backward(&d_actions, &actions);
-            self.actor_opt.step(&mut self.actor);
+            first_non_finite(&mut non_finite, "actor", self.actor_opt.step(&mut self.actor));
             let tau = T::of(self.cfg.tau);
             self.critics_target.polyak_from(&mut self.critics, tau);
             self.actor_target.polyak_from(&mut self.actor, tau);
         }
-        UpdateStats { critic_loss, actor_loss, alpha: None, alpha_loss: None, mean_q: mean(&q[0]), td_error }
+        UpdateStats {
+            critic_loss,
+            actor_loss,
+            alpha: None,
+            alpha_loss: None,
+            mean_q: mean(&q[0]),
+            td_error,
+            non_finite,
+        }
     }
 }

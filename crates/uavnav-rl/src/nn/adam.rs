@@ -22,7 +22,11 @@ impl<T: Scalar> Adam<T> {
     }
 
     /// One update from the accumulated gradients, exactly as `torch.optim.Adam`.
-    pub fn step(&mut self, params: &mut dyn Params<T>) {
+    /// Returns the first parameter tensor that is no longer finite after it
+    /// (its name and the offending value), so divergence is caught at the
+    /// update that caused it; the check reads each tensor while it is in cache.
+    #[must_use]
+    pub fn step(&mut self, params: &mut dyn Params<T>) -> Option<(String, f64)> {
         self.step += 1;
         let t = self.step as i32;
         let bc1 = 1.0 - self.beta1.powi(t);
@@ -33,14 +37,62 @@ impl<T: Scalar> Adam<T> {
         let eps = T::of(self.eps);
         let mut i = 0;
         let (m, v) = (&mut self.m, &mut self.v);
-        params.visit("", &mut |_, p, g| {
+        let mut bad = None;
+        params.visit("", &mut |name, p, g| {
             for (((p, g), m), v) in p.iter_mut().zip(g.iter()).zip(m[i].iter_mut()).zip(v[i].iter_mut()) {
                 *m = b1 * *m + (T::one() - b1) * *g;
                 *v = b2 * *v + (T::one() - b2) * *g * *g;
                 let denom = v.sqrt() / bc2_sqrt + eps;
                 *p -= step_size * *m / denom;
             }
+            if bad.is_none() {
+                if let Some(x) = p.iter().find(|x| !x.is_finite()) {
+                    bad = Some((name.to_string(), x.f64()));
+                }
+            }
             i += 1;
         });
+        bad
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// Two named tensors, enough to see which one is reported.
+    struct Two {
+        a: (Vec<f64>, Vec<f64>),
+        b: (Vec<f64>, Vec<f64>),
+    }
+    impl Params<f64> for Two {
+        fn visit(&mut self, prefix: &str, f: &mut crate::nn::Visitor<f64>) {
+            f(&format!("{prefix}a"), &mut self.a.0, &mut self.a.1);
+            f(&format!("{prefix}b"), &mut self.b.0, &mut self.b.1);
+        }
+    }
+
+    #[test]
+    fn first_step_moves_by_lr_and_reports_nothing_when_finite() {
+        // Step 1: m̂ = g, v̂ = g², so the move is lr·g/(|g| + ε) ≈ lr·sign(g).
+        let mut p = Two { a: (vec![1.0, -2.0], vec![0.5, -4.0]), b: (vec![3.0], vec![0.0]) };
+        let mut opt = Adam::new(0.1, &mut p);
+        assert_eq!(opt.step(&mut p), None);
+        assert!((p.a.0[0] - 0.9).abs() < 1e-6 && (p.a.0[1] + 1.9).abs() < 1e-6);
+        assert_eq!(p.b.0[0], 3.0);
+    }
+
+    #[test]
+    fn a_non_finite_gradient_is_reported_with_its_tensor() {
+        let mut p = Two { a: (vec![1.0], vec![0.5]), b: (vec![3.0, 4.0], vec![0.0, f64::INFINITY]) };
+        let mut opt = Adam::new(0.1, &mut p);
+        // inf/inf in m̂/√v̂ makes b[1] NaN; a stays finite.
+        let (name, value) = opt.step(&mut p).expect("reported");
+        assert_eq!(name, "b");
+        assert!(value.is_nan());
+        // A huge learning rate overflows a weight to infinity.
+        let mut q = Two { a: (vec![f64::MAX], vec![-1.0]), b: (vec![0.0], vec![0.0]) };
+        let mut opt = Adam::new(f64::MAX, &mut q);
+        assert_eq!(opt.step(&mut q), Some(("a".to_string(), f64::INFINITY)));
     }
 }

@@ -56,7 +56,8 @@ pub fn run(a: EvalArgs) -> Result<()> {
             }
             let (cfg, mut agent, _) = load_agent(dir)?;
             let mut env = uavnav_sim::env::make_envs(&cfg.scenario, 1)?.remove(0);
-            let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true);
+            let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true)
+                .with_context(|| format!("{}", dir.display()))?;
             write_episodes(dir, &episodes)?;
             report(
                 &format!("{} (seed {})", cfg.method, cfg.seed),
@@ -72,7 +73,7 @@ pub fn run(a: EvalArgs) -> Result<()> {
                 bail!("--policy = {policy}: unknown controller; allowed are {}", heuristics::NAMES.join(", "));
             };
             let mut env = UavEnv::new(&cfg)?;
-            let episodes = evaluate(&mut env, p.as_mut(), seeds, false);
+            let episodes = evaluate(&mut env, p.as_mut(), seeds, false)?;
             report(&format!("policy {policy}"), &cfg.name, &Summary::of(&episodes), a.json)
         }
         (Some(_), Some(_)) => bail!("give either a run directory or --policy, not both"),

@@ -148,7 +148,7 @@ fn run_one(study: &Study, out: &Path, method: &str, seed: u64, stop: &AtomicBool
         Trainer::resume(&dir)?
     } else {
         let cfg = study.request(method, seed).resolve()?;
-        prepare_run_dir(&dir, true)?;
+        prepare_run_dir(&dir, true, &cfg)?;
         Trainer::new(cfg, &dir)?
     };
     let start = trainer.step();

@@ -126,7 +126,7 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
 pub fn run(a: TrainArgs) -> Result<()> {
     let cfg = a.request().resolve()?;
     let dir = a.out.clone().unwrap_or_else(|| cfg.default_dir());
-    prepare_run_dir(&dir, a.force)?;
+    prepare_run_dir(&dir, a.force, &cfg)?;
     let trainer = Trainer::new(cfg, &dir)?;
     drive(trainer, a.json)
 }

@@ -1,0 +1,61 @@
+//! Checkpoint loading: a valid small run's checkpoint with one of its files
+//! replaced by the input (first byte picks which). The manifest is left
+//! without checksums, so the input reaches the parsers. Loading may refuse;
+//! it may not panic, and what it accepts must be usable.
+#![no_main]
+
+use libfuzzer_sys::fuzz_target;
+use std::path::PathBuf;
+use std::sync::atomic::AtomicBool;
+use std::sync::OnceLock;
+use uavnav_rl::method::RunRequest;
+use uavnav_rl::trainer::{prepare_run_dir, Quiet, Trainer};
+
+const FILES: [&str; 3] = ["agent.safetensors", "replay.safetensors", "state.json"];
+
+/// A run stopped at step 300 of 400 (checkpoints every 100 steps).
+fn template() -> &'static PathBuf {
+    static DIR: OnceLock<PathBuf> = OnceLock::new();
+    DIR.get_or_init(|| {
+        let dir = std::env::temp_dir().join(format!("uavnav-fuzz-ck-{}", std::process::id()));
+        let request = RunRequest {
+            method: "dpca-arf-per-sac".into(),
+            scenario: "simple-avoid".into(),
+            seed: 1,
+            steps: Some(400),
+            config: None,
+            set: ["buffer_size=500", "batch_size=16", "learning_starts=100", "eval_every=100", "eval_episodes=1"]
+                .iter()
+                .map(|s| format!("train.{s}"))
+                .collect(),
+        };
+        let cfg = request.resolve().expect("config");
+        prepare_run_dir(&dir, true, &cfg).expect("dir");
+        let mut t = Trainer::new(cfg, &dir).expect("trainer");
+        while t.step() < 300 {
+            t.collect_and_train().expect("train");
+        }
+        t.save_checkpoint().expect("checkpoint");
+        dir
+    })
+}
+
+fuzz_target!(|data: &[u8]| {
+    let Some((&pick, content)) = data.split_first() else { return };
+    let base = template();
+    let run = base.with_extension("case");
+    let _ = std::fs::remove_dir_all(&run);
+    std::fs::create_dir_all(run.join("checkpoint")).unwrap();
+    for f in ["config.toml", "episodes.jsonl", "evals.jsonl"] {
+        std::fs::copy(base.join(f), run.join(f)).unwrap();
+    }
+    for f in FILES {
+        std::fs::copy(base.join("checkpoint").join(f), run.join("checkpoint").join(f)).unwrap();
+    }
+    std::fs::write(run.join("checkpoint").join(FILES[pick as usize % 3]), content).unwrap();
+    std::fs::write(run.join("checkpoint").join("COMPLETE"), "").unwrap();
+    if let Ok(mut t) = Trainer::resume(&run) {
+        // Accepted: it must train on and finish without a panic (errors are fine).
+        let _ = t.run(&AtomicBool::new(false), &mut Quiet);
+    }
+});
