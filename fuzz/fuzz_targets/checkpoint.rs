@@ -6,14 +6,16 @@
 
 use libfuzzer_sys::fuzz_target;
 use std::path::PathBuf;
-use std::sync::atomic::AtomicBool;
 use std::sync::OnceLock;
 use uavnav_rl::method::RunRequest;
-use uavnav_rl::trainer::{prepare_run_dir, Quiet, Trainer};
+use uavnav_rl::trainer::{prepare_run_dir, Trainer};
 
 const FILES: [&str; 3] = ["agent.safetensors", "replay.safetensors", "state.json"];
+/// The run's settings; `scripts/fuzz-checkpoint-seeds` makes the seed corpus with the same ones.
+const SETS: [&str; 6] =
+    ["hidden=[8]", "buffer_size=64", "batch_size=16", "learning_starts=32", "eval_every=100", "eval_episodes=1"];
 
-/// A run stopped at step 300 of 400 (checkpoints every 100 steps).
+/// A run stopped at step 300 of 400.
 fn template() -> &'static PathBuf {
     static DIR: OnceLock<PathBuf> = OnceLock::new();
     DIR.get_or_init(|| {
@@ -24,10 +26,8 @@ fn template() -> &'static PathBuf {
             seed: 1,
             steps: Some(400),
             config: None,
-            set: ["buffer_size=500", "batch_size=16", "learning_starts=100", "eval_every=100", "eval_episodes=1"]
-                .iter()
-                .map(|s| format!("train.{s}"))
-                .collect(),
+            // Small networks and buffer keep the files (and so the corpus) a few KB.
+            set: SETS.iter().map(|s| format!("train.{s}")).collect(),
         };
         let cfg = request.resolve().expect("config");
         prepare_run_dir(&dir, true, &cfg).expect("dir");
@@ -55,7 +55,14 @@ fuzz_target!(|data: &[u8]| {
     std::fs::write(run.join("checkpoint").join(FILES[pick as usize % 3]), content).unwrap();
     std::fs::write(run.join("checkpoint").join("COMPLETE"), "").unwrap();
     if let Ok(mut t) = Trainer::resume(&run) {
-        // Accepted: it must train on and finish without a panic (errors are fine).
-        let _ = t.run(&AtomicBool::new(false), &mut Quiet);
+        // Accepted: it must train on (with the loaded buffer and weights),
+        // evaluate and checkpoint again without a panic; errors are fine.
+        for _ in 0..50 {
+            if t.collect_and_train().is_err() {
+                return;
+            }
+        }
+        let _ = t.evaluate(1, 7, false);
+        let _ = t.save_checkpoint();
     }
 });

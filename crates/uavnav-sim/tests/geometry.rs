@@ -130,8 +130,9 @@ proptest! {
     }
 
     #[test]
-    fn grid_reports_everything_that_overlaps(boxes in prop::collection::vec((-50.0..50.0f64, -50.0..50.0f64, 0.1..10.0f64), 1..80),
-                                             q in (-60.0..60.0f64, -60.0..60.0f64, 0.0..30.0f64, 0.0..30.0f64)) {
+    // Boxes and queries reach past the ±60 m grid: the border cells hold what lies outside.
+    fn grid_reports_everything_that_overlaps(boxes in prop::collection::vec((-90.0..90.0f64, -90.0..90.0f64, 0.1..10.0f64), 1..80),
+                                             q in (-100.0..100.0f64, -100.0..100.0f64, 0.0..30.0f64, 0.0..30.0f64)) {
         let aabbs: Vec<Aabb> = boxes.iter().map(|&(x, y, h)| Aabb { min: DVec3::new(x - h, y - h, 0.0), max: DVec3::new(x + h, y + h, 1.0) }).collect();
         let grid = GridIndex::build(&aabbs, DVec2::splat(-60.0), DVec2::splat(60.0), 8.0);
         let (min, max) = (DVec2::new(q.0, q.1), DVec2::new(q.0 + q.2, q.1 + q.3));

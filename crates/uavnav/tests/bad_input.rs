@@ -37,6 +37,8 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     let outside = broken("outside.json", &|s| s["start"] = serde_json::json!([500.0, 0.0, 5.0]));
     let neg_radius = broken("neg_radius.json", &|s| s["obstacles"][1]["radius"] = serde_json::json!(-1.0));
     let zero_ws = broken("zero_ws.json", &|s| s["workspace"]["x"] = serde_json::json!([10.0, 10.0]));
+    // Found by the scene fuzzer: a workspace this large once overflowed the obstacle grid.
+    let vast = broken("vast.json", &|s| s["workspace"]["y"] = serde_json::json!([-20.0, 2.0e33]));
     let extra_key = broken("extra_key.json", &|s| s["colour"] = serde_json::json!("red"));
     let huge = d.join("huge.json");
     std::fs::write(&huge, std::fs::read_to_string(&base).unwrap().replacen("60.0", "1e999", 1)).unwrap();
@@ -140,6 +142,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (on_scene(&neg_radius), "radius must be > 0"),
         (on_scene(&zero_ws), "workspace"),
         (on_scene(&extra_key), "unknown field `colour`"),
+        (on_scene(&vast), "at most 10000 m apart"),
         (on_scene(huge.to_str().unwrap()), "huge.json"),
         (set("train.gradient_steps=0"), "train.gradient_steps = 0"),
         (set("train.buffer_size=-1"), "train.buffer_size"),

@@ -47,15 +47,13 @@ impl Visited {
 }
 
 impl GridIndex {
-    /// Builds the grid over `bounds_min..bounds_max` (which should cover the
-    /// workspace) with square cells of side `cell` metres.
+    /// Builds the grid over `bounds_min..bounds_max` (the workspace) with
+    /// square cells of side `cell` metres. Boxes reaching outside it are
+    /// filed in the border cells, and queries outside it read those, so
+    /// every query stays exact while the grid's size depends on the bounds
+    /// alone (a far-away obstacle in a scene file cannot blow it up).
     pub fn build(aabbs: &[Aabb], bounds_min: DVec2, bounds_max: DVec2, cell: f64) -> Self {
-        let mut lo = bounds_min;
-        let mut hi = bounds_max;
-        for b in aabbs {
-            lo = lo.min(b.min.truncate());
-            hi = hi.max(b.max.truncate());
-        }
+        let (lo, hi) = (bounds_min, bounds_max);
         let nx = (((hi.x - lo.x) / cell).ceil() as usize).max(1);
         let ny = (((hi.y - lo.y) / cell).ceil() as usize).max(1);
         let mut grid =

@@ -81,6 +81,10 @@ pub struct Scene {
     pub obstacles: Vec<Primitive>,
 }
 
+/// The longest side a workspace may have, in metres: a small UAV's task
+/// (and it keeps the obstacle grid a few megabytes at most).
+pub const MAX_WORKSPACE_SIDE: f64 = 10_000.0;
+
 /// Why a scene cannot be flown.
 #[derive(Debug, thiserror::Error, PartialEq)]
 pub enum SceneError {
@@ -100,9 +104,9 @@ impl Scene {
     pub fn validate(&self) -> Result<(), SceneError> {
         let w = &self.workspace;
         for (axis, r) in [("x", w.x), ("y", w.y), ("z", w.z)] {
-            if !(r[0].is_finite() && r[1].is_finite() && r[0] < r[1]) {
+            if !(r[0].is_finite() && r[1].is_finite() && r[0] < r[1] && r[1] - r[0] <= MAX_WORKSPACE_SIDE) {
                 return Err(self.invalid(format!(
-                    "workspace.{axis} = [{}, {}]: needs two finite numbers with min < max",
+                    "workspace.{axis} = [{}, {}]: needs two finite numbers with min < max, at most {MAX_WORKSPACE_SIDE} m apart",
                     r[0], r[1]
                 )));
             }
