@@ -28,6 +28,7 @@ use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 use uavnav_sim::env::{make_envs, Env};
 use uavnav_sim::rollout::{self, Episode, Policy, Summary, EVAL_SEED_BASE, TEST_SEED_BASE};
+use uavnav_sim::scene::file::write_atomic;
 use uavnav_sim::RewardWeights;
 
 #[derive(Debug, thiserror::Error)]
@@ -175,9 +176,8 @@ impl Trainer {
             std::fs::write(dir.join(log), b"").map_err(|e| io(&dir.join(log), e))?;
         }
         // Written whole or not at all: a kill leaves no half config.
-        let (path, tmp) = (dir.join("config.toml"), dir.join(".config.toml.tmp"));
-        checkpoint::write_synced(&tmp, t.cfg.to_toml().as_bytes()).map_err(|e| io(&tmp, e))?;
-        std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))?;
+        let path = dir.join("config.toml");
+        write_atomic(&path, t.cfg.to_toml().as_bytes()).map_err(|e| io(&path, e))?;
         Ok(t)
     }
 
@@ -379,9 +379,7 @@ impl Trainer {
         }
         let write = |name: &str, bytes: &[u8]| -> Result<(), TrainError> {
             let path = self.dir.join(name);
-            let tmp = self.dir.join(format!(".{name}.tmp"));
-            checkpoint::write_synced(&tmp, bytes).map_err(|e| io(&tmp, e))?;
-            std::fs::rename(&tmp, &path).map_err(|e| io(&path, e))
+            write_atomic(&path, bytes).map_err(|e| io(&path, e))
         };
         write("test_episodes.jsonl", lines.as_bytes())?;
         let mut model = TensorFile::default();
