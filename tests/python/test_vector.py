@@ -57,3 +57,17 @@ def test_vector_render_stacks_every_env():
     vec = uavnav.UavNavVectorEnv(3, scenario="nh-center", render_mode="rgb_array")
     vec.reset(seed=1)
     assert vec.render().shape == (3, 400, 400, 3)
+
+
+def test_vector_seeds_are_s_plus_i_whether_given_as_one_int_or_a_list():
+    a = uavnav.UavNavVectorEnv(3, scenario="simple-avoid")
+    b = uavnav.UavNavVectorEnv(3, scenario="simple-avoid")
+    oa, _ = a.reset(seed=20)
+    ob, _ = b.reset(seed=[20, 21, 22])
+    np.testing.assert_array_equal(oa, ob)
+    single = gym.make("uavnav/SimpleAvoid-v0").unwrapped
+    np.testing.assert_array_equal(oa[2], single.reset(seed=22)[0])
+    with pytest.raises(ValueError, match="env i gets s \\+ i"):
+        a.reset(seed=[1, 5, 9])
+    with pytest.raises(ValueError, match="2 seeds for 3 envs"):
+        a.reset(seed=[1, 2])

@@ -112,12 +112,14 @@ class UavNavVectorEnv(gym.vector.VectorEnv):
 
     def reset(self, *, seed: int | list[int | None] | None = None, options: dict[str, Any] | None = None):
         if isinstance(seed, (list, tuple)):
-            if len(seed) != self.num_envs or len(set(seed)) != 1 and any(s is None for s in seed):
-                raise ValueError("a list of seeds needs one int per env")
-            first = seed[0]
-            if first is not None and list(seed) != [first + i for i in range(self.num_envs)]:
-                raise ValueError("uavnav vector envs take seeds s, s+1, ..., s+n-1 (or one int s)")
-            seed = first
+            if len(seed) != self.num_envs:
+                raise ValueError(f"{len(seed)} seeds for {self.num_envs} envs")
+            if all(s is None for s in seed):
+                seed = None
+            elif seed[0] is not None and list(seed) == [seed[0] + i for i in range(self.num_envs)]:
+                seed = seed[0]
+            else:
+                raise ValueError("uavnav vector envs take a seed s (env i gets s + i), the list [s, s+1, ...], or None")
         super().reset(seed=seed)
         if seed is None and not self._seeded:
             seed = int(self.np_random.integers(0, 2**62))

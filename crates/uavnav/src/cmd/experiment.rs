@@ -5,8 +5,6 @@
 //! The report is built at the end.
 
 use crate::cmd::report;
-use uavnav_rl::method::RunRequest;
-
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
@@ -16,6 +14,7 @@ use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
+use uavnav_rl::method::RunRequest;
 use uavnav_rl::trainer::{prepare_run_dir, Progress, RunOutcome, Trainer};
 
 const STUDIES: &[(&str, &str)] = &[
