@@ -5,7 +5,7 @@ use crate::algo::sac::{Sac, SacConfig};
 use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
 use crate::method::RunConfig;
-use crate::nn::{Adam, Params, Scalar};
+use crate::nn::{Adam, Name, Params, Scalar};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::{Rng, RngExt};
@@ -115,7 +115,7 @@ impl<T: Scalar> Agent<T> {
     /// moments. Checkpoints are written and read through this one list.
     pub fn visit_state(&mut self, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
         fn nets<T: Scalar>(prefix: &str, p: &mut dyn Params<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
-            p.visit(prefix, &mut |n, v, _| f(n, v));
+            p.visit(&Name::root(prefix), &mut |n, v, _| f(&n.to_string(), v));
         }
         fn opt<T: Scalar>(prefix: &str, o: &mut Adam<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
             for (i, m) in o.m.iter_mut().enumerate() {

@@ -4,7 +4,7 @@ use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use uavnav_rl::nn::attention::SelfAttention;
 use uavnav_rl::nn::dpca::Dpca;
-use uavnav_rl::nn::{Activation, Linear, Mlp, Params};
+use uavnav_rl::nn::{Activation, Linear, Mlp, Name, Params};
 use uavnav_rl::policy::critic::Critics;
 use uavnav_rl::policy::deterministic::DeterministicActor;
 use uavnav_rl::policy::gaussian::GaussianActor;
@@ -35,13 +35,13 @@ fn randv(r: &mut Xoshiro256PlusPlus, n: usize) -> Vec<f64> {
 /// them) with central differences of `loss(m)`.
 fn check_params<M: Params<f64>>(m: &mut M, loss: &mut dyn FnMut(&mut M) -> f64, what: &str) {
     let mut analytic = Vec::new();
-    m.visit("", &mut |n, _, g| analytic.push((n.to_string(), g.clone())));
+    m.visit(&Name::ROOT, &mut |n, _, g| analytic.push((n.to_string(), g.clone())));
     let mut worst = 0.0f64;
     for (t, (name, grads)) in analytic.iter().enumerate() {
         for i in 0..grads.len() {
             let bump = |m: &mut M, d: f64| {
                 let mut k = 0;
-                m.visit("", &mut |_, p, _| {
+                m.visit(&Name::ROOT, &mut |_, p, _| {
                     if k == t {
                         p[i] += d;
                     }
@@ -268,11 +268,11 @@ fn deterministic_actor_and_critics() {
     );
     // The action gradient leaves parameter gradients alone.
     let mut before = Vec::new();
-    critics.visit("", &mut |_, _, g| before.push(g.clone()));
+    critics.visit(&Name::ROOT, &mut |_, _, g| before.push(g.clone()));
     critics.forward(b, &obs, &act);
     let da = critics.action_gradient(b, &c);
     let mut after = Vec::new();
-    critics.visit("", &mut |_, _, g| after.push(g.clone()));
+    critics.visit(&Name::ROOT, &mut |_, _, g| after.push(g.clone()));
     assert_eq!(before, after);
     let mut c2 = critics.clone();
     check_input(

@@ -5,7 +5,7 @@ pub mod ddpg;
 pub mod sac;
 pub mod td3;
 
-use crate::nn::{Params, Scalar, Visitor};
+use crate::nn::{Name, Params, Scalar, Visitor};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -53,8 +53,8 @@ impl<T: Scalar> Scalar1<T> {
 }
 
 impl<T: Scalar> Params<T> for Scalar1<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
-        f(&format!("{prefix}log_ent_coef"), &mut self.value, &mut self.grad);
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+        f(&prefix.join("log_ent_coef"), &mut self.value, &mut self.grad);
     }
 }
 

@@ -1,5 +1,6 @@
 //! Element-wise activations with their backward passes, and the fast tanh.
 
+use super::simd::wide;
 use super::Scalar;
 use serde::{Deserialize, Serialize};
 
@@ -21,7 +22,7 @@ impl Activation {
     /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`.
     pub fn backward<T: Scalar>(self, y: &[T], dy: &mut [T]) {
         match self {
-            Activation::Tanh => dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y),
+            Activation::Tanh => wide(|| dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y)),
             Activation::Relu => dy.iter_mut().zip(y).for_each(|(d, &y)| {
                 if y <= T::zero() {
                     *d = T::zero()
@@ -43,61 +44,23 @@ pub fn sigmoid<T: Scalar>(x: T) -> T {
 /// `tanh(x) ≈ x·P(x²)/Q(x²)` for |x| ≤ 7.9 (beyond, tanh is 1 to within
 /// 3e-7), with P and Q of degree 4 in x². The coefficients were fitted for
 /// this project (iterated weighted least squares on [0, 7.9]); evaluated in
-/// f32 the absolute error stays below 3.5e-7 (the test checks 1e-6). One
-/// division and no branches, so loops over it vectorise.
+/// f32 by Horner's rule with FMAs the absolute error stays below 2.9e-7 (the
+/// test checks 1e-6). One division and no branches, so loops over it vectorise.
 #[inline(always)]
 pub fn tanh_f32(x: f32) -> f32 {
     const P: [f32; 5] = [1.0, 0.134_539_1, 0.003_583_086_2, 2.209_999e-5, 1.555_824_6e-8];
     const Q: [f32; 5] = [1.0, 0.467_872_35, 0.026_207_315, 0.000_343_072, 8.646_614_4e-7];
     let x = x.clamp(-7.9, 7.9);
     let x2 = x * x;
-    let p = P[0] + x2 * (P[1] + x2 * (P[2] + x2 * (P[3] + x2 * P[4])));
-    let q = Q[0] + x2 * (Q[1] + x2 * (Q[2] + x2 * (Q[3] + x2 * Q[4])));
+    let p = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(P[4], P[3]), P[2]), P[1]), P[0]);
+    let q = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(Q[4], Q[3]), Q[2]), Q[1]), Q[0]);
     (x * p / q).clamp(-1.0, 1.0)
 }
 
-/// `tanh_f32` over a slice. On x86-64 CPUs with AVX-512 or AVX2 (detected
-/// once, at run time) the same code is compiled 16 or 8 lanes wide; elsewhere
-/// the portable build runs. Rust never fuses `a·b + c` on its own, so both give the same bits.
+/// `tanh_f32` over a slice, 16 or 8 lanes wide where the CPU allows
+/// (`simd::wide`; the same bits on every path).
 pub fn tanh_slice_f32(x: &mut [f32]) {
-    #[cfg(target_arch = "x86_64")]
-    {
-        match simd_level() {
-            // SAFETY: the CPU supports the features each function is compiled for.
-            2 => return unsafe { tanh_slice_avx512(x) },
-            1 => return unsafe { tanh_slice_avx2(x) },
-            _ => {}
-        }
-    }
-    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
-}
-
-/// 2 with AVX-512F, 1 with AVX2 and FMA, else 0; detected once.
-#[cfg(target_arch = "x86_64")]
-fn simd_level() -> u8 {
-    use std::sync::OnceLock;
-    static LEVEL: OnceLock<u8> = OnceLock::new();
-    *LEVEL.get_or_init(|| {
-        if is_x86_feature_detected!("avx512f") {
-            2
-        } else if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
-            1
-        } else {
-            0
-        }
-    })
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx512f")]
-unsafe fn tanh_slice_avx512(x: &mut [f32]) {
-    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
-}
-
-#[cfg(target_arch = "x86_64")]
-#[target_feature(enable = "avx2,fma")]
-unsafe fn tanh_slice_avx2(x: &mut [f32]) {
-    x.iter_mut().for_each(|v| *v = tanh_f32(*v));
+    wide(|| x.iter_mut().for_each(|v| *v = tanh_f32(*v)));
 }
 
 #[cfg(test)]
@@ -116,6 +79,17 @@ mod tests {
         assert!(worst <= 1e-6, "worst error {worst}");
         assert_eq!(tanh_f32(0.0), 0.0);
         assert!(tanh_f32(-1e-3) < 0.0 && tanh_f32(1e-3) > 0.0);
+    }
+
+    /// The vectorised slice gives the scalar function's bits.
+    #[test]
+    fn tanh_slice_matches_the_scalar_path_bit_for_bit() {
+        let xs: Vec<f32> = (-100_000..100_000).map(|i| i as f32 * 1e-4).chain([f32::MAX, -f32::MAX]).collect();
+        let mut v = xs.clone();
+        tanh_slice_f32(&mut v);
+        for (x, y) in xs.iter().zip(&v) {
+            assert_eq!(tanh_f32(*x).to_bits(), y.to_bits(), "x = {x}");
+        }
     }
 
     #[test]

@@ -1,6 +1,7 @@
 //! Adam (PyTorch's defaults: β₁ 0.9, β₂ 0.999, ε 1e-8, no weight decay).
 
-use super::{Params, Scalar};
+use super::simd::wide;
+use super::{Name, Params, Scalar};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Adam<T: Scalar> {
@@ -17,7 +18,7 @@ pub struct Adam<T: Scalar> {
 impl<T: Scalar> Adam<T> {
     pub fn new(lr: f64, params: &mut dyn Params<T>) -> Self {
         let mut m = Vec::new();
-        params.visit("", &mut |_, p, _| m.push(vec![T::zero(); p.len()]));
+        params.visit(&Name::ROOT, &mut |_, p, _| m.push(vec![T::zero(); p.len()]));
         Adam { lr, beta1: 0.9, beta2: 0.999, eps: 1e-8, step: 0, v: m.clone(), m }
     }
 
@@ -38,13 +39,15 @@ impl<T: Scalar> Adam<T> {
         let mut i = 0;
         let (m, v) = (&mut self.m, &mut self.v);
         let mut bad = None;
-        params.visit("", &mut |name, p, g| {
-            for (((p, g), m), v) in p.iter_mut().zip(g.iter()).zip(m[i].iter_mut()).zip(v[i].iter_mut()) {
-                *m = b1 * *m + (T::one() - b1) * *g;
-                *v = b2 * *v + (T::one() - b2) * *g * *g;
-                let denom = v.sqrt() / bc2_sqrt + eps;
-                *p -= step_size * *m / denom;
-            }
+        params.visit(&Name::ROOT, &mut |name, p, g| {
+            wide(|| {
+                for (((p, g), m), v) in p.iter_mut().zip(g.iter()).zip(m[i].iter_mut()).zip(v[i].iter_mut()) {
+                    *m = b1 * *m + (T::one() - b1) * *g;
+                    *v = b2 * *v + (T::one() - b2) * *g * *g;
+                    let denom = v.sqrt() / bc2_sqrt + eps;
+                    *p -= step_size * *m / denom;
+                }
+            });
             if bad.is_none() {
                 if let Some(x) = p.iter().find(|x| !x.is_finite()) {
                     bad = Some((name.to_string(), x.f64()));
@@ -66,9 +69,9 @@ mod tests {
         b: (Vec<f64>, Vec<f64>),
     }
     impl Params<f64> for Two {
-        fn visit(&mut self, prefix: &str, f: &mut crate::nn::Visitor<f64>) {
-            f(&format!("{prefix}a"), &mut self.a.0, &mut self.a.1);
-            f(&format!("{prefix}b"), &mut self.b.0, &mut self.b.1);
+        fn visit(&mut self, prefix: &crate::nn::Name, f: &mut crate::nn::Visitor<f64>) {
+            f(&prefix.join("a"), &mut self.a.0, &mut self.a.1);
+            f(&prefix.join("b"), &mut self.b.0, &mut self.b.1);
         }
     }
 

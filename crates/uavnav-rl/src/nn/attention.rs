@@ -3,7 +3,7 @@
 //! W_v s` (n×n each, no bias), `A_ij = softmax_j(q_i k_j / √n)`, and the body
 //! passes `s + A v` on to the MLP.
 
-use super::{Linear, Params, Scalar, Visitor};
+use super::{Linear, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -115,9 +115,9 @@ impl<T: Scalar> SelfAttention<T> {
 }
 
 impl<T: Scalar> Params<T> for SelfAttention<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
-        self.wq.visit(&format!("{prefix}q."), f);
-        self.wk.visit(&format!("{prefix}k."), f);
-        self.wv.visit(&format!("{prefix}v."), f);
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+        self.wq.visit(&prefix.join("q."), f);
+        self.wk.visit(&prefix.join("k."), f);
+        self.wv.visit(&prefix.join("v."), f);
     }
 }

@@ -5,7 +5,7 @@
 //! it can be logged per feature.
 
 use super::activation::sigmoid;
-use super::{Activation, Mlp, Params, Scalar, Visitor};
+use super::{Activation, Mlp, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -88,7 +88,7 @@ impl<T: Scalar> Dpca<T> {
 }
 
 impl<T: Scalar> Params<T> for Dpca<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
-        self.phi.visit(&format!("{prefix}phi."), f);
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+        self.phi.visit(&prefix.join("phi."), f);
     }
 }

@@ -1,8 +1,10 @@
 //! `y = x Wᵀ + b`, PyTorch's `nn.Linear`, with its default initialisation
 //! U(−1/√in, 1/√in) for both weights and bias.
 
-use super::{matmul_nn, matmul_nt, matmul_tn_acc, Params, Scalar, Visitor};
+use super::simd::wide;
+use super::{matmul_nt, matmul_tn_acc, Name, Params, Scalar, Visitor};
 use rand::{Rng, RngExt};
+use std::ops::Range;
 
 #[derive(Clone, Debug)]
 pub struct Linear<T: Scalar> {
@@ -27,15 +29,18 @@ impl<T: Scalar> Linear<T> {
 
     /// `y[batch × out] = x[batch × in] Wᵀ + b`.
     pub fn forward(&self, batch: usize, x: &[T], y: &mut Vec<T>) {
-        y.clear();
+        // Every element is overwritten (β = 0 never reads `y`), so a buffer
+        // reused at the same size is not cleared first.
+        y.resize(batch * self.n_out, T::zero());
+        matmul_nt(batch, self.n_in, self.n_out, x, &self.w, T::zero(), y);
         if self.bias {
-            for _ in 0..batch {
-                y.extend_from_slice(&self.b);
-            }
-            matmul_nt(batch, self.n_in, self.n_out, x, &self.w, T::one(), y);
-        } else {
-            y.resize(batch * self.n_out, T::zero());
-            matmul_nt(batch, self.n_in, self.n_out, x, &self.w, T::zero(), y);
+            wide(|| {
+                for row in y.chunks_exact_mut(self.n_out) {
+                    for (v, b) in row.iter_mut().zip(&self.b) {
+                        *v += *b;
+                    }
+                }
+            });
         }
     }
 
@@ -43,32 +48,40 @@ impl<T: Scalar> Linear<T> {
     pub fn backward(&mut self, batch: usize, x: &[T], dy: &[T], dx: Option<&mut Vec<T>>) {
         matmul_tn_acc(batch, self.n_out, self.n_in, dy, x, &mut self.gw);
         if self.bias {
-            for row in dy.chunks_exact(self.n_out) {
-                for (g, d) in self.gb.iter_mut().zip(row) {
-                    *g += *d;
+            wide(|| {
+                for row in dy.chunks_exact(self.n_out) {
+                    for (g, d) in self.gb.iter_mut().zip(row) {
+                        *g += *d;
+                    }
                 }
-            }
+            });
         }
         if let Some(dx) = dx {
-            dx.clear();
-            dx.resize(batch * self.n_in, T::zero());
-            matmul_nn(batch, self.n_out, self.n_in, dy, &self.w, T::zero(), dx);
+            self.backward_input(batch, dy, dx);
         }
     }
 
     /// Only the input gradient: no parameter gradient is touched.
     pub fn backward_input(&self, batch: usize, dy: &[T], dx: &mut Vec<T>) {
-        dx.clear();
-        dx.resize(batch * self.n_in, T::zero());
-        matmul_nn(batch, self.n_out, self.n_in, dy, &self.w, T::zero(), dx);
+        self.backward_input_cols(batch, dy, 0..self.n_in, dx);
+    }
+
+    /// The input gradient for the input columns `cols` only,
+    /// `dx[batch × |cols|] = dy W[:, cols]` (a critic's `∂Q/∂a` needs the
+    /// action columns, not the observation's).
+    pub fn backward_input_cols(&self, batch: usize, dy: &[T], cols: Range<usize>, dx: &mut Vec<T>) {
+        let n = cols.len();
+        dx.resize(batch * n, T::zero());
+        let (n_in, n_out) = (self.n_in as isize, self.n_out as isize);
+        T::gemm(batch, self.n_out, n, T::one(), dy, n_out, 1, &self.w[cols.start..], n_in, 1, T::zero(), dx, n as isize, 1);
     }
 }
 
 impl<T: Scalar> Params<T> for Linear<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
-        f(&format!("{prefix}weight"), &mut self.w, &mut self.gw);
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+        f(&prefix.join("weight"), &mut self.w, &mut self.gw);
         if self.bias {
-            f(&format!("{prefix}bias"), &mut self.b, &mut self.gb);
+            f(&prefix.join("bias"), &mut self.b, &mut self.gb);
         }
     }
 }

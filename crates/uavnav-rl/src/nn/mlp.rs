@@ -1,8 +1,9 @@
 //! A stack of Linear layers with an activation after each hidden layer and,
 //! optionally, after the last one (SB3's `create_mlp` and the actor latent).
 
-use super::{Activation, Linear, Params, Scalar, Visitor};
+use super::{Activation, Linear, Name, Params, Scalar, Visitor};
 use rand::Rng;
+use std::ops::Range;
 
 #[derive(Clone, Debug)]
 pub struct Mlp<T: Scalar> {
@@ -14,6 +15,8 @@ pub struct Mlp<T: Scalar> {
     /// backward. The input is not copied: `backward` is given it again.
     outs: Vec<Vec<T>>,
     batch: usize,
+    /// The gradient flowing back and the next one (reused across calls).
+    grads: [Vec<T>; 2],
 }
 
 impl<T: Scalar> Mlp<T> {
@@ -21,7 +24,7 @@ impl<T: Scalar> Mlp<T> {
     pub fn new(sizes: &[usize], activation: Activation, activate_last: bool, rng: &mut impl Rng) -> Self {
         let layers = sizes.windows(2).map(|w| Linear::new(w[0], w[1], true, rng)).collect::<Vec<_>>();
         let n = layers.len();
-        Mlp { layers, activation, activate_last, outs: vec![Vec::new(); n], batch: 0 }
+        Mlp { layers, activation, activate_last, outs: vec![Vec::new(); n], batch: 0, grads: Default::default() }
     }
 
     pub fn n_in(&self) -> usize {
@@ -69,34 +72,47 @@ impl<T: Scalar> Mlp<T> {
     /// Backward from `dy` (gradient w.r.t. the output), given the input `x`
     /// of the last forward pass. Accumulates parameter gradients when
     /// `params` is true; returns the input gradient if asked.
-    pub fn backward(&mut self, x: &[T], dy: &[T], params: bool, want_dx: bool) -> Option<Vec<T>> {
-        let Mlp { layers, activation, activate_last, outs, batch } = self;
+    pub fn backward(&mut self, x: &[T], dy: &[T], params: bool, want_dx: bool) -> Option<&[T]> {
+        let n_in = self.n_in();
+        self.backward_to(x, dy, params, want_dx.then_some(0..n_in))
+    }
+
+    /// The gradient w.r.t. the input columns `cols` only (`[batch × |cols|]`),
+    /// without touching parameter gradients.
+    pub fn input_gradient(&mut self, dy: &[T], cols: Range<usize>) -> &[T] {
+        self.backward_to(&[], dy, false, Some(cols)).expect("input gradient requested")
+    }
+
+    fn backward_to(&mut self, x: &[T], dy: &[T], params: bool, dx_cols: Option<Range<usize>>) -> Option<&[T]> {
+        let Mlp { layers, activation, activate_last, outs, batch, grads: [d, next] } = self;
         let n = layers.len();
-        let mut d = dy.to_vec();
-        let mut next = Vec::new();
+        d.clear();
+        d.extend_from_slice(dy);
         for i in (0..n).rev() {
             if i + 1 < n || *activate_last {
-                activation.backward(&outs[i], &mut d);
+                activation.backward(&outs[i], d);
             }
             let xi: &[T] = if i == 0 { x } else { &outs[i - 1] };
-            let need_dx = i > 0 || want_dx;
+            let need_dx = i > 0 || dx_cols.is_some();
             if params {
-                layers[i].backward(*batch, xi, &d, if need_dx { Some(&mut next) } else { None });
-            } else if need_dx {
-                layers[i].backward_input(*batch, &d, &mut next);
+                layers[i].backward(*batch, xi, d, None);
             }
             if need_dx {
-                std::mem::swap(&mut d, &mut next);
+                match (i, &dx_cols) {
+                    (0, Some(cols)) => layers[0].backward_input_cols(*batch, d, cols.clone(), next),
+                    _ => layers[i].backward_input(*batch, d, next),
+                }
+                std::mem::swap(d, next);
             }
         }
-        want_dx.then_some(d)
+        dx_cols.is_some().then_some(&d[..])
     }
 }
 
 impl<T: Scalar> Params<T> for Mlp<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
         for (i, l) in self.layers.iter_mut().enumerate() {
-            l.visit(&format!("{prefix}{i}."), f);
+            l.visit(&prefix.item("", i), f);
         }
     }
 }

@@ -13,6 +13,7 @@ pub mod attention;
 pub mod dpca;
 pub mod linear;
 pub mod mlp;
+pub mod simd;
 
 pub use activation::Activation;
 pub use adam::Adam;
@@ -153,51 +154,89 @@ pub fn matmul_nt<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta
     T::gemm(b, k, n, T::one(), x, k as isize, 1, w, 1, k as isize, beta, y, n as isize, 1);
 }
 
-/// `y[b×n] = x[b×k] · w[k×n]` (+ `beta·y`).
-pub fn matmul_nn<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta: T, y: &mut [T]) {
-    T::gemm(b, k, n, T::one(), x, k as isize, 1, w, n as isize, 1, beta, y, n as isize, 1);
-}
-
 /// `g[n×k] += dy[b×n]ᵀ · x[b×k]`: the weight gradient of a linear layer.
 pub fn matmul_tn_acc<T: Scalar>(b: usize, n: usize, k: usize, dy: &[T], x: &[T], g: &mut [T]) {
     T::gemm(n, b, k, T::one(), dy, 1, n as isize, x, k as isize, 1, T::one(), g, k as isize, 1);
 }
 
+/// A parameter tensor's dotted name (`qf0.1.weight`), assembled only when
+/// read: visits run several times per gradient step, and formatting every
+/// name there cost 2 % of a step.
+#[derive(Clone, Copy, Debug)]
+pub struct Name<'a> {
+    parent: Option<&'a Name<'a>>,
+    part: &'a str,
+    index: Option<usize>,
+}
+
+impl<'a> Name<'a> {
+    /// The empty prefix.
+    pub const ROOT: Name<'static> = Name { parent: None, part: "", index: None };
+
+    pub fn root(prefix: &'a str) -> Self {
+        Name { parent: None, part: prefix, index: None }
+    }
+
+    /// `self` followed by `part` (`"mu."`, `"weight"`).
+    pub fn join(&'a self, part: &'a str) -> Name<'a> {
+        Name { parent: Some(self), part, index: None }
+    }
+
+    /// `self` followed by `part`, the index `i` and a dot (`"qf1."`, `"0."`).
+    pub fn item(&'a self, part: &'a str, i: usize) -> Name<'a> {
+        Name { parent: Some(self), part, index: Some(i) }
+    }
+}
+
+impl std::fmt::Display for Name<'_> {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        if let Some(p) = self.parent {
+            std::fmt::Display::fmt(p, f)?;
+        }
+        f.write_str(self.part)?;
+        match self.index {
+            Some(i) => write!(f, "{i}."),
+            None => Ok(()),
+        }
+    }
+}
+
 /// Called with (name, parameter, gradient) for every parameter tensor.
-pub type Visitor<'a, T> = dyn FnMut(&str, &mut Vec<T>, &mut Vec<T>) + 'a;
+pub type Visitor<'a, T> = dyn FnMut(&Name, &mut Vec<T>, &mut Vec<T>) + 'a;
 
 /// Something with parameters and their gradients, visited in a fixed order
 /// (that order is the optimizer's state layout and the checkpoint's names).
 pub trait Params<T: Scalar> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>);
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>);
 
     fn zero_grad(&mut self) {
-        self.visit("", &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
+        self.visit(&Name::ROOT, &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
     }
 
     fn param_count(&mut self) -> usize {
         let mut n = 0;
-        self.visit("", &mut |_, p, _| n += p.len());
+        self.visit(&Name::ROOT, &mut |_, p, _| n += p.len());
         n
     }
 
     /// Named copies of every parameter tensor (for checkpoints).
     fn named(&mut self, prefix: &str) -> Vec<(String, Vec<T>)> {
         let mut out = Vec::new();
-        self.visit(prefix, &mut |n, p, _| out.push((n.to_string(), p.clone())));
+        self.visit(&Name::root(prefix), &mut |n, p, _| out.push((n.to_string(), p.clone())));
         out
     }
 
     /// `self ← τ·src + (1 − τ)·self` (Eq. 54), for target networks.
     fn polyak_from(&mut self, src: &mut dyn Params<T>, tau: T) {
         let mut values = Vec::new();
-        src.visit("", &mut |_, p, _| values.push(p.clone()));
-        let mut i = 0;
-        self.visit("", &mut |_, p, _| {
-            for (t, s) in p.iter_mut().zip(&values[i]) {
+        src.visit(&Name::ROOT, &mut |_, p, _| values.extend_from_slice(p));
+        let mut rest = &values[..];
+        self.visit(&Name::ROOT, &mut |_, p, _| {
+            let (s, tail) = rest.split_at(p.len());
+            for (t, s) in p.iter_mut().zip(s) {
                 *t = tau * *s + (T::one() - tau) * *t;
             }
-            i += 1;
+            rest = tail;
         });
     }
 

@@ -2,7 +2,7 @@
 //! side by side (twin for SAC and TD3, one for DDPG).
 
 use super::NetSpec;
-use crate::nn::{Mlp, Params, Scalar, Visitor};
+use crate::nn::{Mlp, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -60,11 +60,8 @@ impl<T: Scalar> Critics<T> {
             if g.iter().all(|x| *x == T::zero()) {
                 continue;
             }
-            let dx = net.backward(&self.input, g, false, true).expect("input gradient requested");
-            for b in 0..batch {
-                for i in 0..k {
-                    da[b * k + i] += dx[b * (d + k) + d + i];
-                }
+            for (a, g) in da.iter_mut().zip(net.input_gradient(g, d..d + k)) {
+                *a += *g;
             }
         }
         da
@@ -72,9 +69,9 @@ impl<T: Scalar> Critics<T> {
 }
 
 impl<T: Scalar> Params<T> for Critics<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
         for (i, n) in self.nets.iter_mut().enumerate() {
-            n.visit(&format!("{prefix}qf{i}."), f);
+            n.visit(&prefix.item("qf", i), f);
         }
     }
 }

@@ -2,7 +2,7 @@
 //! TD3 actor (an MLP whose output is squashed).
 
 use super::{Body, NetSpec};
-use crate::nn::{Activation, Mlp, Params, Scalar, Visitor};
+use crate::nn::{Activation, Mlp, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -57,8 +57,8 @@ impl<T: Scalar> DeterministicActor<T> {
 }
 
 impl<T: Scalar> Params<T> for DeterministicActor<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
         self.body.visit(prefix, f);
-        self.net.visit(&format!("{prefix}mu."), f);
+        self.net.visit(&prefix.join("mu."), f);
     }
 }

@@ -4,7 +4,7 @@
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
 use super::{Body, NetSpec};
-use crate::nn::{Linear, Mlp, Params, Scalar, Visitor};
+use crate::nn::{Linear, Mlp, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
@@ -142,10 +142,10 @@ impl<T: Scalar> GaussianActor<T> {
 }
 
 impl<T: Scalar> Params<T> for GaussianActor<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
         self.body.visit(prefix, f);
-        self.latent.visit(&format!("{prefix}latent_pi."), f);
-        self.mu.visit(&format!("{prefix}mu."), f);
-        self.log_std.visit(&format!("{prefix}log_std."), f);
+        self.latent.visit(&prefix.join("latent_pi."), f);
+        self.mu.visit(&prefix.join("mu."), f);
+        self.log_std.visit(&prefix.join("log_std."), f);
     }
 }

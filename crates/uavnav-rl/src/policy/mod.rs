@@ -8,7 +8,7 @@ pub mod gaussian;
 
 use crate::nn::attention::SelfAttention;
 use crate::nn::dpca::Dpca;
-use crate::nn::{Params, Scalar, Visitor};
+use crate::nn::{Name, Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -83,11 +83,11 @@ impl<T: Scalar> Body<T> {
 }
 
 impl<T: Scalar> Params<T> for Body<T> {
-    fn visit(&mut self, prefix: &str, f: &mut Visitor<T>) {
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
         match self {
             Body::Identity => {}
-            Body::Dpca(d) => d.visit(&format!("{prefix}dpca."), f),
-            Body::Attention(a) => a.visit(&format!("{prefix}attention."), f),
+            Body::Dpca(d) => d.visit(&prefix.join("dpca."), f),
+            Body::Attention(a) => a.visit(&prefix.join("attention."), f),
         }
     }
 }
