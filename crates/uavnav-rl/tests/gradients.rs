@@ -131,7 +131,7 @@ fn mlp_tanh_and_relu() {
             let c = randv(&mut r, b * 3);
             m.forward(b, &x);
             m.zero_grad();
-            let dx = m.backward(&x, &c, true, true).unwrap();
+            let dx = m.backward(&x, &c, true, true).unwrap().to_vec();
             let xx = x.clone();
             check_params(&mut m, &mut |m| dot(m.forward(b, &xx), &c), &format!("mlp {act:?} last={last}"));
             let mut m2 = m.clone();

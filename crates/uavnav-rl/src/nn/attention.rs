@@ -3,6 +3,7 @@
 //! W_v s` (n×n each, no bias), `A_ij = softmax_j(q_i k_j / √n)`, and the body
 //! passes `s + A v` on to the MLP.
 
+use super::simd::wide;
 use super::{Linear, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
@@ -46,33 +47,38 @@ impl<T: Scalar> SelfAttention<T> {
         self.wk.forward(batch, s, &mut self.k);
         self.wv.forward(batch, s, &mut self.v);
         let scale = T::one() / T::of(n as f64).sqrt();
-        self.attn.clear();
         self.attn.resize(batch * n * n, T::zero());
-        let mut out = s.to_vec();
-        // Per sample: the scores are an outer product q kᵀ, so the row
-        // softmax and A·v are small element-wise loops, not layer products.
+        // The scores are an outer product q kᵀ, so the row softmax and A·v are
+        // small element-wise loops, not layer products. Row i's largest score
+        // is q_i·max_j k_j (or ·min_j k_j when q_i < 0): rounding is monotone.
         for b in 0..batch {
-            let (q, k, v) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n], &self.v[b * n..(b + 1) * n]);
-            for i in 0..n {
-                let row = &mut self.attn[(b * n + i) * n..(b * n + i + 1) * n];
-                let mut mx = T::neg_infinity();
-                for j in 0..n {
-                    row[j] = q[i] * k[j] * scale;
-                    mx = mx.max(row[j]);
+            let (q, k) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n]);
+            let k_max = k.iter().fold(T::neg_infinity(), |m, &x| m.max(x));
+            let k_min = k.iter().fold(T::infinity(), |m, &x| m.min(x));
+            let rows = self.attn[b * n * n..(b + 1) * n * n].chunks_exact_mut(n);
+            for (&qi, row) in q.iter().zip(rows) {
+                let k_top = if qi >= T::zero() { k_max } else { k_min };
+                let mx = qi * k_top * scale;
+                for (r, &kj) in row.iter_mut().zip(k) {
+                    *r = qi * kj * scale - mx;
                 }
-                let mut sum = T::zero();
-                for r in row.iter_mut() {
-                    *r = (*r - mx).exp();
-                    sum += *r;
-                }
-                let mut acc = T::zero();
-                for j in 0..n {
-                    row[j] = row[j] / sum;
-                    acc += row[j] * v[j];
-                }
-                out[b * n + i] += acc;
             }
         }
+        // One pass of exp over every score of the batch (vectorised in f32).
+        T::exp_slice(&mut self.attn);
+        let mut out = s.to_vec();
+        let (attn, vs) = (&mut self.attn, &self.v);
+        wide(|| {
+            for b in 0..batch {
+                let v = &vs[b * n..(b + 1) * n];
+                for i in 0..n {
+                    let row = &mut attn[(b * n + i) * n..(b * n + i + 1) * n];
+                    let sum: T = row.iter().copied().sum();
+                    row.iter_mut().for_each(|a| *a = *a / sum);
+                    out[b * n + i] += row.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * *v);
+                }
+            }
+        });
         out
     }
 
@@ -83,25 +89,27 @@ impl<T: Scalar> SelfAttention<T> {
         let mut dq = vec![T::zero(); batch * n];
         let mut dk = vec![T::zero(); batch * n];
         let mut dv = vec![T::zero(); batch * n];
-        for b in 0..batch {
-            let (q, k, v) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n], &self.v[b * n..(b + 1) * n]);
-            for i in 0..n {
-                let a = &self.attn[(b * n + i) * n..(b * n + i + 1) * n];
-                let g = d_out[b * n + i];
-                // out_i = Σ_j a_ij v_j: dv_j += g a_ij; da_ij = g v_j.
-                let mut dot = T::zero();
-                for j in 0..n {
-                    dv[b * n + j] += g * a[j];
-                    dot += a[j] * g * v[j];
-                }
-                // Softmax backward: ds_ij = a_ij (da_ij − Σ_l a_il da_il); s_ij = q_i k_j·scale.
-                for j in 0..n {
-                    let ds = a[j] * (g * v[j] - dot) * scale;
-                    dq[b * n + i] += ds * k[j];
-                    dk[b * n + j] += ds * q[i];
+        let mut ds_row = vec![T::zero(); n];
+        wide(|| {
+            for b in 0..batch {
+                let (q, k, v) = (&self.q[b * n..(b + 1) * n], &self.k[b * n..(b + 1) * n], &self.v[b * n..(b + 1) * n]);
+                let (dq, dk, dv) =
+                    (&mut dq[b * n..(b + 1) * n], &mut dk[b * n..(b + 1) * n], &mut dv[b * n..(b + 1) * n]);
+                for i in 0..n {
+                    let a = &self.attn[(b * n + i) * n..(b * n + i + 1) * n];
+                    let g = d_out[b * n + i];
+                    // out_i = Σ_j a_ij v_j: dv_j += g a_ij; da_ij = g v_j.
+                    dv.iter_mut().zip(a).for_each(|(dv, a)| *dv += g * *a);
+                    let dot = a.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * g * *v);
+                    // Softmax backward: ds_ij = a_ij (da_ij − Σ_l a_il da_il); s_ij = q_i k_j·scale.
+                    for ((d, a), v) in ds_row.iter_mut().zip(a).zip(v) {
+                        *d = *a * (g * *v - dot) * scale;
+                    }
+                    dq[i] += ds_row.iter().zip(k).fold(T::zero(), |acc, (d, k)| acc + *d * *k);
+                    dk.iter_mut().zip(&ds_row).for_each(|(dk, d)| *dk += *d * q[i]);
                 }
             }
-        }
+        });
         let mut ds = d_out.to_vec(); // the residual path
         let mut tmp = Vec::new();
         for (lin, d) in [(&mut self.wq, &dq), (&mut self.wk, &dk), (&mut self.wv, &dv)] {

@@ -73,7 +73,22 @@ impl<T: Scalar> Linear<T> {
         let n = cols.len();
         dx.resize(batch * n, T::zero());
         let (n_in, n_out) = (self.n_in as isize, self.n_out as isize);
-        T::gemm(batch, self.n_out, n, T::one(), dy, n_out, 1, &self.w[cols.start..], n_in, 1, T::zero(), dx, n as isize, 1);
+        T::gemm(
+            batch,
+            self.n_out,
+            n,
+            T::one(),
+            dy,
+            n_out,
+            1,
+            &self.w[cols.start..],
+            n_in,
+            1,
+            T::zero(),
+            dx,
+            n as isize,
+            1,
+        );
     }
 }
 

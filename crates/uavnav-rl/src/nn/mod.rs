@@ -38,6 +38,10 @@ pub trait Scalar:
     fn tanh_slice(x: &mut [Self]) {
         x.iter_mut().for_each(|v| *v = v.fast_tanh());
     }
+    /// `exp` over a slice; in f32 the vectorised `exp_f32` (within 1e-7).
+    fn exp_slice(x: &mut [Self]) {
+        x.iter_mut().for_each(|v| *v = v.exp());
+    }
     /// `C = alpha·A·B + beta·C` with arbitrary strides (the `gemm` crate).
     #[allow(clippy::too_many_arguments)]
     fn gemm(
@@ -68,7 +72,7 @@ fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
 }
 
 macro_rules! scalar_impl {
-    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr) => {
+    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr) => {
         impl Scalar for $t {
             const NAME: &'static str = $name;
             const DTYPE: safetensors::Dtype = $dtype;
@@ -83,6 +87,9 @@ macro_rules! scalar_impl {
             }
             fn tanh_slice(x: &mut [Self]) {
                 $tanh_slice(x)
+            }
+            fn exp_slice(x: &mut [Self]) {
+                $exp_slice(x)
             }
             fn gemm(
                 m: usize,
@@ -142,11 +149,23 @@ macro_rules! scalar_impl {
     };
 }
 
-scalar_impl!(f32, "f32", sgemm, safetensors::Dtype::F32, activation::tanh_f32, activation::tanh_slice_f32);
-scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64);
+scalar_impl!(
+    f32,
+    "f32",
+    sgemm,
+    safetensors::Dtype::F32,
+    activation::tanh_f32,
+    activation::tanh_slice_f32,
+    activation::exp_slice_f32
+);
+scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64, exp_slice_f64);
 
 fn tanh_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.tanh());
+}
+
+fn exp_slice_f64(x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = v.exp());
 }
 
 /// `y[b×n] = x[b×k] · w[n×k]ᵀ` (+ `beta·y`).

@@ -51,7 +51,7 @@ impl<T: Scalar> DeterministicActor<T> {
         }
         let want = !matches!(self.body, Body::Identity);
         if let Some(df) = self.net.backward(&self.f, &d, true, want) {
-            self.body.backward(&df);
+            self.body.backward(df);
         }
     }
 }

@@ -128,7 +128,7 @@ impl<T: Scalar> GaussianActor<T> {
         }
         let want = !matches!(self.body, Body::Identity);
         if let Some(df) = self.latent.backward(&self.f, &dh, true, want) {
-            self.body.backward(&df);
+            self.body.backward(df);
         }
     }
 
