@@ -14,6 +14,10 @@ both (ours includes its periodic evaluations; SB3's has none).
     pip install stable-baselines3     # plus the uavnav package (scripts/test-python builds it)
     python bench/sb3_compare.py --steps 200000 --seeds 0 1 --jobs 2 --out target/sb3-compare
 
+After a change on our side only, `--reuse-sb3 OLD/sb3_compare.json ...` takes
+SB3's rows (same seeds and steps) from earlier runs instead of training SB3
+again (about 17 minutes per seed); the table says so.
+
 Prints a Markdown table (and writes it, with the raw numbers, to OUT).
 """
 
@@ -113,18 +117,29 @@ def main() -> None:
     ap.add_argument("--seeds", type=int, nargs="+", default=[0, 1])
     ap.add_argument("--jobs", type=int, default=2)
     ap.add_argument("--out", default="target/sb3-compare")
+    ap.add_argument("--reuse-sb3", nargs="+", default=[], metavar="JSON",
+                    help="take SB3's rows from these earlier sb3_compare.json files")
     a = ap.parse_args()
     os.makedirs(a.out, exist_ok=True)
     rows = []
+    if a.reuse_sb3:
+        old = [r for f in a.reuse_sb3 for r in json.loads(Path(f).read_text()) if r["trainer"] == "sb3"]
+        for s in a.seeds:
+            found = [r for r in old if r["seed"] == s and r["steps"] == a.steps]
+            if not found:
+                raise SystemExit(f"--reuse-sb3: no SB3 row for seed {s} with {a.steps} steps in {a.reuse_sb3}")
+            rows.append(dict(found[0], reused=True))
     ctx = mp.get_context("spawn")
-    for fn in (run_sb3, run_uavnav):
+    for fn in (run_uavnav,) if a.reuse_sb3 else (run_sb3, run_uavnav):
         with ctx.Pool(a.jobs) as pool:
             rows += pool.map(_call, [(fn, s, a.steps, a.out) for s in a.seeds])
     by = {t: [r for r in rows if r["trainer"] == t] for t in ("sb3", "uavnav")}
     med = {t: statistics.median(r["steps_per_sec"] for r in rs) for t, rs in by.items()}
     lines = [
-        f"`python bench/sb3_compare.py --steps {a.steps} --seeds {' '.join(map(str, a.seeds))} --jobs {a.jobs}`"
-        f" on {platform.node()} ({os.cpu_count()} cores), {time.strftime('%Y-%m-%d')}",
+        f"`python bench/sb3_compare.py --steps {a.steps} --seeds {' '.join(map(str, a.seeds))} --jobs {a.jobs}"
+        + (f" --reuse-sb3 {' '.join(a.reuse_sb3)}" if a.reuse_sb3 else "")
+        + f"` on {platform.node()} ({os.cpu_count()} cores), {time.strftime('%Y-%m-%d')}"
+        + (" (SB3's rows reused from the earlier run)" if a.reuse_sb3 else ""),
         "",
         "| trainer | seed | wall (s) | env steps/s | test success (50 eps) | avg test length |",
         "|---|---|---|---|---|---|",
