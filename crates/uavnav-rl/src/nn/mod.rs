@@ -1,8 +1,16 @@
 //! The few layers the paper's networks need, written out with explicit
 //! forward and backward passes (the RL-core issue explains why: at this size
 //! frameworks spend their time in per-op overhead). Matrix products go
-//! through the `gemm` crate (faster than `matrixmultiply` at these sizes); everything is generic over `f32` (training) and
-//! `f64` (checking against finite differences and PyTorch).
+//! through the `gemm` crate (faster than `matrixmultiply` at these sizes),
+//! with its AVX-512 kernels enabled (`x86-v4`; picked at run time, 12 % on the
+//! whole loop here). Everything is generic over `f32` (training) and `f64`
+//! (checking against finite differences and PyTorch).
+//!
+//! Determinism: a run is bit-for-bit repeatable on one machine (and on any
+//! machine with the same vector unit). gemm's AVX-512 and AVX2 kernels may
+//! round differently, so an AVX2-only CPU reproduces our published runs
+//! statistically rather than bit for bit; our own element-wise code
+//! (`simd::wide`) gives the same bits on every path.
 //!
 //! Layout: a batch is row-major, one sample per row. Weights are stored as
 //! PyTorch does, `[out, in]`, so checkpoints load there unchanged.
