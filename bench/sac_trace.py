@@ -24,7 +24,7 @@ import multiprocessing as mp
 import re
 from pathlib import Path
 
-ENV_ID = "uavnav/NHCenter-v0"
+from sb3_compare import ENV_ID, sb3_sac  # the same SB3 SAC, built in one place
 SAMPLES = 4096
 
 
@@ -36,16 +36,6 @@ def _policy_stats(model, obs, act) -> dict:
         q_pi = torch.min(*model.critic(obs, a)).mean().item()
         q_data = torch.min(*model.critic(obs, act)).mean().item()
     return {"entropy": -logp.mean().item(), "q_pi": q_pi, "q_data": q_data}
-
-
-def _sac(env, seed=None):
-    """SB3's SAC with Table 1 settings, as bench/sb3_compare.py builds it."""
-    import torch
-    from stable_baselines3 import SAC
-
-    return SAC("MlpPolicy", env, learning_rate=3e-4, buffer_size=50_000, learning_starts=2000, batch_size=128,
-               tau=0.005, gamma=0.99, train_freq=1, gradient_steps=1, ent_coef="auto",
-               policy_kwargs=dict(net_arch=[64, 32, 16], activation_fn=torch.nn.Tanh), seed=seed, device="cpu")
 
 
 def trace_sb3(seed: int, steps: int, every: int, out: str) -> list[dict]:
@@ -75,7 +65,7 @@ def trace_sb3(seed: int, steps: int, every: int, out: str) -> list[dict]:
                 self.rows.append(row)
             return True
 
-    model = _sac(gym.make(ENV_ID), seed)
+    model = sb3_sac(gym.make(ENV_ID), seed)
     cb = Trace()
     model.learn(total_timesteps=steps, callback=cb)
     return cb.rows
@@ -101,7 +91,7 @@ def trace_ours(seed: int, steps: int, every: int, out: str) -> list[dict]:
     import uavnav
 
     torch.set_num_threads(1)
-    model = _sac(gym.make(ENV_ID))
+    model = sb3_sac(gym.make(ENV_ID))
     sd = model.policy.state_dict()
     rng = np.random.default_rng(seed)
     rows = []

@@ -53,17 +53,12 @@ def test_success(env, act) -> tuple[float, float]:
     return successes / TEST_EPISODES, statistics.fmean(lengths)
 
 
-def run_sb3(seed: int, steps: int, out: str) -> dict:
+def sb3_sac(env, seed=None):
+    """SB3's SAC with the paper's Table 1 settings (also used by sac_trace.py)."""
     import torch
-
-    torch.set_num_threads(1)
-    import gymnasium as gym
     from stable_baselines3 import SAC
 
-    import uavnav  # noqa: F401  (registers the envs)
-
-    env = gym.make(ENV_ID)
-    model = SAC(
+    return SAC(
         "MlpPolicy",
         env,
         learning_rate=3e-4,
@@ -80,6 +75,17 @@ def run_sb3(seed: int, steps: int, out: str) -> dict:
         device="cpu",
         verbose=0,
     )
+
+
+def run_sb3(seed: int, steps: int, out: str) -> dict:
+    import torch
+
+    torch.set_num_threads(1)
+    import gymnasium as gym
+
+    import uavnav  # noqa: F401  (registers the envs)
+
+    model = sb3_sac(gym.make(ENV_ID), seed)
     t = time.perf_counter()
     model.learn(total_timesteps=steps)
     wall = time.perf_counter() - t

@@ -43,13 +43,9 @@ pub trait Scalar:
     /// `tanh` to within 1e-6: glibc's `tanhf` alone was over half of a step.
     fn fast_tanh(self) -> Self;
     /// `fast_tanh` over a slice, as fast as the CPU allows.
-    fn tanh_slice(x: &mut [Self]) {
-        x.iter_mut().for_each(|v| *v = v.fast_tanh());
-    }
+    fn tanh_slice(x: &mut [Self]);
     /// `exp` over a slice; in f32 the vectorised `exp_f32` (within 1e-7).
-    fn exp_slice(x: &mut [Self]) {
-        x.iter_mut().for_each(|v| *v = v.exp());
-    }
+    fn exp_slice(x: &mut [Self]);
     /// `C = alpha·A·B + beta·C` with arbitrary strides (the `gemm` crate).
     #[allow(clippy::too_many_arguments)]
     fn gemm(
