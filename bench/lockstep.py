@@ -14,6 +14,12 @@ floating-point rounding (PyTorch's kernels against ours, both f32), so any
 difference in the algorithm, the data path or the replay would show at once,
 while rounding alone grows slowly.
 
+The patch (made against commit bb21bd9) adds four small hooks: a
+`uavnav_rl::trace` module holding the two streams, a call in the trainer's
+warm-up, in `Agent::explore` and in `Sac::update`, and the dump before the
+final test (with the first reset's seed in `reset_seed.txt`); if it stops
+applying, those are what to redo.
+
     git worktree add /tmp/lockstep HEAD && cd /tmp/lockstep && git apply bench/lockstep.patch
     cargo build --release
     B=target/release/uavnav
@@ -27,18 +33,11 @@ from __future__ import annotations
 
 import argparse
 import json
-import re
 from pathlib import Path
 
 import numpy as np
 
-from sb3_compare import ENV_ID, sb3_sac
-
-
-def sb3_name(ours: str) -> str:
-    """Our Linear indices (0, 1, 2) are SB3's Sequential indices (0, 2, 4)."""
-    ours = re.sub(r"latent_pi\.(\d+)\.", lambda m: f"latent_pi.{2 * int(m.group(1))}.", ours)
-    return re.sub(r"qf(\d)\.(\d+)\.", lambda m: f"qf{m.group(1)}.{2 * int(m.group(2))}.", ours)
+from sb3_compare import ENV_ID, sb3_name, sb3_sac
 
 
 def main() -> None:

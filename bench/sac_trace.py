@@ -21,10 +21,9 @@ from __future__ import annotations
 import argparse
 import json
 import multiprocessing as mp
-import re
 from pathlib import Path
 
-from sb3_compare import ENV_ID, sb3_sac  # the same SB3 SAC, built in one place
+from sb3_compare import ENV_ID, sb3_name, sb3_sac  # the same SB3 SAC and names, in one place
 SAMPLES = 4096
 
 
@@ -76,12 +75,6 @@ def _train_success(episodes: list, step: int, every: int) -> dict:
     return {"train_success": sum(o == "success" for o in recent) / max(1, len(recent)), "episodes": len(recent)}
 
 
-def _sb3_name(ours: str) -> str:
-    """`latent_pi.1.` → `latent_pi.2.`: SB3's Sequential numbers the Tanh modules too."""
-    ours = re.sub(r"latent_pi\.(\d+)\.", lambda m: f"latent_pi.{2 * int(m.group(1))}.", ours)
-    return re.sub(r"qf(\d)\.(\d+)\.", lambda m: f"qf{m.group(1)}.{2 * int(m.group(2))}.", ours)
-
-
 def trace_ours(seed: int, steps: int, every: int, out: str) -> list[dict]:
     import gymnasium as gym
     import numpy as np
@@ -99,8 +92,8 @@ def trace_ours(seed: int, steps: int, every: int, out: str) -> list[dict]:
         run = Path(out) / f"uavnav-seed{seed}-n{n}"
         uavnav.train(method="sac", scenario="nh-center", steps=n, seed=seed, out=run, force=True)
         agent = load_file(run / "checkpoint" / "agent.safetensors")
-        weights = {_sb3_name(k): torch.tensor(v).reshape(sd[_sb3_name(k)].shape)
-                   for k, v in agent.items() if k.startswith(("actor.", "critic.")) and _sb3_name(k) in sd}
+        weights = {sb3_name(k): torch.tensor(v).reshape(sd[sb3_name(k)].shape)
+                   for k, v in agent.items() if k.startswith(("actor.", "critic.")) and sb3_name(k) in sd}
         missing = [k for k in sd if k.startswith(("actor.", "critic.")) and k not in weights]
         assert not missing, f"weights missing from our checkpoint: {missing}"
         model.policy.load_state_dict(weights, strict=False)
