@@ -120,24 +120,32 @@ def run_uavnav(seed: int, steps: int, out: str) -> dict:
             "success_rate": sr, "avg_episode_length": length}
 
 
-def bootstrap_ci(x, resamples=20_000, seed=0) -> tuple[float, float]:
-    """95 % percentile-bootstrap interval of the mean (as `uavnav report`, Monte Carlo)."""
+def _resampled_means(x, rng, resamples=20_000):
     import numpy as np
 
     x = np.asarray(x, float)
-    means = x[np.random.default_rng(seed).integers(0, len(x), (resamples, len(x)))].mean(axis=1)
-    return float(np.quantile(means, 0.025)), float(np.quantile(means, 0.975))
+    return x[rng.integers(0, len(x), (resamples, len(x)))].mean(axis=1)
 
 
-def bootstrap_diff_ci(x, y, resamples=20_000, seed=0) -> tuple[float, float]:
+def _interval(samples) -> tuple[float, float]:
+    import numpy as np
+
+    return float(np.quantile(samples, 0.025)), float(np.quantile(samples, 0.975))
+
+
+def bootstrap_ci(x, seed=0) -> tuple[float, float]:
+    """95 % percentile-bootstrap interval of the mean (as `uavnav report`, Monte Carlo)."""
+    import numpy as np
+
+    return _interval(_resampled_means(x, np.random.default_rng(seed)))
+
+
+def bootstrap_diff_ci(x, y, seed=0) -> tuple[float, float]:
     """95 % percentile-bootstrap interval of mean(x) − mean(y), the two resampled independently."""
     import numpy as np
 
-    x, y = np.asarray(x, float), np.asarray(y, float)
     rng = np.random.default_rng(seed)
-    d = (x[rng.integers(0, len(x), (resamples, len(x)))].mean(axis=1)
-         - y[rng.integers(0, len(y), (resamples, len(y)))].mean(axis=1))
-    return float(np.quantile(d, 0.025)), float(np.quantile(d, 0.975))
+    return _interval(_resampled_means(x, rng) - _resampled_means(y, rng))
 
 
 def probability_of_improvement(x, y) -> float:
@@ -187,14 +195,16 @@ def main() -> None:
         lines.append(f"| {r['trainer']} | {r['seed']} | {r['wall_s']:.0f} | {r['steps_per_sec']:.0f} | "
                      f"{r['success_rate']:.2f} | {r['avg_episode_length']:.1f} |")
     sr = {t: [r["success_rate"] for r in rs] for t, rs in by.items()}
+    means = {t: statistics.fmean(v) for t, v in sr.items()}
     ci = {t: bootstrap_ci(v) for t, v in sr.items()}
     lo, hi = bootstrap_diff_ci(sr["uavnav"], sr["sb3"])
+    each = ", ".join(f"{name} {means[t]:.3f} [{ci[t][0]:.3f}, {ci[t][1]:.3f}]"
+                     for t, name in (("sb3", "SB3"), ("uavnav", "uavnav")))
     lines += ["", f"Median env steps/s: SB3 {med['sb3']:.0f}, uavnav {med['uavnav']:.0f} — "
               f"**{med['uavnav'] / med['sb3']:.1f}×**.",
-              "", "Mean test success over seeds (95 % percentile-bootstrap interval): " + ", ".join(
-                  f"{'SB3' if t == 'sb3' else 'uavnav'} {statistics.fmean(v):.3f} [{ci[t][0]:.3f}, {ci[t][1]:.3f}]"
-                  for t, v in sr.items()) + f"; uavnav − SB3 {statistics.fmean(sr['uavnav']) - statistics.fmean(sr['sb3']):+.3f} "
-              f"[{lo:+.3f}, {hi:+.3f}]; P(uavnav > SB3) = {probability_of_improvement(sr['uavnav'], sr['sb3']):.2f}."]
+              "", f"Mean test success over seeds (95 % percentile-bootstrap interval): {each}; "
+              f"uavnav − SB3 {means['uavnav'] - means['sb3']:+.3f} [{lo:+.3f}, {hi:+.3f}]; "
+              f"P(uavnav > SB3) = {probability_of_improvement(sr['uavnav'], sr['sb3']):.2f}."]
     table = "\n".join(lines)
     print(table)
     Path(a.out, "sb3_compare.md").write_text(table + "\n")
