@@ -153,6 +153,31 @@ def probability_of_improvement(x, y) -> float:
     return sum((a > b) + 0.5 * (a == b) for a in x for b in y) / (len(x) * len(y))
 
 
+def permutation_p(x, y, exact_up_to=2_000_000, resamples=200_000, seed=0) -> float:
+    """One-sided p of mean(x) − mean(y) being this low under exchangeability:
+    the share of all splits of the pooled values into groups of len(x) and
+    len(y) whose difference is at most the observed one (every split when
+    there are at most `exact_up_to`, else a fixed-seed sample of them)."""
+    import itertools
+    import math
+
+    import numpy as np
+
+    pooled, n = list(x) + list(y), len(x)
+    total = sum(pooled)
+    observed = sum(x) / n - (total - sum(x)) / len(y)
+
+    def diff(s):
+        return s / n - (total - s) / len(y)
+
+    if math.comb(len(pooled), n) <= exact_up_to:
+        diffs = [diff(sum(c)) for c in itertools.combinations(pooled, n)]
+    else:
+        rng = np.random.default_rng(seed)
+        diffs = [diff(sum(rng.permutation(pooled)[:n])) for _ in range(resamples)]
+    return sum(d <= observed + 1e-12 for d in diffs) / len(diffs)
+
+
 def _call(args):
     fn, seed, steps, out = args
     return fn(seed, steps, out)
@@ -204,7 +229,8 @@ def main() -> None:
               f"**{med['uavnav'] / med['sb3']:.1f}×**.",
               "", f"Mean test success over seeds (95 % percentile-bootstrap interval): {each}; "
               f"uavnav − SB3 {means['uavnav'] - means['sb3']:+.3f} [{lo:+.3f}, {hi:+.3f}]; "
-              f"P(uavnav > SB3) = {probability_of_improvement(sr['uavnav'], sr['sb3']):.2f}."]
+              f"P(uavnav > SB3) = {probability_of_improvement(sr['uavnav'], sr['sb3']):.2f}; one-sided "
+              f"permutation p of a difference this low = {permutation_p(sr['uavnav'], sr['sb3']):.3f}."]
     table = "\n".join(lines)
     print(table)
     Path(a.out, "sb3_compare.md").write_text(table + "\n")
