@@ -7,13 +7,19 @@
 use libfuzzer_sys::fuzz_target;
 use std::path::PathBuf;
 use std::sync::OnceLock;
-use uavnav_rl::method::RunRequest;
-use uavnav_rl::trainer::{prepare_run_dir, Trainer};
+use uavnav_rl::config::RunRequest;
+use uavnav_rl::trainer::Trainer;
 
 const FILES: [&str; 3] = ["agent.safetensors", "replay.safetensors", "state.json"];
 /// The run's settings; `scripts/fuzz-checkpoint-seeds` makes the seed corpus with the same ones.
-const SETS: [&str; 6] =
-    ["hidden=[8]", "buffer_size=64", "batch_size=16", "learning_starts=32", "eval_every=100", "eval_episodes=1"];
+const SETS: [&str; 6] = [
+    "train.hidden=[8]",
+    "train.buffer_size=64",
+    "train.batch_size=16",
+    "train.learning_starts=32",
+    "eval.every=100",
+    "eval.episodes=1",
+];
 
 /// A run stopped at step 300 of 400.
 fn template() -> &'static PathBuf {
@@ -27,11 +33,10 @@ fn template() -> &'static PathBuf {
             steps: Some(400),
             config: None,
             // Small networks and buffer keep the files (and so the corpus) a few KB.
-            set: SETS.iter().map(|s| format!("train.{s}")).collect(),
+            set: SETS.iter().map(|s| s.to_string()).collect(),
         };
         let cfg = request.resolve().expect("config");
-        prepare_run_dir(&dir, true, &cfg).expect("dir");
-        let mut t = Trainer::new(cfg, &dir).expect("trainer");
+        let mut t = Trainer::create(cfg, &dir, true).expect("trainer");
         while t.step() < 300 {
             t.collect_and_train().expect("train");
         }

@@ -3,14 +3,15 @@
 #![no_main]
 
 use libfuzzer_sys::fuzz_target;
-use uavnav_rl::method::{merge, parse_set, RunConfig};
+use uavnav_rl::config::{merge, parse_set, RunConfig};
+use uavnav_rl::method::base_table;
 use uavnav_sim::ScenarioConfig;
 
 fuzz_target!(|data: &[u8]| {
     let Ok(text) = std::str::from_utf8(data) else { return };
     // A --config file over a method's defaults.
     if let Ok(over) = text.parse::<toml::Table>() {
-        let mut base = RunConfig::base_table("dpca-arf-per-sac").expect("method");
+        let mut base = base_table("dpca-arf-per-sac").expect("method");
         merge(&mut base, &over);
         if let Ok(cfg) = RunConfig::from_table(base, "fuzz.toml") {
             // A valid config round-trips through its own file format.
@@ -21,7 +22,7 @@ fuzz_target!(|data: &[u8]| {
     // Each line as a --set value.
     for line in text.lines() {
         if let Ok(over) = parse_set(line) {
-            let mut base = RunConfig::base_table("sac").expect("method");
+            let mut base = base_table("sac").expect("method");
             merge(&mut base, &over);
             let _ = RunConfig::from_table(base, "--set");
         }

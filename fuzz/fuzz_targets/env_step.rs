@@ -6,7 +6,7 @@
 
 use libfuzzer_sys::fuzz_target;
 use std::sync::{Mutex, OnceLock};
-use uavnav_sim::env::make_envs;
+use uavnav_sim::registry::make_envs;
 use uavnav_sim::Env;
 
 fn envs() -> &'static Mutex<Vec<Box<dyn Env>>> {
@@ -14,7 +14,7 @@ fn envs() -> &'static Mutex<Vec<Box<dyn Env>>> {
     ENVS.get_or_init(|| {
         let mut v = Vec::new();
         for s in ["simple-avoid", "nh-center", "pendulum"] {
-            v.push(make_envs(s, 1).expect("scenario").remove(0));
+            v.push(make_envs(s, &Default::default(), 1).expect("scenario").remove(0));
         }
         Mutex::new(v)
     })

@@ -6,7 +6,7 @@
 use libfuzzer_sys::fuzz_target;
 use std::path::Path;
 use std::sync::Arc;
-use uavnav_sim::env::UavEnv;
+use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::scene::file;
 use uavnav_sim::{Env, ScenarioConfig, World};
 

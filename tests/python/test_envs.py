@@ -24,7 +24,7 @@ def test_passes_gymnasium_env_checker_without_warnings(env_id):
 
 
 @pytest.mark.parametrize("env_id,obs_dim,act_dim", [
-    ("uavnav/SimpleAvoid-v0", 8, 2),  # DESIGN §2: 2D state (5 bands + 3), (v_xy, yaw rate)
+    ("uavnav/SimpleAvoid-v0", 8, 2),  # Eq. 13: 2D state (5 bands + 3), (v_xy, yaw rate)
     ("uavnav/NHCenter-v0", 10, 3),  # 3D state adds Δz; action adds v_z
     ("uavnav/Pendulum-v1", 3, 1),
 ])

@@ -15,7 +15,7 @@ import uavnav
 STEPS = 3000
 ARGS = dict(method="sac", scenario="simple-avoid", steps=STEPS, seed=3)
 # A short run: learning after 1 000 steps, test on 5 episodes.
-SETS = ["train.learning_starts=1000", "train.eval_every=1500", "train.test_episodes=5", "train.eval_episodes=2"]
+SETS = ["train.learning_starts=1000", "eval.every=1500", "eval.test_episodes=5", "eval.episodes=2"]
 
 
 @pytest.fixture(scope="module")
@@ -90,8 +90,8 @@ def test_train_releases_the_gil(tmp_path):
     t.start()
     start = time.monotonic()
     uavnav.train(method="sac", scenario="pendulum", steps=2000, seed=0, out=tmp_path / "r",
-                 set=["train.learning_starts=500", "train.eval_every=2000", "train.test_episodes=1",
-                      "train.eval_episodes=1"])
+                 set=["train.learning_starts=500", "eval.every=2000", "eval.test_episodes=1",
+                      "eval.episodes=1"])
     elapsed = time.monotonic() - start
     done.set()
     t.join()

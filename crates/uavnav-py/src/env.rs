@@ -52,7 +52,7 @@ impl NativeEnv {
     /// `.toml` / scene `.json` path.
     #[new]
     fn new(scenario: &str) -> PyResult<Self> {
-        let env = uavnav_sim::env::make_envs(scenario, 1).map_err(value_error)?.remove(0);
+        let env = uavnav_sim::registry::make_envs(scenario, &Default::default(), 1).map_err(value_error)?.remove(0);
         Ok(NativeEnv { env: Mutex::new(env) })
     }
 
@@ -81,13 +81,15 @@ impl NativeEnv {
         Ok((obs, reward(&s.terms), s.terminated, s.truncated, s.outcome.as_str(), term_values(&s.terms)))
     }
 
-    fn position(&mut self) -> [f64; 3] {
-        self.env().position()
+    /// The vehicle's position (x, y, z in metres); `None` without a vehicle (the pendulum).
+    fn position(&mut self) -> Option<[f64; 3]> {
+        self.env().telemetry().map(|t| t.position)
     }
 
-    /// The reference return `R_goal + c_g·d_0` that normalises returns (DESIGN §2).
-    fn return_scale(&mut self) -> f64 {
-        self.env().return_scale()
+    /// The reference return `R_goal + c_g·d_0` that normalises returns
+    /// (docs/architecture.md, "Metrics"); `None` for tasks without one.
+    fn return_scale(&mut self) -> Option<f64> {
+        self.env().spec().return_scale
     }
 
     /// An RGB top view, `height × width × 3` uint8.

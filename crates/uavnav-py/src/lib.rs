@@ -36,6 +36,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(policy::load_policy, m)?)?;
     m.add("OUTCOMES", OUTCOMES.iter().map(|o| o.as_str()).collect::<Vec<_>>())?;
     m.add("REWARD_TERMS", env::TERM_NAMES.to_vec())?;
-    m.add("METHODS", uavnav_rl::method::METHOD_NAMES.to_vec())?;
+    m.add("METHODS", uavnav_rl::method::names())?;
     Ok(())
 }

@@ -26,8 +26,8 @@ pub struct NativePolicy {
 /// Loads the latest complete checkpoint of a run directory.
 #[pyfunction]
 pub fn load_policy(run_dir: PathBuf) -> PyResult<NativePolicy> {
-    let (cfg, agent, _) = uavnav_rl::trainer::load_agent(&run_dir).map_err(crate::train::to_py)?;
-    let spec = uavnav_sim::env::make_envs(&cfg.scenario, 1).map_err(value_error)?.remove(0).spec().clone();
+    let (cfg, agent) = uavnav_rl::trainer::load_agent(&run_dir).map_err(crate::train::to_py)?;
+    let spec = uavnav_sim::registry::env_spec(&cfg.scenario).map_err(value_error)?;
     let (obs_dim, act_dim) = (spec.obs_dim, agent.act_dim());
     Ok(NativePolicy {
         agent: Mutex::new(agent),

@@ -7,14 +7,14 @@ use crate::value_error;
 use pyo3::prelude::*;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
-use uavnav_rl::method::RunRequest;
-use uavnav_rl::trainer::{prepare_run_dir, Progress, RunOutcome, TrainError, Trainer};
+use uavnav_rl::config::RunRequest;
+use uavnav_rl::trainer::{Progress, RunOutcome, TrainError, Trainer};
 
 pub fn to_py(e: TrainError) -> PyErr {
     match e {
-        TrainError::Io { .. } => pyo3::exceptions::PyOSError::new_err(e.to_string()),
-        TrainError::Scenario(_) | TrainError::Config(_) => value_error(e),
-        _ => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
+        TrainError::File(_) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        TrainError::Scenario(_) | TrainError::Exists(_) => value_error(e),
+        TrainError::Diverged { .. } => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
     }
 }
 
@@ -46,7 +46,7 @@ fn drive(py: Python<'_>, mut trainer: Trainer) -> PyResult<Py<PyAny>> {
     match outcome.map_err(to_py)? {
         RunOutcome::Finished(summary) => {
             let mut v = serde_json::to_value(summary).expect("summaries serialise");
-            v["run_dir"] = serde_json::Value::String(trainer.dir.display().to_string());
+            v["run_dir"] = serde_json::Value::String(trainer.dir().display().to_string());
             let text = serde_json::to_string(&v).expect("json");
             Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
         }
@@ -75,8 +75,7 @@ pub fn train(
 ) -> PyResult<Py<PyAny>> {
     let cfg = RunRequest { method, scenario, seed, steps, config, set }.resolve().map_err(value_error)?;
     let dir = out.unwrap_or_else(|| cfg.default_dir());
-    prepare_run_dir(&dir, force, &cfg).map_err(to_py)?;
-    let trainer = Trainer::new(cfg, &dir).map_err(to_py)?;
+    let trainer = Trainer::create(cfg, &dir, force).map_err(to_py)?;
     drive(py, trainer)
 }
 

@@ -4,7 +4,8 @@
 use crate::algo::sac::{Sac, SacConfig};
 use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
-use crate::method::RunConfig;
+use crate::checkpoint::Counters;
+use crate::config::RunConfig;
 use crate::nn::{Adam, Name, Params, Scalar};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
@@ -26,7 +27,7 @@ impl<T: Scalar> Agent<T> {
             hidden: t.hidden.clone(),
             activation: t.activation,
             body: cfg.actor_body,
-            dpca_hidden: if t.dpca_hidden == 0 { (obs_dim / 2).max(4) } else { t.dpca_hidden },
+            dpca_hidden: cfg.dpca_hidden(obs_dim),
         };
         match cfg.algorithm {
             AlgorithmKind::Sac => Agent::Sac(Sac::new(
@@ -34,8 +35,8 @@ impl<T: Scalar> Agent<T> {
                     gamma: t.gamma,
                     tau: t.tau,
                     lr: t.lr,
-                    target_entropy: t.target_entropy.unwrap_or(-(act_dim as f64)),
-                    initial_alpha: t.initial_alpha,
+                    target_entropy: cfg.sac.target_entropy.unwrap_or(-(act_dim as f64)),
+                    initial_alpha: cfg.sac.initial_alpha,
                 },
                 &spec,
                 rng,
@@ -43,9 +44,9 @@ impl<T: Scalar> Agent<T> {
             AlgorithmKind::Td3 | AlgorithmKind::Ddpg => {
                 let c = if cfg.algorithm == AlgorithmKind::Td3 {
                     Td3Config {
-                        policy_delay: t.policy_delay,
-                        target_noise: t.target_noise,
-                        target_noise_clip: t.target_noise_clip,
+                        policy_delay: cfg.td3.policy_delay,
+                        target_noise: cfg.td3.target_noise,
+                        target_noise_clip: cfg.td3.target_noise_clip,
                         ..Td3Config::td3(t.gamma, t.tau, t.lr)
                     }
                 } else {
@@ -114,6 +115,17 @@ impl<T: Scalar> Agent<T> {
     /// the networks (PyTorch/SB3 names), their targets, and the optimizer
     /// moments. Checkpoints are written and read through this one list.
     pub fn visit_state(&mut self, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+        self.visit(Part::State, f)
+    }
+
+    /// Visits the trained model only — the networks and SAC's temperature,
+    /// without targets or optimizer moments — as `model.safetensors` holds it.
+    pub fn visit_model(&mut self, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+        self.visit(Part::Model, f)
+    }
+
+    fn visit(&mut self, part: Part, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
+        let all = part == Part::State;
         fn nets<T: Scalar>(prefix: &str, p: &mut dyn Params<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
             p.visit(&Name::root(prefix), &mut |n, v, _| f(&n.to_string(), v));
         }
@@ -129,45 +141,69 @@ impl<T: Scalar> Agent<T> {
             Agent::Sac(s) => {
                 nets("actor.", &mut s.actor, f);
                 nets("critic.", &mut s.critics, f);
-                nets("critic_target.", &mut s.critics_target, f);
                 nets("", &mut s.log_alpha, f);
-                opt("optim.actor", &mut s.actor_opt, f);
-                opt("optim.critic", &mut s.critic_opt, f);
-                opt("optim.ent_coef", &mut s.alpha_opt, f);
+                if all {
+                    nets("critic_target.", &mut s.critics_target, f);
+                    opt("optim.actor", &mut s.actor_opt, f);
+                    opt("optim.critic", &mut s.critic_opt, f);
+                    opt("optim.ent_coef", &mut s.alpha_opt, f);
+                }
             }
             Agent::Td3(t) => {
                 nets("actor.", &mut t.actor, f);
-                nets("actor_target.", &mut t.actor_target, f);
                 nets("critic.", &mut t.critics, f);
-                nets("critic_target.", &mut t.critics_target, f);
-                opt("optim.actor", &mut t.actor_opt, f);
-                opt("optim.critic", &mut t.critic_opt, f);
+                if all {
+                    nets("actor_target.", &mut t.actor_target, f);
+                    nets("critic_target.", &mut t.critics_target, f);
+                    opt("optim.actor", &mut t.actor_opt, f);
+                    opt("optim.critic", &mut t.critic_opt, f);
+                }
             }
         }
+    }
+
+    pub fn is_sac(&self) -> bool {
+        matches!(self, Agent::Sac(_))
     }
 
     /// Optimizer step counters and TD3's update count (the scalar state).
-    pub fn counters(&self) -> Vec<u64> {
+    pub fn counters(&self) -> Counters {
         match self {
-            Agent::Sac(s) => vec![s.actor_opt.step, s.critic_opt.step, s.alpha_opt.step],
-            Agent::Td3(t) => vec![t.actor_opt.step, t.critic_opt.step, t.updates],
+            Agent::Sac(s) => Counters::Sac {
+                actor_steps: s.actor_opt.step,
+                critic_steps: s.critic_opt.step,
+                alpha_steps: s.alpha_opt.step,
+            },
+            Agent::Td3(t) => {
+                Counters::Td3 { actor_steps: t.actor_opt.step, critic_steps: t.critic_opt.step, updates: t.updates }
+            }
         }
     }
 
-    pub fn set_counters(&mut self, c: &[u64]) {
-        match self {
-            Agent::Sac(s) => {
-                s.actor_opt.step = c[0];
-                s.critic_opt.step = c[1];
-                s.alpha_opt.step = c[2];
+    /// Restores [`Agent::counters`]; counters of the other algorithm are refused.
+    pub fn set_counters(&mut self, c: &Counters) -> Result<(), &'static str> {
+        match (self, *c) {
+            (Agent::Sac(s), Counters::Sac { actor_steps, critic_steps, alpha_steps }) => {
+                s.actor_opt.step = actor_steps;
+                s.critic_opt.step = critic_steps;
+                s.alpha_opt.step = alpha_steps;
             }
-            Agent::Td3(t) => {
-                t.actor_opt.step = c[0];
-                t.critic_opt.step = c[1];
-                t.updates = c[2];
+            (Agent::Td3(t), Counters::Td3 { actor_steps, critic_steps, updates }) => {
+                t.actor_opt.step = actor_steps;
+                t.critic_opt.step = critic_steps;
+                t.updates = updates;
             }
+            _ => return Err("the counters are another algorithm's than this run's"),
         }
+        Ok(())
     }
+}
+
+/// Which of the learner's tensors to visit.
+#[derive(Clone, Copy, PartialEq, Eq)]
+enum Part {
+    Model,
+    State,
 }
 
 /// A uniform random action in [−1, 1]^k (before learning starts, as SB3).

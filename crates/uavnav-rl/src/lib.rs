@@ -1,15 +1,26 @@
 //! `uavnav-rl`: the learners. Hand-written networks (`nn`), the policies
 //! (`policy`), replay buffers (`replay`), the ARF reward-weight schedule
-//! (`schedule`), SAC / TD3 / DDPG (`algo`), the method table (`method`), the
-//! training loop (`trainer`), evaluation and checkpoints. No CLI code.
+//! (`schedule`), SAC / TD3 / DDPG (`algo`), the method table (`method`) and
+//! a run's config (`config`), the training loop (`trainer`), and what a run
+//! writes: its directory (`run_dir`), records (`records`, `provenance`) and
+//! checkpoints (`checkpoint`). No CLI code; docs/architecture.md maps it.
+
+#![deny(clippy::unwrap_used)]
 
 pub mod agent;
 pub mod algo;
 pub mod checkpoint;
+pub mod config;
 pub mod evaluate;
+pub mod file_error;
+pub mod jsonl;
 pub mod method;
 pub mod nn;
 pub mod policy;
+pub mod provenance;
+pub mod records;
 pub mod replay;
+pub mod run_dir;
 pub mod schedule;
+pub mod tensor_file;
 pub mod trainer;

@@ -7,7 +7,7 @@
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use uavnav_rl::agent::Agent;
-use uavnav_rl::method::RunConfig;
+use uavnav_rl::config::RunConfig;
 use uavnav_rl::replay::Batch;
 
 const OBS: usize = 22;
@@ -15,7 +15,7 @@ const ACT: usize = 3;
 const B: usize = 128;
 
 fn agents(method: &str) -> (Agent<f64>, Agent<f32>) {
-    let mut t = RunConfig::base_table(method).unwrap();
+    let mut t = uavnav_rl::method::base_table(method).unwrap();
     t.insert("scenario".into(), toml::Value::String("nh-center".into()));
     t.insert("seed".into(), toml::Value::Integer(0));
     let cfg = RunConfig::from_table(t, "test").unwrap();

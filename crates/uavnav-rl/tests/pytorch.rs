@@ -4,7 +4,7 @@
 
 use serde_json::Value;
 use uavnav_rl::agent::Agent;
-use uavnav_rl::method::{merge, parse_set, RunConfig};
+use uavnav_rl::config::{merge, parse_set, RunConfig};
 use uavnav_rl::replay::Batch;
 
 const FIXTURE: &str = include_str!("fixtures/pytorch_reference.json");
@@ -15,11 +15,11 @@ fn floats(v: &Value) -> Vec<f64> {
 
 fn agent(method: &str, fx: &Value) -> Agent<f64> {
     let d = &fx["dims"];
-    let mut t = RunConfig::base_table(method).unwrap();
+    let mut t = uavnav_rl::method::base_table(method).unwrap();
     t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
     t.insert("seed".into(), toml::Value::Integer(0));
     merge(&mut t, &parse_set(&format!("train.hidden={}", d["hidden"])).unwrap());
-    merge(&mut t, &parse_set(&format!("train.dpca_hidden={}", d["dpca_hidden"])).unwrap());
+    merge(&mut t, &parse_set(&format!("dpca.hidden={}", d["dpca_hidden"])).unwrap());
     let cfg = RunConfig::from_table(t, "fixture").unwrap();
     let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(0);
     Agent::new(&cfg, d["obs"].as_u64().unwrap() as usize, d["act"].as_u64().unwrap() as usize, &mut rng)

@@ -106,29 +106,29 @@ fn new_transitions_enter_at_the_max_priority_and_stale_updates_are_dropped() {
     for i in 0..cap {
         per.on_push(i);
     }
-    assert_eq!(per.tree.total(), 4.0); // initial max priority 1
+    assert_eq!(per.total(), 4.0); // initial max priority 1
     let batch = store.gather(vec![0, 1]);
     per.update(&store, &batch, &[3.0, 0.5]);
-    assert_eq!((per.tree.get(0), per.tree.get(1), per.max_priority), (3.0, 0.5, 3.0));
+    assert_eq!((per.priority(0), per.priority(1), per.max_priority()), (3.0, 0.5, 3.0));
     // Slot 0 is overwritten (the ring wraps); then a late update for the old
     // slot-0 sample arrives and must be ignored.
     let slot = store.push(&[9.0, 9.0], &[0.0], 1.0, &[0.0, 0.0], false);
     assert_eq!(slot, 0);
     per.on_push(slot);
-    assert_eq!(per.tree.get(0), 3.0); // the new transition has the max priority
+    assert_eq!(per.priority(0), 3.0); // the new transition has the max priority
     per.update(&store, &batch, &[100.0, 2.0]);
-    assert_eq!(per.tree.get(0), 3.0, "stale priority written into an overwritten slot");
-    assert_eq!(per.tree.get(1), 2.0);
-    assert_eq!(per.max_priority, 3.0);
+    assert_eq!(per.priority(0), 3.0, "stale priority written into an overwritten slot");
+    assert_eq!(per.priority(1), 2.0);
+    assert_eq!(per.max_priority(), 3.0);
 }
 
 #[test]
 fn the_ring_buffer_overwrites_the_oldest_and_samples_uniformly() {
     let mut s = store_with(10, 4);
-    assert_eq!((s.len, s.pos), (4, 2));
+    assert_eq!((s.len(), s.pos()), (4, 2));
     // Slots hold transitions 8, 9, 6, 7.
-    assert_eq!(s.rewards, vec![8.0, 9.0, 6.0, 7.0]);
-    assert_eq!(s.dones, vec![0.0, 0.0, 0.0, 1.0]);
+    assert_eq!(s.rewards(), [8.0, 9.0, 6.0, 7.0]);
+    assert_eq!(s.dones(), [0.0, 0.0, 0.0, 1.0]);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(5);
     let mut counts = [0u32; 4];
     for _ in 0..4000 {
@@ -139,5 +139,48 @@ fn the_ring_buffer_overwrites_the_oldest_and_samples_uniformly() {
     let chi2: f64 = counts.iter().map(|&c| (c as f64 - 8000.0).powi(2) / 8000.0).sum();
     assert!(chi2 < 16.3, "{counts:?}"); // 3 dof, 99.9%
     s.push(&[0.0, 0.0], &[0.0], 42.0, &[0.0, 0.0], true);
-    assert_eq!(s.rewards[2], 42.0);
+    assert_eq!(s.rewards()[2], 42.0);
+}
+
+#[test]
+fn a_saved_replay_loads_back_equal() {
+    use uavnav_rl::config::PerSection;
+    use uavnav_rl::replay::Replay;
+    use uavnav_rl::tensor_file::{Loaded, TensorFile};
+    let per = PerSection { kappa: 0.6, beta0: 0.4, epsilon: 1e-6 };
+    for prioritized in [false, true] {
+        let cfg = prioritized.then_some(&per);
+        let mut r = Replay::new(5, 2, 1, cfg);
+        for i in 0..7 {
+            let f = i as f32;
+            r.push(&[f, 1.0], &[0.5], f, &[f + 1.0, 0.0], i == 3);
+        }
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(1);
+        let batch = r.sample(3, 0.5, &mut rng);
+        r.update_priorities(&batch, &[0.3, 2.0, 0.1]);
+        let mut f = TensorFile::default();
+        r.save(&mut f);
+        let d = tempfile::tempdir().unwrap();
+        f.write(&d.path().join("r.safetensors")).unwrap();
+        let back = Replay::load(
+            &Loaded::open(&d.path().join("r.safetensors")).unwrap(),
+            5,
+            (2, 1),
+            cfg,
+            r.cursor(),
+            r.max_priority(),
+        )
+        .unwrap();
+        assert_eq!(back, r, "prioritized = {prioritized}");
+        // A cursor outside the buffer is refused, naming the file.
+        let e = Replay::load(
+            &Loaded::open(&d.path().join("r.safetensors")).unwrap(),
+            5,
+            (2, 1),
+            cfg,
+            (5, 5),
+            r.max_priority(),
+        );
+        assert!(e.unwrap_err().to_string().contains("r.safetensors: buffer position 5"));
+    }
 }

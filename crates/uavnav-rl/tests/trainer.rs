@@ -2,13 +2,14 @@
 //! run ends bit-identical to an uninterrupted one, and bad settings are
 //! rejected with the field, the value and what is allowed.
 
-use std::path::PathBuf;
+use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
-use uavnav_rl::method::{merge, parse_set, ConfigError, RunConfig, METHOD_NAMES};
+use uavnav_rl::config::{merge, parse_set, ConfigError, RunConfig};
+use uavnav_rl::method::{base_table, names};
 use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
 
 fn small(method: &str, scenario: &str) -> RunConfig {
-    let mut t = RunConfig::base_table(method).unwrap();
+    let mut t = base_table(method).unwrap();
     t.insert("scenario".into(), toml::Value::String(scenario.into()));
     t.insert("seed".into(), toml::Value::Integer(3));
     for kv in [
@@ -16,20 +17,17 @@ fn small(method: &str, scenario: &str) -> RunConfig {
         "train.learning_starts=400",
         "train.buffer_size=1500",
         "train.batch_size=32",
-        "train.eval_every=1000",
-        "train.eval_episodes=2",
-        "train.test_episodes=3",
+        "eval.every=1000",
+        "eval.episodes=2",
+        "eval.test_episodes=3",
     ] {
         merge(&mut t, &parse_set(kv).unwrap());
     }
     RunConfig::from_table(t, "test").unwrap()
 }
 
-fn dir(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("uavnav-trainer-{}-{name}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
+fn dir() -> tempfile::TempDir {
+    tempfile::tempdir().unwrap()
 }
 
 /// Stops the run at the first progress report at or after `at`.
@@ -44,12 +42,12 @@ impl Progress for StopAt<'_> {
 
 fn weights(t: &mut Trainer) -> Vec<(String, Vec<f32>)> {
     let mut out = Vec::new();
-    t.agent.visit_state(&mut |n, v| out.push((n.to_string(), v.clone())));
+    t.agent_mut().visit_state(&mut |n, v| out.push((n.to_string(), v.clone())));
     out
 }
 
 /// Log lines without the wall-clock fields.
-fn logs(d: &std::path::Path) -> Vec<serde_json::Value> {
+fn logs(d: &Path) -> Vec<serde_json::Value> {
     let mut out = Vec::new();
     for f in ["episodes.jsonl", "evals.jsonl", "test_episodes.jsonl"] {
         for l in std::fs::read_to_string(d.join(f)).unwrap().lines() {
@@ -66,29 +64,26 @@ fn logs(d: &std::path::Path) -> Vec<serde_json::Value> {
 
 fn resume_is_exact(method: &str, scenario: &str) {
     let cfg = small(method, scenario);
-    let a = dir(&format!("{method}-a"));
-    let mut ta = Trainer::new(cfg.clone(), &a).unwrap();
+    let a = dir();
+    let mut ta = Trainer::create(cfg.clone(), a.path(), false).unwrap();
     let never = AtomicBool::new(false);
     let RunOutcome::Finished(sa) = ta.run(&never, &mut uavnav_rl::trainer::Quiet).unwrap() else { panic!("stopped") };
 
-    let b = dir(&format!("{method}-b"));
+    let b = dir();
     let stop = AtomicBool::new(false);
-    let mut tb = Trainer::new(cfg, &b).unwrap();
+    let mut tb = Trainer::create(cfg, b.path(), false).unwrap();
     // Interrupted mid-episode, between evaluations, after learning started.
     match tb.run(&stop, &mut StopAt(1000, &stop)).unwrap() {
         RunOutcome::Interrupted { step } => assert_eq!(step, 1000),
         RunOutcome::Finished(_) => panic!("not interrupted"),
     }
     drop(tb);
-    let mut tb = Trainer::resume(&b).unwrap();
+    let mut tb = Trainer::resume(b.path()).unwrap();
     assert_eq!(tb.step(), 1000);
     let RunOutcome::Finished(sb) = tb.run(&never, &mut uavnav_rl::trainer::Quiet).unwrap() else { panic!("stopped") };
     assert_eq!(sa, sb, "{method}: test metrics differ");
     assert!(weights(&mut ta) == weights(&mut tb), "{method}: weights differ after resume");
-    assert_eq!(logs(&a), logs(&b), "{method}: logs differ after resume");
-    for d in [a, b] {
-        std::fs::remove_dir_all(d).unwrap();
-    }
+    assert_eq!(logs(a.path()), logs(b.path()), "{method}: logs differ after resume");
 }
 
 #[test]
@@ -105,8 +100,9 @@ fn resumed_td3_and_am_sac_are_bit_identical() {
 #[test]
 fn a_run_writes_its_files_and_the_schedule_in_force() {
     let cfg = small("arf-sac", "simple-avoid");
-    let d = dir("files");
-    let mut t = Trainer::new(cfg, &d).unwrap();
+    let tmp = dir();
+    let d = tmp.path();
+    let mut t = Trainer::create(cfg, d, false).unwrap();
     t.run(&AtomicBool::new(false), &mut uavnav_rl::trainer::Quiet).unwrap();
     for f in [
         "config.toml",
@@ -140,19 +136,16 @@ fn a_run_writes_its_files_and_the_schedule_in_force() {
             .unwrap();
     assert_eq!(first["seed"].as_u64().unwrap(), 1_000_000);
     assert_eq!(first["trajectory"][0], serde_json::json!([0.0, 0.0, 5.0]));
-    std::fs::remove_dir_all(d).unwrap();
 }
 
 #[test]
 fn every_method_of_the_file_is_in_the_table() {
-    let mut a: Vec<String> = uavnav_rl::method::method_names_in_file();
-    let mut b: Vec<String> = METHOD_NAMES.iter().map(|s| s.to_string()).collect();
-    a.sort();
-    b.sort();
-    assert_eq!(a, b);
+    // The eight methods of the paper, in the order of the method table.
+    let want = ["sac", "per-sac", "arf-sac", "arf-per-sac", "dpca-arf-per-sac", "am-sac", "td3", "ddpg"];
+    assert_eq!(names(), want);
     // Table 1 defaults for all.
-    for m in METHOD_NAMES {
-        let mut t = RunConfig::base_table(m).unwrap();
+    for m in want {
+        let mut t = base_table(m).unwrap();
         t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
         t.insert("seed".into(), toml::Value::Integer(0));
         let c = RunConfig::from_table(t, "t").unwrap();
@@ -181,7 +174,7 @@ fn bad_settings_name_the_field_value_and_allowed() {
         ("actor_body=\"cnn\"", "unknown variant `cnn`"),
     ];
     for (kv, needle) in cases {
-        let mut t = RunConfig::base_table("dpca-arf-per-sac").unwrap();
+        let mut t = base_table("dpca-arf-per-sac").unwrap();
         t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
         t.insert("seed".into(), toml::Value::Integer(0));
         merge(&mut t, &parse_set(kv).unwrap());
@@ -190,11 +183,38 @@ fn bad_settings_name_the_field_value_and_allowed() {
         assert!(!e.contains('\n'));
     }
     // ARF coefficients are checked even for a method that does not use them.
-    let mut t = RunConfig::base_table("sac").unwrap();
+    let mut t = base_table("sac").unwrap();
     t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
     t.insert("seed".into(), toml::Value::Integer(0));
     merge(&mut t, &parse_set("arf.k.obstacle=-1").unwrap());
     assert!(RunConfig::from_table(t, "config").unwrap_err().to_string().contains("k_o"));
-    assert!(matches!(RunConfig::base_table("ppo"), Err(ConfigError::UnknownMethod(..))));
+    assert!(matches!(base_table("ppo"), Err(ConfigError::UnknownMethod(..))));
     assert!(matches!(parse_set("novalue"), Err(ConfigError::BadSet(_))));
+}
+
+#[test]
+fn the_default_arf_schedule_averages_one_for_every_weight() {
+    use uavnav_rl::schedule::arf::progress;
+    use uavnav_sim::RewardWeights;
+    let mut t = base_table("arf-sac").unwrap();
+    t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
+    t.insert("seed".into(), toml::Value::Integer(0));
+    let s = RunConfig::from_table(t, "t").unwrap().schedule();
+    // configs/methods.toml: λ_g 1.25 → 0.75, λ_o, λ_z, λ_ψ 0.5 → 1.5 (Eq. 38).
+    assert_eq!(s.weights(0.0).goal, 1.25);
+    assert_eq!(s.weights(1.0).goal, 0.75);
+    assert_eq!(s.weights(0.5).obstacle, 1.0);
+    assert_eq!(s.weights(1.0).heading, 1.5);
+    assert_eq!(progress(150_000, 200_000), 0.75);
+    assert_eq!(progress(300_000, 200_000), 1.0);
+    // The average over training is 1 for every weight (the trapezoid rule is exact for lines).
+    let (w0, w1) = (s.weights(0.0), s.weights(1.0));
+    for (a, b) in [(w0.goal, w1.goal), (w0.obstacle, w1.obstacle), (w0.altitude, w1.altitude), (w0.heading, w1.heading)]
+    {
+        assert_eq!((a + b) / 2.0, 1.0);
+    }
+    let mut t = base_table("sac").unwrap();
+    t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
+    t.insert("seed".into(), toml::Value::Integer(0));
+    assert!(RunConfig::from_table(t, "t").unwrap().schedule().weights(0.3) == RewardWeights::REFERENCE);
 }

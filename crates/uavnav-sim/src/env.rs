@@ -1,19 +1,14 @@
-//! The `Env` interface the learners see, and `UavEnv`, the paper's task.
+//! The `Env` interface the learners see: what one step reports, what an env
+//! is (its spec), and what it saves to continue exactly (its snapshot).
+//! The environments themselves are `UavEnv` (the paper's task) and
+//! `Pendulum` (Gymnasium's, for validating the learners); `registry` builds
+//! them by name.
 
-use crate::dynamics::{self, Command};
-use crate::render::{self, Image};
-use crate::scenario::{ScenarioConfig, ScenarioError};
-use crate::scene::{GoalSpec, SceneError};
-use crate::task::reward::{shaped_terms, RewardTerms};
-use crate::task::state::{state_names, write_state, Relative};
-use crate::task::termination::judge;
+use crate::pendulum::PendulumSnapshot;
+use crate::render::Image;
+use crate::task::reward::RewardTerms;
 pub use crate::task::termination::Outcome;
-use crate::task::Mode;
-use crate::world::{Scratch, World};
-use glam::DVec3;
-use rand::{RngExt, SeedableRng};
-use rand_xoshiro::Xoshiro256PlusPlus;
-use std::sync::Arc;
+use crate::uav_env::UavSnapshot;
 
 /// Dimensions and bounds of an environment.
 #[derive(Clone, Debug, PartialEq)]
@@ -28,6 +23,17 @@ pub struct EnvSpec {
     pub act_high: Vec<f32>,
     pub max_steps: usize,
     pub obs_names: Vec<String>,
+    /// The return of a perfect straight flight, `R_goal + c_g·d_0`, that
+    /// normalises evaluation returns (docs/architecture.md, "Metrics");
+    /// `None` for tasks without such a scale, whose returns are left as they are.
+    pub return_scale: Option<f64>,
+}
+
+impl EnvSpec {
+    /// A return divided by the task's scale, where it has one.
+    pub fn normalize(&self, ret: f64) -> f64 {
+        self.return_scale.map_or(ret, |s| ret / s)
+    }
 }
 
 /// What one step reports. The observation is read with [`Env::observation`].
@@ -52,6 +58,46 @@ pub enum ActionError {
     EpisodeOver(&'static str),
 }
 
+/// Where a vehicle is and what its sensor sees, for replays and trajectories.
+/// Only environments with a vehicle have it (the pendulum has none).
+#[derive(Clone, Debug, PartialEq)]
+pub struct Telemetry {
+    /// x, y, z in metres.
+    pub position: [f64; 3],
+    /// ψ in radians.
+    pub yaw: f64,
+    /// The band risks p_1..p_n of Eq. 7, unclipped.
+    pub risks: Vec<f64>,
+}
+
+/// Everything that changes while an episode runs, for checkpoints: with the
+/// env's construction (scenario), enough to continue exactly where it was.
+/// Serialised without a tag, as the fields of the inner snapshot, which is
+/// how checkpoints before format version 1 wrote it.
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(untagged)]
+pub enum EnvSnapshot {
+    Uav(UavSnapshot),
+    Pendulum(PendulumSnapshot),
+}
+
+/// A snapshot that does not belong to the env it is restored into.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("the saved environment state is a {saved} state, but this run's environment is a {env}")]
+pub struct SnapshotError {
+    pub saved: &'static str,
+    pub env: &'static str,
+}
+
+impl EnvSnapshot {
+    pub fn kind(&self) -> &'static str {
+        match self {
+            EnvSnapshot::Uav(_) => "UAV",
+            EnvSnapshot::Pendulum(_) => "pendulum",
+        }
+    }
+}
+
 /// A reinforcement-learning environment with reward terms kept apart.
 ///
 /// Finite action components outside [−1, 1] are clipped to it; a wrong
@@ -63,15 +109,13 @@ pub trait Env: Send {
     fn reset(&mut self, seed: Option<u64>) -> &[f32];
     fn step(&mut self, action: &[f32]) -> Result<Step, ActionError>;
     fn observation(&self) -> &[f32];
-    /// Where the vehicle is, for trajectories (x, y, z in metres).
-    fn position(&self) -> [f64; 3];
-    /// The return of a perfect straight flight, `R_goal + c_g·d_0`, that
-    /// normalises evaluation returns (DESIGN §2); 1 where no such scale exists.
-    fn return_scale(&self) -> f64;
-    /// Everything that changes while an episode runs, for checkpoints.
-    fn snapshot(&self) -> serde_json::Value;
+    /// The vehicle's pose and sensor reading, where the env has a vehicle.
+    fn telemetry(&self) -> Option<Telemetry> {
+        None
+    }
+    fn snapshot(&self) -> EnvSnapshot;
     /// Continues from a [`Env::snapshot`] of an env built the same way.
-    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String>;
+    fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError>;
     /// A picture of the current state (`rgb_array` rendering).
     fn render(&self, width: usize, height: usize) -> Image;
 }
@@ -90,350 +134,16 @@ impl<E: Env + ?Sized> Env for Box<E> {
     fn observation(&self) -> &[f32] {
         (**self).observation()
     }
-    fn position(&self) -> [f64; 3] {
-        (**self).position()
+    fn telemetry(&self) -> Option<Telemetry> {
+        (**self).telemetry()
     }
-    fn return_scale(&self) -> f64 {
-        (**self).return_scale()
-    }
-    fn snapshot(&self) -> serde_json::Value {
+    fn snapshot(&self) -> EnvSnapshot {
         (**self).snapshot()
     }
-    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String> {
+    fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError> {
         (**self).restore(state)
     }
     fn render(&self, width: usize, height: usize) -> Image {
         (**self).render(width, height)
     }
-}
-
-/// Environment errors at construction.
-pub type EnvError = ScenarioError;
-
-/// The paper's navigation MDP on one world.
-#[derive(Clone, Debug)]
-pub struct UavEnv {
-    cfg: ScenarioConfig,
-    spec: EnvSpec,
-    world: Arc<World>,
-    rng: Xoshiro256PlusPlus,
-    scratch: Scratch,
-    // Episode state.
-    pos: DVec3,
-    yaw: f64,
-    cmd: Command,
-    goal: DVec3,
-    d0: f64,
-    d_prev: f64,
-    steps: usize,
-    outcome: Outcome,
-    risks: Vec<f64>,
-    obs: Vec<f32>,
-    /// The seed of the current map when maps are randomised.
-    map_seed: Option<u64>,
-}
-
-/// Everything that changes while an episode runs: with the scenario config,
-/// enough to continue the env exactly where it was (checkpoints).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-pub struct EnvSnapshot {
-    pub rng: Xoshiro256PlusPlus,
-    pub map_seed: Option<u64>,
-    pub pos: [f64; 3],
-    pub yaw: f64,
-    pub cmd: [f64; 3],
-    pub goal: [f64; 3],
-    pub d0: f64,
-    pub d_prev: f64,
-    pub steps: usize,
-    pub outcome: Outcome,
-}
-
-/// Draws to try before falling back to a clear bearing found on a grid.
-const GOAL_TRIES: usize = 100;
-
-impl UavEnv {
-    pub fn new(cfg: &ScenarioConfig) -> Result<Self, EnvError> {
-        let scene = cfg.scene(cfg.map.seed)?;
-        Self::with_world(cfg, Arc::new(World::new(scene)))
-    }
-
-    /// An env on a world built elsewhere (so that many envs share one).
-    pub fn with_world(cfg: &ScenarioConfig, world: Arc<World>) -> Result<Self, EnvError> {
-        check_world(cfg, &world)?;
-        let bands = cfg.camera.bands;
-        let obs_dim = cfg.task.obs_dim(bands);
-        let act_dim = cfg.task.act_dim();
-        let spec = EnvSpec {
-            name: cfg.name.clone(),
-            obs_dim,
-            act_dim,
-            obs_low: vec![0.0; obs_dim],
-            obs_high: vec![1.0; obs_dim],
-            act_low: vec![-1.0; act_dim],
-            act_high: vec![1.0; act_dim],
-            max_steps: cfg.task.max_steps,
-            obs_names: state_names(cfg.task.mode, bands),
-        };
-        let mut env = UavEnv {
-            cfg: cfg.clone(),
-            spec,
-            world,
-            rng: Xoshiro256PlusPlus::seed_from_u64(0),
-            scratch: Scratch::default(),
-            pos: DVec3::ZERO,
-            yaw: 0.0,
-            cmd: Command::default(),
-            goal: DVec3::ZERO,
-            d0: 1.0,
-            d_prev: 1.0,
-            steps: 0,
-            outcome: Outcome::Running,
-            risks: vec![0.0; bands],
-            obs: vec![0.0; obs_dim],
-            map_seed: None,
-        };
-        env.reset(Some(0));
-        Ok(env)
-    }
-
-    pub fn config(&self) -> &ScenarioConfig {
-        &self.cfg
-    }
-    pub fn world(&self) -> &Arc<World> {
-        &self.world
-    }
-    pub fn pose(&self) -> (DVec3, f64) {
-        (self.pos, self.yaw)
-    }
-    pub fn goal(&self) -> DVec3 {
-        self.goal
-    }
-    pub fn initial_distance(&self) -> f64 {
-        self.d0
-    }
-    pub fn outcome(&self) -> Outcome {
-        self.outcome
-    }
-    pub fn steps(&self) -> usize {
-        self.steps
-    }
-    pub fn snapshot(&self) -> EnvSnapshot {
-        EnvSnapshot {
-            rng: self.rng.clone(),
-            map_seed: self.map_seed,
-            pos: self.pos.to_array(),
-            yaw: self.yaw,
-            cmd: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
-            goal: self.goal.to_array(),
-            d0: self.d0,
-            d_prev: self.d_prev,
-            steps: self.steps,
-            outcome: self.outcome,
-        }
-    }
-
-    /// Continues from a snapshot taken on an env of the same scenario.
-    pub fn restore(&mut self, s: &EnvSnapshot) {
-        if let (Some(seed), Some(g)) = (s.map_seed, self.cfg.map.generator) {
-            if self.map_seed != Some(seed) {
-                self.world = Arc::new(World::new(g.generate(seed)));
-            }
-        }
-        self.rng = s.rng.clone();
-        self.map_seed = s.map_seed;
-        self.pos = DVec3::from_array(s.pos);
-        self.yaw = s.yaw;
-        self.cmd = Command { v_xy: s.cmd[0], v_z: s.cmd[1], omega: s.cmd[2] };
-        self.goal = DVec3::from_array(s.goal);
-        self.d0 = s.d0;
-        self.d_prev = s.d_prev;
-        self.steps = s.steps;
-        self.outcome = s.outcome;
-        self.observe();
-    }
-
-    /// Band risks p_1..p_5 of the current state, unclipped.
-    pub fn risks(&self) -> &[f64] {
-        &self.risks
-    }
-
-    fn draw_goal(&mut self) -> DVec3 {
-        let start = self.world.scene.start;
-        let spec = self.world.scene.goal;
-        for _ in 0..GOAL_TRIES {
-            let g = spec.sample(start, &mut self.rng);
-            if goal_is_clear(&self.world, &self.cfg, g, &mut self.scratch) {
-                return g;
-            }
-        }
-        // A crowded user map: choose among the clear bearings of a fine grid.
-        let clear = clear_goals(&self.world, &self.cfg, &mut self.scratch);
-        clear[self.rng.random_range(0..clear.len())]
-    }
-
-    fn observe(&mut self) -> Relative {
-        let rel = Relative::new(self.pos, self.yaw, self.goal);
-        self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
-        write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
-        rel
-    }
-}
-
-fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
-    // `clearance` is exact below its radius, which is all this test needs.
-    let need = cfg.task.crash_distance;
-    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance(g, 2.0 * need, scratch) > need
-}
-
-/// Goals on a 0.1° grid of bearings that are clear of every obstacle.
-fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scratch) -> Vec<DVec3> {
-    let scene = &world.scene;
-    (0..3600)
-        .filter_map(|i| {
-            let b = (i as f64 / 10.0).to_radians();
-            let (s, c) = b.sin_cos();
-            let g = match scene.goal {
-                GoalSpec::Ring { radius, altitude } => {
-                    DVec3::new(scene.start.x + radius * c, scene.start.y + radius * s, altitude)
-                }
-                GoalSpec::SquareBoundary { half, altitude } => {
-                    let k = half / c.abs().max(s.abs());
-                    DVec3::new(scene.start.x + k * c, scene.start.y + k * s, altitude)
-                }
-                GoalSpec::Fixed { position } => position,
-            };
-            goal_is_clear(world, cfg, g, scratch).then_some(g)
-        })
-        .collect()
-}
-
-/// The checks that need both the scene and the task: start and goals clear.
-fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
-    let scene = &world.scene;
-    let invalid = |what: String| EnvError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
-    let c = world.clearance_exact(scene.start);
-    if c <= cfg.task.crash_distance {
-        return Err(invalid(format!(
-            "start {:?} is {:.3} m from the nearest surface; it must be more than the crash distance {} m",
-            scene.start.to_array(),
-            c.max(0.0),
-            cfg.task.crash_distance
-        )));
-    }
-    if clear_goals(world, cfg, &mut Scratch::default()).is_empty() {
-        return Err(invalid(format!(
-            "no goal of {:?} is clear: every goal point is outside the workspace or within {} m of an obstacle",
-            scene.goal, cfg.task.crash_distance
-        )));
-    }
-    Ok(())
-}
-
-impl Env for UavEnv {
-    fn spec(&self) -> &EnvSpec {
-        &self.spec
-    }
-
-    fn reset(&mut self, seed: Option<u64>) -> &[f32] {
-        if let Some(s) = seed {
-            self.rng = Xoshiro256PlusPlus::seed_from_u64(s);
-        }
-        if self.cfg.map.randomize {
-            let map_seed: u64 = self.rng.random();
-            if let Some(g) = self.cfg.map.generator {
-                // Generated maps keep the start and goals clear by construction.
-                self.world = Arc::new(World::new(g.generate(map_seed)));
-                self.map_seed = Some(map_seed);
-            }
-        }
-        let scene = &self.world.scene;
-        self.pos = scene.start;
-        self.yaw = scene.start_yaw;
-        self.cmd = Command::default();
-        self.goal = self.draw_goal();
-        self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
-        self.d_prev = self.d0;
-        self.steps = 0;
-        self.outcome = Outcome::Running;
-        self.observe();
-        &self.obs
-    }
-
-    fn step(&mut self, action: &[f32]) -> Result<Step, ActionError> {
-        if self.outcome != Outcome::Running {
-            return Err(ActionError::EpisodeOver(self.outcome.as_str()));
-        }
-        let n = self.spec.act_dim;
-        if action.len() != n {
-            return Err(ActionError::WrongLength { got: action.len(), expected: n });
-        }
-        let mut a = [0.0f64; 3];
-        for (i, &x) in action.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(ActionError::NotFinite { index: i, value: x });
-            }
-            a[i] = (x as f64).clamp(-1.0, 1.0);
-        }
-        let task = &self.cfg.task;
-        self.cmd = dynamics::command(task, &a[..n]);
-        let (pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, task.dt);
-        self.pos = pos;
-        self.yaw = yaw;
-        self.steps += 1;
-
-        let rel = self.observe();
-        let task = &self.cfg.task;
-        let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
-        let mut terms = shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk);
-        let clearance = self.world.clearance(self.pos, task.crash_distance, &mut self.scratch);
-        let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
-        let (outcome, r_term) = judge(task, clearance, inside, rel.d_xy, self.steps);
-        terms.terminal = r_term;
-        self.d_prev = rel.d_xy;
-        self.outcome = outcome;
-        Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })
-    }
-
-    fn observation(&self) -> &[f32] {
-        &self.obs
-    }
-
-    fn position(&self) -> [f64; 3] {
-        self.pos.to_array()
-    }
-
-    fn return_scale(&self) -> f64 {
-        self.cfg.task.reward.r_goal + self.cfg.task.reward.c_g_total
-    }
-
-    fn snapshot(&self) -> serde_json::Value {
-        serde_json::to_value(UavEnv::snapshot(self)).expect("snapshots serialise")
-    }
-
-    fn restore(&mut self, state: &serde_json::Value) -> Result<(), String> {
-        let s: EnvSnapshot = serde_json::from_value(state.clone()).map_err(|e| e.to_string())?;
-        UavEnv::restore(self, &s);
-        Ok(())
-    }
-
-    fn render(&self, width: usize, height: usize) -> Image {
-        render::top_view(&self.world, self.pos, self.yaw, self.goal, self.cfg.task.accept_radius, width, height)
-    }
-}
-
-/// Builds `n` environments of a scenario: `pendulum`, a built-in UAV
-/// scenario, or a scenario/scene file. UAV envs share one world.
-pub fn make_envs(spec: &str, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
-    if spec == "pendulum" {
-        return Ok((0..n).map(|_| Box::new(crate::pendulum::Pendulum::new()) as Box<dyn Env>).collect());
-    }
-    let cfg = ScenarioConfig::resolve(spec)?;
-    let first = UavEnv::new(&cfg)?;
-    let world = first.world().clone();
-    let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];
-    for _ in 1..n {
-        out.push(Box::new(UavEnv::with_world(&cfg, world.clone())?));
-    }
-    Ok(out)
 }

@@ -3,21 +3,25 @@
 //! kinematics, the MDP, and the `Env` interface the learners use. No neural
 //! network code lives here.
 
+#![deny(clippy::unwrap_used)]
+
 pub mod dynamics;
 pub mod env;
 pub mod geometry;
 pub mod heuristics;
 pub mod pendulum;
+pub mod registry;
 pub mod render;
 pub mod rollout;
 pub mod scenario;
 pub mod scene;
 pub mod sensor;
 pub mod task;
+pub mod uav_env;
 pub mod vec_env;
 pub mod world;
 
-pub use env::{ActionError, Env, EnvSpec, Outcome, Step};
+pub use env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
 pub use scenario::{ScenarioConfig, ScenarioError};
 pub use task::reward::{RewardTerms, RewardWeights};
 pub use world::World;

@@ -10,7 +10,7 @@
 //! θ̇ ~ U(−1, 1) (from our generator; Gymnasium's own PCG64 stream is not
 //! reproduced).
 
-use crate::env::{ActionError, Env, EnvSpec, Outcome, Step};
+use crate::env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, SnapshotError, Step};
 use crate::render::Image;
 use crate::task::reward::RewardTerms;
 use rand::{RngExt, SeedableRng};
@@ -31,8 +31,10 @@ pub fn angle_normalize(x: f64) -> f64 {
     (x + PI).rem_euclid(2.0 * PI) - PI
 }
 
+/// The pendulum's whole changing state (its checkpoint snapshot).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-struct State {
+#[serde(deny_unknown_fields)]
+pub struct PendulumSnapshot {
     rng: Xoshiro256PlusPlus,
     th: f64,
     thdot: f64,
@@ -43,7 +45,7 @@ struct State {
 #[derive(Clone, Debug)]
 pub struct Pendulum {
     spec: EnvSpec,
-    s: State,
+    s: PendulumSnapshot,
     obs: [f32; 3],
 }
 
@@ -65,8 +67,10 @@ impl Pendulum {
             act_high: vec![1.0],
             max_steps: MAX_STEPS,
             obs_names: vec!["cos_theta".into(), "sin_theta".into(), "theta_dot".into()],
+            return_scale: None,
         };
-        let s = State { rng: Xoshiro256PlusPlus::seed_from_u64(0), th: 0.0, thdot: 0.0, steps: 0, done: false };
+        let s =
+            PendulumSnapshot { rng: Xoshiro256PlusPlus::seed_from_u64(0), th: 0.0, thdot: 0.0, steps: 0, done: false };
         let mut p = Pendulum { spec, s, obs: [0.0; 3] };
         p.reset(Some(0));
         p
@@ -81,6 +85,11 @@ impl Pendulum {
 
     pub fn state(&self) -> (f64, f64) {
         (self.s.th, self.s.thdot)
+    }
+
+    /// The tip of the rod, upright = +y (for drawing).
+    fn tip(&self) -> (f64, f64) {
+        (L * self.s.th.sin(), L * self.s.th.cos())
     }
 
     fn observe(&mut self) {
@@ -134,31 +143,26 @@ impl Env for Pendulum {
         &self.obs
     }
 
-    fn position(&self) -> [f64; 3] {
-        [L * self.s.th.sin(), L * self.s.th.cos(), 0.0]
-    }
-
     /// The rod seen from the front, upright = up, as Gymnasium draws it.
     fn render(&self, width: usize, height: usize) -> Image {
         let mut img = Image::new(width, height, [255, 255, 255]);
         let c = glam::DVec2::new(width as f64, height as f64) / 2.0;
         let r = 0.4 * width.min(height) as f64;
-        let [x, y, _] = self.position();
+        let (x, y) = self.tip();
         img.line(c, c + glam::DVec2::new(x, -y) * r, (0.08 * r).max(2.0), [204, 77, 77]);
         img.disc(c, (0.05 * r).max(1.5), [0, 0, 0]);
         img
     }
 
-    fn return_scale(&self) -> f64 {
-        1.0
+    fn snapshot(&self) -> EnvSnapshot {
+        EnvSnapshot::Pendulum(self.s.clone())
     }
 
-    fn snapshot(&self) -> serde_json::Value {
-        serde_json::to_value(&self.s).expect("state serialises")
-    }
-
-    fn restore(&mut self, v: &serde_json::Value) -> Result<(), String> {
-        self.s = serde_json::from_value(v.clone()).map_err(|e| e.to_string())?;
+    fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError> {
+        let EnvSnapshot::Pendulum(s) = state else {
+            return Err(SnapshotError { saved: state.kind(), env: "pendulum" });
+        };
+        self.s = s.clone();
         self.observe();
         Ok(())
     }

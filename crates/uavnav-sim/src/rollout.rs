@@ -28,7 +28,7 @@ pub struct Episode {
     pub length: usize,
     /// Return under the reference weights (all λ = 1), comparable across methods.
     pub reference_return: f64,
-    /// `reference_return / (R_goal + c_g·d_0)` (DESIGN §2).
+    /// `reference_return / (R_goal + c_g·d_0)` (docs/architecture.md, "Metrics").
     pub normalized_return: f64,
     /// Positions from the start through every step (empty unless recorded).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
@@ -52,9 +52,12 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     policy.reset();
     let mut action = vec![0.0f32; k];
     let mut trajectory = Vec::new();
-    if record {
-        trajectory.push(env.position());
-    }
+    let mut record_pose = |env: &dyn Env| {
+        if let Some(t) = env.telemetry().filter(|_| record) {
+            trajectory.push(t.position);
+        }
+    };
+    record_pose(env);
     let mut ret = 0.0;
     let mut length = 0;
     loop {
@@ -62,16 +65,14 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
         let step = env.step(&action).map_err(|error| BadAction { seed, step: length, error })?;
         length += 1;
         ret += step.terms.total(&RewardWeights::REFERENCE);
-        if record {
-            trajectory.push(env.position());
-        }
+        record_pose(env);
         if step.terminated || step.truncated {
             return Ok(Episode {
                 seed,
                 outcome: step.outcome,
                 length,
                 reference_return: ret,
-                normalized_return: ret / env.return_scale(),
+                normalized_return: env.spec().normalize(ret),
                 trajectory,
             });
         }
@@ -80,7 +81,7 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     }
 }
 
-/// The metrics of a set of episodes (DESIGN §5).
+/// The metrics of a set of episodes (docs/architecture.md, "Metrics").
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct Summary {
     pub episodes: usize,

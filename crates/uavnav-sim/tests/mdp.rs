@@ -4,9 +4,10 @@
 use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 use std::sync::Arc;
-use uavnav_sim::env::{ActionError, Env, Outcome, UavEnv};
+use uavnav_sim::env::{ActionError, Env, Outcome};
 use uavnav_sim::geometry::{OrientedBox, Primitive, Sphere};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
+use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::vec_env::VecEnv;
 use uavnav_sim::{RewardWeights, ScenarioConfig, World};
 
@@ -87,7 +88,7 @@ fn reward_terms_by_hand_in_3d() {
     let p = 1.0 - 5.2 / ((2.0 / 3.0) * (59.0 / 60.0)) / 15.0;
     assert!((s.terms.obstacle - (-0.2 * p)).abs() < 1e-12);
     assert_eq!(s.terms.terminal, 0.0);
-    // The state (Eq. 9), normalised as DESIGN §2.
+    // The state (Eq. 9), each component normalised to [0, 1].
     let o = env.observation();
     let expect = [p, p, p, p, p, d / 30.0, 0.2 / 10.0 + 0.5, dpsi / (2.0 * PI) + 0.5, 2.5 / 5.0, 2.0 / 4.0 + 0.5];
     for (i, (a, b)) in o.iter().zip(expect).enumerate() {

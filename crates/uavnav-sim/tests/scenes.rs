@@ -2,11 +2,12 @@
 //! the classical controllers measure on the default maps.
 
 use glam::{DVec2, DVec3};
-use uavnav_sim::env::{Env, UavEnv};
+use uavnav_sim::env::Env;
 use uavnav_sim::geometry::{Cylinder, Primitive};
 use uavnav_sim::heuristics;
 use uavnav_sim::rollout::{evaluate, Summary, TEST_SEED_BASE};
 use uavnav_sim::scene::{file, GoalSpec};
+use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::{ScenarioConfig, World};
 
 #[test]

@@ -1,7 +1,5 @@
 //! The `uavnav` command line.
 mod cmd;
-mod figures;
-mod report;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;

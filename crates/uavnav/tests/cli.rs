@@ -21,8 +21,8 @@ fn json(out: &Output) -> serde_json::Value {
 
 #[test]
 fn eval_reports_the_same_metrics_as_the_library() {
-    use uavnav_sim::env::UavEnv;
     use uavnav_sim::rollout::{evaluate, Summary, TEST_SEED_BASE};
+    use uavnav_sim::uav_env::UavEnv;
     let v = json(&uavnav(&["eval", "--policy", "apf", "--scenario", "simple-avoid", "--episodes", "20", "--json"]));
     let cfg = uavnav_sim::ScenarioConfig::builtin("simple-avoid").unwrap();
     let mut env = UavEnv::new(&cfg).unwrap();
@@ -161,9 +161,9 @@ fn small_args(out: &std::path::Path, steps: &str) -> Vec<String> {
         "train.learning_starts=300",
         "train.batch_size=32",
         "train.buffer_size=2000",
-        "train.eval_every=500",
-        "train.eval_episodes=2",
-        "train.test_episodes=4",
+        "eval.every=500",
+        "eval.episodes=2",
+        "eval.test_episodes=4",
     ] {
         args.push("--set".into());
         args.push(kv.into());

@@ -53,11 +53,11 @@ fn small_run(d: &Path) -> PathBuf {
         "--set",
         "train.learning_starts=300",
         "--set",
-        "train.eval_every=600",
+        "eval.every=600",
         "--set",
-        "train.eval_episodes=2",
+        "eval.episodes=2",
         "--set",
-        "train.test_episodes=3",
+        "eval.test_episodes=3",
     ]);
     assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
     run
@@ -170,8 +170,8 @@ fn damaged_logs_stop_the_report_and_name_the_file() {
     std::fs::write(
         &study,
         "name = \"s\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"per-sac\"]\nproposed = \"per-sac\"\nseeds = 1\n\
-         steps = 800\nset = [\"train.learning_starts=300\", \"train.eval_every=400\", \"train.eval_episodes=2\", \
-         \"train.test_episodes=3\"]\n",
+         steps = 800\nset = [\"train.learning_starts=300\", \"eval.every=400\", \"eval.episodes=2\", \
+         \"eval.test_episodes=3\"]\n",
     )
     .unwrap();
     let out = d.join("exp");

@@ -28,9 +28,9 @@ fn divergence_stops_the_run_and_keeps_the_last_good_checkpoint() {
         "--set",
         "train.learning_starts=500",
         "--set",
-        "train.eval_every=500",
+        "eval.every=500",
         "--set",
-        "train.eval_episodes=1",
+        "eval.episodes=1",
     ];
     let o = Command::new(BIN).args(args).output().unwrap();
     let err = String::from_utf8_lossy(&o.stderr).to_string();

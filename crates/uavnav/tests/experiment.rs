@@ -17,7 +17,7 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     std::fs::write(
         &study,
         "name = \"tiny\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"dpca-arf-per-sac\"]\nproposed = \"dpca-arf-per-sac\"\nseeds = 2\nsteps = 2500\n\
-         set = [\"train.learning_starts=400\", \"train.eval_every=1000\", \"train.eval_episodes=2\", \"train.test_episodes=6\", \"train.batch_size=64\"]\n\
+         set = [\"train.learning_starts=400\", \"eval.every=1000\", \"eval.episodes=2\", \"eval.test_episodes=6\", \"train.batch_size=64\"]\n\
          [paper.sac]\nsuccess_rate = 1.0\n",
     )
     .unwrap();

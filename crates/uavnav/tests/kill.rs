@@ -12,13 +12,8 @@ use uavnav_rl::{checkpoint, trainer};
 
 const BIN: &str = env!("CARGO_BIN_EXE_uavnav");
 /// Checkpoints every 500 steps, so kills land before, between and during them.
-const SETS: [&str; 5] = [
-    "train.learning_starts=400",
-    "train.eval_every=500",
-    "train.eval_episodes=2",
-    "train.test_episodes=5",
-    "train.batch_size=64",
-];
+const SETS: [&str; 5] =
+    ["train.learning_starts=400", "eval.every=500", "eval.episodes=2", "eval.test_episodes=5", "train.batch_size=64"];
 
 fn tmp(name: &str) -> PathBuf {
     let d = std::env::temp_dir().join(format!("uavnav-kill-{name}-{}", std::process::id()));

@@ -14,7 +14,7 @@ fn train(out: &Path, extra: &[&str]) -> Vec<String> {
         .map(|s| s.to_string())
         .collect();
     v.push(out.display().to_string());
-    for s in ["train.learning_starts=300", "train.eval_every=400", "train.eval_episodes=1", "train.test_episodes=2"] {
+    for s in ["train.learning_starts=300", "eval.every=400", "eval.episodes=1", "eval.test_episodes=2"] {
         v.extend(["--set".to_string(), s.to_string()]);
     }
     v.extend(extra.iter().map(|s| s.to_string()));

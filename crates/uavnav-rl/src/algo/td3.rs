@@ -24,7 +24,7 @@ pub struct Td3Config {
 }
 
 impl Td3Config {
-    /// Table 1 with TD3's own defaults (DESIGN §4).
+    /// Table 1 with TD3's own defaults (TD3 paper; `configs/methods.toml` [td3]).
     pub fn td3(gamma: f64, tau: f64, lr: f64) -> Self {
         Td3Config { gamma, tau, lr, n_critics: 2, policy_delay: 2, target_noise: 0.2, target_noise_clip: 0.5 }
     }

@@ -1,5 +1,5 @@
 //! Feature-token self-attention for AM-SAC. The paper does not define it;
-//! ours (DESIGN §4): each state feature is a token, `q, k, v = W_q s, W_k s,
+//! ours (docs/architecture.md, "Methods"): each state feature is a token, `q, k, v = W_q s, W_k s,
 //! W_v s` (n×n each, no bias), `A_ij = softmax_j(q_i k_j / √n)`, and the body
 //! passes `s + A v` on to the MLP.
 

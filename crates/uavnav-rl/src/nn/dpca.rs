@@ -23,7 +23,7 @@ pub struct Dpca<T: Scalar> {
 }
 
 impl<T: Scalar> Dpca<T> {
-    /// `hidden` defaults to `max(4, d/2)` (DESIGN §4).
+    /// `hidden` defaults to `max(4, d/2)` (docs/architecture.md, "Methods").
     pub fn new(dim: usize, hidden: usize, rng: &mut impl Rng) -> Self {
         Dpca {
             phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng),

@@ -15,6 +15,9 @@
 //! Layout: a batch is row-major, one sample per row. Weights are stored as
 //! PyTorch does, `[out, in]`, so checkpoints load there unchanged.
 
+// The kernels call gemm and target-feature functions, each use under a SAFETY comment.
+#![allow(unsafe_code)]
+
 pub mod activation;
 pub mod adam;
 pub mod attention;

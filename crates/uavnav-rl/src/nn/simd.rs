@@ -22,6 +22,20 @@ pub fn wide<R>(f: impl FnOnce() -> R) -> R {
     f()
 }
 
+/// The code path taken on this CPU, for provenance: gemm's `x86-v4`
+/// kernels follow the same detection.
+pub fn path_name() -> &'static str {
+    #[cfg(target_arch = "x86_64")]
+    {
+        match level() {
+            Level::Avx512 => return "avx512",
+            Level::Avx2 => return "avx2+fma",
+            Level::Base => {}
+        }
+    }
+    "baseline"
+}
+
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
 enum Level {

@@ -35,7 +35,7 @@ pub enum BodyKind {
 }
 
 /// The actor's feature stage: the extractor E is the identity over the state
-/// (SB3's flatten extractor, DESIGN §4), followed by the chosen transform.
+/// (SB3's flatten extractor; docs/architecture.md, "Methods"), followed by the chosen transform.
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // one body per actor: size does not matter
 pub enum Body<T: Scalar> {

@@ -2,23 +2,26 @@
 //! sampled uniformly with replacement as Stable-Baselines3 does.
 
 use super::Batch;
+use crate::file_error::{err, FileError};
 use crate::nn::Scalar;
+use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Transitions<T: Scalar> {
-    pub obs_dim: usize,
-    pub act_dim: usize,
-    pub capacity: usize,
-    pub len: usize,
+    obs_dim: usize,
+    act_dim: usize,
+    capacity: usize,
+    len: usize,
     /// Next slot to write.
-    pub pos: usize,
-    pub obs: Vec<T>,
-    pub actions: Vec<T>,
-    pub rewards: Vec<T>,
-    pub next_obs: Vec<T>,
-    pub dones: Vec<T>,
-    pub generation: Vec<u64>,
+    pos: usize,
+    obs: Vec<T>,
+    actions: Vec<T>,
+    rewards: Vec<T>,
+    next_obs: Vec<T>,
+    dones: Vec<T>,
+    /// How many times each slot has been written.
+    generation: Vec<u64>,
 }
 
 impl<T: Scalar> Transitions<T> {
@@ -36,6 +39,68 @@ impl<T: Scalar> Transitions<T> {
             dones: vec![T::zero(); capacity],
             generation: vec![0; capacity],
         }
+    }
+
+    pub fn capacity(&self) -> usize {
+        self.capacity
+    }
+    /// Transitions stored (at most the capacity).
+    pub fn len(&self) -> usize {
+        self.len
+    }
+    pub fn is_empty(&self) -> bool {
+        self.len == 0
+    }
+    /// The slot the next transition goes to.
+    pub fn pos(&self) -> usize {
+        self.pos
+    }
+    /// How many times `slot` has been written.
+    pub fn generation(&self, slot: usize) -> u64 {
+        self.generation[slot]
+    }
+    pub fn rewards(&self) -> &[T] {
+        &self.rewards
+    }
+    pub fn dones(&self) -> &[T] {
+        &self.dones
+    }
+
+    /// Adds the whole buffer (all slots, filled or not) to a tensor file.
+    pub fn save(&self, f: &mut TensorFile) {
+        f.put::<T>("obs", vec![self.capacity, self.obs_dim], &self.obs);
+        f.put::<T>("actions", vec![self.capacity, self.act_dim], &self.actions);
+        f.put::<T>("rewards", vec![self.capacity], &self.rewards);
+        f.put::<T>("next_obs", vec![self.capacity, self.obs_dim], &self.next_obs);
+        f.put::<T>("dones", vec![self.capacity], &self.dones);
+        f.put_u64("generation", &self.generation);
+    }
+
+    /// A buffer saved by [`Transitions::save`], with its cursor `pos`, `len`.
+    pub fn load(
+        f: &Loaded,
+        capacity: usize,
+        obs_dim: usize,
+        act_dim: usize,
+        pos: usize,
+        len: usize,
+    ) -> Result<Self, FileError> {
+        if pos >= capacity || len > capacity {
+            return Err(err(f.path(), format!("buffer position {pos} / length {len} do not fit capacity {capacity}")));
+        }
+        Ok(Transitions {
+            obs_dim,
+            act_dim,
+            capacity,
+            len,
+            pos,
+            obs: f.get("obs", capacity * obs_dim)?,
+            actions: f.get("actions", capacity * act_dim)?,
+            rewards: f.get("rewards", capacity)?,
+            next_obs: f.get("next_obs", capacity * obs_dim)?,
+            dones: f.get("dones", capacity)?,
+            generation: f.get_u64("generation", capacity)?,
+        })
     }
 
     /// Stores a transition, overwriting the oldest when full; returns its slot.

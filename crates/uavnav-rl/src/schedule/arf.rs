@@ -18,15 +18,6 @@ pub fn progress(step: u64, total: u64) -> f64 {
 }
 
 impl RewardSchedule {
-    /// The default ARF: each λ averages 1 over training (DESIGN §2):
-    /// λ_g 1.25 → 0.75, λ_o, λ_z, λ_ψ 0.5 → 1.5.
-    pub fn default_arf() -> Self {
-        RewardSchedule::Arf {
-            lambda0: RewardWeights { goal: 1.25, obstacle: 0.5, altitude: 0.5, heading: 0.5 },
-            k: RewardWeights { goal: -0.5, obstacle: 1.0, altitude: 1.0, heading: 1.0 },
-        }
-    }
-
     /// Eq. 38 at progress ρ.
     pub fn weights(&self, rho: f64) -> RewardWeights {
         match self {
@@ -67,30 +58,5 @@ impl RewardSchedule {
                 None
             }
         }
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn default_arf_by_hand() {
-        let s = RewardSchedule::default_arf();
-        assert_eq!(s.weights(0.0).goal, 1.25);
-        assert_eq!(s.weights(1.0).goal, 0.75);
-        assert_eq!(s.weights(0.5).obstacle, 1.0);
-        assert_eq!(s.weights(1.0).heading, 1.5);
-        assert_eq!(progress(150_000, 200_000), 0.75);
-        assert_eq!(progress(300_000, 200_000), 1.0);
-        // The average over training is 1 for every weight (trapezoid rule is exact for lines).
-        let w0 = s.weights(0.0);
-        let w1 = s.weights(1.0);
-        for (a, b) in
-            [(w0.goal, w1.goal), (w0.obstacle, w1.obstacle), (w0.altitude, w1.altitude), (w0.heading, w1.heading)]
-        {
-            assert_eq!((a + b) / 2.0, 1.0);
-        }
-        assert!(RewardSchedule::Fixed.weights(0.3) == RewardWeights::REFERENCE);
     }
 }

@@ -26,7 +26,7 @@ use crate::geometry::{GridIndex, Primitive};
 use glam::{DVec2, DVec3};
 use serde::{Deserialize, Serialize};
 
-/// Camera parameters (DESIGN §2 defaults).
+/// Camera parameters (defaults in `configs/scenarios/*.toml`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct DepthCamera {

@@ -18,7 +18,7 @@ pub enum Mode {
     ThreeD,
 }
 
-/// The task's constants (Table 1 and DESIGN §2).
+/// The task's constants (Table 1; defaults in `configs/scenarios/*.toml`).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct TaskConfig {

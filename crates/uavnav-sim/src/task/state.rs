@@ -1,5 +1,5 @@
 //! The state vector of Eq. 9 (3D) and Eq. 13 (2D), each component mapped to
-//! [0, 1] as the public code does (DESIGN §2).
+//! [0, 1] as the public code does (`configs/scenarios/*.toml` has the scales).
 
 use super::{Mode, TaskConfig};
 use glam::DVec3;

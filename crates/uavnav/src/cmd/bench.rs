@@ -2,8 +2,11 @@
 
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
+use rand::{Rng, SeedableRng};
+use rand_xoshiro::SplitMix64;
 use std::time::Instant;
-use uavnav_sim::env::{Env, UavEnv};
+use uavnav_sim::env::Env;
+use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::ScenarioConfig;
 
 #[derive(Subcommand)]
@@ -62,29 +65,22 @@ pub fn run(c: BenchCmd) -> Result<()> {
 }
 
 /// A tiny deterministic generator so the benchmark measures the env, not an RNG.
-struct SplitMix(u64);
-impl SplitMix {
-    fn next_unit(&mut self) -> f32 {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        z ^= z >> 31;
-        ((z >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
-    }
+/// A uniform number in [−1, 1) from the top 24 bits of a draw.
+fn unit(rng: &mut SplitMix64) -> f32 {
+    ((rng.next_u64() >> 40) as f32 / (1u64 << 24) as f32) * 2.0 - 1.0
 }
 
 fn bench_env(b: EnvBench) -> Result<()> {
     let cfg = ScenarioConfig::resolve(&b.scenario).context("--scenario")?;
     let mut env = UavEnv::new(&cfg)?;
     let k = env.spec().act_dim;
-    let mut rng = SplitMix(7);
+    let mut rng = SplitMix64::seed_from_u64(7);
     let mut action = vec![0.0f32; k];
     let mut run = |steps: u64, env: &mut UavEnv| -> Result<u64> {
         let mut episodes = 0;
         env.reset(Some(0));
         for _ in 0..steps {
-            action.iter_mut().for_each(|a| *a = rng.next_unit());
+            action.iter_mut().for_each(|a| *a = unit(&mut rng));
             // Forward-biased random flight, so episodes last and see obstacles.
             action[0] = 0.5 + 0.5 * action[0];
             let s = env.step(&action)?;
@@ -114,13 +110,13 @@ fn bench_env(b: EnvBench) -> Result<()> {
     Ok(())
 }
 
-fn bench_config(method: &str, scenario: &str, steps: u64) -> Result<uavnav_rl::method::RunConfig> {
-    let mut t = uavnav_rl::method::RunConfig::base_table(method)?;
+fn bench_config(method: &str, scenario: &str, steps: u64) -> Result<uavnav_rl::config::RunConfig> {
+    let mut t = uavnav_rl::method::base_table(method)?;
     t.insert("scenario".into(), toml_string(scenario));
     t.insert("seed".into(), toml::Value::Integer(0));
-    let mut cfg = uavnav_rl::method::RunConfig::from_table(t, "benchmark")?;
+    let mut cfg = uavnav_rl::config::RunConfig::from_table(t, "benchmark")?;
     cfg.train.steps = cfg.train.learning_starts + steps + 1;
-    cfg.train.eval_every = u64::MAX;
+    cfg.eval.every = u64::MAX;
     Ok(cfg)
 }
 
@@ -131,8 +127,7 @@ fn toml_string(s: &str) -> toml::Value {
 fn bench_train(b: TrainBench) -> Result<()> {
     let cfg = bench_config(&b.method, &b.scenario, b.steps)?;
     let dir = std::env::temp_dir().join(format!("uavnav-bench-{}", std::process::id()));
-    std::fs::create_dir_all(&dir)?;
-    let mut trainer = uavnav_rl::trainer::Trainer::new(cfg.clone(), &dir)?;
+    let mut trainer = uavnav_rl::trainer::Trainer::create(cfg.clone(), &dir, true)?;
     for _ in 0..cfg.train.learning_starts {
         trainer.collect_and_train()?;
     }

@@ -6,9 +6,9 @@ use clap::Args;
 use std::path::PathBuf;
 use uavnav_rl::evaluate::Greedy;
 use uavnav_rl::trainer::load_agent;
-use uavnav_sim::env::UavEnv;
 use uavnav_sim::heuristics;
 use uavnav_sim::rollout::{evaluate, Episode, Summary, TEST_SEED_BASE};
+use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::ScenarioConfig;
 
 #[derive(Args)]
@@ -54,8 +54,8 @@ pub fn run(a: EvalArgs) -> Result<()> {
             if a.scenario.is_some() {
                 bail!("--scenario goes with --policy; a run is evaluated on its own scenario");
             }
-            let (cfg, mut agent, _) = load_agent(dir)?;
-            let mut env = uavnav_sim::env::make_envs(&cfg.scenario, 1)?.remove(0);
+            let (cfg, mut agent) = load_agent(dir)?;
+            let mut env = uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
             let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true)
                 .with_context(|| format!("{}", dir.display()))?;
             write_episodes(dir, &episodes)?;
@@ -83,11 +83,7 @@ pub fn run(a: EvalArgs) -> Result<()> {
 
 /// Per-episode outcomes with trajectories, next to the run's own files.
 fn write_episodes(dir: &std::path::Path, episodes: &[Episode]) -> Result<()> {
-    let mut text = String::new();
-    for e in episodes {
-        text.push_str(&serde_json::to_string(e)?);
-        text.push('\n');
-    }
+    let text = uavnav_rl::jsonl::lines(episodes);
     let path = dir.join("eval_episodes.jsonl");
     uavnav_sim::scene::file::write_atomic(&path, text.as_bytes())
         .with_context(|| format!("cannot write {}", path.display()))

@@ -1,12 +1,12 @@
 //! `uavnav scene show|save`: look at a map, or write it as a scene file to
 //! edit and fly later.
 
-use crate::figures;
 use anyhow::{Context, Result};
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
 use uavnav_sim::scene::file;
 use uavnav_sim::ScenarioConfig;
+use uavnav_study::figures;
 
 #[derive(Subcommand)]
 pub enum SceneCmd {

@@ -7,8 +7,8 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use uavnav_rl::method::RunRequest;
-use uavnav_rl::trainer::{prepare_run_dir, Progress, RunOutcome, Trainer};
+use uavnav_rl::config::RunRequest;
+use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
 use uavnav_sim::rollout::Summary;
 
 #[derive(Args)]
@@ -27,7 +27,7 @@ pub struct TrainArgs {
     /// Run directory (default: runs/SCENARIO/METHOD/seedN).
     #[arg(long)]
     pub out: Option<PathBuf>,
-    /// A TOML file with [train] / [arf] settings (same layout as a run's config.toml).
+    /// A TOML file with settings in the layout of a run's config.toml ([train], [sac], [per], ...).
     #[arg(long)]
     pub config: Option<PathBuf>,
     /// Override one setting, e.g. --set train.lr=1e-3 (repeatable).
@@ -84,14 +84,14 @@ fn interrupt_flag() -> Arc<AtomicBool> {
 }
 
 pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
-    let total = trainer.cfg.train.steps;
+    let total = trainer.config().train.steps;
     let bar = ProgressBar::new(total);
     bar.set_style(
         ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} steps {per_sec} ETA {eta} {msg}")
             .expect("template")
             .progress_chars("=> "),
     );
-    bar.set_prefix(format!("{} {} seed {}", trainer.cfg.method, trainer.scenario_name, trainer.cfg.seed));
+    bar.set_prefix(format!("{} {} seed {}", trainer.config().method, trainer.scenario_name(), trainer.config().seed));
     bar.set_position(trainer.step());
     let flag = interrupt_flag();
     let outcome = trainer.run(&flag, &mut Bar(bar.clone()));
@@ -100,7 +100,7 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
         RunOutcome::Interrupted { step } => {
             eprintln!(
                 "interrupted at step {step}; checkpoint saved. Continue with: uavnav resume {}",
-                trainer.dir.display()
+                trainer.dir().display()
             );
             std::process::exit(130);
         }
@@ -110,13 +110,16 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
             } else {
                 println!(
                     "{} on {} (seed {}): {} test episodes",
-                    trainer.cfg.method, trainer.scenario_name, trainer.cfg.seed, s.episodes
+                    trainer.config().method,
+                    trainer.scenario_name(),
+                    trainer.config().seed,
+                    s.episodes
                 );
                 println!(
                     "  success rate {:.3}  collision rate {:.3}  avg length {:.1}  normalized return {:.3}",
                     s.success_rate, s.collision_rate, s.avg_episode_length, s.normalized_return
                 );
-                println!("  run directory: {}", trainer.dir.display());
+                println!("  run directory: {}", trainer.dir().display());
             }
         }
     }
@@ -126,8 +129,7 @@ pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
 pub fn run(a: TrainArgs) -> Result<()> {
     let cfg = a.request().resolve()?;
     let dir = a.out.clone().unwrap_or_else(|| cfg.default_dir());
-    prepare_run_dir(&dir, a.force, &cfg)?;
-    let trainer = Trainer::new(cfg, &dir)?;
+    let trainer = Trainer::create(cfg, &dir, a.force)?;
     drive(trainer, a.json)
 }
 

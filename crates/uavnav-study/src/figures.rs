@@ -2,7 +2,7 @@
 //! height, start, goal region, workspace), optionally with trajectories.
 //! The format follows the file name: `.svg` or `.png`.
 
-use anyhow::{bail, Context, Result};
+use crate::error::{io, Result, StudyError};
 use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -57,14 +57,19 @@ fn render(
         "svg" => {
             let root = SVGBackend::new(path, size).into_drawing_area();
             draw_svg(&root)?;
-            root.present().with_context(|| format!("cannot write {}", path.display()))?;
+            root.present().map_err(|e| io(path, format!("cannot write: {e}")))?;
         }
         "png" => {
             let root = BitMapBackend::new(path, size).into_drawing_area();
             draw_png(&root)?;
-            root.present().with_context(|| format!("cannot write {}", path.display()))?;
+            root.present().map_err(|e| io(path, format!("cannot write: {e}")))?;
         }
-        _ => bail!("--out {}: unknown figure format `{ext}`; allowed are .svg and .png", path.display()),
+        _ => {
+            return Err(StudyError::Invalid(format!(
+                "--out {}: unknown figure format `{ext}`; allowed are .svg and .png",
+                path.display()
+            )))
+        }
     }
     Ok(())
 }
@@ -78,7 +83,7 @@ fn draw_top<DB: DrawingBackend>(
 where
     DB::ErrorType: 'static,
 {
-    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+    let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
     root.fill(&WHITE).map_err(e)?;
     let w = scene.workspace;
     let mut chart = ChartBuilder::on(root)
@@ -181,7 +186,7 @@ pub fn curve_panels(panels: &[(String, Vec<Curve>)], title: &str, stem: &Path) -
     where
         DB::ErrorType: 'static,
     {
-        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
         for (area, (name, curves)) in root.split_evenly((2, 2)).iter().zip(panels) {
@@ -252,7 +257,7 @@ pub fn bar_panels(panels: &[(String, Vec<Bar>)], title: &str, stem: &Path) -> Re
     where
         DB::ErrorType: 'static,
     {
-        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
         for (area, (name, bars)) in root.split_evenly((2, 2)).iter().zip(panels) {
@@ -328,7 +333,7 @@ pub fn side_view(tracks: &[Track], ceiling: f64, title: &str, path: &Path) -> Re
     where
         DB::ErrorType: 'static,
     {
-        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| anyhow::anyhow!("drawing failed: {err:?}");
+        let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
         root.fill(&WHITE).map_err(e)?;
         let along = |t: &Track| -> Vec<(f64, f64)> {
             let mut s = 0.0;

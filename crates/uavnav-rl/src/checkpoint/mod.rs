@@ -1,0 +1,181 @@
+//! Checkpoints: everything a run needs to continue exactly as if it had
+//! never stopped. A checkpoint is a folder `RUN/checkpoint/` with
+//! - `agent.safetensors`: networks (SB3/PyTorch names), targets, Adam moments;
+//! - `replay.safetensors`: the transitions, their write counts, PER priorities;
+//! - `state.json`: step, RNG states, the env mid-episode, counters, log sizes
+//!   (a [`TrainState`], with its format version);
+//! - `COMPLETE`: written last; a manifest of every other file's CRC-32, so a
+//!   file damaged on disk later is named at load instead of loading garbage.
+//!
+//! It is written as `checkpoint.tmp/`, then swapped in by renames, so a kill
+//! at any moment leaves a complete checkpoint (the new or the previous one).
+
+mod state;
+
+pub use state::{Counters, TrainState, UpdateSums, FORMAT_VERSION};
+
+use crate::agent::Agent;
+use crate::config::RunConfig;
+use crate::file_error::{err, FileError};
+use crate::replay::Replay;
+use crate::tensor_file::{write_synced, Loaded, TensorFile};
+use rand::SeedableRng;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use std::path::{Path, PathBuf};
+
+const AGENT: &str = "agent.safetensors";
+const REPLAY: &str = "replay.safetensors";
+const STATE: &str = "state.json";
+
+/// The folder names of a run's checkpoint and its staging copies.
+pub fn dirs(run: &Path) -> (PathBuf, PathBuf, PathBuf) {
+    (run.join("checkpoint"), run.join("checkpoint.tmp"), run.join("checkpoint.old"))
+}
+
+const MANIFEST: &str = "COMPLETE";
+
+/// One `crc32 NAME` line per file of a staged checkpoint folder.
+fn manifest(dir: &Path) -> std::io::Result<String> {
+    let mut names: Vec<String> = std::fs::read_dir(dir)?
+        .map(|e| e.map(|e| e.file_name().to_string_lossy().into_owned()))
+        .collect::<Result<_, _>>()?;
+    names.sort();
+    let mut out = String::new();
+    for n in names.iter().filter(|n| *n != MANIFEST) {
+        out.push_str(&format!("{:08x} {n}\n", crc32fast::hash(&std::fs::read(dir.join(n))?)));
+    }
+    Ok(out)
+}
+
+/// Checks every file of a complete checkpoint folder against its manifest.
+pub fn verify(dir: &Path) -> Result<(), FileError> {
+    let path = dir.join(MANIFEST);
+    let text = std::fs::read_to_string(&path).map_err(|e| err(&path, format!("cannot read: {e}")))?;
+    for line in text.lines() {
+        let Some((crc, name)) = line.split_once(' ') else {
+            return Err(err(&path, format!("damaged manifest line `{line}`")));
+        };
+        let file = dir.join(name);
+        let bytes = std::fs::read(&file).map_err(|e| err(&file, format!("cannot read: {e}")))?;
+        if format!("{:08x}", crc32fast::hash(&bytes)) != crc {
+            return Err(err(&file, "damaged: its contents do not match the checksum written with it"));
+        }
+    }
+    Ok(())
+}
+
+/// Swaps a fully written `checkpoint.tmp/` in as `checkpoint/`.
+pub fn commit(run: &Path) -> std::io::Result<()> {
+    let (cur, tmp, old) = dirs(run);
+    write_synced(&tmp.join(MANIFEST), manifest(&tmp)?.as_bytes())?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old)?;
+    }
+    if cur.exists() {
+        std::fs::rename(&cur, &old)?;
+    }
+    std::fs::rename(&tmp, &cur)?;
+    if old.exists() {
+        std::fs::remove_dir_all(&old)?;
+    }
+    // Make the renames durable.
+    if let Ok(d) = std::fs::File::open(run) {
+        let _ = d.sync_all();
+    }
+    Ok(())
+}
+
+/// The newest complete checkpoint folder of a run, if any: `checkpoint/`, or
+/// after a kill between the two renames of [`commit`], the staged or the old one.
+pub fn find(run: &Path) -> Option<PathBuf> {
+    let (cur, tmp, old) = dirs(run);
+    [cur, tmp, old].into_iter().find(|d| d.join(MANIFEST).exists())
+}
+
+/// Writes a checkpoint of a run in `run`: staged in `checkpoint.tmp/`, then
+/// swapped in. Refuses to save non-finite weights (names the tensor).
+pub fn save(run: &Path, agent: &mut Agent<f32>, replay: &Replay, state: &TrainState) -> Result<(), SaveError> {
+    let (_, tmp, _) = dirs(run);
+    let io = |p: &Path, e: std::io::Error| err(p, e.to_string());
+    if tmp.exists() {
+        std::fs::remove_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
+    }
+    std::fs::create_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
+    let mut weights = TensorFile::default();
+    let mut bad = None;
+    agent.visit_state(&mut |n, v| {
+        if bad.is_none() && v.iter().any(|x| !x.is_finite()) {
+            bad = Some(n.to_string());
+        }
+        weights.put::<f32>(n, vec![v.len()], v);
+    });
+    if let Some(name) = bad {
+        return Err(SaveError::NonFinite(name));
+    }
+    weights.write(&tmp.join(AGENT))?;
+    let mut buffer = TensorFile::default();
+    replay.save(&mut buffer);
+    buffer.write(&tmp.join(REPLAY))?;
+    let path = tmp.join(STATE);
+    write_synced(&path, state.to_json().as_bytes()).map_err(|e| io(&path, e))?;
+    commit(run).map_err(|e| io(run, e))?;
+    Ok(())
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum SaveError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    /// The name of a weight tensor that is no longer finite.
+    #[error("weight tensor `{0}` is not finite")]
+    NonFinite(String),
+}
+
+/// The learner of `cfg` with its weights and counters from the newest
+/// complete checkpoint of `run` (verified), and that checkpoint's folder.
+pub fn load_agent(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PathBuf), LoadError> {
+    let ck = find(run).ok_or_else(|| err(&run.join("checkpoint"), "no complete checkpoint in this run directory"))?;
+    verify(&ck)?;
+    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
+    let mut agent = Agent::new(cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
+    let file = Loaded::open(&ck.join(AGENT))?;
+    let mut failure = None;
+    agent.visit_state(&mut |n, v| {
+        if failure.is_none() {
+            match file.get::<f32>(n, v.len()) {
+                Ok(x) => *v = x,
+                Err(e) => failure = Some(e),
+            }
+        }
+    });
+    if let Some(e) = failure {
+        return Err(e.into());
+    }
+    Ok((agent, ck))
+}
+
+/// Everything a run continues from: its learner (counters set), replay and state.
+pub fn load(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, Replay, TrainState), LoadError> {
+    let (mut agent, ck) = load_agent(run, cfg)?;
+    let state_path = ck.join(STATE);
+    let st = TrainState::read(&state_path, agent.is_sac())?;
+    agent.set_counters(&st.counters).map_err(|m| err(&state_path, format!("damaged: {m}")))?;
+    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
+    let replay = Replay::load(
+        &Loaded::open(&ck.join(REPLAY))?,
+        cfg.train.buffer_size,
+        (spec.obs_dim, spec.act_dim),
+        cfg.per_section(),
+        (st.store_pos, st.store_len),
+        st.per_max_priority,
+    )?;
+    Ok((agent, replay, st))
+}
+
+#[derive(Debug, thiserror::Error)]
+pub enum LoadError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error(transparent)]
+    Scenario(#[from] uavnav_sim::ScenarioError),
+}

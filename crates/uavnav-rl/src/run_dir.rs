@@ -1,0 +1,213 @@
+//! The layout of a run directory, and creating, reading and finishing one:
+//!
+//! ```text
+//! RUN_DIR/config.toml          the resolved RunConfig (written first, atomically)
+//!         provenance.json      build, compiler, CPU path of each session
+//!         episodes.jsonl       one EpisodeRecord per training episode
+//!         evals.jsonl          one EvalRecord per evaluation
+//!         checkpoint/          the newest complete checkpoint (checkpoint.rs)
+//!         test_episodes.jsonl  the final test's episodes, with trajectories
+//!         model.safetensors    the trained networks (no targets, no optimizer)
+//!         test.json            the TestResult, written last: a finished run
+//! ```
+
+use crate::config::{ConfigError, RunConfig};
+use crate::file_error::{err, FileError};
+use crate::jsonl;
+use crate::provenance::Provenance;
+use crate::records::{canonical, EpisodeRecord, EvalRecord, TestResult};
+use crate::tensor_file::TensorFile;
+use std::path::{Path, PathBuf};
+use uavnav_sim::rollout::Episode;
+use uavnav_sim::scene::file::write_atomic;
+
+pub const CONFIG: &str = "config.toml";
+pub const PROVENANCE: &str = "provenance.json";
+pub const EPISODES_LOG: &str = "episodes.jsonl";
+pub const EVALS_LOG: &str = "evals.jsonl";
+pub const TEST_EPISODES: &str = "test_episodes.jsonl";
+pub const MODEL: &str = "model.safetensors";
+pub const TEST: &str = "test.json";
+
+#[derive(Debug, thiserror::Error)]
+pub enum RunDirError {
+    #[error(transparent)]
+    File(#[from] FileError),
+    #[error(transparent)]
+    Scenario(#[from] uavnav_sim::ScenarioError),
+    #[error("{0}")]
+    Exists(String),
+}
+
+/// A run directory (which need not hold a run yet).
+#[derive(Clone, Debug, PartialEq)]
+pub struct RunDir {
+    path: PathBuf,
+}
+
+impl RunDir {
+    pub fn new(path: &Path) -> Self {
+        RunDir { path: path.to_path_buf() }
+    }
+
+    pub fn path(&self) -> &Path {
+        &self.path
+    }
+
+    pub fn file(&self, name: &str) -> PathBuf {
+        self.path.join(name)
+    }
+
+    /// Whether the run finished (its `test.json` exists).
+    pub fn is_finished(&self) -> bool {
+        self.file(TEST).exists()
+    }
+
+    /// Makes the directory ready for a new run of `cfg`: refuses to replace
+    /// a run without `force`, checks that the disk takes two checkpoints
+    /// (the current one and the next, staged) before any training starts,
+    /// so an unwritable or full directory fails here and not hours later,
+    /// then writes the config (whole or not at all) and empty logs.
+    pub fn create(path: &Path, force: bool, cfg: &RunConfig) -> Result<Self, RunDirError> {
+        let dir = RunDir::new(path);
+        if dir.file(CONFIG).exists() || dir.file("checkpoint").exists() {
+            if !force {
+                return Err(RunDirError::Exists(format!(
+                    "{} already holds a run: use `uavnav resume {}` to continue it, or --force to replace it",
+                    path.display(),
+                    path.display()
+                )));
+            }
+            std::fs::remove_dir_all(path).map_err(|e| err(path, format!("cannot clear: {e}")))?;
+        }
+        std::fs::create_dir_all(path).map_err(|e| err(path, format!("cannot create run directory: {e}")))?;
+        space_check(path, 2 * checkpoint_bytes(cfg)? + (1 << 20))?;
+        dir.write_config(cfg)?;
+        dir.empty_logs()?;
+        Ok(dir)
+    }
+
+    /// Starts both logs empty (a run from step 0).
+    pub fn empty_logs(&self) -> Result<(), FileError> {
+        for log in [EPISODES_LOG, EVALS_LOG] {
+            let p = self.file(log);
+            std::fs::write(&p, b"").map_err(|e| err(&p, format!("cannot write: {e}")))?;
+        }
+        Ok(())
+    }
+
+    /// (Re)writes `config.toml`, atomically: a kill leaves no half config.
+    pub fn write_config(&self, cfg: &RunConfig) -> Result<(), FileError> {
+        let p = self.file(CONFIG);
+        write_atomic(&p, cfg.to_toml().as_bytes()).map_err(|e| err(&p, format!("cannot write: {e}")))
+    }
+
+    /// The run's `config.toml`, validated (older layouts included).
+    pub fn read_config(&self) -> Result<RunConfig, FileError> {
+        let p = self.file(CONFIG);
+        let text = std::fs::read_to_string(&p).map_err(|e| err(&p, format!("cannot read: {e}")))?;
+        let table: toml::Table =
+            text.parse().map_err(|e: toml::de::Error| err(&p, e.to_string().replace('\n', " ")))?;
+        RunConfig::from_table(table, &p.display().to_string()).map_err(|e| match e {
+            // The origin is already the file's path.
+            ConfigError::Parse { message, .. } => err(&p, message),
+            e => err(&p, e.to_string()),
+        })
+    }
+
+    /// Notes that a process trains this run from `step` on.
+    pub fn record_session(&self, step: u64) -> Result<(), FileError> {
+        Provenance::record(&self.file(PROVENANCE), step)
+    }
+
+    pub fn append_episode(&self, r: &EpisodeRecord) -> Result<(), FileError> {
+        jsonl::append_line(&self.file(EPISODES_LOG), &canonical(r))
+    }
+
+    pub fn append_eval(&self, r: &EvalRecord) -> Result<(), FileError> {
+        jsonl::append_line(&self.file(EVALS_LOG), &canonical(r))
+    }
+
+    /// Sizes of the two logs (a checkpoint keeps them).
+    pub fn log_sizes(&self) -> [u64; 2] {
+        [jsonl::size(&self.file(EPISODES_LOG)), jsonl::size(&self.file(EVALS_LOG))]
+    }
+
+    /// Cuts both logs back to the sizes a checkpoint kept.
+    pub fn truncate_logs(&self, sizes: [u64; 2]) -> Result<(), FileError> {
+        for (log, bytes) in [EPISODES_LOG, EVALS_LOG].iter().zip(sizes) {
+            jsonl::truncate(&self.file(log), bytes)?;
+        }
+        Ok(())
+    }
+
+    pub fn read_evals(&self) -> Result<Vec<EvalRecord>, FileError> {
+        jsonl::read(&self.file(EVALS_LOG))
+    }
+
+    pub fn read_episodes(&self) -> Result<Vec<EpisodeRecord>, FileError> {
+        jsonl::read(&self.file(EPISODES_LOG))
+    }
+
+    pub fn read_test_episodes(&self) -> Result<Vec<Episode>, FileError> {
+        jsonl::read(&self.file(TEST_EPISODES))
+    }
+
+    /// The final test, or `None` for an unfinished run.
+    pub fn read_test(&self) -> Result<Option<TestResult>, FileError> {
+        let p = self.file(TEST);
+        if !p.exists() {
+            return Ok(None);
+        }
+        TestResult::read(&p).map(Some)
+    }
+
+    /// Writes the final outputs, `test.json` last so that its presence
+    /// marks a finished run.
+    pub fn finish(&self, episodes: &[Episode], model: &TensorFile, result: &TestResult) -> Result<(), FileError> {
+        let write = |name: &str, bytes: &[u8]| {
+            let p = self.file(name);
+            write_atomic(&p, bytes).map_err(|e| err(&p, format!("cannot write: {e}")))
+        };
+        write(TEST_EPISODES, jsonl::lines(episodes).as_bytes())?;
+        let tmp = self.file(".model.safetensors.tmp");
+        model.write(&tmp)?;
+        std::fs::rename(&tmp, self.file(MODEL)).map_err(|e| err(&self.file(MODEL), format!("cannot write: {e}")))?;
+        write(TEST, result.to_json().as_bytes())
+    }
+}
+
+/// About how many bytes a checkpoint of `cfg` takes: the replay buffer at
+/// full capacity (observations twice, actions, reward, done, write count,
+/// priority) plus the networks with their targets and Adam moments.
+pub fn checkpoint_bytes(cfg: &RunConfig) -> Result<u64, uavnav_sim::ScenarioError> {
+    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
+    let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
+    let row = 4 * (2 * d + k + 2) + 8 + 8;
+    let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
+    let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
+    // Generously: every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
+    let nets = 7 * 3 * 4 * (d + k + h) * widest;
+    Ok(cfg.train.buffer_size as u64 * row + nets)
+}
+
+/// Writes and removes `need` bytes in `dir`, so a read-only or too-full
+/// directory fails now.
+fn space_check(dir: &Path, need: u64) -> Result<(), FileError> {
+    let probe = dir.join(".space-check");
+    let written = std::fs::File::create(&probe).and_then(|mut f| {
+        use std::io::Write;
+        let chunk = vec![0u8; 1 << 20];
+        let mut left = need;
+        while left > 0 {
+            let n = left.min(chunk.len() as u64) as usize;
+            f.write_all(&chunk[..n])?;
+            left -= n as u64;
+        }
+        f.sync_all()
+    });
+    std::fs::remove_file(&probe).ok();
+    written.map_err(|e| {
+        err(dir, format!("run directory cannot take this run's checkpoints ({} MiB needed): {e}", need >> 20))
+    })
+}

@@ -1,0 +1,50 @@
+//! Environments by name: `pendulum`, a built-in UAV scenario
+//! (`simple-avoid`, `nh-center`), or a scenario `.toml` / scene `.json` file.
+//! The one place that knows every kind of env.
+
+use crate::env::{Env, EnvSpec};
+use crate::pendulum::Pendulum;
+use crate::scenario::{self, ScenarioConfig};
+use crate::uav_env::{uav_spec, EnvError, UavEnv};
+
+/// Options of the environment (a run config's `[env]` section). None yet:
+/// the paper's scenarios as they are; reward variants and sensor or
+/// actuation imperfections will be options here, each off by default.
+#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EnvOptions {}
+
+/// Gymnasium's Pendulum-v1 (for validating the learners).
+pub const PENDULUM: &str = "pendulum";
+
+/// The names `make_envs` takes besides file paths.
+pub fn names() -> Vec<&'static str> {
+    let mut v = scenario::builtin_names();
+    v.push(PENDULUM);
+    v
+}
+
+/// Builds `n` environments of a scenario; UAV envs share one world.
+pub fn make_envs(name: &str, _options: &EnvOptions, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
+    if name == PENDULUM {
+        return Ok((0..n).map(|_| Box::new(Pendulum::new()) as Box<dyn Env>).collect());
+    }
+    let cfg = ScenarioConfig::resolve(name)?;
+    let first = UavEnv::new(&cfg)?;
+    let world = first.world().clone();
+    let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];
+    for _ in 1..n {
+        out.push(Box::new(UavEnv::with_world(&cfg, world.clone())?));
+    }
+    Ok(out)
+}
+
+/// The spec of a scenario's env without building its world (sizes for the
+/// networks and the checkpoint estimate). The scenario file is read and
+/// validated; the scene is not generated.
+pub fn env_spec(name: &str) -> Result<EnvSpec, EnvError> {
+    if name == PENDULUM {
+        return Ok(Pendulum::new().spec().clone());
+    }
+    Ok(uav_spec(&ScenarioConfig::resolve(name)?))
+}

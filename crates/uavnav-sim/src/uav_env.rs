@@ -1,0 +1,331 @@
+//! `UavEnv`, the paper's navigation task (Section 3): the kinematics of
+//! Eq. 17 on a world, the state of Eq. 9/13, the reward terms of
+//! Eq. 19–24 and the termination rules.
+
+use crate::dynamics::{self, Command};
+use crate::env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, SnapshotError, Step, Telemetry};
+use crate::render::{self, Image};
+use crate::scenario::{ScenarioConfig, ScenarioError};
+use crate::scene::{GoalSpec, SceneError};
+use crate::task::reward::shaped_terms;
+use crate::task::state::{state_names, write_state, Relative};
+use crate::task::termination::judge;
+use crate::task::Mode;
+use crate::world::{Scratch, World};
+use glam::DVec3;
+use rand::{RngExt, SeedableRng};
+use rand_xoshiro::Xoshiro256PlusPlus;
+use std::sync::Arc;
+
+/// The paper's navigation MDP on one world.
+#[derive(Clone, Debug)]
+pub struct UavEnv {
+    cfg: ScenarioConfig,
+    spec: EnvSpec,
+    world: Arc<World>,
+    rng: Xoshiro256PlusPlus,
+    scratch: Scratch,
+    // Episode state.
+    pos: DVec3,
+    yaw: f64,
+    cmd: Command,
+    goal: DVec3,
+    d0: f64,
+    d_prev: f64,
+    steps: usize,
+    outcome: Outcome,
+    risks: Vec<f64>,
+    obs: Vec<f32>,
+    /// The seed of the current map when maps are randomised.
+    map_seed: Option<u64>,
+}
+
+/// Everything that changes while a UAV episode runs: with the scenario
+/// config, enough to continue the env exactly where it was (checkpoints).
+#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UavSnapshot {
+    pub rng: Xoshiro256PlusPlus,
+    pub map_seed: Option<u64>,
+    pub pos: [f64; 3],
+    pub yaw: f64,
+    pub cmd: [f64; 3],
+    pub goal: [f64; 3],
+    pub d0: f64,
+    pub d_prev: f64,
+    pub steps: usize,
+    pub outcome: Outcome,
+}
+
+/// Environment errors at construction.
+pub type EnvError = ScenarioError;
+
+/// The spec of a scenario's env, from its config alone (no world is built).
+pub fn uav_spec(cfg: &ScenarioConfig) -> EnvSpec {
+    let bands = cfg.camera.bands;
+    let obs_dim = cfg.task.obs_dim(bands);
+    let act_dim = cfg.task.act_dim();
+    EnvSpec {
+        name: cfg.name.clone(),
+        obs_dim,
+        act_dim,
+        obs_low: vec![0.0; obs_dim],
+        obs_high: vec![1.0; obs_dim],
+        act_low: vec![-1.0; act_dim],
+        act_high: vec![1.0; act_dim],
+        max_steps: cfg.task.max_steps,
+        obs_names: state_names(cfg.task.mode, bands),
+        return_scale: Some(cfg.task.reward.r_goal + cfg.task.reward.c_g_total),
+    }
+}
+
+/// Draws to try before falling back to a clear bearing found on a grid.
+const GOAL_TRIES: usize = 100;
+
+impl UavEnv {
+    pub fn new(cfg: &ScenarioConfig) -> Result<Self, EnvError> {
+        let scene = cfg.scene(cfg.map.seed)?;
+        Self::with_world(cfg, Arc::new(World::new(scene)))
+    }
+
+    /// An env on a world built elsewhere (so that many envs share one).
+    pub fn with_world(cfg: &ScenarioConfig, world: Arc<World>) -> Result<Self, EnvError> {
+        check_world(cfg, &world)?;
+        let spec = uav_spec(cfg);
+        let (bands, obs_dim) = (cfg.camera.bands, spec.obs_dim);
+        let mut env = UavEnv {
+            cfg: cfg.clone(),
+            spec,
+            world,
+            rng: Xoshiro256PlusPlus::seed_from_u64(0),
+            scratch: Scratch::default(),
+            pos: DVec3::ZERO,
+            yaw: 0.0,
+            cmd: Command::default(),
+            goal: DVec3::ZERO,
+            d0: 1.0,
+            d_prev: 1.0,
+            steps: 0,
+            outcome: Outcome::Running,
+            risks: vec![0.0; bands],
+            obs: vec![0.0; obs_dim],
+            map_seed: None,
+        };
+        env.reset(Some(0));
+        Ok(env)
+    }
+
+    pub fn config(&self) -> &ScenarioConfig {
+        &self.cfg
+    }
+    pub fn world(&self) -> &Arc<World> {
+        &self.world
+    }
+    pub fn pose(&self) -> (DVec3, f64) {
+        (self.pos, self.yaw)
+    }
+    pub fn goal(&self) -> DVec3 {
+        self.goal
+    }
+    pub fn outcome(&self) -> Outcome {
+        self.outcome
+    }
+    pub fn steps(&self) -> usize {
+        self.steps
+    }
+    pub fn snapshot(&self) -> UavSnapshot {
+        UavSnapshot {
+            rng: self.rng.clone(),
+            map_seed: self.map_seed,
+            pos: self.pos.to_array(),
+            yaw: self.yaw,
+            cmd: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
+            goal: self.goal.to_array(),
+            d0: self.d0,
+            d_prev: self.d_prev,
+            steps: self.steps,
+            outcome: self.outcome,
+        }
+    }
+
+    /// Continues from a snapshot taken on an env of the same scenario.
+    pub fn restore(&mut self, s: &UavSnapshot) {
+        if let (Some(seed), Some(g)) = (s.map_seed, self.cfg.map.generator) {
+            if self.map_seed != Some(seed) {
+                self.world = Arc::new(World::new(g.generate(seed)));
+            }
+        }
+        self.rng = s.rng.clone();
+        self.map_seed = s.map_seed;
+        self.pos = DVec3::from_array(s.pos);
+        self.yaw = s.yaw;
+        self.cmd = Command { v_xy: s.cmd[0], v_z: s.cmd[1], omega: s.cmd[2] };
+        self.goal = DVec3::from_array(s.goal);
+        self.d0 = s.d0;
+        self.d_prev = s.d_prev;
+        self.steps = s.steps;
+        self.outcome = s.outcome;
+        self.observe();
+    }
+
+    fn draw_goal(&mut self) -> DVec3 {
+        let start = self.world.scene.start;
+        let spec = self.world.scene.goal;
+        for _ in 0..GOAL_TRIES {
+            let g = spec.sample(start, &mut self.rng);
+            if goal_is_clear(&self.world, &self.cfg, g, &mut self.scratch) {
+                return g;
+            }
+        }
+        // A crowded user map: choose among the clear bearings of a fine grid.
+        let clear = clear_goals(&self.world, &self.cfg, &mut self.scratch);
+        clear[self.rng.random_range(0..clear.len())]
+    }
+
+    fn observe(&mut self) -> Relative {
+        let rel = Relative::new(self.pos, self.yaw, self.goal);
+        self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+        write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+        rel
+    }
+}
+
+fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
+    // `clearance` is exact below its radius, which is all this test needs.
+    let need = cfg.task.crash_distance;
+    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance(g, 2.0 * need, scratch) > need
+}
+
+/// Goals on a 0.1° grid of bearings that are clear of every obstacle.
+fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scratch) -> Vec<DVec3> {
+    let scene = &world.scene;
+    (0..3600)
+        .filter_map(|i| {
+            let b = (i as f64 / 10.0).to_radians();
+            let (s, c) = b.sin_cos();
+            let g = match scene.goal {
+                GoalSpec::Ring { radius, altitude } => {
+                    DVec3::new(scene.start.x + radius * c, scene.start.y + radius * s, altitude)
+                }
+                GoalSpec::SquareBoundary { half, altitude } => {
+                    let k = half / c.abs().max(s.abs());
+                    DVec3::new(scene.start.x + k * c, scene.start.y + k * s, altitude)
+                }
+                GoalSpec::Fixed { position } => position,
+            };
+            goal_is_clear(world, cfg, g, scratch).then_some(g)
+        })
+        .collect()
+}
+
+/// The checks that need both the scene and the task: start and goals clear.
+fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
+    let scene = &world.scene;
+    let invalid = |what: String| EnvError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
+    let c = world.clearance_exact(scene.start);
+    if c <= cfg.task.crash_distance {
+        return Err(invalid(format!(
+            "start {:?} is {:.3} m from the nearest surface; it must be more than the crash distance {} m",
+            scene.start.to_array(),
+            c.max(0.0),
+            cfg.task.crash_distance
+        )));
+    }
+    if clear_goals(world, cfg, &mut Scratch::default()).is_empty() {
+        return Err(invalid(format!(
+            "no goal of {:?} is clear: every goal point is outside the workspace or within {} m of an obstacle",
+            scene.goal, cfg.task.crash_distance
+        )));
+    }
+    Ok(())
+}
+
+impl Env for UavEnv {
+    fn spec(&self) -> &EnvSpec {
+        &self.spec
+    }
+
+    fn reset(&mut self, seed: Option<u64>) -> &[f32] {
+        if let Some(s) = seed {
+            self.rng = Xoshiro256PlusPlus::seed_from_u64(s);
+        }
+        if self.cfg.map.randomize {
+            let map_seed: u64 = self.rng.random();
+            if let Some(g) = self.cfg.map.generator {
+                // Generated maps keep the start and goals clear by construction.
+                self.world = Arc::new(World::new(g.generate(map_seed)));
+                self.map_seed = Some(map_seed);
+            }
+        }
+        let scene = &self.world.scene;
+        self.pos = scene.start;
+        self.yaw = scene.start_yaw;
+        self.cmd = Command::default();
+        self.goal = self.draw_goal();
+        self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
+        self.d_prev = self.d0;
+        self.steps = 0;
+        self.outcome = Outcome::Running;
+        self.observe();
+        &self.obs
+    }
+
+    fn step(&mut self, action: &[f32]) -> Result<Step, ActionError> {
+        if self.outcome != Outcome::Running {
+            return Err(ActionError::EpisodeOver(self.outcome.as_str()));
+        }
+        let n = self.spec.act_dim;
+        if action.len() != n {
+            return Err(ActionError::WrongLength { got: action.len(), expected: n });
+        }
+        let mut a = [0.0f64; 3];
+        for (i, &x) in action.iter().enumerate() {
+            if !x.is_finite() {
+                return Err(ActionError::NotFinite { index: i, value: x });
+            }
+            a[i] = (x as f64).clamp(-1.0, 1.0);
+        }
+        let task = &self.cfg.task;
+        self.cmd = dynamics::command(task, &a[..n]);
+        let (pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, task.dt);
+        self.pos = pos;
+        self.yaw = yaw;
+        self.steps += 1;
+
+        let rel = self.observe();
+        let task = &self.cfg.task;
+        let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
+        let mut terms = shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk);
+        let clearance = self.world.clearance(self.pos, task.crash_distance, &mut self.scratch);
+        let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
+        let (outcome, r_term) = judge(task, clearance, inside, rel.d_xy, self.steps);
+        terms.terminal = r_term;
+        self.d_prev = rel.d_xy;
+        self.outcome = outcome;
+        Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })
+    }
+
+    fn observation(&self) -> &[f32] {
+        &self.obs
+    }
+
+    fn telemetry(&self) -> Option<Telemetry> {
+        Some(Telemetry { position: self.pos.to_array(), yaw: self.yaw, risks: self.risks.clone() })
+    }
+
+    fn snapshot(&self) -> EnvSnapshot {
+        EnvSnapshot::Uav(UavEnv::snapshot(self))
+    }
+
+    fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError> {
+        let EnvSnapshot::Uav(s) = state else {
+            return Err(SnapshotError { saved: state.kind(), env: "UAV" });
+        };
+        UavEnv::restore(self, s);
+        Ok(())
+    }
+
+    fn render(&self, width: usize, height: usize) -> Image {
+        render::top_view(&self.world, self.pos, self.yaw, self.goal, self.cfg.task.accept_radius, width, height)
+    }
+}

@@ -1,0 +1,82 @@
+//! Running a study's jobs, J at a time on one machine (rayon): each job
+//! resumes its run if a checkpoint is there and does nothing if the run is
+//! finished, so running a study again continues it. A failed job is
+//! reported and the others go on.
+
+use crate::error::Result;
+use crate::study::{Job, Study};
+use rayon::prelude::*;
+use std::sync::atomic::AtomicBool;
+use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
+
+/// How a job ended.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Done {
+    Finished,
+    /// It had finished before.
+    Skipped,
+    Interrupted,
+}
+
+/// Where the steps of all jobs are counted (a shared progress bar).
+pub trait StudyProgress: Sync {
+    fn advance(&self, steps: u64);
+}
+
+/// Counts nothing.
+pub struct Silent;
+impl StudyProgress for Silent {
+    fn advance(&self, _steps: u64) {}
+}
+
+/// One job's progress reports, as increments of the shared count.
+struct Increments<'a> {
+    total: &'a dyn StudyProgress,
+    last: u64,
+}
+
+impl Progress for Increments<'_> {
+    fn step(&mut self, step: u64, _total: u64) {
+        self.total.advance(step.saturating_sub(self.last));
+        self.last = step;
+    }
+}
+
+/// Runs (or resumes, or skips) one job of `study`.
+pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn StudyProgress) -> Result<Done> {
+    if Trainer::is_finished(&job.dir) {
+        progress.advance(study.steps);
+        return Ok(Done::Skipped);
+    }
+    let mut trainer = if uavnav_rl::checkpoint::find(&job.dir).is_some() {
+        Trainer::resume(&job.dir)?
+    } else {
+        let cfg = study.request(&job.method, job.seed).resolve()?;
+        Trainer::create(cfg, &job.dir, true)?
+    };
+    let start = trainer.step();
+    progress.advance(start);
+    let mut inc = Increments { total: progress, last: start };
+    let outcome = trainer.run(stop, &mut inc)?;
+    // Progress is reported every 1 000 steps; add what the last report missed.
+    progress.advance(trainer.step().saturating_sub(inc.last));
+    Ok(match outcome {
+        RunOutcome::Finished(_) => Done::Finished,
+        RunOutcome::Interrupted { .. } => Done::Interrupted,
+    })
+}
+
+/// Runs `jobs` of `study`, `threads` at a time; results in the jobs' order.
+pub fn run_jobs(
+    study: &Study,
+    jobs: &[Job],
+    threads: usize,
+    stop: &AtomicBool,
+    progress: &dyn StudyProgress,
+) -> Result<Vec<Result<Done>>> {
+    let pool = rayon::ThreadPoolBuilder::new()
+        .num_threads(threads)
+        .build()
+        .map_err(|e| crate::error::StudyError::Invalid(format!("cannot start {threads} worker threads: {e}")))?;
+    Ok(pool.install(|| jobs.par_iter().map(|j| run_job(study, j, stop, progress)).collect()))
+}

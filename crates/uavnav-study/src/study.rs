@@ -1,0 +1,160 @@
+//! A study: which methods, on which scenario, with how many seeds and
+//! steps — `configs/experiments/*.toml` or a user's file. Each (method, seed)
+//! is one job and one ordinary run directory `OUT/METHOD/seedS`; the study
+//! directory keeps the study it holds in `experiment.toml`, so the same
+//! study continues there, more seeds extend it, and anything else is refused.
+
+use crate::error::{io, Result, StudyError};
+use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use uavnav_rl::config::RunRequest;
+
+const STUDIES: &[(&str, &str)] = &[
+    ("ablation-2d", include_str!("../../../configs/experiments/ablation-2d.toml")),
+    ("main-3d", include_str!("../../../configs/experiments/main-3d.toml")),
+];
+
+/// The file a study directory keeps its study in.
+pub const RECORD: &str = "experiment.toml";
+
+/// The names of the built-in studies.
+pub fn builtin_names() -> Vec<&'static str> {
+    STUDIES.iter().map(|(n, _)| *n).collect()
+}
+
+/// The paper's single-seed numbers for one method, where its text gives them.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PaperRow {
+    pub success_rate: Option<f64>,
+    pub collision_rate: Option<f64>,
+    pub avg_episode_length: Option<f64>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Study {
+    pub name: String,
+    pub scenario: String,
+    pub methods: Vec<String>,
+    /// The method compared against each of the others.
+    pub proposed: String,
+    pub seeds: u64,
+    pub steps: u64,
+    /// Settings passed to every run, as `--set` pairs.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub set: Vec<String>,
+    #[serde(default)]
+    pub paper: BTreeMap<String, PaperRow>,
+}
+
+/// One run of a study.
+#[derive(Clone, Debug, PartialEq, Eq)]
+pub struct Job {
+    pub method: String,
+    pub seed: u64,
+    pub dir: PathBuf,
+}
+
+impl Study {
+    /// A built-in study by name, or a study file.
+    pub fn resolve(spec: &str) -> Result<Self> {
+        let (text, origin) = match STUDIES.iter().find(|(n, _)| *n == spec) {
+            Some((_, t)) => (t.to_string(), format!("built-in study {spec}")),
+            None if spec.ends_with(".toml") => (
+                std::fs::read_to_string(spec).map_err(|e| io(Path::new(spec), format!("study: cannot read: {e}")))?,
+                spec.to_string(),
+            ),
+            None => {
+                return Err(StudyError::Invalid(format!(
+                    "unknown study `{spec}`: allowed are {}, or a path to a study .toml",
+                    builtin_names().join(", ")
+                )))
+            }
+        };
+        Self::parse(&text, &origin)
+    }
+
+    pub fn parse(text: &str, origin: &str) -> Result<Self> {
+        let invalid = |m: String| Err(StudyError::Invalid(format!("{origin}: {m}")));
+        let s: Study = match toml::from_str(text) {
+            Ok(s) => s,
+            Err(e) => return invalid(e.to_string().replace('\n', " ")),
+        };
+        if s.methods.is_empty() {
+            return invalid("methods = [] is not allowed: expected at least one method".into());
+        }
+        if !s.methods.contains(&s.proposed) {
+            return invalid(format!(
+                "proposed = {} is not allowed: expected one of the study's methods ({})",
+                s.proposed,
+                s.methods.join(", ")
+            ));
+        }
+        if s.seeds == 0 {
+            return invalid("seeds = 0 is not allowed: expected a whole number > 0".into());
+        }
+        Ok(s)
+    }
+
+    /// The study a study directory holds.
+    pub fn read(dir: &Path) -> Result<Self> {
+        let record = dir.join(RECORD);
+        let text = std::fs::read_to_string(&record)
+            .map_err(|e| io(&record, format!("cannot read ({e}); is {} a study directory?", dir.display())))?;
+        Self::parse(&text, &record.display().to_string())
+    }
+
+    pub fn run_dir(&self, out: &Path, method: &str, seed: u64) -> PathBuf {
+        out.join(method).join(format!("seed{seed}"))
+    }
+
+    /// Every job, method by method, seed by seed.
+    pub fn jobs(&self, out: &Path) -> Vec<Job> {
+        self.methods
+            .iter()
+            .flat_map(|m| {
+                (0..self.seeds).map(move |seed| Job { method: m.clone(), seed, dir: self.run_dir(out, m, seed) })
+            })
+            .collect()
+    }
+
+    /// One run of this study, as `uavnav train` would ask for it.
+    pub fn request(&self, method: &str, seed: u64) -> RunRequest {
+        RunRequest {
+            method: method.to_string(),
+            scenario: self.scenario.clone(),
+            seed,
+            steps: Some(self.steps),
+            config: None,
+            set: self.set.clone(),
+        }
+    }
+
+    /// Makes `out` this study's directory: every run's config must resolve
+    /// first; a directory holding another study (other than in having fewer
+    /// seeds) is refused.
+    pub fn prepare(&self, out: &Path) -> Result<()> {
+        for m in &self.methods {
+            self.request(m, 0)
+                .resolve()
+                .map_err(|e| StudyError::Invalid(format!("study {}, method {m}: {e}", self.name)))?;
+        }
+        std::fs::create_dir_all(out).map_err(|e| io(out, format!("cannot create the study directory: {e}")))?;
+        let record = out.join(RECORD);
+        if record.exists() {
+            let old = Study::read(out)?;
+            let same_but_seeds = Study { seeds: self.seeds, ..old.clone() } == *self;
+            if !same_but_seeds || self.seeds < old.seeds {
+                return Err(StudyError::Invalid(format!(
+                    "{} holds a different experiment (other methods, steps or settings, or fewer seeds): choose another --out",
+                    out.display()
+                )));
+            }
+        }
+        let text = toml::to_string(self).expect("studies serialise");
+        uavnav_sim::scene::file::write_atomic(&record, text.as_bytes())
+            .map_err(|e| io(&record, format!("cannot write: {e}")))
+    }
+}

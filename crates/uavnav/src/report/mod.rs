@@ -1,2 +1,0 @@
-//! The statistical report of an experiment, built from run directories alone.
-pub mod stats;
