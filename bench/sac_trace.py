@@ -12,7 +12,7 @@ over the last `--every` steps. Ours at step n is a run of n steps (the `sac`
 trainer has no schedule that depends on the total, so it is the same run
 stopped at n).
 
-    pip install stable-baselines3 safetensors   # into the venv scripts/test-python builds
+    pip install -r bench/requirements.txt   # into the venv scripts/test-python builds
     python bench/sac_trace.py --steps 50000 --every 10000 --seeds 0 1 --out target/sac-trace
 """
 

@@ -11,7 +11,7 @@ actions). Every training process gets one core (torch uses one thread), and
 together. Env steps/s is total steps over the whole training wall time, for
 both (ours includes its periodic evaluations; SB3's has none).
 
-    pip install stable-baselines3     # plus the uavnav package (scripts/test-python builds it)
+    pip install -r bench/requirements.txt   # plus the uavnav package (scripts/test-python builds it)
     python bench/sb3_compare.py --steps 200000 --seeds 0 1 --jobs 2 --out target/sb3-compare
 
 After a change on our side only, `--reuse-sb3 OLD/sb3_compare.json ...` takes

@@ -77,13 +77,12 @@ def test_policy_takes_batches_and_rejects_bad_shapes(py_run):
 
 
 def test_train_releases_the_gil(tmp_path):
-    ticks = 0
+    ticks = []
     done = threading.Event()
 
     def count():
-        nonlocal ticks
         while not done.is_set():
-            ticks += 1
+            ticks.append(time.monotonic())
             time.sleep(0.001)
 
     t = threading.Thread(target=count)
@@ -92,11 +91,16 @@ def test_train_releases_the_gil(tmp_path):
     uavnav.train(method="sac", scenario="pendulum", steps=2000, seed=0, out=tmp_path / "r",
                  set=["train.learning_starts=500", "eval.every=2000", "eval.test_episodes=1",
                       "eval.episodes=1"])
-    elapsed = time.monotonic() - start
+    end = time.monotonic()
     done.set()
     t.join()
-    # With the GIL held the thread could not tick at all during training.
-    assert ticks > 0.3 * elapsed / 0.001 * 0.5
+    # With the GIL held the thread could not run at all while Rust trains; it
+    # runs in both middle quarters of the call (the first holds the setup,
+    # done with the GIL), however fast the machine.
+    quarter = (end - start) / 4
+    for q in (1, 2):
+        lo, hi = start + q * quarter, start + (q + 1) * quarter
+        assert any(lo <= x < hi for x in ticks), f"no tick in quarter {q + 1} of {end - start:.3f} s"
 
 
 def test_bad_config_and_existing_run_are_clear_errors(py_run):

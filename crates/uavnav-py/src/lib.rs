@@ -7,6 +7,7 @@
 
 mod env;
 mod policy;
+mod study;
 mod train;
 mod vec_env;
 
@@ -34,6 +35,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(train::train, m)?)?;
     m.add_function(wrap_pyfunction!(train::resume, m)?)?;
     m.add_function(wrap_pyfunction!(policy::load_policy, m)?)?;
+    m.add_function(wrap_pyfunction!(study::studies, m)?)?;
+    m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
+    m.add_function(wrap_pyfunction!(study::report, m)?)?;
     m.add("OUTCOMES", OUTCOMES.iter().map(|o| o.as_str()).collect::<Vec<_>>())?;
     m.add("REWARD_TERMS", env::TERM_NAMES.to_vec())?;
     m.add("METHODS", uavnav_rl::method::names())?;

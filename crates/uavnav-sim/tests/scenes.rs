@@ -50,8 +50,8 @@ fn starts_and_goals_are_clear_on_many_maps() {
 fn scene_files_round_trip_exactly() {
     let cfg = ScenarioConfig::builtin("nh-center").unwrap();
     let scene = cfg.scene(cfg.map.seed).unwrap();
-    let dir = std::env::temp_dir().join(format!("uavnav-scene-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let dir = tmp_dir.path().to_path_buf();
     let path = dir.join("map.json");
     file::save(&scene, &path).unwrap();
     let back = file::load(&path).unwrap();
@@ -71,13 +71,12 @@ fn scene_files_round_trip_exactly() {
     let mut e1 = UavEnv::new(&from_file).unwrap();
     let mut e2 = UavEnv::new(&cfg).unwrap();
     assert_eq!(e1.reset(Some(9)), e2.reset(Some(9)));
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]
 fn bad_scene_files_name_the_problem() {
-    let dir = std::env::temp_dir().join(format!("uavnav-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&dir).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let dir = tmp_dir.path().to_path_buf();
     let cfg = ScenarioConfig::builtin("simple-avoid").unwrap();
     let good = file::to_json(&cfg.scene(1).unwrap());
     let cases: Vec<(&str, String, &str)> = vec![
@@ -140,7 +139,6 @@ fn bad_scene_files_name_the_problem() {
     file::save(&s, &path).unwrap();
     let err = UavEnv::new(&ScenarioConfig::resolve(path.to_str().unwrap()).unwrap()).unwrap_err().to_string();
     assert!(err.contains("start") && err.contains("crash distance"), "{err}");
-    std::fs::remove_dir_all(&dir).unwrap();
 }
 
 #[test]

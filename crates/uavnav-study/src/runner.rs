@@ -3,9 +3,10 @@
 //! finished, so running a study again continues it. A failed job is
 //! reported and the others go on.
 
-use crate::error::Result;
+use crate::error::{Result, StudyError};
 use crate::study::{Job, Study};
 use rayon::prelude::*;
+use std::path::Path;
 use std::sync::atomic::AtomicBool;
 use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
 
@@ -66,17 +67,43 @@ pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn Study
     })
 }
 
-/// Runs `jobs` of `study`, `threads` at a time; results in the jobs' order.
-pub fn run_jobs(
+/// What running a study did.
+#[derive(Debug, Default)]
+pub struct Tally {
+    pub finished: usize,
+    pub skipped: usize,
+    pub interrupted: usize,
+    /// Each failed job with its error, in one line.
+    pub failed: Vec<(Job, String)>,
+}
+
+/// Prepares `out` for `study` and runs every job, `threads` at a time.
+pub fn run_study(
     study: &Study,
-    jobs: &[Job],
+    out: &Path,
     threads: usize,
     stop: &AtomicBool,
     progress: &dyn StudyProgress,
-) -> Result<Vec<Result<Done>>> {
+) -> Result<Tally> {
+    if threads == 0 {
+        return Err(StudyError::Invalid("--jobs = 0 is not allowed: expected a whole number > 0".into()));
+    }
+    study.prepare(out)?;
+    let jobs = study.jobs(out);
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
-        .map_err(|e| crate::error::StudyError::Invalid(format!("cannot start {threads} worker threads: {e}")))?;
-    Ok(pool.install(|| jobs.par_iter().map(|j| run_job(study, j, stop, progress)).collect()))
+        .map_err(|e| StudyError::Invalid(format!("cannot start {threads} worker threads: {e}")))?;
+    let results: Vec<Result<Done>> =
+        pool.install(|| jobs.par_iter().map(|j| run_job(study, j, stop, progress)).collect());
+    let mut t = Tally::default();
+    for (job, r) in jobs.into_iter().zip(results) {
+        match r {
+            Ok(Done::Finished) => t.finished += 1,
+            Ok(Done::Skipped) => t.skipped += 1,
+            Ok(Done::Interrupted) => t.interrupted += 1,
+            Err(e) => t.failed.push((job, e.to_string().replace('\n', " "))),
+        }
+    }
+    Ok(t)
 }

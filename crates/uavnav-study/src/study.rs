@@ -106,6 +106,27 @@ impl Study {
         Self::parse(&text, &record.display().to_string())
     }
 
+    /// This study with a user's changes: more (or fewer) seeds, other steps,
+    /// and settings added for every run.
+    pub fn with(mut self, seeds: Option<u64>, steps: Option<u64>, set: &[String]) -> Result<Self> {
+        if let Some(s) = seeds {
+            if s == 0 {
+                return Err(StudyError::Invalid("--seeds = 0 is not allowed: expected a whole number > 0".into()));
+            }
+            self.seeds = s;
+        }
+        if let Some(s) = steps {
+            self.steps = s;
+        }
+        self.set.extend(set.iter().cloned());
+        Ok(self)
+    }
+
+    /// `runs/experiments/NAME`, where a study goes by default.
+    pub fn default_dir(&self) -> PathBuf {
+        PathBuf::from("runs/experiments").join(&self.name)
+    }
+
     pub fn run_dir(&self, out: &Path, method: &str, seed: u64) -> PathBuf {
         out.join(method).join(format!("seed{seed}"))
     }

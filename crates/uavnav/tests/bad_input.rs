@@ -6,8 +6,8 @@ use std::process::Command;
 
 #[test]
 fn every_bad_input_is_one_clear_line_and_exit_code_2() {
-    let d = std::env::temp_dir().join(format!("uavnav-bad-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let p = |n: &str| d.join(n).to_str().unwrap().to_string();
     std::fs::write(d.join("lr0.toml"), "[train]\nlr = 0.0\n").unwrap();
     std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
@@ -167,5 +167,4 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
         assert!(!d.join("run").join("config.toml").exists(), "{args:?} left a run behind");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -1,17 +1,10 @@
 //! The `uavnav` binary end to end: outputs users script against, and the
 //! one-line errors with exit code 2 on bad input.
 
-use std::path::PathBuf;
 use std::process::{Command, Output};
 
 fn uavnav(args: &[&str]) -> Output {
     Command::new(env!("CARGO_BIN_EXE_uavnav")).args(args).output().expect("runs")
-}
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("uavnav-cli-{}-{name}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    d
 }
 
 fn json(out: &Output) -> serde_json::Value {
@@ -48,7 +41,8 @@ fn bench_env_prints_steps_per_sec() {
 
 #[test]
 fn scene_show_writes_svg_and_png_and_save_round_trips() {
-    let d = tmp("scene");
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     for ext in ["svg", "png"] {
         let out = d.join(format!("map.{ext}"));
         let o = uavnav(&["scene", "show", "nh-center", "--out", out.to_str().unwrap()]);
@@ -76,12 +70,12 @@ fn scene_show_writes_svg_and_png_and_save_round_trips() {
     ]));
     assert_eq!(a["success_rate"], b["success_rate"]);
     assert_eq!(a["avg_episode_length"], b["avg_episode_length"]);
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn bad_input_is_one_line_and_exit_code_2() {
-    let d = tmp("bad");
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let bad_json = d.join("broken.json");
     std::fs::write(&bad_json, "{\"version\": 1, \"scene\": {").unwrap();
     let cases: Vec<(Vec<String>, &str)> = vec![
@@ -136,7 +130,6 @@ fn bad_input_is_one_line_and_exit_code_2() {
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
         assert!(!err.contains("panicked"), "{err}");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 /// A small dpca-arf-per-sac run's arguments: `steps` steps into `out`.
@@ -179,7 +172,8 @@ fn small_train(out: &std::path::Path, steps: &str, extra: &[&str]) -> Output {
 
 #[test]
 fn train_then_eval_a_run_directory() {
-    let d = tmp("train");
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let run = d.join("run");
     let o = small_train(&run, "1500", &["--json"]);
     let test: serde_json::Value = json(&o);
@@ -201,12 +195,12 @@ fn train_then_eval_a_run_directory() {
     // Resuming a finished run does nothing and says so.
     let r = uavnav(&["resume", run.to_str().unwrap()]);
     assert!(r.status.success() && String::from_utf8_lossy(&r.stdout).contains("finished"));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
-    let d = tmp("sigint");
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let (a, b) = (d.join("a"), d.join("b"));
     let full = json(&small_train(&a, "6000", &["--json"]));
     // Same run, interrupted with SIGINT once its first evaluation is logged.
@@ -235,5 +229,4 @@ fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
     let wa = std::fs::read(a.join("model.safetensors")).unwrap();
     let wb = std::fs::read(b.join("model.safetensors")).unwrap();
     assert!(wa == wb, "final weights differ");
-    std::fs::remove_dir_all(&d).unwrap();
 }

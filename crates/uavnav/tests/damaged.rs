@@ -67,9 +67,8 @@ type Damage = fn(&Path);
 
 #[test]
 fn damaged_run_files_are_named_and_refused() {
-    let d = std::env::temp_dir().join(format!("uavnav-damaged-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let good = small_run(&d);
     // (what, damage, command: eval or resume, file named, message)
     let cases: Vec<(&str, Damage, &str, &str, &str)> = vec![
@@ -158,14 +157,12 @@ fn damaged_run_files_are_named_and_refused() {
         assert!(!err.contains("panicked"), "{what}: {err}");
         assert!(!r.join("test.json").exists(), "{what}: the damaged run was run anyway");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn damaged_logs_stop_the_report_and_name_the_file() {
-    let d = std::env::temp_dir().join(format!("uavnav-damaged-report-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let study = d.join("s.toml");
     std::fs::write(
         &study,
@@ -192,5 +189,4 @@ fn damaged_logs_stop_the_report_and_name_the_file() {
         assert!(err.contains(needle), "{file}: `{err}` lacks `{needle}`");
         assert_eq!(err.trim_end().lines().count(), 1, "{file}: not one line: {err}");
     }
-    std::fs::remove_dir_all(&d).unwrap();
 }

@@ -9,8 +9,8 @@ const BIN: &str = env!("CARGO_BIN_EXE_uavnav");
 
 #[test]
 fn divergence_stops_the_run_and_keeps_the_last_good_checkpoint() {
-    let d = std::env::temp_dir().join(format!("uavnav-diverge-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let run = d.join("run");
     let r = run.to_str().unwrap();
     let args = [
@@ -57,5 +57,4 @@ fn divergence_stops_the_run_and_keeps_the_last_good_checkpoint() {
     // Resuming replays the same steps and diverges at the same place.
     let again = Command::new(BIN).args(["resume", r]).output().unwrap();
     assert_eq!(String::from_utf8_lossy(&again.stderr), err);
-    std::fs::remove_dir_all(&d).unwrap();
 }

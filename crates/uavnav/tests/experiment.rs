@@ -10,9 +10,8 @@ fn uavnav(args: &[&str]) -> std::process::Output {
 
 #[test]
 fn tiny_experiment_runs_reports_skips_and_resumes() {
-    let d = std::env::temp_dir().join(format!("uavnav-exp-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path().to_path_buf();
     let study = d.join("tiny.toml");
     std::fs::write(
         &study,
@@ -79,5 +78,4 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     let other = uavnav(&["experiment", s, "--out", o, "--steps", "3000"]);
     assert_eq!(other.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&other.stderr).contains("holds a different experiment"));
-    std::fs::remove_dir_all(&d).unwrap();
 }

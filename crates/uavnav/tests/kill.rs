@@ -1,26 +1,25 @@
-//! SIGKILL at random moments, through the real binary: `uavnav train` (and
-//! the `uavnav resume` runs after it) and `uavnav experiment` are killed
-//! again and again. After every kill each complete checkpoint on disk passes
-//! its checksums and loads; in the end `resume` (or the same experiment
-//! command) finishes every run, with exactly the weights, test metrics and
-//! test episodes of an uninterrupted run of the same seed.
+//! SIGKILL through the real binary, at moments chosen from what the run
+//! does, not from a clock: `uavnav train` (and the `uavnav resume` runs after
+//! it) and `uavnav experiment` are killed again and again, alternately in
+//! the middle of writing a checkpoint (the test-only pause between staged
+//! files holds the write open, so the kill lands there by construction) and
+//! just after a checkpoint was committed. After every kill each complete
+//! checkpoint on disk passes its checksums and loads; in the end `resume` (or
+//! the same experiment command) finishes every run, with exactly the
+//! weights, test metrics and test episodes of an uninterrupted run.
 
 use std::path::{Path, PathBuf};
-use std::process::{Command, Stdio};
+use std::process::{Child, Command, Stdio};
 use std::time::Duration;
-use uavnav_rl::{checkpoint, trainer};
+use uavnav_rl::checkpoint::{self, TEST_PAUSE_VAR};
+use uavnav_rl::trainer;
 
 const BIN: &str = env!("CARGO_BIN_EXE_uavnav");
-/// Checkpoints every 500 steps, so kills land before, between and during them.
+/// Checkpoints every 500 steps.
 const SETS: [&str; 5] =
     ["train.learning_starts=400", "eval.every=500", "eval.episodes=2", "eval.test_episodes=5", "train.batch_size=64"];
-
-fn tmp(name: &str) -> PathBuf {
-    let d = std::env::temp_dir().join(format!("uavnav-kill-{name}-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    std::fs::create_dir_all(&d).unwrap();
-    d
-}
+/// Milliseconds the killed runs pause between the staged files of a checkpoint.
+const PAUSE_MS: &str = "150";
 
 fn train_args(out: &Path) -> Vec<String> {
     let mut v: Vec<String> =
@@ -35,38 +34,54 @@ fn train_args(out: &Path) -> Vec<String> {
     v
 }
 
-/// A fixed-seed generator for the kill delays (SplitMix64).
-struct Delays(u64);
-impl Delays {
-    fn ms(&mut self, lo: u64, hi: u64) -> Duration {
-        self.0 = self.0.wrapping_add(0x9E37_79B9_7F4A_7C15);
-        let mut z = self.0;
-        z = (z ^ (z >> 30)).wrapping_mul(0xBF58_476D_1CE4_E5B9);
-        z = (z ^ (z >> 27)).wrapping_mul(0x94D0_49BB_1331_11EB);
-        Duration::from_millis(lo + (z ^ (z >> 31)) % (hi - lo))
-    }
+/// Where a kill lands.
+#[derive(Clone, Copy, PartialEq, Debug)]
+enum When {
+    /// While a checkpoint is being staged (its first file written, the rest not).
+    MidWrite,
+    /// Right after a checkpoint was committed.
+    AfterCommit,
 }
 
-/// Starts `args`, and SIGKILLs it after `delay` unless it has ended by then.
-/// Returns whether it was killed.
-fn run_and_kill(args: &[String], delay: Duration) -> bool {
-    let mut child = Command::new(BIN).args(args).stdout(Stdio::null()).stderr(Stdio::null()).spawn().unwrap();
-    let until = std::time::Instant::now() + delay;
-    while std::time::Instant::now() < until {
+fn staging(run: &Path) -> bool {
+    checkpoint::dirs(run).1.join("agent.safetensors").exists()
+}
+
+/// Starts `args` with the checkpoint pause, waits until one of `runs` is at
+/// the moment `when`, and SIGKILLs it. Returns false if it finished first.
+fn kill_at(args: &[String], runs: &[PathBuf], when: When) -> bool {
+    let mut child: Child = Command::new(BIN)
+        .args(args)
+        .env(TEST_PAUSE_VAR, PAUSE_MS)
+        .stdout(Stdio::null())
+        .stderr(Stdio::null())
+        .spawn()
+        .unwrap();
+    let mut seen_staging = vec![false; runs.len()];
+    loop {
         if let Some(status) = child.try_wait().unwrap() {
             assert!(status.success(), "{args:?} failed on its own: {status}");
             return false;
         }
-        std::thread::sleep(Duration::from_millis(2));
+        for (i, r) in runs.iter().enumerate() {
+            let now = staging(r);
+            let hit = match when {
+                When::MidWrite => now,
+                When::AfterCommit => seen_staging[i] && !now && checkpoint::find(r).is_some(),
+            };
+            if hit {
+                child.kill().unwrap(); // SIGKILL on Unix
+                child.wait().unwrap();
+                return true;
+            }
+            seen_staging[i] |= now;
+        }
+        std::thread::sleep(Duration::from_millis(1));
     }
-    child.kill().unwrap(); // SIGKILL on Unix
-    child.wait().unwrap();
-    true
 }
 
 /// Every complete checkpoint folder of a run passes its checksums, and the
-/// newest loads as a trainer. Returns whether the kill caught a checkpoint
-/// being written (a staging folder left behind).
+/// newest loads. Returns whether a staging folder was left behind.
 fn assert_checkpoints_load(run: &Path) -> bool {
     let (cur, tmp, old) = checkpoint::dirs(run);
     let mid_write = tmp.exists() || old.exists();
@@ -97,31 +112,35 @@ fn status_ok(args: &[String]) {
     assert!(o.status.success(), "{args:?}: {}", String::from_utf8_lossy(&o.stderr));
 }
 
+/// Kills `args` `kills` times, alternating mid-write and after-commit;
+/// returns how many left a staging folder behind.
+fn kill_repeatedly(first: &[String], again: &[String], runs: &[PathBuf], kills: usize) -> usize {
+    let mut left_staging = 0;
+    for k in 0..kills {
+        let when = if k % 2 == 0 { When::MidWrite } else { When::AfterCommit };
+        let args = if k == 0 { first } else { again };
+        assert!(kill_at(args, runs, when), "kill {k} ({when:?}): the run finished before it");
+        for r in runs.iter().filter(|r| r.exists()) {
+            left_staging += assert_checkpoints_load(r) as usize;
+        }
+    }
+    left_staging
+}
+
 #[test]
 fn sigkilled_train_and_experiment_resume_to_the_uninterrupted_result() {
-    let d = tmp("all");
-    let mut delays = Delays(2026);
-    let mut kills = 0;
-    let mut mid_write = 0;
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let d = tmp_dir.path();
 
     // 1. `uavnav train`, then `uavnav resume` again and again.
     let reference = d.join("reference");
     status_ok(&train_args(&reference));
     let run = d.join("killed");
     let resume: Vec<String> = vec!["resume".into(), run.display().to_string()];
-    let mut started = false;
-    let mut train_kills = 0;
-    while train_kills < 16 && !trainer::Trainer::is_finished(&run) {
-        let args = if started { &resume } else { &train_args(&run) };
-        started = true;
-        if run_and_kill(args, delays.ms(20, 250)) {
-            train_kills += 1;
-            mid_write += assert_checkpoints_load(&run) as usize;
-        }
-    }
+    let staged = kill_repeatedly(&train_args(&run), &resume, std::slice::from_ref(&run), 8);
+    assert!(staged >= 4, "only {staged} of the 4 mid-write kills left a staging folder");
     status_ok(&resume);
     assert_eq!(result(&run), result(&reference), "train: the resumed run differs from the uninterrupted one");
-    kills += train_kills;
 
     // 2. `uavnav experiment`, the same command again and again.
     let study = d.join("tiny.toml");
@@ -148,26 +167,11 @@ fn sigkilled_train_and_experiment_resume_to_the_uninterrupted_result() {
         .iter()
         .flat_map(|m| (0..2).map(move |s| PathBuf::from(m).join(format!("seed{s}"))))
         .collect();
-    let mut exp_kills = 0;
-    while exp_kills < 8 && !runs.iter().all(|r| trainer::Trainer::is_finished(&killed.join(r))) {
-        if run_and_kill(&exp(&killed), delays.ms(30, 400)) {
-            exp_kills += 1;
-            for r in &runs {
-                if killed.join(r).exists() {
-                    mid_write += assert_checkpoints_load(&killed.join(r)) as usize;
-                }
-            }
-        }
-    }
+    let killed_runs: Vec<PathBuf> = runs.iter().map(|r| killed.join(r)).collect();
+    let staged = kill_repeatedly(&exp(&killed), &exp(&killed), &killed_runs, 4);
+    assert!(staged >= 2, "only {staged} staging folders after the 2 mid-write kills");
     status_ok(&exp(&killed));
     for r in &runs {
         assert_eq!(result(&killed.join(r)), result(&clean.join(r)), "experiment run {} differs", r.display());
     }
-    kills += exp_kills;
-
-    eprintln!(
-        "{train_kills} kills of train/resume, {exp_kills} of experiment; {mid_write} caught a checkpoint mid-write"
-    );
-    assert!(kills >= 20, "only {kills} kills landed before the runs finished");
-    std::fs::remove_dir_all(&d).unwrap();
 }

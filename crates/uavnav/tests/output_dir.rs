@@ -1,7 +1,8 @@
 //! Output problems are reported before any training starts: an existing run
 //! (replaced only with --force), a path that cannot be a directory, a
 //! read-only file system and a full one. The file-system cases run the
-//! binary in a private mount namespace over a small tmpfs (`unshare`).
+//! binary in a private mount namespace over a small tmpfs (`unshare`); where
+//! this machine does not permit one, they are skipped with a message.
 
 use std::path::Path;
 use std::process::{Command, Output};
@@ -28,23 +29,41 @@ fn one_line_exit_2(o: &Output, needle: &str) {
     assert_eq!(err.trim_end().lines().count(), 1, "not one line: {err}");
 }
 
-/// Runs the binary with a `size`-byte tmpfs (mounted with `opts`) at `mnt`.
+/// The `unshare` arguments that give a private mount namespace here.
+fn namespace_args() -> Vec<&'static str> {
+    // As root a new mount namespace is enough; otherwise map ourselves to root in a user namespace.
+    let root = Command::new("id").arg("-u").output().map(|o| o.stdout == b"0\n").unwrap_or(false);
+    if root {
+        vec!["--mount"]
+    } else {
+        vec!["--user", "--map-root-user", "--mount"]
+    }
+}
+
+/// Whether this machine lets us mount a tmpfs in a private namespace.
+fn tmpfs_permitted(mnt: &Path) -> bool {
+    std::fs::create_dir_all(mnt).unwrap();
+    let script = format!("mount -t tmpfs -o size=1m tmpfs '{}'", mnt.display());
+    Command::new("unshare")
+        .args(namespace_args())
+        .args(["sh", "-c", &script])
+        .output()
+        .is_ok_and(|o| o.status.success())
+}
+
+/// Runs the binary with a tmpfs (mounted with `opts`) at `mnt`.
 fn in_tmpfs(mnt: &Path, opts: &str, args: &[String]) -> Output {
     std::fs::create_dir_all(mnt).unwrap();
     let script = format!("mount -t tmpfs -o {opts} tmpfs '{}' && exec \"$0\" \"$@\"", mnt.display());
     let mut cmd = Command::new("unshare");
-    // As root a new mount namespace is enough; otherwise map ourselves to root in a user namespace.
-    let root = Command::new("id").arg("-u").output().map(|o| o.stdout == b"0\n").unwrap_or(false);
-    cmd.args(if root { vec!["--mount"] } else { vec!["--user", "--map-root-user", "--mount"] });
-    cmd.args(["sh", "-c", &script, BIN]).args(args);
+    cmd.args(namespace_args()).args(["sh", "-c", &script, BIN]).args(args);
     cmd.output().unwrap()
 }
 
 #[test]
 fn an_existing_run_is_kept_unless_forced() {
-    let d = std::env::temp_dir().join(format!("uavnav-out-exist-{}", std::process::id()));
-    let _ = std::fs::remove_dir_all(&d);
-    let run = d.join("run");
+    let d = tempfile::tempdir().unwrap();
+    let run = d.path().join("run");
     let first = Command::new(BIN).args(train(&run, &[])).output().unwrap();
     assert!(first.status.success(), "{}", String::from_utf8_lossy(&first.stderr));
     let model = std::fs::read(run.join("model.safetensors")).unwrap();
@@ -54,24 +73,26 @@ fn an_existing_run_is_kept_unless_forced() {
     let forced = Command::new(BIN).args(train(&run, &["--seed", "9", "--force"])).output().unwrap();
     assert!(forced.status.success());
     assert!(std::fs::read_to_string(run.join("config.toml")).unwrap().contains("seed = 9"));
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn a_path_that_cannot_be_a_directory_is_refused() {
-    let d = std::env::temp_dir().join(format!("uavnav-out-file-{}", std::process::id()));
-    std::fs::create_dir_all(&d).unwrap();
-    std::fs::write(d.join("plain-file"), "x").unwrap();
-    let o = Command::new(BIN).args(train(&d.join("plain-file").join("run"), &[])).output().unwrap();
+    let d = tempfile::tempdir().unwrap();
+    std::fs::write(d.path().join("plain-file"), "x").unwrap();
+    let o = Command::new(BIN).args(train(&d.path().join("plain-file").join("run"), &[])).output().unwrap();
     one_line_exit_2(&o, "cannot create run directory");
-    std::fs::remove_dir_all(&d).unwrap();
 }
 
 #[test]
 fn read_only_and_full_file_systems_fail_before_training() {
-    let d = std::env::temp_dir().join(format!("uavnav-out-fs-{}", std::process::id()));
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
     let mnt = d.join("mnt");
     let run = mnt.join("run");
+    if !tmpfs_permitted(&mnt) {
+        eprintln!("skipped: this machine does not permit a tmpfs in a private mount namespace (`unshare --mount`)");
+        return;
+    }
     // Read-only.
     one_line_exit_2(&in_tmpfs(&mnt, "size=64m,ro", &train(&run, &[])), "Read-only file system");
     // Room for the config but not for two checkpoints of a 50 000-transition buffer (~4 MiB each).
@@ -94,5 +115,4 @@ fn read_only_and_full_file_systems_fail_before_training() {
         .map(|s| s.to_string())
         .collect();
     one_line_exit_2(&in_tmpfs(&mnt, "size=64m,ro", &exp), "Read-only file system");
-    std::fs::remove_dir_all(&d).unwrap();
 }

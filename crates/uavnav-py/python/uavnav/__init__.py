@@ -8,6 +8,7 @@ the Rust trainer of every method.
     envs = gym.make_vec("uavnav/NHCenter-v0", num_envs=64, vectorization_mode="vector_entry_point")
     metrics = uavnav.train(method="dpca-arf-per-sac", scenario="simple-avoid", steps=200_000, seed=0)
     policy = uavnav.load_policy(metrics["run_dir"])
+    result = uavnav.run_study("ablation-2d", seeds=5, jobs=2)   # a whole study, then its report
 """
 
 from __future__ import annotations
@@ -20,7 +21,19 @@ import numpy as np
 from . import _native
 from .envs import UavNavEnv, UavNavVectorEnv
 
-__all__ = ["UavNavEnv", "UavNavVectorEnv", "Policy", "train", "resume", "load_policy", "METHODS", "ENV_IDS"]
+__all__ = [
+    "UavNavEnv",
+    "UavNavVectorEnv",
+    "Policy",
+    "train",
+    "resume",
+    "load_policy",
+    "studies",
+    "run_study",
+    "report",
+    "METHODS",
+    "ENV_IDS",
+]
 
 METHODS: list[str] = list(_native.METHODS)
 
@@ -94,3 +107,32 @@ class Policy:
 def load_policy(run_dir: str | os.PathLike) -> Policy:
     """The policy of a run directory's latest checkpoint."""
     return Policy(_native.load_policy(_path(run_dir)))
+
+
+def studies() -> list[str]:
+    """The names of the built-in studies (``configs/experiments/``)."""
+    return list(_native.studies())
+
+
+def run_study(
+    study: str,
+    out: str | os.PathLike | None = None,
+    seeds: int | None = None,
+    steps: int | None = None,
+    jobs: int | None = None,
+    set: list[str] | tuple[str, ...] = (),
+) -> dict:
+    """Run (or continue) a whole study, as ``uavnav experiment`` does: every
+    (method, seed) run, ``jobs`` at a time with the GIL released, then its
+    report. ``study`` is a built-in name or a study ``.toml``. Returns the
+    counts of ``finished``, ``skipped``, ``interrupted`` runs, the ``failed``
+    ones as ``(method, seed, error)``, the study ``dir`` and the ``report``
+    path (``None`` if interrupted). Ctrl-C stops every run at a checkpoint
+    and raises ``KeyboardInterrupt``; the same call continues the study.
+    """
+    return _native.run_study(study, _path(out), seeds, steps, jobs, list(set))
+
+
+def report(study_dir: str | os.PathLike) -> str:
+    """Rebuild a study directory's ``report.md`` and figures; returns its path."""
+    return str(_native.report(_path(study_dir)))

@@ -23,8 +23,6 @@ pub struct UpdateStats {
     /// `None` on TD3's delayed steps, where the actor is not updated.
     pub actor_loss: Option<f64>,
     pub alpha: Option<f64>,
-    pub alpha_loss: Option<f64>,
-    pub mean_q: f64,
     /// `y − min_i Q_i(s, a)` after the critic update (Eq. 49), for PER.
     pub td_error: Vec<f64>,
     /// The first weight tensor that became NaN or infinite in this update

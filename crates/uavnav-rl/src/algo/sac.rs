@@ -5,7 +5,7 @@
 //! critic loss is `½ Σ_i` of the per-critic losses of Eq. 47/48, and the
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
-use super::{first_non_finite, mean, Scalar1, UpdateStats};
+use super::{first_non_finite, Scalar1, UpdateStats};
 use crate::nn::{Adam, Params, Scalar};
 use crate::policy::critic::Critics;
 use crate::policy::gaussian::GaussianActor;
@@ -81,8 +81,6 @@ impl<T: Scalar> Sac<T> {
         // Eq. 53 on log α; α for this step is the value before the update.
         let alpha = T::of(self.alpha());
         let h_bar = T::of(self.cfg.target_entropy);
-        let alpha_loss =
-            -self.log_alpha.value[0].f64() * mean(&self.actor.log_prob.iter().map(|&l| l + h_bar).collect::<Vec<_>>());
         self.log_alpha.grad[0] = -self.actor.log_prob.iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
         let mut non_finite = None;
         first_non_finite(&mut non_finite, "log_alpha", self.alpha_opt.step(&mut self.log_alpha));
@@ -142,14 +140,6 @@ impl<T: Scalar> Sac<T> {
         // Eq. 54.
         self.critics_target.polyak_from(&mut self.critics, T::of(self.cfg.tau));
 
-        UpdateStats {
-            critic_loss,
-            actor_loss: Some(actor_loss),
-            alpha: Some(alpha.f64()),
-            alpha_loss: Some(alpha_loss),
-            mean_q: mean(&q[0]),
-            td_error,
-            non_finite,
-        }
+        UpdateStats { critic_loss, actor_loss: Some(actor_loss), alpha: Some(alpha.f64()), td_error, non_finite }
     }
 }

@@ -130,14 +130,6 @@ impl<T: Scalar> Td3<T> {
             self.critics_target.polyak_from(&mut self.critics, tau);
             self.actor_target.polyak_from(&mut self.actor, tau);
         }
-        UpdateStats {
-            critic_loss,
-            actor_loss,
-            alpha: None,
-            alpha_loss: None,
-            mean_q: mean(&q[0]),
-            td_error,
-            non_finite,
-        }
+        UpdateStats { critic_loss, actor_loss, alpha: None, td_error, non_finite }
     }
 }

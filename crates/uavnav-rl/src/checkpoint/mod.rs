@@ -68,21 +68,30 @@ pub fn verify(dir: &Path) -> Result<(), FileError> {
 pub fn commit(run: &Path) -> std::io::Result<()> {
     let (cur, tmp, old) = dirs(run);
     write_synced(&tmp.join(MANIFEST), manifest(&tmp)?.as_bytes())?;
-    if old.exists() {
-        std::fs::remove_dir_all(&old)?;
-    }
+    remove(&old)?;
     if cur.exists() {
         std::fs::rename(&cur, &old)?;
     }
     std::fs::rename(&tmp, &cur)?;
-    if old.exists() {
-        std::fs::remove_dir_all(&old)?;
-    }
+    remove(&old)?;
     // Make the renames durable.
     if let Ok(d) = std::fs::File::open(run) {
         let _ = d.sync_all();
     }
     Ok(())
+}
+
+/// Removes a checkpoint folder, its manifest first: a kill in the middle
+/// leaves a folder that no longer looks complete.
+fn remove(dir: &Path) -> std::io::Result<()> {
+    if !dir.exists() {
+        return Ok(());
+    }
+    match std::fs::remove_file(dir.join(MANIFEST)) {
+        Err(e) if e.kind() != std::io::ErrorKind::NotFound => return Err(e),
+        _ => {}
+    }
+    std::fs::remove_dir_all(dir)
 }
 
 /// The newest complete checkpoint folder of a run, if any: `checkpoint/`, or
@@ -97,9 +106,7 @@ pub fn find(run: &Path) -> Option<PathBuf> {
 pub fn save(run: &Path, agent: &mut Agent<f32>, replay: &Replay, state: &TrainState) -> Result<(), SaveError> {
     let (_, tmp, _) = dirs(run);
     let io = |p: &Path, e: std::io::Error| err(p, e.to_string());
-    if tmp.exists() {
-        std::fs::remove_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
-    }
+    remove(&tmp).map_err(|e| io(&tmp, e))?;
     std::fs::create_dir_all(&tmp).map_err(|e| io(&tmp, e))?;
     let mut weights = TensorFile::default();
     let mut bad = None;
@@ -113,13 +120,27 @@ pub fn save(run: &Path, agent: &mut Agent<f32>, replay: &Replay, state: &TrainSt
         return Err(SaveError::NonFinite(name));
     }
     weights.write(&tmp.join(AGENT))?;
+    test_pause();
     let mut buffer = TensorFile::default();
     replay.save(&mut buffer);
     buffer.write(&tmp.join(REPLAY))?;
+    test_pause();
     let path = tmp.join(STATE);
     write_synced(&path, state.to_json().as_bytes()).map_err(|e| io(&path, e))?;
     commit(run).map_err(|e| io(run, e))?;
     Ok(())
+}
+
+/// The environment variable of the test hook below.
+pub const TEST_PAUSE_VAR: &str = "UAVNAV_TEST_CHECKPOINT_PAUSE_MS";
+
+/// A test hook: with `UAVNAV_TEST_CHECKPOINT_PAUSE_MS` set, a pause between
+/// the staged files of a checkpoint, so that the kill test lands kills in
+/// the middle of a write by construction. Unset, nothing happens.
+fn test_pause() {
+    if let Some(ms) = std::env::var(TEST_PAUSE_VAR).ok().and_then(|v| v.parse::<u64>().ok()) {
+        std::thread::sleep(std::time::Duration::from_millis(ms));
+    }
 }
 
 #[derive(Debug, thiserror::Error)]

@@ -40,7 +40,6 @@ use std::ops::{AddAssign, MulAssign, SubAssign};
 pub trait Scalar:
     Float + Debug + Default + Send + Sync + 'static + AddAssign + SubAssign + MulAssign + Sum + std::fmt::Display
 {
-    const NAME: &'static str;
     fn of(x: f64) -> Self;
     fn f64(self) -> f64;
     /// `tanh` to within 1e-6: glibc's `tanhf` alone was over half of a step.
@@ -79,9 +78,8 @@ fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
 }
 
 macro_rules! scalar_impl {
-    ($t:ty, $name:literal, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr) => {
+    ($t:ty, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr) => {
         impl Scalar for $t {
-            const NAME: &'static str = $name;
             const DTYPE: safetensors::Dtype = $dtype;
             fn of(x: f64) -> Self {
                 x as $t
@@ -158,14 +156,13 @@ macro_rules! scalar_impl {
 
 scalar_impl!(
     f32,
-    "f32",
     sgemm,
     safetensors::Dtype::F32,
     activation::tanh_f32,
     activation::tanh_slice_f32,
     activation::exp_slice_f32
 );
-scalar_impl!(f64, "f64", dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64, exp_slice_f64);
+scalar_impl!(f64, dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64, exp_slice_f64);
 
 fn tanh_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.tanh());
@@ -237,19 +234,6 @@ pub trait Params<T: Scalar> {
 
     fn zero_grad(&mut self) {
         self.visit(&Name::ROOT, &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
-    }
-
-    fn param_count(&mut self) -> usize {
-        let mut n = 0;
-        self.visit(&Name::ROOT, &mut |_, p, _| n += p.len());
-        n
-    }
-
-    /// Named copies of every parameter tensor (for checkpoints).
-    fn named(&mut self, prefix: &str) -> Vec<(String, Vec<T>)> {
-        let mut out = Vec::new();
-        self.visit(&Name::root(prefix), &mut |n, p, _| out.push((n.to_string(), p.clone())));
-        out
     }
 
     /// `self ← τ·src + (1 − τ)·self` (Eq. 54), for target networks.

@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use uavnav_study::runner::{run_jobs, Done, StudyProgress};
+use uavnav_study::runner::{run_study, StudyProgress};
 use uavnav_study::Study;
 
 #[derive(Args)]
@@ -42,62 +42,41 @@ impl StudyProgress for Bar {
 }
 
 pub fn run(a: ExperimentArgs) -> Result<()> {
-    let mut study = Study::resolve(&a.study)?;
-    if let Some(s) = a.seeds {
-        if s == 0 {
-            bail!("--seeds = 0 is not allowed: expected a whole number > 0");
-        }
-        study.seeds = s;
-    }
-    if let Some(s) = a.steps {
-        study.steps = s;
-    }
-    study.set.extend(a.set.iter().cloned());
+    let study = Study::resolve(&a.study)?.with(a.seeds, a.steps, &a.set)?;
     let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
-    if jobs == 0 {
-        bail!("--jobs = 0 is not allowed: expected a whole number > 0");
-    }
-    let out = a.out.clone().unwrap_or_else(|| PathBuf::from("runs/experiments").join(&study.name));
-    study.prepare(&out)?;
-    let all = study.jobs(&out);
-    let bar = ProgressBar::new(study.steps * all.len() as u64);
+    let out = a.out.clone().unwrap_or_else(|| study.default_dir());
+    let runs = study.methods.len() as u64 * study.seeds;
+    let bar = ProgressBar::new(study.steps * runs);
     bar.set_style(
         ProgressStyle::with_template("{prefix} [{bar:30}] {percent}% {per_sec} ETA {eta} {msg}")
             .context("progress bar template")?
             .progress_chars("=> "),
     );
-    bar.set_prefix(format!("{}: {} runs, {jobs} at a time", study.name, all.len()));
+    bar.set_prefix(format!("{}: {runs} runs, {jobs} at a time", study.name));
     let stop = Arc::new(AtomicBool::new(false));
     let flag = stop.clone();
     let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
-    let results = run_jobs(&study, &all, jobs, &stop, &Bar(bar.clone()))?;
+    let t = run_study(&study, &out, jobs, &stop, &Bar(bar.clone()))?;
     bar.finish_and_clear();
-
-    let (mut finished, mut skipped, mut interrupted, mut failed) = (0, 0, 0, Vec::new());
-    for (job, r) in all.iter().zip(&results) {
-        match r {
-            Ok(Done::Finished) => finished += 1,
-            Ok(Done::Skipped) => skipped += 1,
-            Ok(Done::Interrupted) => interrupted += 1,
-            Err(e) => failed.push(format!("{} seed {}: {}", job.method, job.seed, e.to_string().replace('\n', " "))),
-        }
-    }
     println!(
-        "{}: {finished} runs finished, {skipped} already done, {interrupted} interrupted, {} failed",
+        "{}: {} runs finished, {} already done, {} interrupted, {} failed",
         study.name,
-        failed.len()
+        t.finished,
+        t.skipped,
+        t.interrupted,
+        t.failed.len()
     );
-    for f in &failed {
-        eprintln!("failed: {f}");
+    for (job, e) in &t.failed {
+        eprintln!("failed: {} seed {}: {e}", job.method, job.seed);
     }
-    if interrupted > 0 {
+    if t.interrupted > 0 {
         eprintln!("interrupted; run the same command again to continue");
         std::process::exit(130);
     }
     uavnav_study::report::build(&out)?;
     println!("report: {}", out.join("report.md").display());
-    if !failed.is_empty() {
-        bail!("{} of {} runs failed (listed above); the report covers the others", failed.len(), all.len());
+    if !t.failed.is_empty() {
+        bail!("{} of {runs} runs failed (listed above); the report covers the others", t.failed.len());
     }
     Ok(())
 }

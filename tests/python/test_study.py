@@ -1,0 +1,42 @@
+"""Studies from Python: the same runs and report as `uavnav experiment`."""
+
+import subprocess
+
+import pytest
+
+import uavnav
+
+STUDY = """name = "tiny"
+scenario = "simple-avoid"
+methods = ["sac", "per-sac"]
+proposed = "per-sac"
+seeds = 1
+steps = 900
+set = ["train.learning_starts=300", "eval.every=450", "eval.episodes=1", "eval.test_episodes=3"]
+"""
+
+
+def test_run_study_is_uavnav_experiment(tmp_path, uavnav_bin):
+    study = tmp_path / "tiny.toml"
+    study.write_text(STUDY)
+    assert {"ablation-2d", "main-3d"} <= set(uavnav.studies())
+    res = uavnav.run_study(str(study), out=tmp_path / "py", jobs=2)
+    assert (res["finished"], res["skipped"], res["interrupted"], res["failed"]) == (2, 0, 0, [])
+    assert res["report"] == str(tmp_path / "py" / "report.md")
+    subprocess.run([uavnav_bin, "experiment", str(study), "--out", str(tmp_path / "cli"), "--jobs", "2"],
+                   capture_output=True, check=True)
+    for m in ["sac", "per-sac"]:
+        for f in ["model.safetensors", "test.json", "test_episodes.jsonl"]:
+            a = (tmp_path / "py" / m / "seed0" / f).read_bytes()
+            b = (tmp_path / "cli" / m / "seed0" / f).read_bytes()
+            assert a == b, f"{m}/{f}"
+    # The same call again skips the finished runs; the report rebuilds.
+    again = uavnav.run_study(str(study), out=tmp_path / "py", jobs=2)
+    assert (again["finished"], again["skipped"]) == (0, 2)
+    (tmp_path / "py" / "report.md").unlink()
+    assert uavnav.report(tmp_path / "py") == str(tmp_path / "py" / "report.md")
+    assert (tmp_path / "py" / "report.md").read_text().startswith("# tiny:")
+    with pytest.raises(ValueError, match="unknown study `nope`"):
+        uavnav.run_study("nope")
+    with pytest.raises(OSError, match="experiment.toml"):
+        uavnav.report(tmp_path / "nothing-here")
