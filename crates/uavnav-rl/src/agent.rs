@@ -4,13 +4,22 @@
 use crate::algo::sac::{Sac, SacConfig};
 use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
-use crate::checkpoint::Counters;
 use crate::config::RunConfig;
 use crate::nn::{Adam, Name, Params, Scalar};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, Normal, StandardNormal};
+use serde::{Deserialize, Serialize};
+
+/// The scalar state of a learner: Adam's step counts (their bias
+/// corrections depend on them) and TD3's update count (its policy delay).
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Counters {
+    Sac { actor_steps: u64, critic_steps: u64, alpha_steps: u64 },
+    Td3 { actor_steps: u64, critic_steps: u64, updates: u64 },
+}
 
 #[derive(Clone, Debug)]
 pub enum Agent<T: Scalar> {

@@ -3,8 +3,6 @@
 //! shared defaults. Both live in `configs/methods.toml` (compiled in), the
 //! one source of the method names and every default.
 
-use crate::config::ConfigError;
-
 const METHODS: &str = include_str!("../../../configs/methods.toml");
 
 fn methods_file() -> toml::Table {
@@ -20,12 +18,20 @@ pub fn names() -> Vec<String> {
     methods(&methods_file()).keys().cloned().collect()
 }
 
+/// A method name that is not in the table.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("unknown method `{name}`: allowed are {}", allowed.join(", "))]
+pub struct UnknownMethod {
+    pub name: String,
+    pub allowed: Vec<String>,
+}
+
 /// A method's config table before the user's settings: every section of
 /// the defaults, then the method's switches.
-pub fn base_table(method: &str) -> Result<toml::Table, ConfigError> {
+pub fn base_table(method: &str) -> Result<toml::Table, UnknownMethod> {
     let mut file = methods_file();
     let Some(switches) = methods(&file).get(method).and_then(|v| v.as_table()).cloned() else {
-        return Err(ConfigError::UnknownMethod(method.to_string(), names().join(", ")));
+        return Err(UnknownMethod { name: method.to_string(), allowed: names() });
     };
     file.remove("methods");
     let mut base = toml::Table::new();

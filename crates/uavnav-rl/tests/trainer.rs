@@ -188,7 +188,7 @@ fn bad_settings_name_the_field_value_and_allowed() {
     t.insert("seed".into(), toml::Value::Integer(0));
     merge(&mut t, &parse_set("arf.k.obstacle=-1").unwrap());
     assert!(RunConfig::from_table(t, "config").unwrap_err().to_string().contains("k_o"));
-    assert!(matches!(base_table("ppo"), Err(ConfigError::UnknownMethod(..))));
+    assert!(base_table("ppo").unwrap_err().to_string().starts_with("unknown method `ppo`: allowed are sac, per-sac"));
     assert!(matches!(parse_set("novalue"), Err(ConfigError::BadSet(_))));
 }
 

@@ -4,11 +4,10 @@
 //! `Pendulum` (Gymnasium's, for validating the learners); `registry` builds
 //! them by name.
 
-use crate::pendulum::PendulumSnapshot;
 use crate::render::Image;
+pub use crate::snapshot::{EnvSnapshot, SnapshotError};
 use crate::task::reward::RewardTerms;
 pub use crate::task::termination::Outcome;
-use crate::uav_env::UavSnapshot;
 
 /// Dimensions and bounds of an environment.
 #[derive(Clone, Debug, PartialEq)]
@@ -68,34 +67,6 @@ pub struct Telemetry {
     pub yaw: f64,
     /// The band risks p_1..p_n of Eq. 7, unclipped.
     pub risks: Vec<f64>,
-}
-
-/// Everything that changes while an episode runs, for checkpoints: with the
-/// env's construction (scenario), enough to continue exactly where it was.
-/// Serialised without a tag, as the fields of the inner snapshot, which is
-/// how checkpoints before format version 1 wrote it.
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(untagged)]
-pub enum EnvSnapshot {
-    Uav(UavSnapshot),
-    Pendulum(PendulumSnapshot),
-}
-
-/// A snapshot that does not belong to the env it is restored into.
-#[derive(Debug, thiserror::Error, PartialEq)]
-#[error("the saved environment state is a {saved} state, but this run's environment is a {env}")]
-pub struct SnapshotError {
-    pub saved: &'static str,
-    pub env: &'static str,
-}
-
-impl EnvSnapshot {
-    pub fn kind(&self) -> &'static str {
-        match self {
-            EnvSnapshot::Uav(_) => "UAV",
-            EnvSnapshot::Pendulum(_) => "pendulum",
-        }
-    }
 }
 
 /// A reinforcement-learning environment with reward terms kept apart.

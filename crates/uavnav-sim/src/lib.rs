@@ -16,6 +16,7 @@ pub mod rollout;
 pub mod scenario;
 pub mod scene;
 pub mod sensor;
+pub mod snapshot;
 pub mod task;
 pub mod uav_env;
 pub mod vec_env;

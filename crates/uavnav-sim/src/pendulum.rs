@@ -10,12 +10,12 @@
 //! θ̇ ~ U(−1, 1) (from our generator; Gymnasium's own PCG64 stream is not
 //! reproduced).
 
-use crate::env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, SnapshotError, Step};
+use crate::env::{ActionError, Env, EnvSpec, Outcome, Step};
 use crate::render::Image;
+use crate::snapshot::{EnvSnapshot, PendulumSnapshot, SnapshotError};
 use crate::task::reward::RewardTerms;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use serde::{Deserialize, Serialize};
 use std::f64::consts::PI;
 
 pub const MAX_SPEED: f64 = 8.0;
@@ -29,17 +29,6 @@ pub const MAX_STEPS: usize = 200;
 /// Python's `((x + π) % 2π) − π` (the modulo is non-negative).
 pub fn angle_normalize(x: f64) -> f64 {
     (x + PI).rem_euclid(2.0 * PI) - PI
-}
-
-/// The pendulum's whole changing state (its checkpoint snapshot).
-#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct PendulumSnapshot {
-    rng: Xoshiro256PlusPlus,
-    th: f64,
-    thdot: f64,
-    steps: usize,
-    done: bool,
 }
 
 #[derive(Clone, Debug)]

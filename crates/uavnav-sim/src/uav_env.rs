@@ -3,10 +3,11 @@
 //! Eq. 19–24 and the termination rules.
 
 use crate::dynamics::{self, Command};
-use crate::env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, SnapshotError, Step, Telemetry};
+use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
+use crate::snapshot::{EnvSnapshot, SnapshotError, UavSnapshot};
 use crate::task::reward::shaped_terms;
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::termination::judge;
@@ -38,23 +39,6 @@ pub struct UavEnv {
     obs: Vec<f32>,
     /// The seed of the current map when maps are randomised.
     map_seed: Option<u64>,
-}
-
-/// Everything that changes while a UAV episode runs: with the scenario
-/// config, enough to continue the env exactly where it was (checkpoints).
-#[derive(Clone, Debug, PartialEq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct UavSnapshot {
-    pub rng: Xoshiro256PlusPlus,
-    pub map_seed: Option<u64>,
-    pub pos: [f64; 3],
-    pub yaw: f64,
-    pub cmd: [f64; 3],
-    pub goal: [f64; 3],
-    pub d0: f64,
-    pub d_prev: f64,
-    pub steps: usize,
-    pub outcome: Outcome,
 }
 
 /// Environment errors at construction.

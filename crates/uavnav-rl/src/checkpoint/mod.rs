@@ -12,7 +12,7 @@
 
 mod state;
 
-pub use state::{Counters, TrainState, UpdateSums, FORMAT_VERSION};
+pub use state::{TrainState, UpdateSums, FORMAT_VERSION};
 
 use crate::agent::Agent;
 use crate::config::RunConfig;

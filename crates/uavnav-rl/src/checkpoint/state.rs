@@ -7,6 +7,7 @@
 //! written before versions existed) kept them as a list of three numbers and
 //! is still read.
 
+use crate::agent::Counters;
 use crate::file_error::{err, FileError};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
@@ -15,15 +16,6 @@ use uavnav_sim::EnvSnapshot;
 
 /// The version this build writes; it reads this one and every older one.
 pub const FORMAT_VERSION: u32 = 1;
-
-/// The scalar state of a learner: Adam's step counts (their bias
-/// corrections depend on them) and TD3's update count (its policy delay).
-#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case", deny_unknown_fields)]
-pub enum Counters {
-    Sac { actor_steps: u64, critic_steps: u64, alpha_steps: u64 },
-    Td3 { actor_steps: u64, critic_steps: u64, updates: u64 },
-}
 
 /// Running sums of the update statistics since the last evaluation.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

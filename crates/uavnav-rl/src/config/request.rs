@@ -2,7 +2,9 @@
 //! the method's defaults, then a config file, then `steps`, then each
 //! `--set key=value`, each applied over the last.
 
-use super::{legacy, ConfigError, RunConfig};
+use super::error::ConfigError;
+use super::legacy;
+use super::run_config::RunConfig;
 
 /// What a user asks for when starting one run. The CLI, the experiment
 /// runner and the Python binding all build their runs through this.

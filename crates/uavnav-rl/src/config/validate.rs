@@ -1,7 +1,8 @@
 //! Field-by-field checks of a run config: the first invalid field is named
 //! with its value and what is allowed.
 
-use super::{ConfigError, RunConfig};
+use super::error::ConfigError;
+use super::run_config::RunConfig;
 
 impl RunConfig {
     pub fn validate(&self) -> Result<(), ConfigError> {

@@ -1,118 +1,14 @@
 //! Experience replay: one transition store with uniform sampling, or
-//! prioritized sampling (PER, Eq. 40–44) over sum and min trees.
+//! prioritized sampling (PER, Eq. 40–44) over sum and min trees, and the
+//! trainer's replay that is one or the other.
 
+pub mod batch;
+pub mod buffer;
 pub mod per;
 pub mod sum_tree;
 pub mod uniform;
 
+pub use batch::Batch;
+pub use buffer::Replay;
 pub use per::Per;
 pub use uniform::Transitions;
-
-use crate::config::PerSection;
-use crate::file_error::{err, FileError};
-use crate::nn::Scalar;
-use crate::tensor_file::{Loaded, TensorFile};
-use rand::Rng;
-
-/// A sampled mini-batch, row-major.
-#[derive(Clone, Debug, Default, PartialEq)]
-pub struct Batch<T: Scalar> {
-    pub len: usize,
-    pub index: Vec<usize>,
-    /// How many times each slot had been written when it was sampled, so that
-    /// a priority computed for an overwritten slot is dropped.
-    pub generation: Vec<u64>,
-    pub obs: Vec<T>,
-    pub actions: Vec<T>,
-    pub rewards: Vec<T>,
-    pub next_obs: Vec<T>,
-    /// 1 where the episode terminated (no bootstrap), else 0; truncation is 0.
-    pub dones: Vec<T>,
-    /// Importance-sampling weights (Eq. 43); all 1 for uniform replay.
-    pub weights: Vec<T>,
-}
-
-/// The trainer's replay: the transition store and, with PER, the
-/// priorities over its slots and the β schedule.
-#[derive(Clone, Debug, PartialEq)]
-pub struct Replay {
-    store: Transitions<f32>,
-    /// PER and its β₀.
-    per: Option<(Per, f64)>,
-}
-
-impl Replay {
-    /// An empty buffer; prioritized when `per` is given.
-    pub fn new(capacity: usize, obs_dim: usize, act_dim: usize, per: Option<&PerSection>) -> Self {
-        Replay {
-            store: Transitions::new(capacity, obs_dim, act_dim),
-            per: per.map(|c| (Per::new(capacity, c.kappa, c.epsilon), c.beta0)),
-        }
-    }
-
-    pub fn is_prioritized(&self) -> bool {
-        self.per.is_some()
-    }
-
-    /// Stores a transition (with PER, at the largest priority seen).
-    pub fn push(&mut self, obs: &[f32], action: &[f32], reward: f32, next_obs: &[f32], terminated: bool) {
-        let slot = self.store.push(obs, action, reward, next_obs, terminated);
-        if let Some((p, _)) = self.per.as_mut() {
-            p.on_push(slot);
-        }
-    }
-
-    /// A batch at training progress ρ: uniform, or by priority with the IS
-    /// weights of Eq. 43 at β(ρ).
-    pub fn sample(&self, batch: usize, rho: f64, rng: &mut impl Rng) -> Batch<f32> {
-        match &self.per {
-            Some((p, beta0)) => p.sample(&self.store, batch, per::beta(*beta0, rho), rng),
-            None => self.store.sample_uniform(batch, rng),
-        }
-    }
-
-    /// Eq. 44/50 after an update (nothing without PER).
-    pub fn update_priorities(&mut self, batch: &Batch<f32>, td: &[f64]) {
-        if let Some((p, _)) = self.per.as_mut() {
-            p.update(&self.store, batch, td);
-        }
-    }
-
-    /// `(pos, len)` of the ring buffer; with the tensors, its whole state.
-    pub fn cursor(&self) -> (usize, usize) {
-        (self.store.pos(), self.store.len())
-    }
-
-    /// The largest priority seen (PER only).
-    pub fn max_priority(&self) -> Option<f64> {
-        self.per.as_ref().map(|(p, _)| p.max_priority())
-    }
-
-    /// The transitions, their write counts and (PER) the priorities.
-    pub fn save(&self, f: &mut TensorFile) {
-        self.store.save(f);
-        if let Some((p, _)) = &self.per {
-            p.save(self.store.capacity(), f);
-        }
-    }
-
-    /// A replay saved by [`Replay::save`], given what the run's state file kept.
-    pub fn load(
-        f: &Loaded,
-        capacity: usize,
-        dims: (usize, usize),
-        per: Option<&PerSection>,
-        cursor: (usize, usize),
-        max_priority: Option<f64>,
-    ) -> Result<Self, FileError> {
-        let store = Transitions::load(f, capacity, dims.0, dims.1, cursor.0, cursor.1)?;
-        let per = match per {
-            Some(c) => {
-                let max = max_priority.ok_or_else(|| err(f.path(), "PER max priority is missing from the state"))?;
-                Some((Per::load(f, capacity, c.kappa, c.epsilon, max)?, c.beta0))
-            }
-            None => None,
-        };
-        Ok(Replay { store, per })
-    }
-}

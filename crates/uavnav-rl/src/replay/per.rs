@@ -4,8 +4,9 @@
 //! whole buffer, from the min-tree), priorities `p = |δ| + ε` after each
 //! update, and new transitions at the largest priority seen so far.
 
+use super::batch::Batch;
 use super::sum_tree::SumTree;
-use super::{Batch, Transitions};
+use super::uniform::Transitions;
 use crate::file_error::FileError;
 use crate::nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};

@@ -1,7 +1,7 @@
 //! The transition store: a ring buffer of `(s, a, r, s', d)` (Section 4.5),
 //! sampled uniformly with replacement as Stable-Baselines3 does.
 
-use super::Batch;
+use super::batch::Batch;
 use crate::file_error::{err, FileError};
 use crate::nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};

@@ -1,0 +1,175 @@
+//! A run's config: the method's switches and one section per part of the
+//! system, as `RUN_DIR/config.toml` holds it.
+
+use crate::algo::AlgorithmKind;
+use crate::nn::Activation;
+use crate::policy::BodyKind;
+use crate::schedule::RewardSchedule;
+use serde::{Deserialize, Serialize};
+use uavnav_sim::registry::EnvOptions;
+use uavnav_sim::RewardWeights;
+
+use super::error::ConfigError;
+use super::legacy;
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum ReplayKind {
+    Uniform,
+    Per,
+}
+
+#[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum RewardKind {
+    Fixed,
+    Arf,
+}
+
+/// The loop and the settings every algorithm shares (Table 1).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct TrainConfig {
+    pub steps: u64,
+    pub lr: f64,
+    pub batch_size: usize,
+    pub gamma: f64,
+    pub buffer_size: usize,
+    pub learning_starts: u64,
+    pub train_freq: u64,
+    pub gradient_steps: usize,
+    pub hidden: Vec<usize>,
+    pub activation: Activation,
+    pub tau: f64,
+}
+
+/// SAC's temperature (Eq. 53).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct SacSection {
+    /// H̄; left out, −dim(A) (SB3's "auto").
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub target_entropy: Option<f64>,
+    pub initial_alpha: f64,
+}
+
+/// TD3's (and DDPG's) exploration and target smoothing.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Td3Section {
+    /// Std of the Gaussian exploration noise.
+    pub action_noise: f64,
+    pub policy_delay: u64,
+    pub target_noise: f64,
+    pub target_noise_clip: f64,
+}
+
+/// Prioritized replay (Eq. 40–44).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PerSection {
+    /// κ, the priority exponent.
+    pub kappa: f64,
+    /// β₀, the IS exponent at the start, annealed to 1 over training.
+    pub beta0: f64,
+    /// ε added to |δ|.
+    pub epsilon: f64,
+}
+
+/// The DPCA gate (Eq. 26–30).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DpcaSection {
+    /// Width of Φ's hidden layer; left out, max(4, d/2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub hidden: Option<usize>,
+}
+
+/// Evaluation during training and the final test (fixed seed sets).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EvalSection {
+    pub every: u64,
+    pub episodes: usize,
+    pub test_episodes: usize,
+}
+
+/// ARF (Eq. 37–39): λ_i(ρ) = λ⁰_i + k_i ρ.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct ArfConfig {
+    pub lambda0: RewardWeights,
+    pub k: RewardWeights,
+}
+
+/// Everything a run is made from; written to `RUN_DIR/config.toml`.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct RunConfig {
+    pub method: String,
+    /// A built-in scenario name or a path to a scenario `.toml` / scene `.json`.
+    pub scenario: String,
+    pub seed: u64,
+    pub algorithm: AlgorithmKind,
+    pub actor_body: BodyKind,
+    pub replay: ReplayKind,
+    pub reward: RewardKind,
+    pub train: TrainConfig,
+    pub sac: SacSection,
+    pub td3: Td3Section,
+    pub per: PerSection,
+    #[serde(default)]
+    pub dpca: DpcaSection,
+    pub eval: EvalSection,
+    pub arf: ArfConfig,
+    #[serde(default)]
+    pub env: EnvOptions,
+}
+
+impl RunConfig {
+    /// Deserialises and validates a complete table (older layouts included).
+    pub fn from_table(mut table: toml::Table, origin: &str) -> Result<Self, ConfigError> {
+        legacy::upgrade(&mut table);
+        let cfg: RunConfig = toml::Value::Table(table).try_into().map_err(|e: toml::de::Error| ConfigError::Parse {
+            origin: origin.to_string(),
+            message: e.to_string().replace('\n', " "),
+        })?;
+        cfg.validate()?;
+        Ok(cfg)
+    }
+
+    /// `runs/SCENARIO/METHOD/seedN`, the directory a run gets by default.
+    pub fn default_dir(&self) -> std::path::PathBuf {
+        let path = std::path::Path::new(&self.scenario);
+        let scen = path.file_stem().map(|s| s.to_string_lossy().into_owned()).unwrap_or_else(|| self.scenario.clone());
+        std::path::PathBuf::from("runs").join(scen).join(&self.method).join(format!("seed{}", self.seed))
+    }
+
+    pub fn to_toml(&self) -> String {
+        toml::to_string(self).expect("configs serialise")
+    }
+
+    /// The reward weights over training: ARF's schedule, or every λ = 1.
+    pub fn schedule(&self) -> RewardSchedule {
+        match self.reward {
+            RewardKind::Fixed => RewardSchedule::Fixed,
+            RewardKind::Arf => self.arf_schedule(),
+        }
+    }
+
+    pub(super) fn arf_schedule(&self) -> RewardSchedule {
+        RewardSchedule::Arf { lambda0: self.arf.lambda0, k: self.arf.k }
+    }
+
+    /// Width of the DPCA gate's hidden layer for `obs_dim` state features.
+    pub fn dpca_hidden(&self, obs_dim: usize) -> usize {
+        self.dpca.hidden.unwrap_or((obs_dim / 2).max(4))
+    }
+}
+
+impl RunConfig {
+    /// The PER settings when this method replays by priority.
+    pub fn per_section(&self) -> Option<&PerSection> {
+        (self.replay == ReplayKind::Per).then_some(&self.per)
+    }
+}

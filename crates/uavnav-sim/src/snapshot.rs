@@ -1,0 +1,62 @@
+//! What an env saves to continue exactly where it was (checkpoints): plain
+//! data, one type per kind of env, and the enum the `Env` trait passes.
+
+use crate::task::termination::Outcome;
+use rand_xoshiro::Xoshiro256PlusPlus;
+use serde::{Deserialize, Serialize};
+
+/// Everything that changes while an episode runs, for checkpoints: with the
+/// env's construction (scenario), enough to continue exactly where it was.
+/// Serialised without a tag, as the fields of the inner snapshot, which is
+/// how checkpoints before format version 1 wrote it.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(untagged)]
+pub enum EnvSnapshot {
+    Uav(UavSnapshot),
+    Pendulum(PendulumSnapshot),
+}
+
+/// A snapshot that does not belong to the env it is restored into.
+#[derive(Debug, thiserror::Error, PartialEq)]
+#[error("the saved environment state is a {saved} state, but this run's environment is a {env}")]
+pub struct SnapshotError {
+    pub saved: &'static str,
+    pub env: &'static str,
+}
+
+impl EnvSnapshot {
+    pub fn kind(&self) -> &'static str {
+        match self {
+            EnvSnapshot::Uav(_) => "UAV",
+            EnvSnapshot::Pendulum(_) => "pendulum",
+        }
+    }
+}
+
+/// Everything that changes while a UAV episode runs: with the scenario
+/// config, enough to continue the env exactly where it was (checkpoints).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct UavSnapshot {
+    pub rng: Xoshiro256PlusPlus,
+    pub map_seed: Option<u64>,
+    pub pos: [f64; 3],
+    pub yaw: f64,
+    pub cmd: [f64; 3],
+    pub goal: [f64; 3],
+    pub d0: f64,
+    pub d_prev: f64,
+    pub steps: usize,
+    pub outcome: Outcome,
+}
+
+/// The pendulum's whole changing state (its checkpoint snapshot).
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct PendulumSnapshot {
+    pub(crate) rng: Xoshiro256PlusPlus,
+    pub(crate) th: f64,
+    pub(crate) thdot: f64,
+    pub(crate) steps: usize,
+    pub(crate) done: bool,
+}
