@@ -22,6 +22,7 @@ pub enum Counters {
 }
 
 #[derive(Clone, Debug)]
+#[allow(clippy::large_enum_variant)] // one learner per run: size does not matter
 pub enum Agent<T: Scalar> {
     Sac(Sac<T>),
     Td3(Td3<T>),
@@ -68,8 +69,8 @@ impl<T: Scalar> Agent<T> {
 
     pub fn act_dim(&self) -> usize {
         match self {
-            Agent::Sac(s) => s.actor.act_dim,
-            Agent::Td3(t) => t.actor.act_dim,
+            Agent::Sac(s) => s.actor.act_dim(),
+            Agent::Td3(t) => t.actor.act_dim(),
         }
     }
 
@@ -80,11 +81,10 @@ impl<T: Scalar> Agent<T> {
         match self {
             Agent::Sac(s) => {
                 let eps: Vec<T> = (0..k).map(|_| T::of(StandardNormal.sample(rng))).collect();
-                s.actor.forward(1, obs, &eps);
-                s.actor.actions.clone()
+                s.sample(1, obs, &eps).to_vec()
             }
             Agent::Td3(t) => {
-                let mut a = t.actor.forward(1, obs);
+                let mut a = t.act(1, obs).to_vec();
                 if noise > 0.0 {
                     let d = Normal::new(0.0, noise).expect("noise std >= 0");
                     for x in a.iter_mut() {
@@ -99,8 +99,11 @@ impl<T: Scalar> Agent<T> {
     /// The deterministic action for a batch of observations (evaluation).
     pub fn act_greedy(&mut self, batch: usize, obs: &[T], out: &mut Vec<T>) {
         match self {
-            Agent::Sac(s) => s.actor.act_mean(batch, obs, out),
-            Agent::Td3(t) => *out = t.actor.forward(batch, obs),
+            Agent::Sac(s) => s.act_mean(batch, obs, out),
+            Agent::Td3(t) => {
+                out.clear();
+                out.extend_from_slice(t.act(batch, obs));
+            }
         }
     }
 
@@ -111,11 +114,11 @@ impl<T: Scalar> Agent<T> {
         }
     }
 
-    /// The DPCA gate of the last forward pass, if the actor has one.
+    /// The DPCA gate of the last action taken, if the actor has one.
     pub fn gate(&self) -> Option<Vec<f64>> {
         let g = match self {
-            Agent::Sac(s) => s.actor.body.gate(),
-            Agent::Td3(t) => t.actor.body.gate(),
+            Agent::Sac(s) => s.gate(),
+            Agent::Td3(t) => t.gate(),
         }?;
         Some(g.iter().map(|x| x.f64()).collect())
     }

@@ -2,10 +2,10 @@
 
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use uavnav_rl::nn::attention::SelfAttention;
-use uavnav_rl::nn::dpca::Dpca;
-use uavnav_rl::nn::{Activation, Linear, Mlp, Name, Params};
-use uavnav_rl::policy::critic::Critics;
+use uavnav_rl::nn::attention::{AttentionTape, SelfAttention};
+use uavnav_rl::nn::dpca::{Dpca, DpcaTape};
+use uavnav_rl::nn::{Activation, Linear, Mlp, MlpTape, Name, Params};
+use uavnav_rl::policy::critic::{Critics, CriticsTape};
 use uavnav_rl::policy::deterministic::DeterministicActor;
 use uavnav_rl::policy::gaussian::GaussianActor;
 use uavnav_rl::policy::{BodyKind, NetSpec};
@@ -129,13 +129,14 @@ fn mlp_tanh_and_relu() {
             let b = 7;
             let mut x = randv(&mut r, b * 6);
             let c = randv(&mut r, b * 3);
-            m.forward(b, &x);
+            let mut t = MlpTape::default();
+            m.forward(&mut t, b, &x);
             m.zero_grad();
-            let dx = m.backward(&x, &c, true, true).unwrap().to_vec();
+            let dx = m.backward(&mut t, &x, &c, true, true).unwrap().to_vec();
             let xx = x.clone();
-            check_params(&mut m, &mut |m| dot(m.forward(b, &xx), &c), &format!("mlp {act:?} last={last}"));
-            let mut m2 = m.clone();
-            check_input(&mut x, &dx, &mut |x| dot(m2.forward(b, x), &c), "mlp");
+            check_params(&mut m, &mut |m| dot(m.forward(&mut t, b, &xx), &c), &format!("mlp {act:?} last={last}"));
+            let m2 = m.clone();
+            check_input(&mut x, &dx, &mut |x| dot(m2.forward(&mut t, b, x), &c), "mlp");
         }
     }
 }
@@ -148,25 +149,27 @@ fn dpca_gate() {
     let b = 6;
     let mut f: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
     let c = randv(&mut r, b * d);
-    let out = g.forward(b, &f);
+    let mut t = DpcaTape::default();
+    let out = g.forward(&mut t, b, &f).to_vec();
     // Eq. 29-30 by hand for sample 0: g = σ(Φ(f) + Φ(max(f)·1)), f̃ = f ⊙ g.
-    let phi = |x: &[f64], m: &mut Mlp<f64>| m.forward(1, x).to_vec();
-    let mut phi_net = g.phi.clone();
+    let mut pt = MlpTape::default();
+    let mut phi = |x: &[f64], m: &Mlp<f64>| m.forward(&mut pt, 1, x).to_vec();
+    let phi_net = g.phi().clone();
     let f0 = &f[..d];
     let m0 = f0.iter().cloned().fold(f64::MIN, f64::max);
-    let z1 = phi(f0, &mut phi_net);
-    let z2 = phi(&vec![m0; d], &mut phi_net);
+    let z1 = phi(f0, &phi_net);
+    let z2 = phi(&vec![m0; d], &phi_net);
     for j in 0..d {
         let gate = 1.0 / (1.0 + (-(z1[j] + z2[j])).exp());
         assert!((out[j] - f0[j] * gate).abs() < 1e-14);
-        assert!((g.gate[j] - gate).abs() < 1e-14 && gate > 0.0 && gate < 1.0);
+        assert!((t.gate()[j] - gate).abs() < 1e-14 && gate > 0.0 && gate < 1.0);
     }
     g.zero_grad();
-    let df = g.backward(&c);
+    let df = g.backward(&mut t, &c).to_vec();
     let ff = f.clone();
-    check_params(&mut g, &mut |g| dot(&g.forward(b, &ff), &c), "dpca");
-    let mut g2 = g.clone();
-    check_input(&mut f, &df, &mut |x| dot(&g2.forward(b, x), &c), "dpca");
+    check_params(&mut g, &mut |g| dot(g.forward(&mut t, b, &ff), &c), "dpca");
+    let g2 = g.clone();
+    check_input(&mut f, &df, &mut |x| dot(g2.forward(&mut t, b, x), &c), "dpca");
 }
 
 #[test]
@@ -177,18 +180,19 @@ fn self_attention() {
     let b = 4;
     let mut s = randv(&mut r, b * n);
     let c = randv(&mut r, b * n);
-    let out = a.forward(b, &s);
+    let mut t = AttentionTape::default();
+    let out = a.forward(&mut t, b, &s).to_vec();
     // Rows of A are distributions.
-    for row in a.attn.chunks(n) {
+    for row in t.attention().chunks(n) {
         assert!((row.iter().sum::<f64>() - 1.0).abs() < 1e-12);
     }
     assert_eq!(out.len(), b * n);
     a.zero_grad();
-    let ds = a.backward(&c);
+    let ds = a.backward(&mut t, &c).to_vec();
     let ss = s.clone();
-    check_params(&mut a, &mut |a| dot(&a.forward(b, &ss), &c), "attention");
-    let mut a2 = a.clone();
-    check_input(&mut s, &ds, &mut |x| dot(&a2.forward(b, x), &c), "attention");
+    check_params(&mut a, &mut |a| dot(a.forward(&mut t, b, &ss), &c), "attention");
+    let a2 = a.clone();
+    check_input(&mut s, &ds, &mut |x| dot(a2.forward(&mut t, b, x), &c), "attention");
 }
 
 #[test]
@@ -201,34 +205,36 @@ fn gaussian_actor_all_bodies() {
         let eps = randv(&mut r, b * k);
         let ca = randv(&mut r, b * k);
         let cl = randv(&mut r, b);
-        actor.forward(b, &obs, &eps);
+        let mut t = actor.tape();
+        actor.forward(&mut t, b, &obs, &eps);
         // log π by hand for sample 0 (Eq. 34-35 with the tanh correction).
         {
             let mut mu = Vec::new();
             let mut ls = Vec::new();
-            let mut a2 = actor.clone();
-            let f = a2.body.forward(b, &obs);
-            let h = a2.latent.forward(b, &f).to_vec();
-            a2.mu.forward(b, &h, &mut mu);
-            a2.log_std.forward(b, &h, &mut ls);
+            let (mut bt, mut lt) = (actor.body().tape(), MlpTape::default());
+            let f = actor.body().forward(&mut bt, b, &obs);
+            let h = actor.latent().forward(&mut lt, b, f).to_vec();
+            let (mu_head, log_std_head) = actor.heads();
+            mu_head.forward(b, &h, &mut mu);
+            log_std_head.forward(b, &h, &mut ls);
             let mut lp = 0.0;
             for i in 0..k {
                 let l = ls[i].clamp(-20.0, 2.0);
                 let u = mu[i] + l.exp() * eps[i];
-                assert!((actor.actions[i] - u.tanh()).abs() < 1e-14);
+                assert!((t.actions()[i] - u.tanh()).abs() < 1e-14);
                 lp += -0.5 * ((u - mu[i]) / l.exp()).powi(2) - l - 0.5 * (2.0 * std::f64::consts::PI).ln();
                 lp -= (1.0 - u.tanh().powi(2) + 1e-6).ln();
             }
-            assert!((actor.log_prob[0] - lp).abs() < 1e-12);
+            assert!((t.log_prob()[0] - lp).abs() < 1e-12);
         }
         actor.zero_grad();
-        actor.backward(&ca, &cl);
+        actor.backward(&mut t, &ca, &cl);
         let (oo, ee) = (obs.clone(), eps.clone());
         check_params(
             &mut actor,
             &mut |a| {
-                a.forward(b, &oo, &ee);
-                dot(&a.actions, &ca) + dot(&a.log_prob, &cl)
+                a.forward(&mut t, b, &oo, &ee);
+                dot(t.actions(), &ca) + dot(t.log_prob(), &cl)
             },
             &format!("gaussian actor {body:?}"),
         );
@@ -243,25 +249,27 @@ fn deterministic_actor_and_critics() {
         let mut actor = DeterministicActor::<f64>::new(&spec(d, k, &[7, 5], act, BodyKind::Dpca, 4), &mut r);
         let obs = randv(&mut r, b * d);
         let c = randv(&mut r, b * k);
-        let a = actor.forward(b, &obs);
+        let mut t = actor.tape();
+        let a = actor.forward(&mut t, b, &obs);
         assert!(a.iter().all(|x| x.abs() < 1.0));
         actor.zero_grad();
-        actor.backward(&c, &a);
+        actor.backward(&mut t, &c);
         let oo = obs.clone();
-        check_params(&mut actor, &mut |m| dot(&m.forward(b, &oo), &c), &format!("deterministic {act:?}"));
+        check_params(&mut actor, &mut |m| dot(m.forward(&mut t, b, &oo), &c), &format!("deterministic {act:?}"));
     }
     let mut critics = Critics::<f64>::new(2, &spec(d, k, &[7, 5], Activation::Tanh, BodyKind::Mlp, 4), &mut r);
     let obs = randv(&mut r, b * d);
     let mut act = randv(&mut r, b * k);
     let c: Vec<Vec<f64>> = (0..2).map(|_| randv(&mut r, b)).collect();
-    critics.forward(b, &obs, &act);
+    let mut t = CriticsTape::default();
+    critics.forward(&mut t, b, &obs, &act);
     critics.zero_grad();
-    critics.backward(&c);
+    critics.backward(&mut t, &c);
     let (oo, aa) = (obs.clone(), act.clone());
     check_params(
         &mut critics,
         &mut |m| {
-            let q = m.forward(b, &oo, &aa);
+            let q = m.forward(&mut t, b, &oo, &aa);
             dot(&q[0], &c[0]) + dot(&q[1], &c[1])
         },
         "critics",
@@ -269,19 +277,52 @@ fn deterministic_actor_and_critics() {
     // The action gradient leaves parameter gradients alone.
     let mut before = Vec::new();
     critics.visit(&Name::ROOT, &mut |_, _, g| before.push(g.clone()));
-    critics.forward(b, &obs, &act);
-    let da = critics.action_gradient(b, &c);
+    critics.forward(&mut t, b, &obs, &act);
+    let da = critics.action_gradient(&mut t, &c).to_vec();
     let mut after = Vec::new();
     critics.visit(&Name::ROOT, &mut |_, _, g| after.push(g.clone()));
     assert_eq!(before, after);
-    let mut c2 = critics.clone();
+    let c2 = critics.clone();
     check_input(
         &mut act,
         &da,
         &mut |a| {
-            let q = c2.forward(b, &oo, a);
+            let q = c2.forward(&mut t, b, &oo, a);
             dot(&q[0], &c[0]) + dot(&q[1], &c[1])
         },
         "critic action gradient",
     );
+}
+
+/// A backward reads only the pass its tape holds: without a forward, after
+/// another network's forward (a target is a clone, and another network), or
+/// twice after one forward, it fails in every build.
+#[test]
+fn a_backward_needs_its_own_forward_on_its_tape() {
+    let mut r = rng();
+    let (b, x) = (3, randv(&mut r, 3 * 4));
+    let dy = randv(&mut r, 3 * 2);
+    let mut m = Mlp::<f64>::new(&[4, 5, 2], Activation::Tanh, false, &mut r);
+    let target = m.clone();
+    let fails = |f: &mut dyn FnMut()| std::panic::catch_unwind(std::panic::AssertUnwindSafe(f)).is_err();
+    let mut t = MlpTape::default();
+    assert!(fails(&mut || {
+        m.clone().backward(&mut MlpTape::default(), &x, &dy, true, false);
+    }));
+    target.forward(&mut t, b, &x);
+    assert!(fails(&mut || {
+        m.clone().backward(&mut t.clone(), &x, &dy, true, false);
+    }));
+    m.forward(&mut t, b, &x);
+    m.backward(&mut t, &x, &dy, true, false);
+    assert!(fails(&mut || {
+        m.clone().backward(&mut t.clone(), &x, &dy, true, false);
+    }));
+    // The same for an actor: its greedy action is not a pass to differentiate.
+    let mut actor = GaussianActor::<f64>::new(&spec(4, 2, &[5], Activation::Tanh, BodyKind::Dpca, 4), &mut r);
+    let mut at = actor.tape();
+    actor.act_mean(&mut at, b, &x, &mut Vec::new());
+    assert!(fails(&mut || actor.clone().backward(&mut at.clone(), &dy, &[0.0; 3])));
+    actor.forward(&mut at, b, &x, &dy);
+    actor.backward(&mut at, &dy, &[0.0; 3]);
 }

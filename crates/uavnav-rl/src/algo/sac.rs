@@ -7,8 +7,8 @@
 
 use super::{first_non_finite, Scalar1, UpdateStats};
 use crate::nn::{Adam, Params, Scalar};
-use crate::policy::critic::Critics;
-use crate::policy::gaussian::GaussianActor;
+use crate::policy::critic::{Critics, CriticsTape};
+use crate::policy::gaussian::{GaussianActor, GaussianTape};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
@@ -34,6 +34,19 @@ pub struct Sac<T: Scalar> {
     pub actor_opt: Adam<T>,
     pub critic_opt: Adam<T>,
     pub alpha_opt: Adam<T>,
+    tapes: SacTapes<T>,
+}
+
+/// The passes of one update, each on a tape of its own: a' from s' (Eq. 45),
+/// a^π from s (Eq. 51), the target critics, the critics.
+#[derive(Clone, Debug, Default)]
+struct SacTapes<T: Scalar> {
+    /// Acting: exploration samples and greedy actions, batch 1 in training.
+    act: GaussianTape<T>,
+    next: GaussianTape<T>,
+    pi: GaussianTape<T>,
+    target: CriticsTape<T>,
+    critics: CriticsTape<T>,
 }
 
 impl<T: Scalar> Sac<T> {
@@ -46,17 +59,34 @@ impl<T: Scalar> Sac<T> {
         let actor_opt = Adam::new(cfg.lr, &mut actor);
         let critic_opt = Adam::new(cfg.lr, &mut critics);
         let alpha_opt = Adam::new(cfg.lr, &mut log_alpha);
-        Sac { cfg, actor, critics, critics_target, log_alpha, actor_opt, critic_opt, alpha_opt }
+        let tapes = SacTapes { act: actor.tape(), next: actor.tape(), pi: actor.tape(), ..Default::default() };
+        Sac { cfg, actor, critics, critics_target, log_alpha, actor_opt, critic_opt, alpha_opt, tapes }
     }
 
     pub fn alpha(&self) -> f64 {
         self.log_alpha.value[0].f64().exp()
     }
 
+    /// Samples of the policy for `batch` observations with noise `eps` (Eq. 34).
+    pub fn sample(&mut self, batch: usize, obs: &[T], eps: &[T]) -> &[T] {
+        self.actor.forward(&mut self.tapes.act, batch, obs, eps);
+        self.tapes.act.actions()
+    }
+
+    /// The deterministic actions `tanh(μ)` for `batch` observations, into `out`.
+    pub fn act_mean(&mut self, batch: usize, obs: &[T], out: &mut Vec<T>) {
+        self.actor.act_mean(&mut self.tapes.act, batch, obs, out);
+    }
+
+    /// The DPCA gate of the last action taken, if the actor has one.
+    pub fn gate(&self) -> Option<&[T]> {
+        self.tapes.act.gate()
+    }
+
     /// One gradient step with noise drawn from `rng`.
     /// `want_td`: compute the post-update TD errors of Eq. 49 (PER needs them).
     pub fn update(&mut self, batch: &Batch<T>, want_td: bool, rng: &mut impl Rng) -> UpdateStats {
-        let n = batch.len * self.actor.act_dim;
+        let n = batch.len * self.actor.act_dim();
         let mut normal = || -> Vec<T> { (0..n).map(|_| T::of(StandardNormal.sample(rng))).collect() };
         let eps_pi = normal();
         let eps_next = normal();
@@ -70,23 +100,24 @@ impl<T: Scalar> Sac<T> {
         let inv_b = T::one() / T::of(b as f64);
         let gamma = T::of(self.cfg.gamma);
 
-        // Eq. 45: a' ~ π(·|s'), and its log-probability.
-        self.actor.forward(b, &batch.next_obs, eps_next);
-        let next_actions = self.actor.actions.clone();
-        let next_log_prob = self.actor.log_prob.clone();
+        let Sac { actor, critics, critics_target, log_alpha, actor_opt, critic_opt, alpha_opt, tapes, .. } = self;
 
-        // Eq. 51: a^π ~ π(·|s), kept in the actor for its update below.
-        self.actor.forward(b, &batch.obs, eps_pi);
+        // Eq. 45: a' ~ π(·|s'), and its log-probability.
+        actor.forward(&mut tapes.next, b, &batch.next_obs, eps_next);
+        let (next_actions, next_log_prob) = (tapes.next.actions(), tapes.next.log_prob());
+
+        // Eq. 51: a^π ~ π(·|s), kept on its tape for the actor's update below.
+        actor.forward(&mut tapes.pi, b, &batch.obs, eps_pi);
 
         // Eq. 53 on log α; α for this step is the value before the update.
-        let alpha = T::of(self.alpha());
+        let alpha = T::of(log_alpha.value[0].f64().exp());
         let h_bar = T::of(self.cfg.target_entropy);
-        self.log_alpha.grad[0] = -self.actor.log_prob.iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
+        log_alpha.grad[0] = -tapes.pi.log_prob().iter().map(|&l| l + h_bar).sum::<T>() * inv_b;
         let mut non_finite = None;
-        first_non_finite(&mut non_finite, "log_alpha", self.alpha_opt.step(&mut self.log_alpha));
+        first_non_finite(&mut non_finite, "log_alpha", alpha_opt.step(log_alpha));
 
         // Eq. 46: y = r + γ(1 − d)[min_i Q̄_i(s', a') − α log π(a'|s')].
-        let q_next = self.critics_target.forward(b, &batch.next_obs, &next_actions);
+        let q_next = critics_target.forward(&mut tapes.target, b, &batch.next_obs, next_actions);
         let y: Vec<T> = (0..b)
             .map(|j| {
                 let min_q = q_next[0][j].min(q_next[1][j]);
@@ -95,7 +126,7 @@ impl<T: Scalar> Sac<T> {
             .collect();
 
         // Eq. 47/48: ½ Σ_i (1/B) Σ_b w_b (Q_i(s_b, a_b) − y_b)².
-        let q = self.critics.forward(b, &batch.obs, &batch.actions);
+        let q = critics.forward(&mut tapes.critics, b, &batch.obs, &batch.actions);
         let mut critic_loss = 0.0;
         let dq: Vec<Vec<T>> = q
             .iter()
@@ -109,36 +140,35 @@ impl<T: Scalar> Sac<T> {
                     .collect()
             })
             .collect();
-        self.critics.zero_grad();
-        self.critics.backward(&dq);
-        first_non_finite(&mut non_finite, "critic", self.critic_opt.step(&mut self.critics));
+        critics.zero_grad();
+        critics.backward(&mut tapes.critics, &dq);
+        first_non_finite(&mut non_finite, "critic", critic_opt.step(critics));
 
         // Eq. 49: δ = y − min_i Q_i(s, a) with the updated critics.
         let td_error = if want_td {
-            let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+            let q_after = critics.forward(&mut tapes.critics, b, &batch.obs, &batch.actions);
             (0..b).map(|j| (y[j] - q_after[0][j].min(q_after[1][j])).f64()).collect()
         } else {
             Vec::new()
         };
 
         // Eq. 52: L_π = (1/B) Σ_b [α log π(a^π_b|s_b) − min_i Q_i(s_b, a^π_b)].
-        let actions_pi = self.actor.actions.clone();
-        let q_pi = self.critics.forward(b, &batch.obs, &actions_pi);
+        let q_pi = critics.forward(&mut tapes.critics, b, &batch.obs, tapes.pi.actions());
         let mut dq_pi = vec![vec![T::zero(); b]; 2];
         let mut actor_loss = 0.0;
         for j in 0..b {
             let i = if q_pi[0][j] <= q_pi[1][j] { 0 } else { 1 };
             dq_pi[i][j] = -inv_b;
-            actor_loss += (alpha * self.actor.log_prob[j] - q_pi[i][j]).f64() / b as f64;
+            actor_loss += (alpha * tapes.pi.log_prob()[j] - q_pi[i][j]).f64() / b as f64;
         }
-        let d_actions = self.critics.action_gradient(b, &dq_pi);
+        let d_actions = critics.action_gradient(&mut tapes.critics, &dq_pi);
         let d_log_prob = vec![alpha * inv_b; b];
-        self.actor.zero_grad();
-        self.actor.backward(&d_actions, &d_log_prob);
-        first_non_finite(&mut non_finite, "actor", self.actor_opt.step(&mut self.actor));
+        actor.zero_grad();
+        actor.backward(&mut tapes.pi, d_actions, &d_log_prob);
+        first_non_finite(&mut non_finite, "actor", actor_opt.step(actor));
 
         // Eq. 54.
-        self.critics_target.polyak_from(&mut self.critics, T::of(self.cfg.tau));
+        critics_target.polyak_from(critics, T::of(self.cfg.tau));
 
         UpdateStats { critic_loss, actor_loss: Some(actor_loss), alpha: Some(alpha.f64()), td_error, non_finite }
     }

@@ -4,8 +4,8 @@
 
 use super::{first_non_finite, mean, UpdateStats};
 use crate::nn::{Adam, Params, Scalar};
-use crate::policy::critic::Critics;
-use crate::policy::deterministic::DeterministicActor;
+use crate::policy::critic::{Critics, CriticsTape};
+use crate::policy::deterministic::{DeterministicActor, DeterministicTape};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
@@ -40,6 +40,18 @@ pub struct Td3<T: Scalar> {
     pub actor_opt: Adam<T>,
     pub critic_opt: Adam<T>,
     pub updates: u64,
+    tapes: Td3Tapes<T>,
+}
+
+/// The passes of one update, each on a tape of its own.
+#[derive(Clone, Debug, Default)]
+struct Td3Tapes<T: Scalar> {
+    /// Acting (batch 1 in training, the evaluation's batch in evaluation).
+    act: DeterministicTape<T>,
+    target_actor: DeterministicTape<T>,
+    actor: DeterministicTape<T>,
+    target: CriticsTape<T>,
+    critics: CriticsTape<T>,
 }
 
 impl<T: Scalar> Td3<T> {
@@ -50,12 +62,28 @@ impl<T: Scalar> Td3<T> {
         let critics_target = critics.clone();
         let actor_opt = Adam::new(cfg.lr, &mut actor);
         let critic_opt = Adam::new(cfg.lr, &mut critics);
-        Td3 { cfg, actor, actor_target, critics, critics_target, actor_opt, critic_opt, updates: 0 }
+        let tapes = Td3Tapes {
+            act: actor.tape(),
+            target_actor: actor_target.tape(),
+            actor: actor.tape(),
+            ..Default::default()
+        };
+        Td3 { cfg, actor, actor_target, critics, critics_target, actor_opt, critic_opt, updates: 0, tapes }
+    }
+
+    /// The deterministic actions μ(s) for `batch` observations.
+    pub fn act(&mut self, batch: usize, obs: &[T]) -> &[T] {
+        self.actor.forward(&mut self.tapes.act, batch, obs)
+    }
+
+    /// The DPCA gate of the last action taken, if the actor has one.
+    pub fn gate(&self) -> Option<&[T]> {
+        self.tapes.act.gate()
     }
 
     /// `want_td`: compute the post-update TD errors (PER needs them).
     pub fn update(&mut self, batch: &Batch<T>, want_td: bool, rng: &mut impl Rng) -> UpdateStats {
-        let n = batch.len * self.actor.act_dim;
+        let n = batch.len * self.actor.act_dim();
         let noise: Vec<T> = if self.cfg.target_noise > 0.0 {
             let d = Normal::new(0.0, self.cfg.target_noise).expect("positive std");
             (0..n).map(|_| T::of(d.sample(rng))).collect()
@@ -73,11 +101,12 @@ impl<T: Scalar> Td3<T> {
         let c = T::of(self.cfg.target_noise_clip);
 
         // a' = clip(μ̄(s') + clip(ε, −c, c), −1, 1); y = r + γ(1 − d) min_i Q̄_i(s', a').
-        let mut next_actions = self.actor_target.forward(b, &batch.next_obs);
+        let t = &mut self.tapes;
+        let mut next_actions = self.actor_target.forward(&mut t.target_actor, b, &batch.next_obs).to_vec();
         for (a, e) in next_actions.iter_mut().zip(noise) {
             *a = (*a + e.max(-c).min(c)).max(-T::one()).min(T::one());
         }
-        let q_next = self.critics_target.forward(b, &batch.next_obs, &next_actions);
+        let q_next = self.critics_target.forward(&mut t.target, b, &batch.next_obs, &next_actions);
         let gamma = T::of(self.cfg.gamma);
         let y: Vec<T> = (0..b)
             .map(|j| {
@@ -87,7 +116,7 @@ impl<T: Scalar> Td3<T> {
             .collect();
 
         // Σ_i (1/B) Σ_b w_b (Q_i − y)² (SB3 sums the per-critic MSEs).
-        let q = self.critics.forward(b, &batch.obs, &batch.actions);
+        let q = self.critics.forward(&mut t.critics, b, &batch.obs, &batch.actions);
         let mut critic_loss = 0.0;
         let two = T::of(2.0);
         let dq: Vec<Vec<T>> = q
@@ -103,12 +132,12 @@ impl<T: Scalar> Td3<T> {
             })
             .collect();
         self.critics.zero_grad();
-        self.critics.backward(&dq);
+        self.critics.backward(&mut t.critics, &dq);
         let mut non_finite = None;
         first_non_finite(&mut non_finite, "critic", self.critic_opt.step(&mut self.critics));
 
         let td_error = if want_td {
-            let q_after = self.critics.forward(b, &batch.obs, &batch.actions);
+            let q_after = self.critics.forward(&mut t.critics, b, &batch.obs, &batch.actions);
             (0..b).map(|j| (y[j] - q_after.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x))).f64()).collect()
         } else {
             Vec::new()
@@ -117,14 +146,14 @@ impl<T: Scalar> Td3<T> {
         // Every `policy_delay` steps: L = −(1/B) Σ_b Q_1(s_b, μ(s_b)), then the targets.
         let mut actor_loss = None;
         if self.updates.is_multiple_of(self.cfg.policy_delay) {
-            let actions = self.actor.forward(b, &batch.obs);
-            let q_pi = self.critics.forward(b, &batch.obs, &actions);
+            let actions = self.actor.forward(&mut t.actor, b, &batch.obs);
+            let q_pi = self.critics.forward(&mut t.critics, b, &batch.obs, actions);
             actor_loss = Some(-mean(&q_pi[0]));
             let mut dq_pi = vec![vec![T::zero(); b]; self.cfg.n_critics];
             dq_pi[0] = vec![-inv_b; b];
-            let d_actions = self.critics.action_gradient(b, &dq_pi);
+            let d_actions = self.critics.action_gradient(&mut t.critics, &dq_pi);
             self.actor.zero_grad();
-            self.actor.backward(&d_actions, &actions);
+            self.actor.backward(&mut t.actor, d_actions);
             first_non_finite(&mut non_finite, "actor", self.actor_opt.step(&mut self.actor));
             let tau = T::of(self.cfg.tau);
             self.critics_target.polyak_from(&mut self.critics, tau);

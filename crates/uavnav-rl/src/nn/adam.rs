@@ -1,7 +1,8 @@
 //! Adam (PyTorch's defaults: β₁ 0.9, β₂ 0.999, ε 1e-8, no weight decay).
 
+use super::params::{Name, Params};
+use super::scalar::Scalar;
 use super::simd::wide;
-use super::{Name, Params, Scalar};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Adam<T: Scalar> {

@@ -1,78 +1,102 @@
 //! The dual-path channel-attention gate of Eq. 26–30:
 //! `m = max_j f_j` (27), `f̂ = m·1` (28), `g = σ(Φ(f) + Φ(f̂))` (29) with one
 //! shared `Φ = Linear(d, h) → ReLU → Linear(h, d)` (CBAM's shared MLP), and
-//! `f̃ = f ⊙ g` (30). The gate `g` of the last forward pass is kept so that
-//! it can be logged per feature.
+//! `f̃ = f ⊙ g` (30). The gate `g` of a pass stays on its tape, so that it
+//! can be logged per feature.
 
 use super::activation::sigmoid;
-use super::{Activation, Mlp, Name, Params, Scalar, Visitor};
+use super::activation::Activation;
+use super::mlp::Mlp;
+use super::mlp::MlpTape;
+use super::params::{Name, Params, Visitor};
+use super::scalar::Scalar;
+use super::tape::{NetId, Stamp};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
 pub struct Dpca<T: Scalar> {
     /// The shared mapping Φ.
-    pub phi: Mlp<T>,
-    pub dim: usize,
+    phi: Mlp<T>,
+    dim: usize,
+    id: NetId,
+}
+
+/// One pass of the gate: its input f, Φ's stacked input and tape, the
+/// argmax of each row, the gate g and the output f̃; and the backward's buffers.
+#[derive(Clone, Debug, Default)]
+pub struct DpcaTape<T: Scalar> {
     f: Vec<T>,
-    /// Φ's input of the last forward: rows 0..B are f, rows B..2B are m·1.
+    /// Φ's input: rows 0..B are f, rows B..2B are m·1.
     stacked: Vec<T>,
+    phi: MlpTape<T>,
     argmax: Vec<usize>,
-    /// g of the last forward pass, `[batch × dim]`.
-    pub gate: Vec<T>,
-    batch: usize,
+    gate: Vec<T>,
+    out: Vec<T>,
+    df: Vec<T>,
+    dz2: Vec<T>,
+    stamp: Stamp,
+}
+
+impl<T: Scalar> DpcaTape<T> {
+    /// g of the pass this tape holds, `[batch × dim]`.
+    pub fn gate(&self) -> &[T] {
+        &self.gate
+    }
 }
 
 impl<T: Scalar> Dpca<T> {
     /// `hidden` defaults to `max(4, d/2)` (docs/architecture.md, "Methods").
     pub fn new(dim: usize, hidden: usize, rng: &mut impl Rng) -> Self {
-        Dpca {
-            phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng),
-            dim,
-            f: Vec::new(),
-            stacked: Vec::new(),
-            argmax: Vec::new(),
-            gate: Vec::new(),
-            batch: 0,
-        }
+        Dpca { phi: Mlp::new(&[dim, hidden, dim], Activation::Relu, false, rng), dim, id: NetId::new() }
     }
 
-    pub fn forward(&mut self, batch: usize, f: &[T]) -> Vec<T> {
+    pub fn phi(&self) -> &Mlp<T> {
+        &self.phi
+    }
+
+    /// f̃ = f ⊙ g (Eq. 30) for `batch` rows of `f`.
+    pub fn forward<'t>(&self, tape: &'t mut DpcaTape<T>, batch: usize, f: &[T]) -> &'t [T] {
         let d = self.dim;
-        self.batch = batch;
-        self.f.clear();
-        self.f.extend_from_slice(f);
+        let DpcaTape { f: tf, stacked, phi, argmax, gate, out, .. } = tape;
+        tf.clear();
+        tf.extend_from_slice(f);
         // Both paths through Φ in one pass: rows 0..B are f, rows B..2B are m·1.
-        let mut stacked = std::mem::take(&mut self.stacked);
         stacked.clear();
         stacked.extend_from_slice(f);
-        self.argmax.clear();
+        argmax.clear();
         for row in f.chunks_exact(d) {
             let (j, m) = row
                 .iter()
                 .enumerate()
                 .fold((0, T::neg_infinity()), |(bj, bm), (j, &v)| if v > bm { (j, v) } else { (bj, bm) });
-            self.argmax.push(j);
+            argmax.push(j);
             stacked.extend(std::iter::repeat_n(m, d));
         }
-        let z = self.phi.forward(2 * batch, &stacked);
+        let z = self.phi.forward(phi, 2 * batch, stacked);
         let (direct, maxpath) = z.split_at(batch * d);
-        self.gate.clear();
-        self.gate.extend(direct.iter().zip(maxpath).map(|(a, b)| sigmoid(*a + *b)));
-        self.stacked = stacked;
-        f.iter().zip(&self.gate).map(|(x, g)| *x * *g).collect()
+        gate.clear();
+        gate.extend(direct.iter().zip(maxpath).map(|(a, b)| sigmoid(*a + *b)));
+        out.clear();
+        out.extend(f.iter().zip(gate.iter()).map(|(x, g)| *x * *g));
+        tape.stamp.record(&self.id, batch);
+        &tape.out
     }
 
     /// Accumulates Φ's gradients and returns `∂L/∂f`.
-    pub fn backward(&mut self, d_out: &[T]) -> Vec<T> {
-        let (b, d) = (self.batch, self.dim);
+    pub fn backward<'t>(&mut self, tape: &'t mut DpcaTape<T>, d_out: &[T]) -> &'t [T] {
+        let b = tape.stamp.take(&self.id, "Dpca::backward");
+        let d = self.dim;
+        let DpcaTape { f, stacked, phi, argmax, gate, df, dz2, .. } = tape;
         // f̃ = f ⊙ g: the direct gradient, and the gate's.
-        let mut df: Vec<T> = d_out.iter().zip(&self.gate).map(|(x, g)| *x * *g).collect();
-        let dz: Vec<T> =
-            d_out.iter().zip(&self.f).zip(&self.gate).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)).collect();
+        df.clear();
+        df.extend(d_out.iter().zip(gate.iter()).map(|(x, g)| *x * *g));
         // z = Φ(f) + Φ(m·1): the same dz flows into both stacked halves.
-        let mut dz2 = dz.clone();
-        dz2.extend_from_slice(&dz);
-        let dx = self.phi.backward(&self.stacked, &dz2, true, true).expect("input gradient requested");
+        dz2.clear();
+        dz2.extend(d_out.iter().zip(f.iter()).zip(gate.iter()).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)));
+        dz2.extend_from_within(..);
+        let Some(dx) = self.phi.backward(phi, stacked, dz2, true, true) else {
+            unreachable!("Mlp::backward returns the input gradient when asked")
+        };
         let (d_direct, d_max) = dx.split_at(b * d);
         for (i, (dfr, (ddr, dmr))) in
             df.chunks_exact_mut(d).zip(d_direct.chunks_exact(d).zip(d_max.chunks_exact(d))).enumerate()
@@ -81,9 +105,9 @@ impl<T: Scalar> Dpca<T> {
                 *x += *y;
             }
             // m = max_j f_j sends its gradient (summed over the broadcast) to the argmax.
-            dfr[self.argmax[i]] += dmr.iter().copied().sum::<T>();
+            dfr[argmax[i]] += dmr.iter().copied().sum::<T>();
         }
-        df
+        &tape.df
     }
 }
 

@@ -1,8 +1,9 @@
 //! `y = x Wᵀ + b`, PyTorch's `nn.Linear`, with its default initialisation
 //! U(−1/√in, 1/√in) for both weights and bias.
 
+use super::params::{Name, Params, Visitor};
+use super::scalar::{matmul_nt, matmul_tn_acc, Scalar};
 use super::simd::wide;
-use super::{matmul_nt, matmul_tn_acc, Name, Params, Scalar, Visitor};
 use rand::{Rng, RngExt};
 use std::ops::Range;
 

@@ -7,6 +7,9 @@
 //! the same bits: only explicit `mul_add`s become FMAs, and they round once
 //! on every path (in software where the CPU has no FMA).
 
+// Calls into the copies compiled for each vector unit (see `wide`).
+#![allow(unsafe_code)]
+
 /// Runs `f` compiled for AVX-512F, AVX2 + FMA, or the baseline.
 #[inline(always)]
 pub fn wide<R>(f: impl FnOnce() -> R) -> R {

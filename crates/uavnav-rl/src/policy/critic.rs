@@ -2,15 +2,27 @@
 //! side by side (twin for SAC and TD3, one for DDPG).
 
 use super::NetSpec;
-use crate::nn::{Mlp, Name, Params, Scalar, Visitor};
+use crate::nn::tape::{NetId, Stamp};
+use crate::nn::{Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
 pub struct Critics<T: Scalar> {
-    pub nets: Vec<Mlp<T>>,
-    pub obs_dim: usize,
-    pub act_dim: usize,
+    nets: Vec<Mlp<T>>,
+    obs_dim: usize,
+    act_dim: usize,
+    id: NetId,
+}
+
+/// One pass of the critics: their shared input `[s, a]`, each network's
+/// tape and values, and the action gradient's buffer.
+#[derive(Clone, Debug, Default)]
+pub struct CriticsTape<T: Scalar> {
     input: Vec<T>,
+    nets: Vec<MlpTape<T>>,
+    q: Vec<Vec<T>>,
+    da: Vec<T>,
+    stamp: Stamp,
 }
 
 impl<T: Scalar> Critics<T> {
@@ -23,48 +35,57 @@ impl<T: Scalar> Critics<T> {
             nets: (0..n).map(|_| Mlp::new(&sizes, activation, false, rng)).collect(),
             obs_dim,
             act_dim,
-            input: Vec::new(),
+            id: NetId::new(),
         }
     }
 
-    fn concat(&mut self, batch: usize, obs: &[T], act: &[T]) {
-        let (d, k) = (self.obs_dim, self.act_dim);
-        self.input.clear();
-        for b in 0..batch {
-            self.input.extend_from_slice(&obs[b * d..(b + 1) * d]);
-            self.input.extend_from_slice(&act[b * k..(b + 1) * k]);
-        }
+    pub fn nets(&self) -> &[Mlp<T>] {
+        &self.nets
     }
 
     /// `Q_i(s, a)` for every critic: `out[i][b]`.
-    pub fn forward(&mut self, batch: usize, obs: &[T], act: &[T]) -> Vec<Vec<T>> {
-        self.concat(batch, obs, act);
-        let input = std::mem::take(&mut self.input);
-        let q = self.nets.iter_mut().map(|n| n.forward(batch, &input).to_vec()).collect();
-        self.input = input;
-        q
+    pub fn forward<'t>(&self, tape: &'t mut CriticsTape<T>, batch: usize, obs: &[T], act: &[T]) -> &'t [Vec<T>] {
+        let (d, k) = (self.obs_dim, self.act_dim);
+        let CriticsTape { input, nets, q, .. } = tape;
+        input.clear();
+        for b in 0..batch {
+            input.extend_from_slice(&obs[b * d..(b + 1) * d]);
+            input.extend_from_slice(&act[b * k..(b + 1) * k]);
+        }
+        nets.resize_with(self.nets.len(), MlpTape::default);
+        q.resize_with(self.nets.len(), Vec::new);
+        for ((net, t), qi) in self.nets.iter().zip(nets.iter_mut()).zip(q.iter_mut()) {
+            qi.clear();
+            qi.extend_from_slice(net.forward(t, batch, input));
+        }
+        tape.stamp.record(&self.id, batch);
+        &tape.q
     }
 
     /// Accumulates parameter gradients from `∂L/∂Q_i` `dq[i][b]`.
-    pub fn backward(&mut self, dq: &[Vec<T>]) {
-        for (net, d) in self.nets.iter_mut().zip(dq) {
-            net.backward(&self.input, d, true, false);
+    pub fn backward(&mut self, tape: &mut CriticsTape<T>, dq: &[Vec<T>]) {
+        tape.stamp.take(&self.id, "Critics::backward");
+        for ((net, t), d) in self.nets.iter_mut().zip(tape.nets.iter_mut()).zip(dq) {
+            net.backward(t, &tape.input, d, true, false);
         }
     }
 
     /// `∂L/∂a` `[batch × k]` from `∂L/∂Q_i`, without touching parameter gradients.
-    pub fn action_gradient(&mut self, batch: usize, dq: &[Vec<T>]) -> Vec<T> {
+    pub fn action_gradient<'t>(&mut self, tape: &'t mut CriticsTape<T>, dq: &[Vec<T>]) -> &'t [T] {
+        let batch = tape.stamp.take(&self.id, "Critics::action_gradient");
         let (d, k) = (self.obs_dim, self.act_dim);
-        let mut da = vec![T::zero(); batch * k];
-        for (net, g) in self.nets.iter_mut().zip(dq) {
+        let CriticsTape { nets, da, .. } = tape;
+        da.clear();
+        da.resize(batch * k, T::zero());
+        for ((net, t), g) in self.nets.iter_mut().zip(nets.iter_mut()).zip(dq) {
             if g.iter().all(|x| *x == T::zero()) {
                 continue;
             }
-            for (a, g) in da.iter_mut().zip(net.input_gradient(g, d..d + k)) {
+            for (a, g) in da.iter_mut().zip(net.input_gradient(t, g, d..d + k)) {
                 *a += *g;
             }
         }
-        da
+        &tape.da
     }
 }
 

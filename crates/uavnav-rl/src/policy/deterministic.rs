@@ -1,19 +1,42 @@
 //! The deterministic actor of TD3 and DDPG: `a = tanh(F(body(s)))`, as SB3's
 //! TD3 actor (an MLP whose output is squashed).
 
-use super::{Body, NetSpec};
-use crate::nn::{Activation, Mlp, Name, Params, Scalar, Visitor};
+use super::{Body, BodyTape, NetSpec};
+use crate::nn::tape::{NetId, Stamp};
+use crate::nn::{Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
 pub struct DeterministicActor<T: Scalar> {
-    pub body: Body<T>,
+    body: Body<T>,
     /// Hidden layers use the configured activation, the output tanh.
-    pub net: Mlp<T>,
-    pub act_dim: usize,
+    net: Mlp<T>,
+    act_dim: usize,
     out_layer_tanh: bool,
-    /// The body's output (the MLP's input) of the last forward.
+    id: NetId,
+}
+
+/// One pass of the actor: the body's, the features (the MLP's input), the
+/// MLP's, the actions, and the backward's buffer.
+#[derive(Clone, Debug, Default)]
+pub struct DeterministicTape<T: Scalar> {
+    body: BodyTape<T>,
     f: Vec<T>,
+    net: MlpTape<T>,
+    actions: Vec<T>,
+    d: Vec<T>,
+    stamp: Stamp,
+}
+
+impl<T: Scalar> DeterministicTape<T> {
+    /// `a = μ(s)`, `[batch × k]`.
+    pub fn actions(&self) -> &[T] {
+        &self.actions
+    }
+    /// The DPCA gate of this pass, if the actor has one.
+    pub fn gate(&self) -> Option<&[T]> {
+        self.body.gate()
+    }
 }
 
 impl<T: Scalar> DeterministicActor<T> {
@@ -30,28 +53,49 @@ impl<T: Scalar> DeterministicActor<T> {
             net: Mlp::new(&sizes, activation, same, rng),
             act_dim,
             out_layer_tanh: !same,
-            f: Vec::new(),
+            id: NetId::new(),
         }
     }
 
-    /// `a = μ(s)` `[batch × k]`, kept for backward.
-    pub fn forward(&mut self, batch: usize, obs: &[T]) -> Vec<T> {
-        self.f = self.body.forward(batch, obs);
-        let mut a = self.net.forward(batch, &self.f).to_vec();
-        if self.out_layer_tanh {
-            a.iter_mut().for_each(|x| *x = x.tanh());
-        }
-        a
+    pub fn act_dim(&self) -> usize {
+        self.act_dim
+    }
+    pub fn body(&self) -> &Body<T> {
+        &self.body
     }
 
-    pub fn backward(&mut self, d_actions: &[T], actions: &[T]) {
-        let mut d = d_actions.to_vec();
+    /// A tape for this actor's passes.
+    pub fn tape(&self) -> DeterministicTape<T> {
+        DeterministicTape { body: self.body.tape(), ..Default::default() }
+    }
+
+    /// `a = μ(s)` `[batch × k]`, kept on the tape for backward.
+    pub fn forward<'t>(&self, tape: &'t mut DeterministicTape<T>, batch: usize, obs: &[T]) -> &'t [T] {
+        let f = self.body.forward(&mut tape.body, batch, obs);
+        tape.f.clear();
+        tape.f.extend_from_slice(f);
+        let a = self.net.forward(&mut tape.net, batch, &tape.f);
+        tape.actions.clear();
+        tape.actions.extend_from_slice(a);
         if self.out_layer_tanh {
-            d.iter_mut().zip(actions).for_each(|(d, a)| *d *= T::one() - *a * *a);
+            tape.actions.iter_mut().for_each(|x| *x = x.tanh());
         }
-        let want = !matches!(self.body, Body::Identity);
-        if let Some(df) = self.net.backward(&self.f, &d, true, want) {
-            self.body.backward(df);
+        tape.stamp.record(&self.id, batch);
+        &tape.actions
+    }
+
+    /// Accumulates the gradients of a loss given `∂L/∂a`.
+    pub fn backward(&mut self, tape: &mut DeterministicTape<T>, d_actions: &[T]) {
+        tape.stamp.take(&self.id, "DeterministicActor::backward");
+        let DeterministicTape { body, f, net, actions, d, .. } = tape;
+        d.clear();
+        d.extend_from_slice(d_actions);
+        if self.out_layer_tanh {
+            d.iter_mut().zip(actions.iter()).for_each(|(d, a)| *d *= T::one() - *a * *a);
+        }
+        let want = !self.body.is_identity();
+        if let Some(df) = self.net.backward(net, f, d, true, want) {
+            self.body.backward(body, df);
         }
     }
 }

@@ -3,8 +3,9 @@
 //! `u = μ + σ ⊙ ε`, `a = tanh(u)`, and
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
-use super::{Body, NetSpec};
-use crate::nn::{Linear, Mlp, Name, Params, Scalar, Visitor};
+use super::{Body, BodyTape, NetSpec};
+use crate::nn::tape::{NetId, Stamp};
+use crate::nn::{Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
@@ -14,23 +15,50 @@ const SQUASH_EPS: f64 = 1e-6;
 
 #[derive(Clone, Debug)]
 pub struct GaussianActor<T: Scalar> {
-    pub body: Body<T>,
-    pub latent: Mlp<T>,
-    pub mu: Linear<T>,
-    pub log_std: Linear<T>,
-    pub act_dim: usize,
-    // Kept from the last `forward` for `backward`.
-    batch: usize,
-    /// The body's output (the latent MLP's input) of the last forward.
+    body: Body<T>,
+    latent: Mlp<T>,
+    mu: Linear<T>,
+    log_std: Linear<T>,
+    act_dim: usize,
+    id: NetId,
+}
+
+/// One pass of the actor: what the forward computed (features, latent,
+/// noise, σ, which log σ were clipped, actions and log π) and the
+/// backward's buffers.
+#[derive(Clone, Debug, Default)]
+pub struct GaussianTape<T: Scalar> {
+    body: BodyTape<T>,
+    /// The body's output (the latent MLP's input).
     f: Vec<T>,
-    h: Vec<T>,
+    latent: MlpTape<T>,
+    mu: Vec<T>,
+    ls: Vec<T>,
     eps: Vec<T>,
     std: Vec<T>,
     clamped: Vec<bool>,
-    /// Squashed actions `a = tanh(u)` of the last forward, `[batch × k]`.
-    pub actions: Vec<T>,
-    /// `log π(a|s)` of the last forward, `[batch]`.
-    pub log_prob: Vec<T>,
+    actions: Vec<T>,
+    log_prob: Vec<T>,
+    d_mu: Vec<T>,
+    d_ls: Vec<T>,
+    dh: Vec<T>,
+    tmp: Vec<T>,
+    stamp: Stamp,
+}
+
+impl<T: Scalar> GaussianTape<T> {
+    /// Squashed actions `a = tanh(u)`, `[batch × k]`.
+    pub fn actions(&self) -> &[T] {
+        &self.actions
+    }
+    /// `log π(a|s)`, `[batch]`.
+    pub fn log_prob(&self) -> &[T] {
+        &self.log_prob
+    }
+    /// The DPCA gate of this pass, if the actor has one.
+    pub fn gate(&self) -> Option<&[T]> {
+        self.body.gate()
+    }
 }
 
 impl<T: Scalar> GaussianActor<T> {
@@ -47,97 +75,115 @@ impl<T: Scalar> GaussianActor<T> {
             mu: Linear::new(last, act_dim, true, rng),
             log_std: Linear::new(last, act_dim, true, rng),
             act_dim,
-            batch: 0,
-            f: Vec::new(),
-            h: Vec::new(),
-            eps: Vec::new(),
-            std: Vec::new(),
-            clamped: Vec::new(),
-            actions: Vec::new(),
-            log_prob: Vec::new(),
+            id: NetId::new(),
         }
     }
 
+    pub fn act_dim(&self) -> usize {
+        self.act_dim
+    }
+    pub fn body(&self) -> &Body<T> {
+        &self.body
+    }
+    pub fn latent(&self) -> &Mlp<T> {
+        &self.latent
+    }
+    /// The mean and log-σ heads.
+    pub fn heads(&self) -> (&Linear<T>, &Linear<T>) {
+        (&self.mu, &self.log_std)
+    }
+
+    /// A tape for this actor's passes.
+    pub fn tape(&self) -> GaussianTape<T> {
+        GaussianTape { body: self.body.tape(), ..Default::default() }
+    }
+
+    /// `h = F(body(s))` into the tape.
+    fn features(&self, tape: &mut GaussianTape<T>, batch: usize, obs: &[T]) {
+        let f = self.body.forward(&mut tape.body, batch, obs);
+        tape.f.clear();
+        tape.f.extend_from_slice(f);
+        let h = self.latent.forward(&mut tape.latent, batch, &tape.f);
+        self.mu.forward(batch, h, &mut tape.mu);
+    }
+
     /// Reparameterised sample with the given standard-normal noise `eps`
-    /// (Eq. 34); fills `actions` and `log_prob`.
-    pub fn forward(&mut self, batch: usize, obs: &[T], eps: &[T]) {
+    /// (Eq. 34); the tape holds `actions` and `log_prob`.
+    pub fn forward(&self, tape: &mut GaussianTape<T>, batch: usize, obs: &[T], eps: &[T]) {
         let k = self.act_dim;
-        self.batch = batch;
-        self.f = self.body.forward(batch, obs);
-        self.h.clear();
-        self.h.extend_from_slice(self.latent.forward(batch, &self.f));
-        let mut mu = Vec::new();
-        let mut ls = Vec::new();
-        self.mu.forward(batch, &self.h, &mut mu);
-        self.log_std.forward(batch, &self.h, &mut ls);
-        self.eps.clear();
-        self.eps.extend_from_slice(eps);
-        self.clamped.clear();
-        self.std.clear();
-        self.actions.clear();
-        self.log_prob.clear();
+        self.features(tape, batch, obs);
+        self.log_std.forward(batch, tape.latent.output(), &mut tape.ls);
+        tape.eps.clear();
+        tape.eps.extend_from_slice(eps);
+        tape.clamped.clear();
+        tape.std.clear();
+        tape.actions.clear();
+        tape.log_prob.clear();
         let half_log_2pi = T::of(0.5 * (2.0 * std::f64::consts::PI).ln());
         let (lo, hi) = (T::of(LOG_STD_MIN), T::of(LOG_STD_MAX));
         for b in 0..batch {
             let mut lp = T::zero();
             for i in 0..k {
                 let j = b * k + i;
-                let raw = ls[j];
-                self.clamped.push(raw < lo || raw > hi);
+                let raw = tape.ls[j];
+                tape.clamped.push(raw < lo || raw > hi);
                 let l = raw.max(lo).min(hi);
                 let s = l.exp();
-                self.std.push(s);
-                let u = mu[j] + s * eps[j];
+                tape.std.push(s);
+                let u = tape.mu[j] + s * eps[j];
                 let a = u.tanh();
-                self.actions.push(a);
+                tape.actions.push(a);
                 // log N(u; μ, σ) with (u − μ)/σ = ε.
                 lp += -T::of(0.5) * eps[j] * eps[j] - l - half_log_2pi;
                 lp -= (T::one() - a * a + T::of(SQUASH_EPS)).ln();
             }
-            self.log_prob.push(lp);
+            tape.log_prob.push(lp);
         }
+        tape.stamp.record(&self.id, batch);
     }
 
     /// Backward of a loss given `∂L/∂a` `[batch × k]` and `∂L/∂log π` `[batch]`.
     #[allow(clippy::needless_range_loop)] // b and i index several arrays, as in the equations
-    pub fn backward(&mut self, d_actions: &[T], d_log_prob: &[T]) {
+    pub fn backward(&mut self, tape: &mut GaussianTape<T>, d_actions: &[T], d_log_prob: &[T]) {
+        let batch = tape.stamp.take(&self.id, "GaussianActor::backward");
         let k = self.act_dim;
-        let mut d_mu = vec![T::zero(); self.batch * k];
-        let mut d_ls = vec![T::zero(); self.batch * k];
+        let GaussianTape { body, f, latent, eps, std, clamped, actions, d_mu, d_ls, dh, tmp, .. } = tape;
+        d_mu.clear();
+        d_mu.resize(batch * k, T::zero());
+        d_ls.clear();
+        d_ls.resize(batch * k, T::zero());
         let two = T::of(2.0);
-        for b in 0..self.batch {
+        for b in 0..batch {
             for i in 0..k {
                 let j = b * k + i;
-                let a = self.actions[j];
+                let a = actions[j];
                 let one_m = T::one() - a * a;
                 // a = tanh(u); log π holds −log(1 − a² + ε), whose u-derivative is 2a(1 − a²)/(1 − a² + ε).
                 let du = d_actions[j] * one_m + d_log_prob[b] * two * a * one_m / (one_m + T::of(SQUASH_EPS));
                 d_mu[j] = du;
                 // u = μ + σε with σ = e^{log σ}; log N contributes −log σ directly.
-                d_ls[j] = if self.clamped[j] { T::zero() } else { du * self.std[j] * self.eps[j] - d_log_prob[b] };
+                d_ls[j] = if clamped[j] { T::zero() } else { du * std[j] * eps[j] - d_log_prob[b] };
             }
         }
-        let mut dh = Vec::new();
-        let mut tmp = Vec::new();
-        let h = std::mem::take(&mut self.h);
-        self.mu.backward(self.batch, &h, &d_mu, Some(&mut dh));
-        self.log_std.backward(self.batch, &h, &d_ls, Some(&mut tmp));
-        self.h = h;
-        for (x, y) in dh.iter_mut().zip(&tmp) {
+        let h = latent.output();
+        self.mu.backward(batch, h, d_mu, Some(dh));
+        self.log_std.backward(batch, h, d_ls, Some(tmp));
+        for (x, y) in dh.iter_mut().zip(tmp.iter()) {
             *x += *y;
         }
-        let want = !matches!(self.body, Body::Identity);
-        if let Some(df) = self.latent.backward(&self.f, &dh, true, want) {
-            self.body.backward(df);
+        let want = !self.body.is_identity();
+        if let Some(df) = self.latent.backward(latent, f, dh, true, want) {
+            self.body.backward(body, df);
         }
     }
 
     /// The deterministic action `tanh(μ)` for evaluation, into `out` (`[batch × k]`).
-    pub fn act_mean(&mut self, batch: usize, obs: &[T], out: &mut Vec<T>) {
-        let f = self.body.forward(batch, obs);
-        let h = self.latent.forward(batch, &f).to_vec();
-        self.mu.forward(batch, &h, out);
-        out.iter_mut().for_each(|x| *x = x.tanh());
+    pub fn act_mean(&self, tape: &mut GaussianTape<T>, batch: usize, obs: &[T], out: &mut Vec<T>) {
+        self.features(tape, batch, obs);
+        out.clear();
+        out.extend(tape.mu.iter().map(|x| x.tanh()));
+        // Nothing to differentiate: a backward of this tape must fail.
+        tape.stamp = Stamp::default();
     }
 }
 

@@ -6,8 +6,8 @@ pub mod critic;
 pub mod deterministic;
 pub mod gaussian;
 
-use crate::nn::attention::SelfAttention;
-use crate::nn::dpca::Dpca;
+use crate::nn::attention::{AttentionTape, SelfAttention};
+use crate::nn::dpca::{Dpca, DpcaTape};
 use crate::nn::{Name, Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -35,13 +35,33 @@ pub enum BodyKind {
 }
 
 /// The actor's feature stage: the extractor E is the identity over the state
-/// (SB3's flatten extractor; docs/architecture.md, "Methods"), followed by the chosen transform.
+/// (SB3's flatten extractor; docs/architecture.md, "Methods"), followed by
+/// the chosen transform.
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // one body per actor: size does not matter
 pub enum Body<T: Scalar> {
     Identity,
     Dpca(Dpca<T>),
     Attention(SelfAttention<T>),
+}
+
+/// One pass of a body (the identity keeps nothing).
+#[derive(Clone, Debug, Default)]
+pub enum BodyTape<T: Scalar> {
+    #[default]
+    Identity,
+    Dpca(DpcaTape<T>),
+    Attention(AttentionTape<T>),
+}
+
+impl<T: Scalar> BodyTape<T> {
+    /// The DPCA gate g of the pass this tape holds, if the body has one.
+    pub fn gate(&self) -> Option<&[T]> {
+        match self {
+            BodyTape::Dpca(t) => Some(t.gate()),
+            _ => None,
+        }
+    }
 }
 
 impl<T: Scalar> Body<T> {
@@ -53,32 +73,41 @@ impl<T: Scalar> Body<T> {
         }
     }
 
-    pub fn forward(&mut self, batch: usize, s: &[T]) -> Vec<T> {
+    /// A tape for this body's passes.
+    pub fn tape(&self) -> BodyTape<T> {
         match self {
-            Body::Identity => s.to_vec(),
-            Body::Dpca(d) => d.forward(batch, s),
-            Body::Attention(a) => a.forward(batch, s),
+            Body::Identity => BodyTape::Identity,
+            Body::Dpca(_) => BodyTape::Dpca(DpcaTape::default()),
+            Body::Attention(_) => BodyTape::Attention(AttentionTape::default()),
         }
     }
 
-    pub fn backward(&mut self, d: &[T]) {
-        match self {
-            Body::Identity => {}
-            Body::Dpca(x) => {
-                x.backward(d);
-            }
-            Body::Attention(x) => {
-                x.backward(d);
-            }
+    /// The features the actor's MLP reads: `s` itself, or the body's output.
+    pub fn forward<'a>(&self, tape: &'a mut BodyTape<T>, batch: usize, s: &'a [T]) -> &'a [T] {
+        match (self, tape) {
+            (Body::Identity, _) => s,
+            (Body::Dpca(d), BodyTape::Dpca(t)) => d.forward(t, batch, s),
+            (Body::Attention(a), BodyTape::Attention(t)) => a.forward(t, batch, s),
+            _ => panic!("Body::forward: the tape is another kind of body's"),
         }
     }
 
-    /// The DPCA gate g of the last forward pass, if this body has one.
-    pub fn gate(&self) -> Option<&[T]> {
-        match self {
-            Body::Dpca(d) => Some(&d.gate),
-            _ => None,
+    /// Accumulates the body's parameter gradients from `∂L/∂f̃`.
+    pub fn backward(&mut self, tape: &mut BodyTape<T>, d: &[T]) {
+        match (self, tape) {
+            (Body::Identity, _) => {}
+            (Body::Dpca(x), BodyTape::Dpca(t)) => {
+                x.backward(t, d);
+            }
+            (Body::Attention(x), BodyTape::Attention(t)) => {
+                x.backward(t, d);
+            }
+            _ => panic!("Body::backward: the tape is another kind of body's"),
         }
+    }
+
+    pub fn is_identity(&self) -> bool {
+        matches!(self, Body::Identity)
     }
 }
 

@@ -20,6 +20,9 @@
 //! column's 60 rays follows in closed form from the one or two rows next to
 //! the rectangle's front edge (or the disc's nearest point). The brute-force
 //! per-pixel ray caster in the tests is the reference this must match.
+//!
+//! Over 400 lines as one concept: the camera, the closed-form column minimum
+//! and its per-shape cases are one derivation and read together.
 
 use crate::geometry::index::Visited;
 use crate::geometry::{GridIndex, Primitive};
