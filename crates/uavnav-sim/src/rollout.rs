@@ -2,7 +2,7 @@
 //! controllers here and the learned actors of `uavnav-rl`, the fixed seed
 //! sets, and the summary metrics every evaluation reports.
 
-use crate::env::{Env, Outcome};
+use crate::env::{Env, Outcome, Telemetry};
 use crate::task::reward::RewardWeights;
 use serde::{Deserialize, Serialize};
 
@@ -33,6 +33,35 @@ pub struct Episode {
     /// Positions from the start through every step (empty unless recorded).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub trajectory: Vec<[f64; 3]>,
+    /// What a replay shows at every step (recorded episodes of envs with a
+    /// vehicle; absent in runs made before it was recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub steps: Option<StepLog>,
+}
+
+/// Per-step records of an episode, column by column. `yaw` and `risks` are
+/// the state at the start and after each step (`length + 1` entries, like
+/// `trajectory`); `action` and `terms` are each step's (`length` entries).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct StepLog {
+    /// ψ in radians.
+    pub yaw: Vec<f64>,
+    /// The band risks p_1..p_n of Eq. 7 as the sensor gave them (unclipped),
+    /// in f32 like the observation.
+    pub risks: Vec<Vec<f32>>,
+    /// The policy's action in [−1, 1]^k, before the env clips it.
+    pub action: Vec<Vec<f32>>,
+    /// The unweighted reward terms of Eq. 20–24:
+    /// `[goal, obstacle, altitude, heading, terminal]`.
+    pub terms: Vec<[f64; 5]>,
+}
+
+impl StepLog {
+    fn state(&mut self, t: &Telemetry) {
+        self.yaw.push(t.yaw);
+        self.risks.push(t.risks.iter().map(|&r| r as f32).collect());
+    }
 }
 
 /// A policy that emitted an action the env refuses (NaN, infinite, wrong
@@ -52,12 +81,14 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     policy.reset();
     let mut action = vec![0.0f32; k];
     let mut trajectory = Vec::new();
-    let mut record_pose = |env: &dyn Env| {
+    let mut steps = StepLog::default();
+    let mut record_state = |env: &dyn Env, steps: &mut StepLog| {
         if let Some(t) = env.telemetry().filter(|_| record) {
             trajectory.push(t.position);
+            steps.state(&t);
         }
     };
-    record_pose(env);
+    record_state(env, &mut steps);
     let mut ret = 0.0;
     let mut length = 0;
     loop {
@@ -65,7 +96,12 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
         let step = env.step(&action).map_err(|error| BadAction { seed, step: length, error })?;
         length += 1;
         ret += step.terms.total(&RewardWeights::REFERENCE);
-        record_pose(env);
+        record_state(env, &mut steps);
+        if record && !steps.yaw.is_empty() {
+            let t = &step.terms;
+            steps.action.push(action.clone());
+            steps.terms.push([t.goal, t.obstacle, t.altitude, t.heading, t.terminal]);
+        }
         if step.terminated || step.truncated {
             return Ok(Episode {
                 seed,
@@ -74,6 +110,7 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
                 reference_return: ret,
                 normalized_return: env.spec().normalize(ret),
                 trajectory,
+                steps: (!steps.yaw.is_empty()).then_some(steps),
             });
         }
         obs.clear();

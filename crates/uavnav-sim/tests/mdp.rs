@@ -274,3 +274,36 @@ fn vec_env_matches_single_envs_with_auto_reset() {
     assert!(resets > 10);
     assert_eq!(vec.step(&[0.0; 3]), Err(ActionError::WrongLength { got: 3, expected: 8 }));
 }
+
+/// A recorded episode holds what a replay needs, and it is the episode:
+/// stepping a fresh env from the same seed with the recorded actions gives
+/// the recorded poses, sensor readings and reward terms, and the terms sum
+/// to the recorded return.
+#[test]
+fn recorded_steps_replay_the_episode() {
+    use uavnav_sim::rollout::run_episode;
+    let cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    let mut env = UavEnv::new(&cfg).unwrap();
+    let mut policy = uavnav_sim::heuristics::by_name("apf", &cfg).unwrap();
+    let ep = run_episode(&mut env, policy.as_mut(), 1_000_003, true).unwrap();
+    let s = ep.steps.as_ref().expect("a UAV episode records its steps");
+    assert_eq!((s.yaw.len(), s.risks.len(), ep.trajectory.len()), (ep.length + 1, ep.length + 1, ep.length + 1));
+    assert_eq!((s.action.len(), s.terms.len()), (ep.length, ep.length));
+    let total: f64 = s.terms.iter().flatten().sum();
+    assert!((total - ep.reference_return).abs() < 1e-9, "{total} vs {}", ep.reference_return);
+    let mut fresh = UavEnv::new(&cfg).unwrap();
+    fresh.reset(Some(1_000_003));
+    for t in 0..ep.length {
+        let tel = fresh.telemetry().unwrap();
+        assert_eq!(tel.position, ep.trajectory[t], "step {t}: position");
+        assert_eq!(tel.yaw, s.yaw[t], "step {t}: yaw");
+        assert_eq!(tel.risks.iter().map(|&r| r as f32).collect::<Vec<_>>(), s.risks[t], "step {t}: risks");
+        let st = fresh.step(&s.action[t]).unwrap();
+        let r = st.terms;
+        assert_eq!([r.goal, r.obstacle, r.altitude, r.heading, r.terminal], s.terms[t], "step {t}: terms");
+    }
+    assert_eq!(fresh.telemetry().unwrap().position, *ep.trajectory.last().unwrap());
+    // Not recorded, nothing is kept.
+    let quiet = run_episode(&mut env, policy.as_mut(), 1_000_003, false).unwrap();
+    assert!(quiet.steps.is_none() && quiet.trajectory.is_empty());
+}
