@@ -92,7 +92,7 @@ fn linear() {
     let mut y = Vec::new();
     l.forward(b, &x, &mut y);
     // By hand for one entry: y[0][0] = b_0 + Σ_j x[0][j] w[0][j].
-    let by_hand = l.b[0] + (0..i).map(|j| x[j] * l.w[j]).sum::<f64>();
+    let by_hand = l.bias()[0] + (0..i).map(|j| x[j] * l.weight()[j]).sum::<f64>();
     assert!((y[0] - by_hand).abs() < 1e-14);
     let mut dx = Vec::new();
     l.zero_grad();

@@ -130,19 +130,19 @@ fn one_observation_gives_the_row_of_a_batch() {
     let mut r = Xoshiro256PlusPlus::seed_from_u64(3);
     let obs: Vec<f32> = (0..B * OBS).map(|_| r.random_range(0.0..1.0)).collect();
     let eps: Vec<f32> = (0..B * ACT).map(|_| r.random_range(-2.0..2.0)).collect();
-    let (mut tape, mut one) = (s.actor.tape(), s.actor.tape());
+    let (mut tape, mut one) = (s.actor().tape(), s.actor().tape());
     let (mut qt, mut qt1) = (Default::default(), Default::default());
-    s.actor.forward(&mut tape, B, &obs, &eps);
+    s.actor().forward(&mut tape, B, &obs, &eps);
     let (actions, log_prob) = (tape.actions(), tape.log_prob());
-    let q = s.critics.forward(&mut qt, B, &obs, actions);
+    let q = s.critics().forward(&mut qt, B, &obs, actions);
     for j in 0..B {
         let (o, a) = (&obs[j * OBS..(j + 1) * OBS], &actions[j * ACT..(j + 1) * ACT]);
-        s.actor.forward(&mut one, 1, o, &eps[j * ACT..(j + 1) * ACT]);
+        s.actor().forward(&mut one, 1, o, &eps[j * ACT..(j + 1) * ACT]);
         for i in 0..ACT {
             assert!((one.actions()[i] - actions[j * ACT + i]).abs() < 1e-6, "row {j}: action {i}");
         }
         assert!((one.log_prob()[0] - log_prob[j]).abs() < 1e-5 * (1.0 + log_prob[j].abs()), "row {j}: log π");
-        let q1 = s.critics.forward(&mut qt1, 1, o, a);
+        let q1 = s.critics().forward(&mut qt1, 1, o, a);
         for k in 0..2 {
             assert!((q1[k][0] - q[k][j]).abs() < 1e-6, "row {j}: Q{k}");
         }

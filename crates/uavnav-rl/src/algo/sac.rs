@@ -26,14 +26,14 @@ pub struct SacConfig {
 
 #[derive(Clone, Debug)]
 pub struct Sac<T: Scalar> {
-    pub cfg: SacConfig,
-    pub actor: GaussianActor<T>,
-    pub critics: Critics<T>,
-    pub critics_target: Critics<T>,
-    pub log_alpha: Scalar1<T>,
-    pub actor_opt: Adam<T>,
-    pub critic_opt: Adam<T>,
-    pub alpha_opt: Adam<T>,
+    pub(crate) cfg: SacConfig,
+    pub(crate) actor: GaussianActor<T>,
+    pub(crate) critics: Critics<T>,
+    pub(crate) critics_target: Critics<T>,
+    pub(crate) log_alpha: Scalar1<T>,
+    pub(crate) actor_opt: Adam<T>,
+    pub(crate) critic_opt: Adam<T>,
+    pub(crate) alpha_opt: Adam<T>,
     tapes: SacTapes<T>,
 }
 
@@ -50,6 +50,13 @@ struct SacTapes<T: Scalar> {
 }
 
 impl<T: Scalar> Sac<T> {
+    pub fn actor(&self) -> &GaussianActor<T> {
+        &self.actor
+    }
+    pub fn critics(&self) -> &Critics<T> {
+        &self.critics
+    }
+
     pub fn new(cfg: SacConfig, spec: &NetSpec, rng: &mut impl Rng) -> Self {
         let mut actor = GaussianActor::new(spec, rng);
         let mut critics = Critics::new(2, spec, rng);

@@ -32,14 +32,14 @@ impl Td3Config {
 
 #[derive(Clone, Debug)]
 pub struct Td3<T: Scalar> {
-    pub cfg: Td3Config,
-    pub actor: DeterministicActor<T>,
-    pub actor_target: DeterministicActor<T>,
-    pub critics: Critics<T>,
-    pub critics_target: Critics<T>,
-    pub actor_opt: Adam<T>,
-    pub critic_opt: Adam<T>,
-    pub updates: u64,
+    pub(crate) cfg: Td3Config,
+    pub(crate) actor: DeterministicActor<T>,
+    pub(crate) actor_target: DeterministicActor<T>,
+    pub(crate) critics: Critics<T>,
+    pub(crate) critics_target: Critics<T>,
+    pub(crate) actor_opt: Adam<T>,
+    pub(crate) critic_opt: Adam<T>,
+    pub(crate) updates: u64,
     tapes: Td3Tapes<T>,
 }
 
@@ -55,6 +55,13 @@ struct Td3Tapes<T: Scalar> {
 }
 
 impl<T: Scalar> Td3<T> {
+    pub fn actor(&self) -> &DeterministicActor<T> {
+        &self.actor
+    }
+    pub fn critics(&self) -> &Critics<T> {
+        &self.critics
+    }
+
     pub fn new(cfg: Td3Config, spec: &NetSpec, rng: &mut impl Rng) -> Self {
         let mut actor = DeterministicActor::new(spec, rng);
         let mut critics = Critics::new(cfg.n_critics, spec, rng);

@@ -6,14 +6,14 @@ use super::simd::wide;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Adam<T: Scalar> {
-    pub lr: f64,
+    pub(crate) lr: f64,
     pub beta1: f64,
     pub beta2: f64,
-    pub eps: f64,
-    pub step: u64,
+    pub(crate) eps: f64,
+    pub(crate) step: u64,
     /// First and second moments, one entry per parameter tensor in visit order.
-    pub m: Vec<Vec<T>>,
-    pub v: Vec<Vec<T>>,
+    pub(crate) m: Vec<Vec<T>>,
+    pub(crate) v: Vec<Vec<T>>,
 }
 
 impl<T: Scalar> Adam<T> {

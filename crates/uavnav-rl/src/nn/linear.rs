@@ -9,14 +9,14 @@ use std::ops::Range;
 
 #[derive(Clone, Debug)]
 pub struct Linear<T: Scalar> {
-    pub n_in: usize,
-    pub n_out: usize,
+    n_in: usize,
+    n_out: usize,
     /// `[n_out, n_in]`, row-major.
-    pub w: Vec<T>,
-    pub b: Vec<T>,
-    pub gw: Vec<T>,
-    pub gb: Vec<T>,
-    pub bias: bool,
+    w: Vec<T>,
+    b: Vec<T>,
+    gw: Vec<T>,
+    gb: Vec<T>,
+    bias: bool,
 }
 
 impl<T: Scalar> Linear<T> {
@@ -26,6 +26,21 @@ impl<T: Scalar> Linear<T> {
         let w = (0..n_in * n_out).map(|_| u()).collect();
         let b = if bias { (0..n_out).map(|_| u()).collect() } else { Vec::new() };
         Linear { n_in, n_out, w, gw: vec![T::zero(); n_in * n_out], gb: vec![T::zero(); b.len()], b, bias }
+    }
+
+    pub fn n_in(&self) -> usize {
+        self.n_in
+    }
+    pub fn n_out(&self) -> usize {
+        self.n_out
+    }
+    /// W, `[n_out, n_in]` row-major.
+    pub fn weight(&self) -> &[T] {
+        &self.w
+    }
+    /// b (empty without a bias).
+    pub fn bias(&self) -> &[T] {
+        &self.b
     }
 
     /// `y[batch × out] = x[batch × in] Wᵀ + b`.

@@ -43,10 +43,10 @@ impl<T: Scalar> Mlp<T> {
     }
 
     pub fn n_in(&self) -> usize {
-        self.layers[0].n_in
+        self.layers[0].n_in()
     }
     pub fn n_out(&self) -> usize {
-        self.layers.last().map_or(0, |l| l.n_out)
+        self.layers.last().map_or(0, |l| l.n_out())
     }
     pub fn layers(&self) -> &[Linear<T>] {
         &self.layers
