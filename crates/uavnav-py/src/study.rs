@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
-use uavnav_study::runner::{run_study as run, StudyProgress};
+use uavnav_study::runner::{default_threads, run_study as run, StudyProgress};
 use uavnav_study::{Study, StudyError};
 
 fn to_py(e: StudyError) -> PyErr {
@@ -57,7 +57,7 @@ pub fn run_study(
 ) -> PyResult<Py<PyAny>> {
     let study = Study::resolve(study).and_then(|s| s.with(seeds, steps, &set)).map_err(to_py)?;
     let out = out.unwrap_or_else(|| study.default_dir());
-    let jobs = jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = jobs.unwrap_or_else(default_threads);
     let stop = AtomicBool::new(false);
     let signals = Signals { stop: &stop, raised: Mutex::new(None) };
     let tally = py.detach(|| run(&study, &out, jobs, &stop, &signals)).map_err(to_py)?;

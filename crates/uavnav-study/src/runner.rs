@@ -77,6 +77,11 @@ pub struct Tally {
     pub failed: Vec<(Job, String)>,
 }
 
+/// Jobs at a time when the user does not say: one per core.
+pub fn default_threads() -> usize {
+    std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
+}
+
 /// Prepares `out` for `study` and runs every job, `threads` at a time.
 pub fn run_study(
     study: &Study,

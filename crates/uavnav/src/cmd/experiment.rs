@@ -9,7 +9,7 @@ use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Arc;
-use uavnav_study::runner::{run_study, StudyProgress};
+use uavnav_study::runner::{default_threads, run_study, StudyProgress};
 use uavnav_study::Study;
 
 #[derive(Args)]
@@ -43,7 +43,7 @@ impl StudyProgress for Bar {
 
 pub fn run(a: ExperimentArgs) -> Result<()> {
     let study = Study::resolve(&a.study)?.with(a.seeds, a.steps, &a.set)?;
-    let jobs = a.jobs.unwrap_or_else(|| std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1));
+    let jobs = a.jobs.unwrap_or_else(default_threads);
     let out = a.out.clone().unwrap_or_else(|| study.default_dir());
     let runs = study.methods.len() as u64 * study.seeds;
     let bar = ProgressBar::new(study.steps * runs);
