@@ -15,7 +15,7 @@ impl Activation {
     pub fn forward<T: Scalar>(self, x: &mut [T]) {
         match self {
             Activation::Tanh => T::tanh_slice(x),
-            Activation::Relu => x.iter_mut().for_each(|v| *v = v.max(T::zero())),
+            Activation::Relu => wide(|| x.iter_mut().for_each(|v| *v = v.max(T::zero()))),
         }
     }
 
@@ -23,11 +23,10 @@ impl Activation {
     pub fn backward<T: Scalar>(self, y: &[T], dy: &mut [T]) {
         match self {
             Activation::Tanh => wide(|| dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y)),
-            Activation::Relu => dy.iter_mut().zip(y).for_each(|(d, &y)| {
-                if y <= T::zero() {
-                    *d = T::zero()
-                }
-            }),
+            // A select, not a branch, so the loop vectorises (the same values).
+            Activation::Relu => {
+                wide(|| dy.iter_mut().zip(y).for_each(|(d, &y)| *d = if y <= T::zero() { T::zero() } else { *d }))
+            }
         }
     }
 }
