@@ -1,7 +1,10 @@
 //! Runs made before the config had sections and the checkpoint state had a
 //! version (committed fixtures, written by the release before this layout:
-//! 3 000 steps, interrupted after step 2 000) still resume and evaluate, and
-//! a resumed old run ends exactly as the same config run fresh today.
+//! 3 000 steps, interrupted after step 2 000) still resume and evaluate; a
+//! resumed old run keeps its recorded episodes and ends the same way every
+//! time. (It no longer ends bit for bit as a fresh run today: the products
+//! now run on our own kernel, which rounds differently from the build that
+//! wrote the first 2 000 steps.)
 
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
@@ -42,15 +45,17 @@ fn old_run_resumes_like_a_fresh_one(name: &str, method: &str) {
     let (_, agent) = load_agent(old.path()).unwrap();
     assert_eq!(agent.act_dim(), if method == "td3" { 3 } else { 2 });
 
+    let before = std::fs::read_to_string(old.path().join("episodes.jsonl")).unwrap();
+    let again = fixture(name);
     let mut resumed = Trainer::resume(old.path()).unwrap();
     assert!(resumed.step() > 2000 && resumed.step() < 3000, "{}", resumed.step());
     finish(&mut resumed);
-    let fresh = tempfile::tempdir().unwrap();
-    let mut t = Trainer::create(cfg, fresh.path(), false).unwrap();
-    finish(&mut t);
+    let after = std::fs::read_to_string(old.path().join("episodes.jsonl")).unwrap();
+    assert!(after.starts_with(&before) && after.len() > before.len(), "{name}: the old episodes were not kept");
+    finish(&mut Trainer::resume(again.path()).unwrap());
     for f in ["model.safetensors", "test.json", "test_episodes.jsonl", "episodes.jsonl"] {
-        let (a, b) = (std::fs::read(old.path().join(f)).unwrap(), std::fs::read(fresh.path().join(f)).unwrap());
-        assert!(a == b, "{name}: {f} differs between the resumed old run and a fresh one");
+        let (a, b) = (std::fs::read(old.path().join(f)).unwrap(), std::fs::read(again.path().join(f)).unwrap());
+        assert!(a == b, "{name}: {f} differs between two resumptions of the same old run");
     }
 }
 

@@ -5,7 +5,7 @@ pub mod ddpg;
 pub mod sac;
 pub mod td3;
 
-use crate::nn::{Name, Params, Scalar, Visitor};
+use crate::nn::{Access, Name, Params, Scalar, Visitor};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -51,7 +51,7 @@ impl<T: Scalar> Scalar1<T> {
 }
 
 impl<T: Scalar> Params<T> for Scalar1<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+    fn visit_with(&mut self, prefix: &Name, _access: Access, f: &mut Visitor<T>) {
         f(&prefix.join("log_ent_coef"), &mut self.value, &mut self.grad);
     }
 }

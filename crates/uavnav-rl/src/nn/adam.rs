@@ -1,6 +1,6 @@
 //! Adam (PyTorch's defaults: β₁ 0.9, β₂ 0.999, ε 1e-8, no weight decay).
 
-use super::params::{Name, Params};
+use super::params::{Access, Name, Params};
 use super::scalar::Scalar;
 use super::simd::wide;
 
@@ -19,7 +19,7 @@ pub struct Adam<T: Scalar> {
 impl<T: Scalar> Adam<T> {
     pub fn new(lr: f64, params: &mut dyn Params<T>) -> Self {
         let mut m = Vec::new();
-        params.visit(&Name::ROOT, &mut |_, p, _| m.push(vec![T::zero(); p.len()]));
+        params.visit_with(&Name::ROOT, Access::Read, &mut |_, p, _| m.push(vec![T::zero(); p.len()]));
         Adam { lr, beta1: 0.9, beta2: 0.999, eps: 1e-8, step: 0, v: m.clone(), m }
     }
 
@@ -70,7 +70,7 @@ mod tests {
         b: (Vec<f64>, Vec<f64>),
     }
     impl Params<f64> for Two {
-        fn visit(&mut self, prefix: &crate::nn::Name, f: &mut crate::nn::Visitor<f64>) {
+        fn visit_with(&mut self, prefix: &crate::nn::Name, _: Access, f: &mut crate::nn::Visitor<f64>) {
             f(&prefix.join("a"), &mut self.a.0, &mut self.a.1);
             f(&prefix.join("b"), &mut self.b.0, &mut self.b.1);
         }

@@ -4,7 +4,7 @@
 //! passes `s + A v` on to the MLP.
 
 use super::linear::Linear;
-use super::params::{Name, Params, Visitor};
+use super::params::{Access, Name, Params, Visitor};
 use super::scalar::Scalar;
 use super::simd::wide;
 use super::tape::{NetId, Stamp};
@@ -152,9 +152,9 @@ impl<T: Scalar> SelfAttention<T> {
 }
 
 impl<T: Scalar> Params<T> for SelfAttention<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
-        self.wq.visit(&prefix.join("q."), f);
-        self.wk.visit(&prefix.join("k."), f);
-        self.wv.visit(&prefix.join("v."), f);
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        self.wq.visit_with(&prefix.join("q."), access, f);
+        self.wk.visit_with(&prefix.join("k."), access, f);
+        self.wv.visit_with(&prefix.join("v."), access, f);
     }
 }

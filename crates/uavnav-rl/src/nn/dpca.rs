@@ -8,7 +8,7 @@ use super::activation::sigmoid;
 use super::activation::Activation;
 use super::mlp::Mlp;
 use super::mlp::MlpTape;
-use super::params::{Name, Params, Visitor};
+use super::params::{Access, Name, Params, Visitor};
 use super::scalar::Scalar;
 use super::tape::{NetId, Stamp};
 use rand::Rng;
@@ -112,7 +112,7 @@ impl<T: Scalar> Dpca<T> {
 }
 
 impl<T: Scalar> Params<T> for Dpca<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
-        self.phi.visit(&prefix.join("phi."), f);
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        self.phi.visit_with(&prefix.join("phi."), access, f);
     }
 }

@@ -1,6 +1,6 @@
-//! f32 tanh and exp, fast and close (tanh within 3e-7, exp within 1e-7
-//! relative), written so that loops over them vectorise; the f32 `Scalar`
-//! uses them.
+//! f32 tanh, exp and log, fast and close (tanh within 3e-7, exp within 1e-7
+//! relative, log within 2 ulp), written so that loops over them vectorise;
+//! the f32 `Scalar` uses them.
 
 use super::simd::wide;
 
@@ -57,6 +57,47 @@ pub fn exp_slice_f32(x: &mut [f32]) {
     wide(|| x.iter_mut().for_each(|v| *v = exp_f32(*v)));
 }
 
+/// `tanh(u)` as `sign(u)·(1 − 2/(e^{2|u|} + 1))` with `exp_f32`: within
+/// 2e-7 absolute everywhere and, unlike the rational `tanh_f32`, exact in
+/// its distance from ±1 out to |u| = 44, where `1 − a²` in the squashed
+/// Gaussian's log-density (Eq. 35) is all that is left. libm's `tanhf`
+/// there was a tenth of a step.
+#[inline(always)]
+pub fn squash_f32(u: f32) -> f32 {
+    let t = 1.0 - 2.0 / (exp_f32(2.0 * u.abs()) + 1.0);
+    t.copysign(u)
+}
+
+/// `squash_f32` over a slice, widened like `tanh_slice_f32`.
+pub fn squash_slice_f32(x: &mut [f32]) {
+    wide(|| x.iter_mut().for_each(|v| *v = squash_f32(*v)));
+}
+
+/// `ln(x)` for positive normal `x`, within 2 ulp (a relative error of
+/// 2.4e-7 of the result, or 1e-7 absolute near x = 1): `x = 2^e·m` with
+/// m in [√½, √2), `ln m = 2·atanh(s)` with `s = (m − 1)/(m + 1)` by its
+/// series to s⁹ (|s| ≤ 0.172), and `e·ln 2` in two parts.
+#[inline(always)]
+pub fn ln_f32(x: f32) -> f32 {
+    const LN2_HI: f32 = 0.693_145_75;
+    const LN2_LO: f32 = 1.428_606_8e-6;
+    let bits = x.to_bits();
+    let m1 = f32::from_bits((bits & 0x007f_ffff) | 0x3f80_0000);
+    let e1 = ((bits >> 23) & 0xff) as i32 - 127;
+    let big = m1 > std::f32::consts::SQRT_2;
+    let m = if big { 0.5 * m1 } else { m1 };
+    let e = (if big { e1 + 1 } else { e1 }) as f32;
+    let s = (m - 1.0) / (m + 1.0);
+    let s2 = s * s;
+    let p = s2.mul_add(s2.mul_add(s2.mul_add(s2.mul_add(1.0 / 9.0, 1.0 / 7.0), 1.0 / 5.0), 1.0 / 3.0), 1.0);
+    e.mul_add(LN2_HI, e.mul_add(LN2_LO, 2.0 * s * p))
+}
+
+/// `ln_f32` over a slice, widened like `tanh_slice_f32`.
+pub fn ln_slice_f32(x: &mut [f32]) {
+    wide(|| x.iter_mut().for_each(|v| *v = ln_f32(*v)));
+}
+
 #[cfg(test)]
 mod tests {
     use super::*;
@@ -103,5 +144,51 @@ mod tests {
         for (x, y) in xs.iter().zip(&v) {
             assert_eq!(tanh_f32(*x).to_bits(), y.to_bits(), "x = {x}");
         }
+    }
+
+    #[test]
+    fn squash_is_within_2e_7_and_keeps_its_distance_from_one() {
+        let mut worst = 0.0f64;
+        let mut u = -50.0f64;
+        while u <= 50.0 {
+            let a = squash_f32(u as f32) as f64;
+            let want = (u as f32 as f64).tanh();
+            worst = worst.max((a - want).abs());
+            u += 1e-4;
+        }
+        assert!(worst <= 2e-7, "worst error {worst}");
+        // 1 − tanh(u) = 2/(e^{2u} + 1) ≈ 2e^{−2u} keeps its relative precision.
+        for u in [5.0f32, 8.0, 9.0] {
+            let gap = 1.0 - squash_f32(u) as f64;
+            let want = 1.0 - (u as f64).tanh();
+            assert!((gap - want).abs() <= 6e-8, "u = {u}: 1 - a = {gap}, want {want}");
+        }
+        assert_eq!(squash_f32(0.0), 0.0);
+        assert_eq!(squash_f32(100.0), 1.0);
+        assert_eq!(squash_f32(-100.0), -1.0);
+        let mut v = vec![-1.5f32, 0.25, 3.0];
+        squash_slice_f32(&mut v);
+        assert_eq!(v, vec![squash_f32(-1.5), squash_f32(0.25), squash_f32(3.0)]);
+    }
+
+    #[test]
+    fn ln_is_within_2_ulp_of_the_f64_log() {
+        let mut worst = 0.0f64;
+        let mut x = 1e-30f64;
+        while x < 1e30 {
+            let xf = x as f32;
+            let got = ln_f32(xf) as f64;
+            let want = (xf as f64).ln();
+            // ulp of the result, and the input's own rounding near 1.
+            let ulp = (want.abs() as f32).max(f32::MIN_POSITIVE);
+            let ulp = (f32::from_bits(ulp.to_bits() + 1) - ulp) as f64;
+            worst = worst.max((got - want).abs() / ulp.max(6e-8));
+            x *= 1.000_37;
+        }
+        assert!(worst <= 2.0, "worst error {worst} ulp");
+        assert_eq!(ln_f32(1.0), 0.0);
+        let mut v = vec![1e-6f32, 0.5, 3.0];
+        ln_slice_f32(&mut v);
+        assert_eq!(v, vec![ln_f32(1e-6), ln_f32(0.5), ln_f32(3.0)]);
     }
 }

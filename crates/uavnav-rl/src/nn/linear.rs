@@ -1,8 +1,15 @@
 //! `y = x Wᵀ + b`, PyTorch's `nn.Linear`, with its default initialisation
 //! U(−1/√in, 1/√in) for both weights and bias.
+//!
+//! The three products of a layer are one shape of kernel (`kernel.rs`,
+//! `C = init + A·B` with `B` read in rows): the forward takes `B = Wᵀ`, the
+//! input gradient `B = W`, the weight gradient `A = dyᵀ`, `B = x`. So the
+//! layer keeps `Wᵀ` packed beside `W`, rebuilt by every visit that may
+//! write the weights (`Access::Write`: the optimizer, Polyak, loading) —
+//! the weights are private, so no other path changes them.
 
-use super::params::{Name, Params, Visitor};
-use super::scalar::{matmul_nt, matmul_tn_acc, Scalar};
+use super::params::{Access, Name, Params, Visitor};
+use super::scalar::{product, Init, Scalar};
 use super::simd::wide;
 use rand::{Rng, RngExt};
 use std::ops::Range;
@@ -13,6 +20,8 @@ pub struct Linear<T: Scalar> {
     n_out: usize,
     /// `[n_out, n_in]`, row-major.
     w: Vec<T>,
+    /// `Wᵀ`, `[n_in, n_out]` row-major: always equal to `w` transposed.
+    wt: Vec<T>,
     b: Vec<T>,
     gw: Vec<T>,
     gb: Vec<T>,
@@ -25,7 +34,33 @@ impl<T: Scalar> Linear<T> {
         let mut u = || T::of(rng.random_range(-bound..bound));
         let w = (0..n_in * n_out).map(|_| u()).collect();
         let b = if bias { (0..n_out).map(|_| u()).collect() } else { Vec::new() };
-        Linear { n_in, n_out, w, gw: vec![T::zero(); n_in * n_out], gb: vec![T::zero(); b.len()], b, bias }
+        let mut l = Linear {
+            n_in,
+            n_out,
+            wt: Vec::new(),
+            w,
+            gw: vec![T::zero(); n_in * n_out],
+            gb: vec![T::zero(); b.len()],
+            b,
+            bias,
+        };
+        l.pack();
+        l
+    }
+
+    /// `wt ← wᵀ`: each row of `wt` written in one sweep, reading `w` down
+    /// a column (strided loads are cheaper than strided stores).
+    fn pack(&mut self) {
+        let (n_in, n_out) = (self.n_in, self.n_out);
+        self.wt.resize(n_in * n_out, T::zero());
+        let w = &self.w[..n_in * n_out];
+        wide(|| {
+            for (i, row) in self.wt.chunks_exact_mut(n_out).enumerate() {
+                for (x, col) in row.iter_mut().zip(w[i..].iter().step_by(n_in)) {
+                    *x = *col;
+                }
+            }
+        });
     }
 
     pub fn n_in(&self) -> usize {
@@ -48,21 +83,16 @@ impl<T: Scalar> Linear<T> {
         // Every element is overwritten (β = 0 never reads `y`), so a buffer
         // reused at the same size is not cleared first.
         y.resize(batch * self.n_out, T::zero());
-        matmul_nt(batch, self.n_in, self.n_out, x, &self.w, T::zero(), y);
-        if self.bias {
-            wide(|| {
-                for row in y.chunks_exact_mut(self.n_out) {
-                    for (v, b) in row.iter_mut().zip(&self.b) {
-                        *v += *b;
-                    }
-                }
-            });
-        }
+        let init = if self.bias { Init::Bias(&self.b) } else { Init::Zero };
+        let (k, n) = (self.n_in, self.n_out);
+        product(batch, k, n, x, k, 1, &self.wt, n, init, y, n);
     }
 
     /// Accumulates `dW += dyᵀ x`, `db += Σ dy`; writes `dx = dy W` if asked.
     pub fn backward(&mut self, batch: usize, x: &[T], dy: &[T], dx: Option<&mut Vec<T>>) {
-        matmul_tn_acc(batch, self.n_out, self.n_in, dy, x, &mut self.gw);
+        // dW[j, i] += Σ_r dy[r, j]·x[r, i]: A = dyᵀ (a strided view), B = x.
+        let (k, n) = (self.n_in, self.n_out);
+        product(n, batch, k, dy, 1, n, x, k, Init::Accumulate, &mut self.gw, k);
         if self.bias {
             wide(|| {
                 for row in dy.chunks_exact(self.n_out) {
@@ -88,31 +118,19 @@ impl<T: Scalar> Linear<T> {
     pub fn backward_input_cols(&self, batch: usize, dy: &[T], cols: Range<usize>, dx: &mut Vec<T>) {
         let n = cols.len();
         dx.resize(batch * n, T::zero());
-        let (n_in, n_out) = (self.n_in as isize, self.n_out as isize);
-        T::gemm(
-            batch,
-            self.n_out,
-            n,
-            T::one(),
-            dy,
-            n_out,
-            1,
-            &self.w[cols.start..],
-            n_in,
-            1,
-            T::zero(),
-            dx,
-            n as isize,
-            1,
-        );
+        let w = &self.w[cols.start..];
+        product(batch, self.n_out, n, dy, self.n_out, 1, w, self.n_in, Init::Zero, dx, n);
     }
 }
 
 impl<T: Scalar> Params<T> for Linear<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
         f(&prefix.join("weight"), &mut self.w, &mut self.gw);
         if self.bias {
             f(&prefix.join("bias"), &mut self.b, &mut self.gb);
+        }
+        if access == Access::Write {
+            self.pack();
         }
     }
 }

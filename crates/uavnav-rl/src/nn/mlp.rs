@@ -3,7 +3,7 @@
 
 use super::activation::Activation;
 use super::linear::Linear;
-use super::params::{Name, Params, Visitor};
+use super::params::{Access, Name, Params, Visitor};
 use super::scalar::Scalar;
 use super::tape::{NetId, Stamp};
 use rand::Rng;
@@ -146,9 +146,9 @@ impl<T: Scalar> Mlp<T> {
 }
 
 impl<T: Scalar> Params<T> for Mlp<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
         for (i, l) in self.layers.iter_mut().enumerate() {
-            l.visit(&prefix.item("", i), f);
+            l.visit_with(&prefix.item("", i), access, f);
         }
     }
 }

@@ -1,25 +1,27 @@
 //! The few layers the paper's networks need, written out with explicit
 //! forward and backward passes (the RL-core issue explains why: at this size
-//! frameworks spend their time in per-op overhead). Matrix products go
-//! through the `gemm` crate (faster than `matrixmultiply` at these sizes),
-//! with its AVX-512 kernels enabled (`x86-v4`; picked at run time, 12 % on the
-//! whole loop here). Everything is generic over `f32` (training) and `f64`
+//! frameworks spend their time in per-op overhead). Matrix products run on
+//! our small-shape f32 kernel (`kernel.rs`: no packing, masked narrow
+//! columns, AVX-512 or AVX2 picked at run time) and otherwise on the `gemm`
+//! crate (f64, other CPUs). Everything is generic over `f32` (training) and `f64`
 //! (checking against finite differences and PyTorch).
 //!
 //! Determinism: a run is bit-for-bit repeatable on one machine (and on any
-//! machine with the same vector unit). gemm's AVX-512 and AVX2 kernels may
-//! round differently, so an AVX2-only CPU reproduces our published runs
-//! statistically rather than bit for bit; our own element-wise code
-//! (`simd::wide`) gives the same bits on every path.
+//! machine with the same vector unit). Our kernel and element-wise code
+//! (`simd::wide`) give the same bits on AVX-512 and AVX2; a CPU with
+//! neither takes gemm's kernels, which round differently, and reproduces
+//! our published runs statistically rather than bit for bit.
 //!
 //! Layout: a batch is row-major, one sample per row. Weights are stored as
-//! PyTorch does, `[out, in]`, so checkpoints load there unchanged.
+//! PyTorch does, `[out, in]`, so checkpoints load there unchanged; each
+//! layer also keeps `Wᵀ` packed for its forward product (`linear.rs`).
 
 pub mod activation;
 pub mod adam;
 pub mod attention;
 pub mod dpca;
 pub mod fast_math;
+pub mod kernel;
 pub mod linear;
 pub mod mlp;
 pub mod params;
@@ -31,5 +33,5 @@ pub use activation::Activation;
 pub use adam::Adam;
 pub use linear::Linear;
 pub use mlp::{Mlp, MlpTape};
-pub use params::{Name, Params, Visitor};
-pub use scalar::{matmul_nt, matmul_tn_acc, Scalar};
+pub use params::{Access, Name, Params, Visitor};
+pub use scalar::{general_product, product, Init, Scalar};

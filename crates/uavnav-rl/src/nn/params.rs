@@ -48,19 +48,35 @@ impl std::fmt::Display for Name<'_> {
 /// Called with (name, parameter, gradient) for every parameter tensor.
 pub type Visitor<'a, T> = dyn FnMut(&Name, &mut Vec<T>, &mut Vec<T>) + 'a;
 
+/// Whether a visitor may change the parameter values. A layer that keeps
+/// a copy derived from its weights (`Linear`'s packed `Wᵀ`) refreshes it
+/// after a visit that may have written them, and only then.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Access {
+    /// The visitor reads the values (it may write gradients).
+    Read,
+    /// The visitor may write the values.
+    Write,
+}
+
 /// Something with parameters and their gradients, visited in a fixed order
 /// (that order is the optimizer's state layout and the checkpoint's names).
 pub trait Params<T: Scalar> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>);
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>);
+
+    /// A visit that may write the values.
+    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+        self.visit_with(prefix, Access::Write, f);
+    }
 
     fn zero_grad(&mut self) {
-        self.visit(&Name::ROOT, &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
+        self.visit_with(&Name::ROOT, Access::Read, &mut |_, _, g| g.iter_mut().for_each(|x| *x = T::zero()));
     }
 
     /// `self ← τ·src + (1 − τ)·self` (Eq. 54), for target networks.
     fn polyak_from(&mut self, src: &mut dyn Params<T>, tau: T) {
         let mut values = Vec::new();
-        src.visit(&Name::ROOT, &mut |_, p, _| values.extend_from_slice(p));
+        src.visit_with(&Name::ROOT, Access::Read, &mut |_, p, _| values.extend_from_slice(p));
         let mut rest = &values[..];
         self.visit(&Name::ROOT, &mut |_, p, _| {
             let (s, tail) = rest.split_at(p.len());

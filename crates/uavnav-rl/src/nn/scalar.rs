@@ -1,11 +1,14 @@
 //! The floating-point types the networks run in (`f32` to train, `f64` to
-//! check against finite differences and PyTorch), with their gemm and the
-//! two products a linear layer needs.
+//! check against finite differences and PyTorch), with the one matrix
+//! product a linear layer needs: our small-shape kernel in f32
+//! (`kernel.rs`), the `gemm` crate otherwise.
 
 // gemm's entry point is unsafe; its operands are checked by `fits` first.
 #![allow(unsafe_code)]
 
 use super::fast_math;
+pub use super::kernel::Init;
+use super::kernel::{product_f32, Product};
 use num_traits::Float;
 use std::fmt::Debug;
 use std::iter::Sum;
@@ -23,6 +26,29 @@ pub trait Scalar:
     fn tanh_slice(x: &mut [Self]);
     /// `exp` over a slice; in f32 the vectorised `exp_f32` (within 1e-7).
     fn exp_slice(x: &mut [Self]);
+    /// `tanh` over a slice for the Gaussian's squash; in f32 `squash_f32`
+    /// (within 2e-7, and exact in `1 − |a|`).
+    fn squash_slice(x: &mut [Self]);
+    /// `ln` over a slice of positive values; in f32 `ln_f32` (2 ulp).
+    fn ln_slice(x: &mut [Self]);
+    /// `product` on a kernel made for this type and CPU, if there is one;
+    /// `false` leaves `c` untouched (operands are already checked).
+    #[allow(clippy::too_many_arguments)]
+    fn small_product(
+        _m: usize,
+        _k: usize,
+        _n: usize,
+        _a: &[Self],
+        _rsa: usize,
+        _csa: usize,
+        _b: &[Self],
+        _rsb: usize,
+        _init: Init<Self>,
+        _c: &mut [Self],
+        _rsc: usize,
+    ) -> bool {
+        false
+    }
     /// `C = alpha·A·B + beta·C` with arbitrary strides (the `gemm` crate).
     #[allow(clippy::too_many_arguments)]
     fn gemm(
@@ -53,8 +79,9 @@ fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
 }
 
 macro_rules! scalar_impl {
-    ($t:ty, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr) => {
+    ($t:ty, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr, $squash_slice:expr, $ln_slice:expr $(, $extra:item)*) => {
         impl Scalar for $t {
+            $($extra)*
             const DTYPE: safetensors::Dtype = $dtype;
             fn of(x: f64) -> Self {
                 x as $t
@@ -70,6 +97,12 @@ macro_rules! scalar_impl {
             }
             fn exp_slice(x: &mut [Self]) {
                 $exp_slice(x)
+            }
+            fn squash_slice(x: &mut [Self]) {
+                $squash_slice(x)
+            }
+            fn ln_slice(x: &mut [Self]) {
+                $ln_slice(x)
             }
             fn gemm(
                 m: usize,
@@ -135,9 +168,35 @@ scalar_impl!(
     safetensors::Dtype::F32,
     fast_math::tanh_f32,
     fast_math::tanh_slice_f32,
-    fast_math::exp_slice_f32
+    fast_math::exp_slice_f32,
+    fast_math::squash_slice_f32,
+    fast_math::ln_slice_f32,
+    fn small_product(
+        m: usize,
+        k: usize,
+        n: usize,
+        a: &[f32],
+        rsa: usize,
+        csa: usize,
+        b: &[f32],
+        rsb: usize,
+        init: Init<f32>,
+        c: &mut [f32],
+        rsc: usize,
+    ) -> bool {
+        product_f32(Product { m, k, n, a, rsa, csa, b, rsb, init, c, rsc })
+    }
 );
-scalar_impl!(f64, dgemm, safetensors::Dtype::F64, f64::tanh, tanh_slice_f64, exp_slice_f64);
+scalar_impl!(
+    f64,
+    dgemm,
+    safetensors::Dtype::F64,
+    f64::tanh,
+    tanh_slice_f64,
+    exp_slice_f64,
+    tanh_slice_f64,
+    ln_slice_f64
+);
 
 fn tanh_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.tanh());
@@ -147,12 +206,76 @@ fn exp_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.exp());
 }
 
-/// `y[b×n] = x[b×k] · w[n×k]ᵀ` (+ `beta·y`).
-pub fn matmul_nt<T: Scalar>(b: usize, k: usize, n: usize, x: &[T], w: &[T], beta: T, y: &mut [T]) {
-    T::gemm(b, k, n, T::one(), x, k as isize, 1, w, 1, k as isize, beta, y, n as isize, 1);
+fn ln_slice_f64(x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = v.ln());
 }
 
-/// `g[n×k] += dy[b×n]ᵀ · x[b×k]`: the weight gradient of a linear layer.
-pub fn matmul_tn_acc<T: Scalar>(b: usize, n: usize, k: usize, dy: &[T], x: &[T], g: &mut [T]) {
-    T::gemm(n, b, k, T::one(), dy, 1, n as isize, x, k as isize, 1, T::one(), g, k as isize, 1);
+/// `C[m×n] = init + A[m×k]·B[k×n]`: `A[r, p]` at `a[r·rsa + p·csa]`, `B`
+/// and `C` row-major with row strides `rsb` and `rsc`. Panics if an operand
+/// is too short for its shape (a bug in the caller, never user input).
+#[allow(clippy::too_many_arguments)]
+pub fn product<T: Scalar>(
+    m: usize,
+    k: usize,
+    n: usize,
+    a: &[T],
+    rsa: usize,
+    csa: usize,
+    b: &[T],
+    rsb: usize,
+    init: Init<T>,
+    c: &mut [T],
+    rsc: usize,
+) {
+    let bias_fits = match init {
+        Init::Bias(bias) => bias.len() >= n,
+        _ => true,
+    };
+    assert!(
+        fits(m, k, rsa as isize, csa as isize, a.len())
+            && fits(k, n, rsb as isize, 1, b.len())
+            && fits(m, n, rsc as isize, 1, c.len())
+            && bias_fits,
+        "product operand out of bounds"
+    );
+    if !T::small_product(m, k, n, a, rsa, csa, b, rsb, init, c, rsc) {
+        general_product(m, k, n, a, rsa, csa, b, rsb, init, c, rsc);
+    }
+}
+
+/// `product` on the general GEMM (the `gemm` crate): f64, CPUs without
+/// AVX2, and the reference the kernel is tested against.
+#[allow(clippy::too_many_arguments)]
+pub fn general_product<T: Scalar>(
+    m: usize,
+    k: usize,
+    n: usize,
+    a: &[T],
+    rsa: usize,
+    csa: usize,
+    b: &[T],
+    rsb: usize,
+    init: Init<T>,
+    c: &mut [T],
+    rsc: usize,
+) {
+    let beta = match init {
+        Init::Zero => T::zero(),
+        Init::Accumulate => T::one(),
+        Init::Bias(bias) => {
+            for r in 0..m {
+                c[r * rsc..r * rsc + n].copy_from_slice(&bias[..n]);
+            }
+            T::one()
+        }
+    };
+    if k == 0 {
+        if let Init::Zero = init {
+            for r in 0..m {
+                c[r * rsc..r * rsc + n].iter_mut().for_each(|x| *x = T::zero());
+            }
+        }
+        return;
+    }
+    T::gemm(m, k, n, T::one(), a, rsa as isize, csa as isize, b, rsb as isize, 1, beta, c, rsc as isize, 1);
 }

@@ -39,17 +39,18 @@ pub fn path_name() -> &'static str {
     "baseline"
 }
 
+/// The vector units the code has paths for.
 #[cfg(target_arch = "x86_64")]
 #[derive(Clone, Copy, PartialEq, Eq, Debug)]
-enum Level {
+pub(crate) enum Level {
     Avx512,
     Avx2,
     Base,
 }
 
-/// Detected once.
+/// The widest unit this CPU has, detected once.
 #[cfg(target_arch = "x86_64")]
-fn level() -> Level {
+pub(crate) fn level() -> Level {
     use std::sync::OnceLock;
     static LEVEL: OnceLock<Level> = OnceLock::new();
     *LEVEL.get_or_init(|| {
@@ -73,6 +74,19 @@ unsafe fn avx512<R>(f: impl FnOnce() -> R) -> R {
 #[target_feature(enable = "avx2,fma")]
 unsafe fn avx2<R>(f: impl FnOnce() -> R) -> R {
     f()
+}
+
+/// A hint to load the cache line holding `x[0]` (replay sampling: the
+/// store is larger than the cache). No effect on any value.
+#[inline(always)]
+pub fn prefetch<T>(x: &[T]) {
+    #[cfg(target_arch = "x86_64")]
+    if let Some(v) = x.first() {
+        // SAFETY: SSE is part of x86-64; a prefetch never faults or writes.
+        unsafe { std::arch::x86_64::_mm_prefetch::<{ std::arch::x86_64::_MM_HINT_T0 }>((v as *const T).cast()) }
+    }
+    #[cfg(not(target_arch = "x86_64"))]
+    let _ = x;
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use super::NetSpec;
 use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use crate::nn::{Access, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -90,9 +90,9 @@ impl<T: Scalar> Critics<T> {
 }
 
 impl<T: Scalar> Params<T> for Critics<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
         for (i, n) in self.nets.iter_mut().enumerate() {
-            n.visit(&prefix.item("qf", i), f);
+            n.visit_with(&prefix.item("qf", i), access, f);
         }
     }
 }

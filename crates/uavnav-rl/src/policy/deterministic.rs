@@ -3,7 +3,7 @@
 
 use super::{Body, BodyTape, NetSpec};
 use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use crate::nn::{Access, Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]
@@ -101,8 +101,8 @@ impl<T: Scalar> DeterministicActor<T> {
 }
 
 impl<T: Scalar> Params<T> for DeterministicActor<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
-        self.body.visit(prefix, f);
-        self.net.visit(&prefix.join("mu."), f);
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        self.body.visit_with(prefix, access, f);
+        self.net.visit_with(&prefix.join("mu."), access, f);
     }
 }

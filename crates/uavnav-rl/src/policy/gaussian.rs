@@ -5,7 +5,7 @@
 
 use super::{Body, BodyTape, NetSpec};
 use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use crate::nn::{Access, Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
@@ -33,8 +33,11 @@ pub struct GaussianTape<T: Scalar> {
     f: Vec<T>,
     latent: MlpTape<T>,
     mu: Vec<T>,
+    /// log σ, clamped to [LOG_STD_MIN, LOG_STD_MAX].
     ls: Vec<T>,
     eps: Vec<T>,
+    /// ln(1 − a² + ε) of each action component.
+    squash: Vec<T>,
     std: Vec<T>,
     clamped: Vec<bool>,
     actions: Vec<T>,
@@ -115,29 +118,30 @@ impl<T: Scalar> GaussianActor<T> {
         self.log_std.forward(batch, tape.latent.output(), &mut tape.ls);
         tape.eps.clear();
         tape.eps.extend_from_slice(eps);
-        tape.clamped.clear();
-        tape.std.clear();
-        tape.actions.clear();
-        tape.log_prob.clear();
-        let half_log_2pi = T::of(0.5 * (2.0 * std::f64::consts::PI).ln());
         let (lo, hi) = (T::of(LOG_STD_MIN), T::of(LOG_STD_MAX));
+        let GaussianTape { mu, ls, clamped, std, actions, squash, log_prob, .. } = tape;
+        // Element-wise passes, so that exp, tanh and ln run vectorised.
+        clamped.clear();
+        clamped.extend(ls.iter().map(|&raw| raw < lo || raw > hi));
+        ls.iter_mut().for_each(|l| *l = l.max(lo).min(hi));
+        std.clear();
+        std.extend_from_slice(ls);
+        T::exp_slice(std);
+        // u = μ + σε (Eq. 34), a = tanh(u).
+        actions.clear();
+        actions.extend(mu.iter().zip(std.iter()).zip(eps).map(|((&m, &s), &e)| m + s * e));
+        T::squash_slice(actions);
+        // ln(1 − a² + ε), the squash's correction to the density (Eq. 35).
+        squash.clear();
+        squash.extend(actions.iter().map(|&a| T::one() - a * a + T::of(SQUASH_EPS)));
+        T::ln_slice(squash);
+        // log N(u; μ, σ) with (u − μ)/σ = ε, minus the squash term.
+        let half_log_2pi = T::of(0.5 * (2.0 * std::f64::consts::PI).ln());
+        log_prob.clear();
         for b in 0..batch {
-            let mut lp = T::zero();
-            for i in 0..k {
-                let j = b * k + i;
-                let raw = tape.ls[j];
-                tape.clamped.push(raw < lo || raw > hi);
-                let l = raw.max(lo).min(hi);
-                let s = l.exp();
-                tape.std.push(s);
-                let u = tape.mu[j] + s * eps[j];
-                let a = u.tanh();
-                tape.actions.push(a);
-                // log N(u; μ, σ) with (u − μ)/σ = ε.
-                lp += -T::of(0.5) * eps[j] * eps[j] - l - half_log_2pi;
-                lp -= (T::one() - a * a + T::of(SQUASH_EPS)).ln();
-            }
-            tape.log_prob.push(lp);
+            let j = b * k..(b + 1) * k;
+            let terms = eps[j.clone()].iter().zip(&ls[j.clone()]).zip(&squash[j]);
+            log_prob.push(terms.map(|((&e, &l), &q)| -T::of(0.5) * e * e - l - half_log_2pi - q).sum());
         }
         tape.stamp.record(&self.id, batch);
     }
@@ -181,17 +185,18 @@ impl<T: Scalar> GaussianActor<T> {
     pub fn act_mean(&self, tape: &mut GaussianTape<T>, batch: usize, obs: &[T], out: &mut Vec<T>) {
         self.features(tape, batch, obs);
         out.clear();
-        out.extend(tape.mu.iter().map(|x| x.tanh()));
+        out.extend_from_slice(&tape.mu);
+        T::squash_slice(out);
         // Nothing to differentiate: a backward of this tape must fail.
         tape.stamp = Stamp::default();
     }
 }
 
 impl<T: Scalar> Params<T> for GaussianActor<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
-        self.body.visit(prefix, f);
-        self.latent.visit(&prefix.join("latent_pi."), f);
-        self.mu.visit(&prefix.join("mu."), f);
-        self.log_std.visit(&prefix.join("log_std."), f);
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        self.body.visit_with(prefix, access, f);
+        self.latent.visit_with(&prefix.join("latent_pi."), access, f);
+        self.mu.visit_with(&prefix.join("mu."), access, f);
+        self.log_std.visit_with(&prefix.join("log_std."), access, f);
     }
 }

@@ -8,7 +8,7 @@ pub mod gaussian;
 
 use crate::nn::attention::{AttentionTape, SelfAttention};
 use crate::nn::dpca::{Dpca, DpcaTape};
-use crate::nn::{Name, Params, Scalar, Visitor};
+use crate::nn::{Access, Name, Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -112,11 +112,11 @@ impl<T: Scalar> Body<T> {
 }
 
 impl<T: Scalar> Params<T> for Body<T> {
-    fn visit(&mut self, prefix: &Name, f: &mut Visitor<T>) {
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
         match self {
             Body::Identity => {}
-            Body::Dpca(d) => d.visit(&prefix.join("dpca."), f),
-            Body::Attention(a) => a.visit(&prefix.join("attention."), f),
+            Body::Dpca(d) => d.visit_with(&prefix.join("dpca."), access, f),
+            Body::Attention(a) => a.visit_with(&prefix.join("attention."), access, f),
         }
     }
 }

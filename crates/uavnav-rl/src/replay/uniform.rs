@@ -3,6 +3,7 @@
 
 use super::batch::Batch;
 use crate::file_error::{err, FileError};
+use crate::nn::simd::prefetch;
 use crate::nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
@@ -119,8 +120,26 @@ impl<T: Scalar> Transitions<T> {
 
     /// Gathers the rows `index` into a batch with unit weights.
     pub fn gather(&self, index: Vec<usize>) -> Batch<T> {
-        let (d, k) = (self.obs_dim, self.act_dim);
-        let mut b = Batch { len: index.len(), ..Default::default() };
+        let (d, k, n) = (self.obs_dim, self.act_dim, index.len());
+        // Sized once: growing six vectors row by row was a tenth of a step.
+        let mut b = Batch {
+            len: n,
+            obs: Vec::with_capacity(n * d),
+            actions: Vec::with_capacity(n * k),
+            rewards: Vec::with_capacity(n),
+            next_obs: Vec::with_capacity(n * d),
+            dones: Vec::with_capacity(n),
+            generation: Vec::with_capacity(n),
+            ..Default::default()
+        };
+        // The store is larger than the cache, so each sampled row is a few
+        // cache misses; asking for all of them first lets them overlap
+        // instead of stalling one copy at a time (a twentieth of a step).
+        for &i in &index {
+            prefetch(&self.obs[i * d..]);
+            prefetch(&self.next_obs[i * d..]);
+            prefetch(&self.actions[i * k..]);
+        }
         for &i in &index {
             b.obs.extend_from_slice(&self.obs[i * d..(i + 1) * d]);
             b.actions.extend_from_slice(&self.actions[i * k..(i + 1) * k]);

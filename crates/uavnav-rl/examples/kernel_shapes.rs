@@ -1,0 +1,58 @@
+//! Our small-shape kernel against the general GEMM (the `gemm` crate) on
+//! the products of the default networks (batch 128), interleaved, medians
+//! of 21 rounds of 200 calls: `cargo run --release -p uavnav-rl --example
+//! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
+
+use std::time::Instant;
+use uavnav_rl::nn::{general_product, product, Init};
+
+type Call<'a> = Box<dyn FnMut() + 'a>;
+
+/// Median ns per call of each closure, rounds interleaved.
+fn medians(calls: &mut [Call]) -> Vec<f64> {
+    let mut times = vec![Vec::new(); calls.len()];
+    for _ in 0..21 {
+        for (f, t) in calls.iter_mut().zip(&mut times) {
+            let start = Instant::now();
+            for _ in 0..200 {
+                f();
+            }
+            t.push(start.elapsed().as_secs_f64() / 200.0 * 1e9);
+        }
+    }
+    times
+        .into_iter()
+        .map(|mut t| {
+            t.sort_by(f64::total_cmp);
+            t[t.len() / 2]
+        })
+        .collect()
+}
+
+fn main() {
+    let b = 128;
+    // (in, out) of the nh-center actor and critics ([64, 32, 16], obs 10, act 3)
+    // and of the RLtools comparison's [64, 64].
+    let layers = [(10, 64), (13, 64), (64, 32), (32, 16), (16, 3), (16, 1), (3, 64), (64, 64), (64, 1)];
+    println!("layer (in x out), ns per call: ours / gemm for the forward, weight gradient, input gradient");
+    for (k, n) in layers {
+        let val = |len: usize, s: f32| (0..len).map(|i| (i as f32 * s).sin()).collect::<Vec<f32>>();
+        let (x, w, wt, dy, bias) =
+            (val(b * k, 0.37), val(n * k, 0.11), val(n * k, 0.13), val(b * n, 0.21), val(n, 0.5));
+        let (mut y1, mut y2) = (vec![0f32; b * n], vec![0f32; b * n]);
+        let (mut g1, mut g2) = (vec![0f32; n * k], vec![0f32; n * k]);
+        let (mut d1, mut d2) = (vec![0f32; b * k], vec![0f32; b * k]);
+        let t = medians(&mut [
+            Box::new(|| product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), &mut y1, n)),
+            Box::new(|| general_product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), &mut y2, n)),
+            Box::new(|| product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, &mut g1, k)),
+            Box::new(|| general_product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, &mut g2, k)),
+            Box::new(|| product(b, n, k, &dy, n, 1, &w, k, Init::Zero, &mut d1, k)),
+            Box::new(|| general_product(b, n, k, &dy, n, 1, &w, k, Init::Zero, &mut d2, k)),
+        ]);
+        println!(
+            "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}",
+            t[0], t[1], t[2], t[3], t[4], t[5]
+        );
+    }
+}
