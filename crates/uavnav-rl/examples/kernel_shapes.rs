@@ -4,7 +4,7 @@
 //! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
 
 use std::time::Instant;
-use uavnav_rl::nn::{general_product, product, Init};
+use uavnav_rl::nn::{general_product, product, Epilogue, Init};
 
 type Call<'a> = Box<dyn FnMut() + 'a>;
 
@@ -43,12 +43,12 @@ fn main() {
         let (mut g1, mut g2) = (vec![0f32; n * k], vec![0f32; n * k]);
         let (mut d1, mut d2) = (vec![0f32; b * k], vec![0f32; b * k]);
         let t = medians(&mut [
-            Box::new(|| product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), &mut y1, n)),
-            Box::new(|| general_product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), &mut y2, n)),
-            Box::new(|| product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, &mut g1, k)),
-            Box::new(|| general_product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, &mut g2, k)),
-            Box::new(|| product(b, n, k, &dy, n, 1, &w, k, Init::Zero, &mut d1, k)),
-            Box::new(|| general_product(b, n, k, &dy, n, 1, &w, k, Init::Zero, &mut d2, k)),
+            Box::new(|| product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), Epilogue::None, &mut y1, n)),
+            Box::new(|| general_product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), Epilogue::None, &mut y2, n)),
+            Box::new(|| product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, Epilogue::None, &mut g1, k)),
+            Box::new(|| general_product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, Epilogue::None, &mut g2, k)),
+            Box::new(|| product(b, n, k, &dy, n, 1, &w, k, Init::Zero, Epilogue::None, &mut d1, k)),
+            Box::new(|| general_product(b, n, k, &dy, n, 1, &w, k, Init::Zero, Epilogue::None, &mut d2, k)),
         ]);
         println!(
             "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}",

@@ -1,5 +1,6 @@
 //! Element-wise activations with their backward passes.
 
+use super::kernel::Epilogue;
 use super::scalar::Scalar;
 use super::simd::wide;
 use serde::{Deserialize, Serialize};
@@ -12,6 +13,14 @@ pub enum Activation {
 }
 
 impl Activation {
+    /// The same function fused into a product's store (`kernel.rs`).
+    pub fn epilogue(self) -> Epilogue {
+        match self {
+            Activation::Tanh => Epilogue::Tanh,
+            Activation::Relu => Epilogue::Relu,
+        }
+    }
+
     pub fn forward<T: Scalar>(self, x: &mut [T]) {
         match self {
             Activation::Tanh => T::tanh_slice(x),

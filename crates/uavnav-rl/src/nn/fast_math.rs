@@ -11,14 +11,19 @@ use super::simd::wide;
 /// test checks 1e-6). One division and no branches, so loops over it vectorise.
 #[inline(always)]
 pub fn tanh_f32(x: f32) -> f32 {
-    const P: [f32; 5] = [1.0, 0.134_539_1, 0.003_583_086_2, 2.209_999e-5, 1.555_824_6e-8];
-    const Q: [f32; 5] = [1.0, 0.467_872_35, 0.026_207_315, 0.000_343_072, 8.646_614_4e-7];
-    let x = x.clamp(-7.9, 7.9);
+    let (cp, cq) = (TANH_P, TANH_Q);
+    let x = x.clamp(-TANH_LIMIT, TANH_LIMIT);
     let x2 = x * x;
-    let p = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(P[4], P[3]), P[2]), P[1]), P[0]);
-    let q = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(Q[4], Q[3]), Q[2]), Q[1]), Q[0]);
+    let p = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(cp[4], cp[3]), cp[2]), cp[1]), cp[0]);
+    let q = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(cq[4], cq[3]), cq[2]), cq[1]), cq[0]);
     (x * p / q).clamp(-1.0, 1.0)
 }
+
+/// `tanh_f32`'s coefficients and its clamp (the kernel's fused epilogue
+/// evaluates the same rational function).
+pub(crate) const TANH_P: [f32; 5] = [1.0, 0.134_539_1, 0.003_583_086_2, 2.209_999e-5, 1.555_824_6e-8];
+pub(crate) const TANH_Q: [f32; 5] = [1.0, 0.467_872_35, 0.026_207_315, 0.000_343_072, 8.646_614_4e-7];
+pub(crate) const TANH_LIMIT: f32 = 7.9;
 
 /// `tanh_f32` over a slice, 16 or 8 lanes wide where the CPU allows
 /// (`simd::wide`; the same bits on every path).

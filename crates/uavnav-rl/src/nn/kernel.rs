@@ -35,6 +35,17 @@ pub enum Init<'a, T> {
     Accumulate,
 }
 
+/// What is applied to each element of `C` before it is stored: the
+/// layer's activation, fused so that the output is written once. The
+/// same operations in the same order as `fast_math::tanh_f32` and
+/// `Activation::forward`, so the bits equal the unfused passes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Epilogue {
+    None,
+    Tanh,
+    Relu,
+}
+
 /// The operands of one product, checked by the caller.
 pub(crate) struct Product<'a> {
     pub m: usize,
@@ -46,6 +57,7 @@ pub(crate) struct Product<'a> {
     pub b: &'a [f32],
     pub rsb: usize,
     pub init: Init<'a, f32>,
+    pub then: Epilogue,
     pub c: &'a mut [f32],
     pub rsc: usize,
 }
@@ -92,6 +104,7 @@ struct Geometry {
     /// Null unless the rows start from a bias.
     bias: *const f32,
     accumulate: bool,
+    then: Epilogue,
     c: *mut f32,
     rsc: usize,
 }
@@ -114,6 +127,7 @@ impl Geometry {
             rsb: p.rsb,
             bias,
             accumulate,
+            then: p.then,
             c: p.c.as_mut_ptr(),
             rsc: p.rsc,
         }
@@ -136,6 +150,42 @@ trait Lanes {
     unsafe fn store(p: *mut f32, v: Self::V, m: Self::M);
     /// `a·b + c`, rounded once.
     unsafe fn fma(a: Self::V, b: Self::V, c: Self::V) -> Self::V;
+    unsafe fn set(x: f32) -> Self::V;
+    unsafe fn mul(a: Self::V, b: Self::V) -> Self::V;
+    unsafe fn div(a: Self::V, b: Self::V) -> Self::V;
+    /// x86's `min`/`max`: `b` when either is NaN.
+    unsafe fn min(a: Self::V, b: Self::V) -> Self::V;
+    unsafe fn max(a: Self::V, b: Self::V) -> Self::V;
+}
+
+/// `fast_math::tanh_f32` on a vector, operation for operation. `clamp`
+/// keeps a NaN, so the constant goes first (x86 returns the second
+/// operand of min/max when either is NaN).
+#[inline(always)]
+unsafe fn tanh_v<L: Lanes>(x: L::V) -> L::V {
+    use super::fast_math::{TANH_LIMIT, TANH_P as P, TANH_Q as Q};
+    // SAFETY: register arithmetic only.
+    unsafe {
+        let x = L::max(L::set(-TANH_LIMIT), L::min(L::set(TANH_LIMIT), x));
+        let x2 = L::mul(x, x);
+        let horner = |c: [f32; 5]| {
+            let mut v = L::fma(x2, L::set(c[4]), L::set(c[3]));
+            for &ci in c[..3].iter().rev() {
+                v = L::fma(x2, v, L::set(ci));
+            }
+            v
+        };
+        let (p, q) = (horner(P), horner(Q));
+        let t = L::div(L::mul(x, p), q);
+        L::max(L::set(-1.0), L::min(L::set(1.0), t))
+    }
+}
+
+/// `v.max(0)` as `Activation::Relu` computes it (a NaN becomes 0).
+#[inline(always)]
+unsafe fn relu_v<L: Lanes>(x: L::V) -> L::V {
+    // SAFETY: register arithmetic only.
+    unsafe { L::max(x, L::zero()) }
 }
 
 #[cfg(target_arch = "x86_64")]
@@ -181,6 +231,26 @@ mod x86 {
         unsafe fn fma(a: __m512, b: __m512, c: __m512) -> __m512 {
             _mm512_fmadd_ps(a, b, c)
         }
+        #[inline(always)]
+        unsafe fn set(x: f32) -> __m512 {
+            _mm512_set1_ps(x)
+        }
+        #[inline(always)]
+        unsafe fn mul(a: __m512, b: __m512) -> __m512 {
+            _mm512_mul_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn div(a: __m512, b: __m512) -> __m512 {
+            _mm512_div_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn min(a: __m512, b: __m512) -> __m512 {
+            _mm512_min_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn max(a: __m512, b: __m512) -> __m512 {
+            _mm512_max_ps(a, b)
+        }
     }
 
     impl Lanes for Avx2 {
@@ -212,6 +282,26 @@ mod x86 {
         #[inline(always)]
         unsafe fn fma(a: __m256, b: __m256, c: __m256) -> __m256 {
             _mm256_fmadd_ps(a, b, c)
+        }
+        #[inline(always)]
+        unsafe fn set(x: f32) -> __m256 {
+            _mm256_set1_ps(x)
+        }
+        #[inline(always)]
+        unsafe fn mul(a: __m256, b: __m256) -> __m256 {
+            _mm256_mul_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn div(a: __m256, b: __m256) -> __m256 {
+            _mm256_div_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn min(a: __m256, b: __m256) -> __m256 {
+            _mm256_min_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn max(a: __m256, b: __m256) -> __m256 {
+            _mm256_max_ps(a, b)
         }
     }
 }
@@ -253,6 +343,25 @@ unsafe fn panels<L: Lanes>(g: &Geometry) {
             }
         }
         j0 += w;
+    }
+    // The activation, over C while it is still in cache. Not in the tile:
+    // its constants there took the registers the accumulators need.
+    let then = match g.then {
+        Epilogue::None => return,
+        then => then,
+    };
+    for r in 0..g.m {
+        let mut j = 0;
+        while j < g.n {
+            // SAFETY: row r < m, columns j..j + N masked to n.
+            unsafe {
+                let (p, m) = (g.c.add(r * g.rsc + j), L::mask(g.n - j));
+                let x = L::load(p, m);
+                let y = if then == Epilogue::Tanh { tanh_v::<L>(x) } else { relu_v::<L>(x) };
+                L::store(p, y, m);
+            }
+            j += L::N;
+        }
     }
 }
 
@@ -380,9 +489,10 @@ mod tests {
                 for which in 0..3 {
                     let init = [Init::Zero, Init::Bias(&bias), Init::Accumulate][which];
                     let (mut ours, mut gemm) = (c0.clone(), c0.clone());
-                    let p = Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, c: &mut ours, rsc };
+                    let p =
+                        Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, then: Epilogue::None, c: &mut ours, rsc };
                     assert!(product_on(level, p));
-                    general_product(m, k, n, &a, rsa, csa, &b, rsb, init, &mut gemm, rsc);
+                    general_product(m, k, n, &a, rsa, csa, &b, rsb, init, Epilogue::None, &mut gemm, rsc);
                     for r in 0..m {
                         for j in 0..n {
                             let start = match which {
@@ -422,11 +532,56 @@ mod tests {
         let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
         let run = |level| {
             let mut c = vec![0.0f32; m * n];
-            let p = Product { m, k, n, a: &a, rsa: k, csa: 1, b: &b, rsb: n, init: Init::Zero, c: &mut c, rsc: n };
+            let (rsa, rsb, then) = (k, n, Epilogue::None);
+            let p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init: Init::Zero, then, c: &mut c, rsc: n };
             assert!(product_on(level, p));
             c
         };
         let (x, y) = (run(Level::Avx512), run(Level::Avx2));
         assert!(x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits()));
+    }
+
+    /// A fused activation stores what the product followed by the
+    /// separate pass stores, bit for bit, NaN included.
+    #[test]
+    fn fused_activations_equal_the_separate_passes() {
+        use crate::nn::fast_math::tanh_slice_f32;
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+        let (m, k, n) = (29, 17, 40);
+        let mut a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-3.0f32..3.0)).collect();
+        a[5 * k] = f32::NAN;
+        let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+        for level in [Level::Avx512, Level::Avx2] {
+            if level == Level::Avx512 && !is_x86_feature_detected!("avx512f") || !is_x86_feature_detected!("avx2") {
+                continue;
+            }
+            let run = |then| {
+                let mut c = vec![0.0f32; m * n];
+                let p = Product {
+                    m,
+                    k,
+                    n,
+                    a: &a,
+                    rsa: k,
+                    csa: 1,
+                    b: &b,
+                    rsb: n,
+                    init: Init::Zero,
+                    then,
+                    c: &mut c,
+                    rsc: n,
+                };
+                assert!(product_on(level, p));
+                c
+            };
+            let plain = run(Epilogue::None);
+            let mut tanh = plain.clone();
+            tanh_slice_f32(&mut tanh);
+            let relu: Vec<f32> = plain.iter().map(|v| v.max(0.0)).collect();
+            let same = |x: &[f32], y: &[f32]| x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+            assert!(same(&run(Epilogue::Tanh), &tanh), "{level:?} tanh");
+            assert!(same(&run(Epilogue::Relu), &relu), "{level:?} relu");
+            assert!(tanh[5 * n].is_nan() && relu[5 * n] == 0.0);
+        }
     }
 }

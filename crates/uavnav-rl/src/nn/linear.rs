@@ -8,8 +8,9 @@
 //! write the weights (`Access::Write`: the optimizer, Polyak, loading) —
 //! the weights are private, so no other path changes them.
 
+use super::activation::Activation;
 use super::params::{Access, Name, Params, Visitor};
-use super::scalar::{product, Init, Scalar};
+use super::scalar::{product, Epilogue, Init, Scalar};
 use super::simd::wide;
 use rand::{Rng, RngExt};
 use std::ops::Range;
@@ -80,19 +81,25 @@ impl<T: Scalar> Linear<T> {
 
     /// `y[batch × out] = x[batch × in] Wᵀ + b`.
     pub fn forward(&self, batch: usize, x: &[T], y: &mut Vec<T>) {
+        self.forward_then(batch, x, None, y);
+    }
+
+    /// `y = f(x Wᵀ + b)`, the activation `f` fused into the product's store.
+    pub fn forward_then(&self, batch: usize, x: &[T], f: Option<Activation>, y: &mut Vec<T>) {
         // Every element is overwritten (β = 0 never reads `y`), so a buffer
         // reused at the same size is not cleared first.
         y.resize(batch * self.n_out, T::zero());
         let init = if self.bias { Init::Bias(&self.b) } else { Init::Zero };
+        let then = f.map_or(Epilogue::None, Activation::epilogue);
         let (k, n) = (self.n_in, self.n_out);
-        product(batch, k, n, x, k, 1, &self.wt, n, init, y, n);
+        product(batch, k, n, x, k, 1, &self.wt, n, init, then, y, n);
     }
 
     /// Accumulates `dW += dyᵀ x`, `db += Σ dy`; writes `dx = dy W` if asked.
     pub fn backward(&mut self, batch: usize, x: &[T], dy: &[T], dx: Option<&mut Vec<T>>) {
         // dW[j, i] += Σ_r dy[r, j]·x[r, i]: A = dyᵀ (a strided view), B = x.
         let (k, n) = (self.n_in, self.n_out);
-        product(n, batch, k, dy, 1, n, x, k, Init::Accumulate, &mut self.gw, k);
+        product(n, batch, k, dy, 1, n, x, k, Init::Accumulate, Epilogue::None, &mut self.gw, k);
         if self.bias {
             wide(|| {
                 for row in dy.chunks_exact(self.n_out) {
@@ -119,7 +126,7 @@ impl<T: Scalar> Linear<T> {
         let n = cols.len();
         dx.resize(batch * n, T::zero());
         let w = &self.w[cols.start..];
-        product(batch, self.n_out, n, dy, self.n_out, 1, w, self.n_in, Init::Zero, dx, n);
+        product(batch, self.n_out, n, dy, self.n_out, 1, w, self.n_in, Init::Zero, Epilogue::None, dx, n);
     }
 }
 

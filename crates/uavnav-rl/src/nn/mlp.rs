@@ -63,10 +63,8 @@ impl<T: Scalar> Mlp<T> {
         for i in 0..n {
             let (prev, rest) = tape.outs.split_at_mut(i);
             let src: &[T] = if i == 0 { x } else { &prev[i - 1] };
-            self.layers[i].forward(batch, src, &mut rest[0]);
-            if self.activated(i) {
-                self.activation.forward(&mut rest[0]);
-            }
+            let f = self.activated(i).then_some(self.activation);
+            self.layers[i].forward_then(batch, src, f, &mut rest[0]);
         }
         tape.stamp.record(&self.id, batch);
         &tape.outs[n - 1]
@@ -78,10 +76,7 @@ impl<T: Scalar> Mlp<T> {
         a.clear();
         a.extend_from_slice(x);
         for (i, l) in self.layers.iter().enumerate() {
-            l.forward(batch, a, b);
-            if self.activated(i) {
-                self.activation.forward(b);
-            }
+            l.forward_then(batch, a, self.activated(i).then_some(self.activation), b);
             std::mem::swap(a, b);
         }
         a.clone()

@@ -34,4 +34,4 @@ pub use adam::Adam;
 pub use linear::Linear;
 pub use mlp::{Mlp, MlpTape};
 pub use params::{Access, Name, Params, Visitor};
-pub use scalar::{general_product, product, Init, Scalar};
+pub use scalar::{general_product, product, Epilogue, Init, Scalar};

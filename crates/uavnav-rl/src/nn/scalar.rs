@@ -7,8 +7,8 @@
 #![allow(unsafe_code)]
 
 use super::fast_math;
-pub use super::kernel::Init;
 use super::kernel::{product_f32, Product};
+pub use super::kernel::{Epilogue, Init};
 use num_traits::Float;
 use std::fmt::Debug;
 use std::iter::Sum;
@@ -44,6 +44,7 @@ pub trait Scalar:
         _b: &[Self],
         _rsb: usize,
         _init: Init<Self>,
+        _then: Epilogue,
         _c: &mut [Self],
         _rsc: usize,
     ) -> bool {
@@ -181,10 +182,11 @@ scalar_impl!(
         b: &[f32],
         rsb: usize,
         init: Init<f32>,
+        then: Epilogue,
         c: &mut [f32],
         rsc: usize,
     ) -> bool {
-        product_f32(Product { m, k, n, a, rsa, csa, b, rsb, init, c, rsc })
+        product_f32(Product { m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc })
     }
 );
 scalar_impl!(
@@ -210,7 +212,7 @@ fn ln_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.ln());
 }
 
-/// `C[m×n] = init + A[m×k]·B[k×n]`: `A[r, p]` at `a[r·rsa + p·csa]`, `B`
+/// `C[m×n] = then(init + A[m×k]·B[k×n])`: `A[r, p]` at `a[r·rsa + p·csa]`, `B`
 /// and `C` row-major with row strides `rsb` and `rsc`. Panics if an operand
 /// is too short for its shape (a bug in the caller, never user input).
 #[allow(clippy::too_many_arguments)]
@@ -224,6 +226,7 @@ pub fn product<T: Scalar>(
     b: &[T],
     rsb: usize,
     init: Init<T>,
+    then: Epilogue,
     c: &mut [T],
     rsc: usize,
 ) {
@@ -238,8 +241,8 @@ pub fn product<T: Scalar>(
             && bias_fits,
         "product operand out of bounds"
     );
-    if !T::small_product(m, k, n, a, rsa, csa, b, rsb, init, c, rsc) {
-        general_product(m, k, n, a, rsa, csa, b, rsb, init, c, rsc);
+    if !T::small_product(m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc) {
+        general_product(m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc);
     }
 }
 
@@ -256,6 +259,7 @@ pub fn general_product<T: Scalar>(
     b: &[T],
     rsb: usize,
     init: Init<T>,
+    then: Epilogue,
     c: &mut [T],
     rsc: usize,
 ) {
@@ -275,7 +279,15 @@ pub fn general_product<T: Scalar>(
                 c[r * rsc..r * rsc + n].iter_mut().for_each(|x| *x = T::zero());
             }
         }
-        return;
+    } else {
+        T::gemm(m, k, n, T::one(), a, rsa as isize, csa as isize, b, rsb as isize, 1, beta, c, rsc as isize, 1);
     }
-    T::gemm(m, k, n, T::one(), a, rsa as isize, csa as isize, b, rsb as isize, 1, beta, c, rsc as isize, 1);
+    for r in 0..m {
+        let row = &mut c[r * rsc..r * rsc + n];
+        match then {
+            Epilogue::None => {}
+            Epilogue::Tanh => T::tanh_slice(row),
+            Epilogue::Relu => row.iter_mut().for_each(|v| *v = v.max(T::zero())),
+        }
+    }
 }
