@@ -20,6 +20,8 @@
 // std::arch intrinsics; every pointer offset is inside the operands the
 // caller checked with `scalar::fits`.
 #![allow(unsafe_code)]
+// The generic kernel is instantiated only for x86's vector units.
+#![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 
 #[cfg(target_arch = "x86_64")]
 use super::simd::{level, Level};
@@ -153,6 +155,8 @@ trait Lanes {
     unsafe fn set(x: f32) -> Self::V;
     unsafe fn mul(a: Self::V, b: Self::V) -> Self::V;
     unsafe fn div(a: Self::V, b: Self::V) -> Self::V;
+    /// Asks for the cache line holding `*p` (never faults).
+    unsafe fn prefetch(p: *const f32);
     /// x86's `min`/`max`: `b` when either is NaN.
     unsafe fn min(a: Self::V, b: Self::V) -> Self::V;
     unsafe fn max(a: Self::V, b: Self::V) -> Self::V;
@@ -232,6 +236,10 @@ mod x86 {
             _mm512_fmadd_ps(a, b, c)
         }
         #[inline(always)]
+        unsafe fn prefetch(p: *const f32) {
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast()) }
+        }
+        #[inline(always)]
         unsafe fn set(x: f32) -> __m512 {
             _mm512_set1_ps(x)
         }
@@ -282,6 +290,10 @@ mod x86 {
         #[inline(always)]
         unsafe fn fma(a: __m256, b: __m256, c: __m256) -> __m256 {
             _mm256_fmadd_ps(a, b, c)
+        }
+        #[inline(always)]
+        unsafe fn prefetch(p: *const f32) {
+            unsafe { _mm_prefetch::<_MM_HINT_T0>(p.cast()) }
         }
         #[inline(always)]
         unsafe fn set(x: f32) -> __m256 {
@@ -373,6 +385,17 @@ unsafe fn rows<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, j0: usi
     // SAFETY (all tiles): rows i..i + rows are below m.
     unsafe {
         while i + MR <= g.m {
+            // The next tile's rows of A, a cache line at a time.
+            if g.csa == 1 && i + 2 * MR <= g.m {
+                for r in i + MR..i + 2 * MR {
+                    let row = g.a.add(r * g.rsa);
+                    let mut p = 0;
+                    while p < g.k {
+                        L::prefetch(row.add(p));
+                        p += 16;
+                    }
+                }
+            }
             tile::<L, NV, MR>(g, i, j0, &masks);
             i += MR;
         }

@@ -49,19 +49,24 @@ impl<T: Scalar> Linear<T> {
         l
     }
 
-    /// `wt ← wᵀ`: each row of `wt` written in one sweep, reading `w` down
-    /// a column (strided loads are cheaper than strided stores).
+    /// `wt ← wᵀ`, in blocks of 8 × 8 so that both sides stay in a few cache
+    /// lines. (Read down a column in one sweep, the widened loop became a
+    /// vector gather and cost 5 % of a step.)
     fn pack(&mut self) {
+        const B: usize = 8;
         let (n_in, n_out) = (self.n_in, self.n_out);
         self.wt.resize(n_in * n_out, T::zero());
-        let w = &self.w[..n_in * n_out];
-        wide(|| {
-            for (i, row) in self.wt.chunks_exact_mut(n_out).enumerate() {
-                for (x, col) in row.iter_mut().zip(w[i..].iter().step_by(n_in)) {
-                    *x = *col;
+        let (w, wt) = (&self.w[..n_in * n_out], &mut self.wt[..]);
+        for j0 in (0..n_out).step_by(B) {
+            for i0 in (0..n_in).step_by(B) {
+                for j in j0..(j0 + B).min(n_out) {
+                    let row = &w[j * n_in..(j + 1) * n_in];
+                    for i in i0..(i0 + B).min(n_in) {
+                        wt[i * n_out + j] = row[i];
+                    }
                 }
             }
-        });
+        }
     }
 
     pub fn n_in(&self) -> usize {
