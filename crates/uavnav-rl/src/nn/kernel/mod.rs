@@ -1,0 +1,288 @@
+//! The small-shape f32 matrix product every linear layer runs on:
+//! `C[m×n] = init + A[m×k]·B[k×n]`, with `A` read one element at a time
+//! (broadcast, so any strides do) and `B`, `C` row-major.
+//!
+//! Why our own: at these sizes (k and n from 1 to 64, m a batch of ~128 or
+//! one observation) a general GEMM spends its time packing operands and in
+//! edge tiles; here nothing is packed. A register tile holds `MR` rows of
+//! `C` times `NV` vectors of columns; for each `p` it loads `NV` vectors of
+//! row `p` of `B` and adds `A[r, p]·B[p, ·]` to every row `r` with one FMA
+//! each. Columns beyond `n` are masked, so a narrow layer (n = 1..16) is one
+//! partly filled vector, not a scalar edge loop. The three products of a
+//! layer are all of this shape (`linear.rs`): the forward with the packed
+//! `Wᵀ` as `B`, the input gradient with `W`, and the weight gradient with
+//! `dyᵀ` (a strided `A`) and `x`.
+//!
+//! Each element of `C` is one chain of FMAs in `p` order, so a product is
+//! deterministic and rounds the same on AVX-512 and AVX2. Other CPUs take
+//! the general GEMM (`scalar::general_product`).
+
+// std::arch intrinsics; every pointer offset is inside the operands the
+// caller checked with `scalar::fits`.
+#![allow(unsafe_code)]
+// The generic kernel is instantiated only for x86's vector units.
+#![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
+
+mod lanes;
+#[cfg(all(test, target_arch = "x86_64"))]
+mod tests;
+
+#[cfg(target_arch = "x86_64")]
+use super::simd::{level, Level};
+#[cfg(target_arch = "x86_64")]
+use lanes::x86;
+use lanes::{relu_v, tanh_v, Lanes};
+
+/// What `C` starts from before `A·B` is added.
+#[derive(Clone, Copy, Debug)]
+pub enum Init<'a, T> {
+    /// `C = A·B`.
+    Zero,
+    /// `C = 1·biasᵀ + A·B`: every row starts from `bias` (length `n`).
+    Bias(&'a [T]),
+    /// `C += A·B`.
+    Accumulate,
+}
+
+/// What is applied to each element of `C` before it is stored: the
+/// layer's activation, fused so that the output is written once. The
+/// same operations in the same order as `fast_math::tanh_f32` and
+/// `Activation::forward`, so the bits equal the unfused passes.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub enum Epilogue {
+    None,
+    Tanh,
+    Relu,
+}
+
+/// The operands of one product, checked by the caller.
+pub(crate) struct Product<'a> {
+    pub m: usize,
+    pub k: usize,
+    pub n: usize,
+    pub a: &'a [f32],
+    pub rsa: usize,
+    pub csa: usize,
+    pub b: &'a [f32],
+    pub rsb: usize,
+    pub init: Init<'a, f32>,
+    pub then: Epilogue,
+    pub c: &'a mut [f32],
+    pub rsc: usize,
+}
+
+/// Runs `p` on the widest kernel this CPU has; `false` if it has none
+/// (neither AVX-512F nor AVX2 + FMA), and `p` is left untouched.
+pub(crate) fn product_f32(p: Product) -> bool {
+    #[cfg(target_arch = "x86_64")]
+    {
+        return product_on(level(), p);
+    }
+    #[allow(unreachable_code)]
+    {
+        let _ = p;
+        false
+    }
+}
+
+/// `product_f32` on a given vector unit (the tests run both).
+#[cfg(target_arch = "x86_64")]
+pub(crate) fn product_on(level: Level, mut p: Product) -> bool {
+    let g = Geometry::of(&mut p);
+    match level {
+        // SAFETY: the CPU has the features (`level` checked them), and the
+        // caller checked that every strided access of `p` is in bounds.
+        Level::Avx512 => unsafe { product_avx512(&g) },
+        Level::Avx2 => unsafe { product_avx2(&g) },
+        Level::Base => return false,
+    }
+    true
+}
+
+/// The product as raw pointers and strides.
+#[derive(Clone, Copy)]
+struct Geometry {
+    m: usize,
+    k: usize,
+    n: usize,
+    a: *const f32,
+    rsa: usize,
+    csa: usize,
+    b: *const f32,
+    rsb: usize,
+    /// Null unless the rows start from a bias.
+    bias: *const f32,
+    accumulate: bool,
+    then: Epilogue,
+    c: *mut f32,
+    rsc: usize,
+}
+
+impl Geometry {
+    fn of(p: &mut Product) -> Self {
+        let (bias, accumulate) = match p.init {
+            Init::Zero => (std::ptr::null(), false),
+            Init::Bias(b) => (b.as_ptr(), false),
+            Init::Accumulate => (std::ptr::null(), true),
+        };
+        Geometry {
+            m: p.m,
+            k: p.k,
+            n: p.n,
+            a: p.a.as_ptr(),
+            rsa: p.rsa,
+            csa: p.csa,
+            b: p.b.as_ptr(),
+            rsb: p.rsb,
+            bias,
+            accumulate,
+            then: p.then,
+            c: p.c.as_mut_ptr(),
+            rsc: p.rsc,
+        }
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f,fma")]
+unsafe fn product_avx512(g: &Geometry) {
+    // SAFETY: as `product_on`.
+    unsafe { panels::<x86::Avx512>(g) }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx2,fma")]
+unsafe fn product_avx2(g: &Geometry) {
+    // SAFETY: as `product_on`.
+    unsafe { panels::<x86::Avx2>(g) }
+}
+
+/// Column panels of up to `PANEL` vectors; rows per tile chosen so the
+/// accumulators, one row of `B` and a broadcast fit the register file
+/// (32 registers with AVX-512, 16 with AVX2).
+#[inline(always)]
+unsafe fn panels<L: Lanes>(g: &Geometry) {
+    let width = L::PANEL * L::N;
+    let mut j0 = 0;
+    while j0 < g.n {
+        let w = width.min(g.n - j0);
+        let nv = w.div_ceil(L::N);
+        // SAFETY (the calls below): the tiles stay inside m × [j0, j0 + w).
+        unsafe {
+            let mask = |v: usize| L::mask(w - v * L::N);
+            match (L::PANEL, nv) {
+                (4, 4) => rows::<L, 4, 6>(g, j0, [mask(0), mask(1), mask(2), mask(3)]),
+                (4, 3) => rows::<L, 3, 8>(g, j0, [mask(0), mask(1), mask(2)]),
+                (4, 2) => rows::<L, 2, 12>(g, j0, [mask(0), mask(1)]),
+                (4, 1) => rows::<L, 1, 24>(g, j0, [mask(0)]),
+                (_, 2) => rows::<L, 2, 6>(g, j0, [mask(0), mask(1)]),
+                _ => rows::<L, 1, 12>(g, j0, [mask(0)]),
+            }
+        }
+        j0 += w;
+    }
+    // The activation, over C while it is still in cache. Not in the tile:
+    // its constants there took the registers the accumulators need.
+    let then = match g.then {
+        Epilogue::None => return,
+        then => then,
+    };
+    for r in 0..g.m {
+        let mut j = 0;
+        while j < g.n {
+            // SAFETY: row r < m, columns j..j + N masked to n.
+            unsafe {
+                let (p, m) = (g.c.add(r * g.rsc + j), L::mask(g.n - j));
+                let x = L::load(p, m);
+                let y = if then == Epilogue::Tanh { tanh_v::<L>(x) } else { relu_v::<L>(x) };
+                L::store(p, y, m);
+            }
+            j += L::N;
+        }
+    }
+}
+
+/// All rows of one column panel: tiles of `MR` rows, then the remainder in
+/// tiles of 16, 8, 4, 2 and 1.
+#[inline(always)]
+unsafe fn rows<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, j0: usize, masks: [L::M; NV]) {
+    let mut i = 0;
+    // SAFETY (all tiles): rows i..i + rows are below m.
+    unsafe {
+        while i + MR <= g.m {
+            // The next tile's rows of A, a cache line at a time.
+            if g.csa == 1 && i + 2 * MR <= g.m {
+                for r in i + MR..i + 2 * MR {
+                    let row = g.a.add(r * g.rsa);
+                    let mut p = 0;
+                    while p < g.k {
+                        L::prefetch(row.add(p));
+                        p += 16;
+                    }
+                }
+            }
+            tile::<L, NV, MR>(g, i, j0, &masks);
+            i += MR;
+        }
+        macro_rules! rest {
+            ($($t:literal),*) => {$(
+                if $t < MR && g.m - i >= $t {
+                    tile::<L, NV, $t>(g, i, j0, &masks);
+                    i += $t;
+                }
+            )*};
+        }
+        rest!(16, 8, 4, 2, 1);
+    }
+    debug_assert_eq!(i, g.m);
+}
+
+/// `C[i0..i0+MR, j0..j0+NV·N] (=|+=) init + A[i0.., ·]·B[·, j0..]`.
+#[inline(always)]
+unsafe fn tile<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, i0: usize, j0: usize, masks: &[L::M; NV]) {
+    // SAFETY: every offset below is a row < m, a column < n or a p < k of
+    // an operand the caller checked; masked lanes are not accessed.
+    unsafe {
+        let c = g.c.add(i0 * g.rsc + j0);
+        let mut acc = [[L::zero(); NV]; MR];
+        if g.accumulate {
+            for (r, row) in acc.iter_mut().enumerate() {
+                for (v, x) in row.iter_mut().enumerate() {
+                    *x = L::load(c.add(r * g.rsc + v * L::N), masks[v]);
+                }
+            }
+        } else if !g.bias.is_null() {
+            for v in 0..NV {
+                let bias = L::load(g.bias.add(j0 + v * L::N), masks[v]);
+                for row in acc.iter_mut() {
+                    row[v] = bias;
+                }
+            }
+        }
+        // One pointer per row of A and one into B, each moved once per p.
+        let mut ap = [g.a; MR];
+        for (r, p) in ap.iter_mut().enumerate() {
+            *p = g.a.add((i0 + r) * g.rsa);
+        }
+        let mut bp = g.b.add(j0);
+        for _ in 0..g.k {
+            let mut bv = [L::zero(); NV];
+            for (v, x) in bv.iter_mut().enumerate() {
+                *x = L::load(bp.add(v * L::N), masks[v]);
+            }
+            for (row, p) in acc.iter_mut().zip(ap.iter_mut()) {
+                let av = L::splat(*p);
+                *p = p.add(g.csa);
+                for (x, &bv) in row.iter_mut().zip(&bv) {
+                    *x = L::fma(av, bv, *x);
+                }
+            }
+            bp = bp.add(g.rsb);
+        }
+        for (r, row) in acc.iter().enumerate() {
+            for (v, &x) in row.iter().enumerate() {
+                L::store(c.add(r * g.rsc + v * L::N), x, masks[v]);
+            }
+        }
+    }
+}

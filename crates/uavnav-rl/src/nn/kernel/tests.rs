@@ -1,0 +1,133 @@
+//! The kernel against the general GEMM and an f64 reference.
+
+use super::*;
+use crate::nn::scalar::general_product;
+use crate::nn::simd::Level;
+use rand::{RngExt, SeedableRng};
+
+/// `init + A·B` in f64, element by element.
+#[allow(clippy::too_many_arguments)]
+fn reference(m: usize, k: usize, n: usize, a: &[f32], rsa: usize, csa: usize, b: &[f32], rsb: usize) -> Vec<f64> {
+    let mut c = vec![0.0; m * n];
+    for r in 0..m {
+        for j in 0..n {
+            c[r * n + j] = (0..k).map(|p| a[r * rsa + p * csa] as f64 * b[p * rsb + j] as f64).sum();
+        }
+    }
+    c
+}
+
+/// Every vector unit this CPU has, on random shapes (edges included:
+/// 1, just below and above a vector and a panel), strides (A read down
+/// its columns as the weight gradient does) and all three starts,
+/// against the general GEMM and an f64 reference.
+#[test]
+fn the_kernel_matches_the_general_gemm_and_f64() {
+    let mut levels = vec![];
+    if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("fma") {
+        levels.push(Level::Avx512);
+    }
+    if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
+        levels.push(Level::Avx2);
+    }
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(7);
+    let dims = [1, 2, 3, 7, 8, 9, 15, 16, 17, 31, 33, 63, 64, 65, 100, 129];
+    let pick = |rng: &mut rand_xoshiro::Xoshiro256PlusPlus| dims[rng.random_range(0..dims.len())];
+    for level in levels {
+        for case in 0..400 {
+            let (m, k, n) = (pick(&mut rng), pick(&mut rng), pick(&mut rng));
+            let transposed = case % 2 == 1;
+            let (rsa, csa) = if transposed { (1, m + 3) } else { (k + 2, 1) };
+            let pad = rng.random_range(0..4usize);
+            let (rsb, rsc) = (n + pad, n + 1);
+            let mut val = || rng.random_range(-1.0f32..1.0);
+            let a: Vec<f32> = (0..(m - 1) * rsa + (k - 1) * csa + 1).map(|_| val()).collect();
+            let b: Vec<f32> = (0..(k - 1) * rsb + n).map(|_| val()).collect();
+            let bias: Vec<f32> = (0..n).map(|_| val()).collect();
+            let c0: Vec<f32> = (0..(m - 1) * rsc + n).map(|_| val()).collect();
+            let exact = reference(m, k, n, &a, rsa, csa, &b, rsb);
+            for which in 0..3 {
+                let init = [Init::Zero, Init::Bias(&bias), Init::Accumulate][which];
+                let (mut ours, mut gemm) = (c0.clone(), c0.clone());
+                let p = Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, then: Epilogue::None, c: &mut ours, rsc };
+                assert!(product_on(level, p));
+                general_product(m, k, n, &a, rsa, csa, &b, rsb, init, Epilogue::None, &mut gemm, rsc);
+                for r in 0..m {
+                    for j in 0..n {
+                        let start = match which {
+                            0 => 0.0,
+                            1 => bias[j] as f64,
+                            _ => c0[r * rsc + j] as f64,
+                        };
+                        let want = start + exact[r * n + j];
+                        let (x, y) = (ours[r * rsc + j] as f64, gemm[r * rsc + j] as f64);
+                        // k products of values below 1 in f32: a few ulp of k.
+                        let tol = 4e-7 * (k as f64 + 1.0);
+                        assert!(
+                            (x - want).abs() <= tol && (x - y).abs() <= 2.0 * tol,
+                            "{level:?} {m}x{k}x{n} init {which} at ({r}, {j}): ours {x}, gemm {y}, f64 {want}"
+                        );
+                    }
+                    // Padding between rows of C is not touched.
+                    for j in n..rsc.min(ours.len() - r * rsc) {
+                        assert_eq!(ours[r * rsc + j], c0[r * rsc + j], "{level:?} wrote past column {n}");
+                    }
+                }
+            }
+        }
+    }
+}
+
+/// AVX-512 and AVX2 give the same bits (one FMA chain per element in
+/// the same order), so a run does not depend on which one the CPU has.
+#[test]
+fn avx512_and_avx2_round_the_same() {
+    if !(is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx2")) {
+        return;
+    }
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
+    let (m, k, n) = (37, 29, 70);
+    let a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+    let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+    let run = |level| {
+        let mut c = vec![0.0f32; m * n];
+        let (rsa, rsb, then) = (k, n, Epilogue::None);
+        let p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init: Init::Zero, then, c: &mut c, rsc: n };
+        assert!(product_on(level, p));
+        c
+    };
+    let (x, y) = (run(Level::Avx512), run(Level::Avx2));
+    assert!(x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits()));
+}
+
+/// A fused activation stores what the product followed by the
+/// separate pass stores, bit for bit, NaN included.
+#[test]
+fn fused_activations_equal_the_separate_passes() {
+    use crate::nn::fast_math::tanh_slice_f32;
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
+    let (m, k, n) = (29, 17, 40);
+    let mut a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-3.0f32..3.0)).collect();
+    a[5 * k] = f32::NAN;
+    let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+    for level in [Level::Avx512, Level::Avx2] {
+        if level == Level::Avx512 && !is_x86_feature_detected!("avx512f") || !is_x86_feature_detected!("avx2") {
+            continue;
+        }
+        let run = |then| {
+            let mut c = vec![0.0f32; m * n];
+            let p =
+                Product { m, k, n, a: &a, rsa: k, csa: 1, b: &b, rsb: n, init: Init::Zero, then, c: &mut c, rsc: n };
+            assert!(product_on(level, p));
+            c
+        };
+        let plain = run(Epilogue::None);
+        let mut tanh = plain.clone();
+        tanh_slice_f32(&mut tanh);
+        let relu: Vec<f32> = plain.iter().map(|v| v.max(0.0)).collect();
+        let same = |x: &[f32], y: &[f32]| x.iter().zip(y).all(|(p, q)| p.to_bits() == q.to_bits());
+        assert!(same(&run(Epilogue::Tanh), &tanh), "{level:?} tanh");
+        assert!(same(&run(Epilogue::Relu), &relu), "{level:?} relu");
+        assert!(tanh[5 * n].is_nan() && relu[5 * n] == 0.0);
+    }
+}
