@@ -182,7 +182,11 @@ unsafe fn panels<L: Lanes>(g: &Geometry) {
         j0 += w;
     }
     // The activation, over C while it is still in cache. Not in the tile:
-    // its constants there took the registers the accumulators need.
+    // its constants there were hoisted above the product's loop and took
+    // the registers the accumulators need (the kernel ran at half speed).
+    // No closure in this loop either: one the compiler left un-inlined was
+    // compiled without the vector unit's features, its intrinsics became
+    // calls (40× slower).
     let then = match g.then {
         Epilogue::None => return,
         then => then,
