@@ -4,7 +4,7 @@
 //! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
 
 use std::time::Instant;
-use uavnav_rl::nn::{general_product, product, Epilogue, Init};
+use uavnav_rl::nn::{general_product, product, Epilogue, Init, Product};
 
 type Call<'a> = Box<dyn FnMut() + 'a>;
 
@@ -43,12 +43,102 @@ fn main() {
         let (mut g1, mut g2) = (vec![0f32; n * k], vec![0f32; n * k]);
         let (mut d1, mut d2) = (vec![0f32; b * k], vec![0f32; b * k]);
         let t = medians(&mut [
-            Box::new(|| product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), Epilogue::None, &mut y1, n)),
-            Box::new(|| general_product(b, k, n, &x, k, 1, &wt, n, Init::Bias(&bias), Epilogue::None, &mut y2, n)),
-            Box::new(|| product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, Epilogue::None, &mut g1, k)),
-            Box::new(|| general_product(n, b, k, &dy, 1, n, &x, k, Init::Accumulate, Epilogue::None, &mut g2, k)),
-            Box::new(|| product(b, n, k, &dy, n, 1, &w, k, Init::Zero, Epilogue::None, &mut d1, k)),
-            Box::new(|| general_product(b, n, k, &dy, n, 1, &w, k, Init::Zero, Epilogue::None, &mut d2, k)),
+            Box::new(|| {
+                product(Product {
+                    m: b,
+                    k,
+                    n,
+                    a: &x,
+                    rsa: k,
+                    csa: 1,
+                    b: &wt,
+                    rsb: n,
+                    init: Init::Bias(&bias),
+                    then: Epilogue::None,
+                    c: &mut y1,
+                    rsc: n,
+                })
+            }),
+            Box::new(|| {
+                general_product(Product {
+                    m: b,
+                    k,
+                    n,
+                    a: &x,
+                    rsa: k,
+                    csa: 1,
+                    b: &wt,
+                    rsb: n,
+                    init: Init::Bias(&bias),
+                    then: Epilogue::None,
+                    c: &mut y2,
+                    rsc: n,
+                })
+            }),
+            Box::new(|| {
+                product(Product {
+                    m: n,
+                    k: b,
+                    n: k,
+                    a: &dy,
+                    rsa: 1,
+                    csa: n,
+                    b: &x,
+                    rsb: k,
+                    init: Init::Accumulate,
+                    then: Epilogue::None,
+                    c: &mut g1,
+                    rsc: k,
+                })
+            }),
+            Box::new(|| {
+                general_product(Product {
+                    m: n,
+                    k: b,
+                    n: k,
+                    a: &dy,
+                    rsa: 1,
+                    csa: n,
+                    b: &x,
+                    rsb: k,
+                    init: Init::Accumulate,
+                    then: Epilogue::None,
+                    c: &mut g2,
+                    rsc: k,
+                })
+            }),
+            Box::new(|| {
+                product(Product {
+                    m: b,
+                    k: n,
+                    n: k,
+                    a: &dy,
+                    rsa: n,
+                    csa: 1,
+                    b: &w,
+                    rsb: k,
+                    init: Init::Zero,
+                    then: Epilogue::None,
+                    c: &mut d1,
+                    rsc: k,
+                })
+            }),
+            Box::new(|| {
+                general_product(Product {
+                    m: b,
+                    k: n,
+                    n: k,
+                    a: &dy,
+                    rsa: n,
+                    csa: 1,
+                    b: &w,
+                    rsb: k,
+                    init: Init::Zero,
+                    then: Epilogue::None,
+                    c: &mut d2,
+                    rsc: k,
+                })
+            }),
         ]);
         println!(
             "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}",

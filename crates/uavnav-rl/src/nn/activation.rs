@@ -13,7 +13,7 @@ pub enum Activation {
 }
 
 impl Activation {
-    /// The same function fused into a product's store (`kernel.rs`).
+    /// The same function applied after a product (`kernel/`).
     pub fn epilogue(self) -> Epilogue {
         match self {
             Activation::Tanh => Epilogue::Tanh,

@@ -1,7 +1,7 @@
 //! `y = x Wᵀ + b`, PyTorch's `nn.Linear`, with its default initialisation
 //! U(−1/√in, 1/√in) for both weights and bias.
 //!
-//! The three products of a layer are one shape of kernel (`kernel.rs`,
+//! The three products of a layer are one shape of kernel (`kernel/`,
 //! `C = init + A·B` with `B` read in rows): the forward takes `B = Wᵀ`, the
 //! input gradient `B = W`, the weight gradient `A = dyᵀ`, `B = x`. So the
 //! layer keeps `Wᵀ` packed beside `W`, rebuilt by every visit that may
@@ -10,7 +10,7 @@
 
 use super::activation::Activation;
 use super::params::{Access, Name, Params, Visitor};
-use super::scalar::{product, Epilogue, Init, Scalar};
+use super::scalar::{product, Epilogue, Init, Product, Scalar};
 use super::simd::wide;
 use rand::{Rng, RngExt};
 use std::ops::Range;
@@ -97,14 +97,16 @@ impl<T: Scalar> Linear<T> {
         let init = if self.bias { Init::Bias(&self.b) } else { Init::Zero };
         let then = f.map_or(Epilogue::None, Activation::epilogue);
         let (k, n) = (self.n_in, self.n_out);
-        product(batch, k, n, x, k, 1, &self.wt, n, init, then, y, n);
+        // y = x·Wᵀ: A = x, B = the packed Wᵀ.
+        product(Product { m: batch, k, n, a: x, rsa: k, csa: 1, b: &self.wt, rsb: n, init, then, c: y, rsc: n });
     }
 
     /// Accumulates `dW += dyᵀ x`, `db += Σ dy`; writes `dx = dy W` if asked.
     pub fn backward(&mut self, batch: usize, x: &[T], dy: &[T], dx: Option<&mut Vec<T>>) {
         // dW[j, i] += Σ_r dy[r, j]·x[r, i]: A = dyᵀ (a strided view), B = x.
         let (k, n) = (self.n_in, self.n_out);
-        product(n, batch, k, dy, 1, n, x, k, Init::Accumulate, Epilogue::None, &mut self.gw, k);
+        let (init, then, c) = (Init::Accumulate, Epilogue::None, &mut self.gw[..]);
+        product(Product { m: n, k: batch, n: k, a: dy, rsa: 1, csa: n, b: x, rsb: k, init, then, c, rsc: k });
         if self.bias {
             wide(|| {
                 for row in dy.chunks_exact(self.n_out) {
@@ -130,8 +132,9 @@ impl<T: Scalar> Linear<T> {
     pub fn backward_input_cols(&self, batch: usize, dy: &[T], cols: Range<usize>, dx: &mut Vec<T>) {
         let n = cols.len();
         dx.resize(batch * n, T::zero());
-        let w = &self.w[cols.start..];
-        product(batch, self.n_out, n, dy, self.n_out, 1, w, self.n_in, Init::Zero, Epilogue::None, dx, n);
+        // dx = dy·W[:, cols]: A = dy, B = W from column `cols.start`.
+        let (w, k, init, then) = (&self.w[cols.start..], self.n_out, Init::Zero, Epilogue::None);
+        product(Product { m: batch, k, n, a: dy, rsa: k, csa: 1, b: w, rsb: self.n_in, init, then, c: dx, rsc: n });
     }
 }
 

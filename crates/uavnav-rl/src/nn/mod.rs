@@ -1,7 +1,7 @@
 //! The few layers the paper's networks need, written out with explicit
 //! forward and backward passes (the RL-core issue explains why: at this size
 //! frameworks spend their time in per-op overhead). Matrix products run on
-//! our small-shape f32 kernel (`kernel.rs`: no packing, masked narrow
+//! our small-shape f32 kernel (`kernel/`: no packing, masked narrow
 //! columns, AVX-512 or AVX2 picked at run time) and otherwise on the `gemm`
 //! crate (f64, other CPUs). Everything is generic over `f32` (training) and `f64`
 //! (checking against finite differences and PyTorch).
@@ -34,4 +34,4 @@ pub use adam::Adam;
 pub use linear::Linear;
 pub use mlp::{Mlp, MlpTape};
 pub use params::{Access, Name, Params, Visitor};
-pub use scalar::{general_product, product, Epilogue, Init, Scalar};
+pub use scalar::{general_product, product, Epilogue, Init, Product, Scalar};

@@ -1,14 +1,14 @@
 //! The floating-point types the networks run in (`f32` to train, `f64` to
 //! check against finite differences and PyTorch), with the one matrix
 //! product a linear layer needs: our small-shape kernel in f32
-//! (`kernel.rs`), the `gemm` crate otherwise.
+//! (`kernel/`), the `gemm` crate otherwise.
 
 // gemm's entry point is unsafe; its operands are checked by `fits` first.
 #![allow(unsafe_code)]
 
 use super::fast_math;
-use super::kernel::{product_f32, Product};
-pub use super::kernel::{Epilogue, Init};
+use super::kernel::product_f32;
+pub use super::kernel::{Epilogue, Init, Product};
 use num_traits::Float;
 use std::fmt::Debug;
 use std::iter::Sum;
@@ -32,22 +32,8 @@ pub trait Scalar:
     /// `ln` over a slice of positive values; in f32 `ln_f32` (2 ulp).
     fn ln_slice(x: &mut [Self]);
     /// `product` on a kernel made for this type and CPU, if there is one;
-    /// `false` leaves `c` untouched (operands are already checked).
-    #[allow(clippy::too_many_arguments)]
-    fn small_product(
-        _m: usize,
-        _k: usize,
-        _n: usize,
-        _a: &[Self],
-        _rsa: usize,
-        _csa: usize,
-        _b: &[Self],
-        _rsb: usize,
-        _init: Init<Self>,
-        _then: Epilogue,
-        _c: &mut [Self],
-        _rsc: usize,
-    ) -> bool {
+    /// `false` leaves `p.c` untouched (operands are already checked).
+    fn small_product(_p: &mut Product<Self>) -> bool {
         false
     }
     /// `C = alpha·A·B + beta·C` with arbitrary strides (the `gemm` crate).
@@ -172,21 +158,8 @@ scalar_impl!(
     fast_math::exp_slice_f32,
     fast_math::squash_slice_f32,
     fast_math::ln_slice_f32,
-    fn small_product(
-        m: usize,
-        k: usize,
-        n: usize,
-        a: &[f32],
-        rsa: usize,
-        csa: usize,
-        b: &[f32],
-        rsb: usize,
-        init: Init<f32>,
-        then: Epilogue,
-        c: &mut [f32],
-        rsc: usize,
-    ) -> bool {
-        product_f32(Product { m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc })
+    fn small_product(p: &mut Product<f32>) -> bool {
+        product_f32(p)
     }
 );
 scalar_impl!(
@@ -212,57 +185,30 @@ fn ln_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.ln());
 }
 
-/// `C[m×n] = then(init + A[m×k]·B[k×n])`: `A[r, p]` at `a[r·rsa + p·csa]`, `B`
-/// and `C` row-major with row strides `rsb` and `rsc`. Panics if an operand
-/// is too short for its shape (a bug in the caller, never user input).
-#[allow(clippy::too_many_arguments)]
-pub fn product<T: Scalar>(
-    m: usize,
-    k: usize,
-    n: usize,
-    a: &[T],
-    rsa: usize,
-    csa: usize,
-    b: &[T],
-    rsb: usize,
-    init: Init<T>,
-    then: Epilogue,
-    c: &mut [T],
-    rsc: usize,
-) {
-    let bias_fits = match init {
-        Init::Bias(bias) => bias.len() >= n,
+/// Runs the product `p` (`Product`): on our kernel in f32, else on the
+/// general GEMM. Panics if an operand is too short for its shape (a bug in
+/// the caller, never user input).
+pub fn product<T: Scalar>(mut p: Product<T>) {
+    let bias_fits = match p.init {
+        Init::Bias(bias) => bias.len() >= p.n,
         _ => true,
     };
     assert!(
-        fits(m, k, rsa as isize, csa as isize, a.len())
-            && fits(k, n, rsb as isize, 1, b.len())
-            && fits(m, n, rsc as isize, 1, c.len())
+        fits(p.m, p.k, p.rsa as isize, p.csa as isize, p.a.len())
+            && fits(p.k, p.n, p.rsb as isize, 1, p.b.len())
+            && fits(p.m, p.n, p.rsc as isize, 1, p.c.len())
             && bias_fits,
         "product operand out of bounds"
     );
-    if !T::small_product(m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc) {
-        general_product(m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc);
+    if !T::small_product(&mut p) {
+        general_product(p);
     }
 }
 
 /// `product` on the general GEMM (the `gemm` crate): f64, CPUs without
 /// AVX2, and the reference the kernel is tested against.
-#[allow(clippy::too_many_arguments)]
-pub fn general_product<T: Scalar>(
-    m: usize,
-    k: usize,
-    n: usize,
-    a: &[T],
-    rsa: usize,
-    csa: usize,
-    b: &[T],
-    rsb: usize,
-    init: Init<T>,
-    then: Epilogue,
-    c: &mut [T],
-    rsc: usize,
-) {
+pub fn general_product<T: Scalar>(p: Product<T>) {
+    let Product { m, k, n, a, rsa, csa, b, rsb, init, then, c, rsc } = p;
     let beta = match init {
         Init::Zero => T::zero(),
         Init::Accumulate => T::one(),

@@ -55,25 +55,29 @@ pub enum Epilogue {
     Relu,
 }
 
-/// The operands of one product, checked by the caller.
-pub(crate) struct Product<'a> {
+/// One product `C[m×n] = then(init + A[m×k]·B[k×n])`: `A[r, p]` at
+/// `a[r·rsa + p·csa]`, `B` and `C` row-major with row strides `rsb` and
+/// `rsc`. Named fields, because a layer's three products differ only in
+/// which operand goes where (`linear.rs`).
+pub struct Product<'a, T> {
     pub m: usize,
     pub k: usize,
     pub n: usize,
-    pub a: &'a [f32],
+    pub a: &'a [T],
     pub rsa: usize,
     pub csa: usize,
-    pub b: &'a [f32],
+    pub b: &'a [T],
     pub rsb: usize,
-    pub init: Init<'a, f32>,
+    pub init: Init<'a, T>,
     pub then: Epilogue,
-    pub c: &'a mut [f32],
+    pub c: &'a mut [T],
     pub rsc: usize,
 }
 
-/// Runs `p` on the widest kernel this CPU has; `false` if it has none
-/// (neither AVX-512F nor AVX2 + FMA), and `p` is left untouched.
-pub(crate) fn product_f32(p: Product) -> bool {
+/// Runs `p` (already checked by `scalar::product`) on the widest kernel
+/// this CPU has; `false` if it has none (neither AVX-512F nor AVX2 + FMA),
+/// and `p.c` is left untouched.
+pub(crate) fn product_f32(p: &mut Product<f32>) -> bool {
     #[cfg(target_arch = "x86_64")]
     {
         return product_on(level(), p);
@@ -87,8 +91,8 @@ pub(crate) fn product_f32(p: Product) -> bool {
 
 /// `product_f32` on a given vector unit (the tests run both).
 #[cfg(target_arch = "x86_64")]
-pub(crate) fn product_on(level: Level, mut p: Product) -> bool {
-    let g = Geometry::of(&mut p);
+pub(crate) fn product_on(level: Level, p: &mut Product<f32>) -> bool {
+    let g = Geometry::of(p);
     match level {
         // SAFETY: the CPU has the features (`level` checked them), and the
         // caller checked that every strided access of `p` is in bounds.
@@ -119,7 +123,7 @@ struct Geometry {
 }
 
 impl Geometry {
-    fn of(p: &mut Product) -> Self {
+    fn of(p: &mut Product<f32>) -> Self {
         let (bias, accumulate) = match p.init {
             Init::Zero => (std::ptr::null(), false),
             Init::Bias(b) => (b.as_ptr(), false),

@@ -49,9 +49,12 @@ fn the_kernel_matches_the_general_gemm_and_f64() {
             for which in 0..3 {
                 let init = [Init::Zero, Init::Bias(&bias), Init::Accumulate][which];
                 let (mut ours, mut gemm) = (c0.clone(), c0.clone());
-                let p = Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, then: Epilogue::None, c: &mut ours, rsc };
-                assert!(product_on(level, p));
-                general_product(m, k, n, &a, rsa, csa, &b, rsb, init, Epilogue::None, &mut gemm, rsc);
+                let then = Epilogue::None;
+                assert!(product_on(
+                    level,
+                    &mut Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, then, c: &mut ours, rsc }
+                ));
+                general_product(Product { m, k, n, a: &a, rsa, csa, b: &b, rsb, init, then, c: &mut gemm, rsc });
                 for r in 0..m {
                     for j in 0..n {
                         let start = match which {
@@ -92,8 +95,8 @@ fn avx512_and_avx2_round_the_same() {
     let run = |level| {
         let mut c = vec![0.0f32; m * n];
         let (rsa, rsb, then) = (k, n, Epilogue::None);
-        let p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init: Init::Zero, then, c: &mut c, rsc: n };
-        assert!(product_on(level, p));
+        let mut p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init: Init::Zero, then, c: &mut c, rsc: n };
+        assert!(product_on(level, &mut p));
         c
     };
     let (x, y) = (run(Level::Avx512), run(Level::Avx2));
@@ -116,9 +119,9 @@ fn fused_activations_equal_the_separate_passes() {
         }
         let run = |then| {
             let mut c = vec![0.0f32; m * n];
-            let p =
+            let mut p =
                 Product { m, k, n, a: &a, rsa: k, csa: 1, b: &b, rsb: n, init: Init::Zero, then, c: &mut c, rsc: n };
-            assert!(product_on(level, p));
+            assert!(product_on(level, &mut p));
             c
         };
         let plain = run(Epilogue::None);
