@@ -24,18 +24,25 @@ impl Activation {
     pub fn forward<T: Scalar>(self, x: &mut [T]) {
         match self {
             Activation::Tanh => T::tanh_slice(x),
-            Activation::Relu => wide(|| x.iter_mut().for_each(|v| *v = v.max(T::zero()))),
+            Activation::Relu => wide(
+                #[inline(always)]
+                || x.iter_mut().for_each(|v| *v = v.max(T::zero())),
+            ),
         }
     }
 
     /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`.
     pub fn backward<T: Scalar>(self, y: &[T], dy: &mut [T]) {
         match self {
-            Activation::Tanh => wide(|| dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y)),
+            Activation::Tanh => wide(
+                #[inline(always)]
+                || dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y),
+            ),
             // A select, not a branch, so the loop vectorises (the same values).
-            Activation::Relu => {
-                wide(|| dy.iter_mut().zip(y).for_each(|(d, &y)| *d = if y <= T::zero() { T::zero() } else { *d }))
-            }
+            Activation::Relu => wide(
+                #[inline(always)]
+                || dy.iter_mut().zip(y).for_each(|(d, &y)| *d = if y <= T::zero() { T::zero() } else { *d }),
+            ),
         }
     }
 }

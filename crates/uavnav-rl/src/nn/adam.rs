@@ -41,15 +41,11 @@ impl<T: Scalar> Adam<T> {
         let (m, v) = (&mut self.m, &mut self.v);
         let mut bad = None;
         params.visit(&Name::ROOT, &mut |name, p, g| {
-            wide(|| {
-                for (((p, g), m), v) in p.iter_mut().zip(g.iter()).zip(m[i].iter_mut()).zip(v[i].iter_mut()) {
-                    *m = b1 * *m + (T::one() - b1) * *g;
-                    *v = b2 * *v + (T::one() - b2) * *g * *g;
-                    let denom = v.sqrt() / bc2_sqrt + eps;
-                    *p -= step_size * *m / denom;
-                }
-            });
-            if bad.is_none() {
+            let finite = wide(
+                #[inline(always)]
+                || moments_and_step(p, g, &mut m[i], &mut v[i], [b1, b2, step_size, bc2_sqrt, eps]),
+            );
+            if bad.is_none() && !finite {
                 if let Some(x) = p.iter().find(|x| !x.is_finite()) {
                     bad = Some((name.to_string(), x.f64()));
                 }
@@ -58,6 +54,24 @@ impl<T: Scalar> Adam<T> {
         });
         bad
     }
+}
+
+/// Adam's moments and step for one tensor; whether every new value is
+/// finite. Always inlined, and so is the closure that calls it, so that
+/// `wide`'s copy for the wide vector unit really contains the loop (left
+/// to the compiler, it stayed out of line in baseline SSE: 5 % of a step).
+#[inline(always)]
+fn moments_and_step<T: Scalar>(p: &mut [T], g: &[T], m: &mut [T], v: &mut [T], c: [T; 5]) -> bool {
+    let [b1, b2, step_size, bc2_sqrt, eps] = c;
+    let mut finite = true;
+    for (((p, g), m), v) in p.iter_mut().zip(g).zip(m.iter_mut()).zip(v.iter_mut()) {
+        *m = b1 * *m + (T::one() - b1) * *g;
+        *v = b2 * *v + (T::one() - b2) * *g * *g;
+        let denom = v.sqrt() / bc2_sqrt + eps;
+        *p -= step_size * *m / denom;
+        finite &= p.is_finite();
+    }
+    finite
 }
 
 #[cfg(test)]

@@ -28,7 +28,10 @@ pub(crate) const TANH_LIMIT: f32 = 7.9;
 /// `tanh_f32` over a slice, 16 or 8 lanes wide where the CPU allows
 /// (`simd::wide`; the same bits on every path).
 pub fn tanh_slice_f32(x: &mut [f32]) {
-    wide(|| x.iter_mut().for_each(|v| *v = tanh_f32(*v)));
+    wide(
+        #[inline(always)]
+        || x.iter_mut().for_each(|v| *v = tanh_f32(*v)),
+    );
 }
 
 /// `exp(x)` to within 1e-7 relative (libm: 0.5 ulp, 6e-8), vectorisable: `x = k·ln 2 + r` with
@@ -59,7 +62,10 @@ pub fn exp_f32(x: f32) -> f32 {
 
 /// `exp_f32` over a slice, widened like `tanh_slice_f32`.
 pub fn exp_slice_f32(x: &mut [f32]) {
-    wide(|| x.iter_mut().for_each(|v| *v = exp_f32(*v)));
+    wide(
+        #[inline(always)]
+        || x.iter_mut().for_each(|v| *v = exp_f32(*v)),
+    );
 }
 
 /// `tanh(u)` as `sign(u)·(1 − 2/(e^{2|u|} + 1))` with `exp_f32`: within
@@ -75,7 +81,10 @@ pub fn squash_f32(u: f32) -> f32 {
 
 /// `squash_f32` over a slice, widened like `tanh_slice_f32`.
 pub fn squash_slice_f32(x: &mut [f32]) {
-    wide(|| x.iter_mut().for_each(|v| *v = squash_f32(*v)));
+    wide(
+        #[inline(always)]
+        || x.iter_mut().for_each(|v| *v = squash_f32(*v)),
+    );
 }
 
 /// `ln(x)` for positive normal `x`, within 2 ulp (a relative error of
@@ -100,7 +109,10 @@ pub fn ln_f32(x: f32) -> f32 {
 
 /// `ln_f32` over a slice, widened like `tanh_slice_f32`.
 pub fn ln_slice_f32(x: &mut [f32]) {
-    wide(|| x.iter_mut().for_each(|v| *v = ln_f32(*v)));
+    wide(
+        #[inline(always)]
+        || x.iter_mut().for_each(|v| *v = ln_f32(*v)),
+    );
 }
 
 #[cfg(test)]

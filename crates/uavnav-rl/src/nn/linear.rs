@@ -49,24 +49,12 @@ impl<T: Scalar> Linear<T> {
         l
     }
 
-    /// `wt ← wᵀ`, in blocks of 8 × 8 so that both sides stay in a few cache
-    /// lines. (Read down a column in one sweep, the widened loop became a
-    /// vector gather and cost 5 % of a step.)
+    /// `wt ← wᵀ` (the `transpose` crate, in cache tiles: our own indexed
+    /// loop, bounds-checked per element, cost 6 % of a step).
     fn pack(&mut self) {
-        const B: usize = 8;
         let (n_in, n_out) = (self.n_in, self.n_out);
         self.wt.resize(n_in * n_out, T::zero());
-        let (w, wt) = (&self.w[..n_in * n_out], &mut self.wt[..]);
-        for j0 in (0..n_out).step_by(B) {
-            for i0 in (0..n_in).step_by(B) {
-                for j in j0..(j0 + B).min(n_out) {
-                    let row = &w[j * n_in..(j + 1) * n_in];
-                    for i in i0..(i0 + B).min(n_in) {
-                        wt[i * n_out + j] = row[i];
-                    }
-                }
-            }
-        }
+        transpose::transpose(&self.w, &mut self.wt, n_in, n_out);
     }
 
     pub fn n_in(&self) -> usize {
@@ -108,13 +96,16 @@ impl<T: Scalar> Linear<T> {
         let (init, then, c) = (Init::Accumulate, Epilogue::None, &mut self.gw[..]);
         product(Product { m: n, k: batch, n: k, a: dy, rsa: 1, csa: n, b: x, rsb: k, init, then, c, rsc: k });
         if self.bias {
-            wide(|| {
-                for row in dy.chunks_exact(self.n_out) {
-                    for (g, d) in self.gb.iter_mut().zip(row) {
-                        *g += *d;
+            wide(
+                #[inline(always)]
+                || {
+                    for row in dy.chunks_exact(self.n_out) {
+                        for (g, d) in self.gb.iter_mut().zip(row) {
+                            *g += *d;
+                        }
                     }
-                }
-            });
+                },
+            );
         }
         if let Some(dx) = dx {
             self.backward_input(batch, dy, dx);

@@ -2,6 +2,7 @@
 //! their gradients) in a fixed order, under PyTorch/SB3 names.
 
 use super::scalar::Scalar;
+use super::simd::wide;
 
 /// A parameter tensor's dotted name (`qf0.1.weight`), assembled only when
 /// read: visits run several times per gradient step, and formatting every
@@ -59,6 +60,14 @@ pub enum Access {
     Write,
 }
 
+/// `t ← τ·s + (1 − τ)·t`, always inlined so that `wide` widens it.
+#[inline(always)]
+fn blend<T: Scalar>(t: &mut [T], s: &[T], tau: T) {
+    for (t, s) in t.iter_mut().zip(s) {
+        *t = tau * *s + (T::one() - tau) * *t;
+    }
+}
+
 /// Something with parameters and their gradients, visited in a fixed order
 /// (that order is the optimizer's state layout and the checkpoint's names).
 pub trait Params<T: Scalar> {
@@ -75,14 +84,17 @@ pub trait Params<T: Scalar> {
 
     /// `self ← τ·src + (1 − τ)·self` (Eq. 54), for target networks.
     fn polyak_from(&mut self, src: &mut dyn Params<T>, tau: T) {
-        let mut values = Vec::new();
+        let mut len = 0;
+        src.visit_with(&Name::ROOT, Access::Read, &mut |_, p, _| len += p.len());
+        let mut values = Vec::with_capacity(len);
         src.visit_with(&Name::ROOT, Access::Read, &mut |_, p, _| values.extend_from_slice(p));
         let mut rest = &values[..];
         self.visit(&Name::ROOT, &mut |_, p, _| {
             let (s, tail) = rest.split_at(p.len());
-            for (t, s) in p.iter_mut().zip(s) {
-                *t = tau * *s + (T::one() - tau) * *t;
-            }
+            wide(
+                #[inline(always)]
+                || blend(p, s, tau),
+            );
             rest = tail;
         });
     }

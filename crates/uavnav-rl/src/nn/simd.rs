@@ -11,6 +11,10 @@
 #![allow(unsafe_code)]
 
 /// Runs `f` compiled for AVX-512F, AVX2 + FMA, or the baseline.
+///
+/// The compiler inlines a small closure into each copy by itself; a larger
+/// one it may leave out of line, compiled for the baseline, so give such a
+/// closure `#[inline(always)]` (`wide(#[inline(always)] || ...)`).
 #[inline(always)]
 pub fn wide<R>(f: impl FnOnce() -> R) -> R {
     #[cfg(target_arch = "x86_64")]
