@@ -33,13 +33,14 @@ fn main() {
     let b = 128;
     // (in, out) of the nh-center actor and critics ([64, 32, 16], obs 10, act 3)
     // and of the RLtools comparison's [64, 64].
-    let layers = [(10, 64), (13, 64), (64, 32), (32, 16), (16, 3), (16, 1), (3, 64), (64, 64), (64, 1)];
-    println!("layer (in x out), ns per call: ours / gemm for the forward, weight gradient, input gradient");
+    let layers =
+        [(10, 64), (13, 64), (64, 32), (32, 16), (16, 3), (16, 1), (3, 64), (64, 64), (64, 1), (64, 3), (32, 2)];
+    println!("layer (in x out), ns per call: ours / gemm for the forward, weight gradient, input gradient; ours with tanh fused");
     for (k, n) in layers {
         let val = |len: usize, s: f32| (0..len).map(|i| (i as f32 * s).sin()).collect::<Vec<f32>>();
         let (x, w, wt, dy, bias) =
             (val(b * k, 0.37), val(n * k, 0.11), val(n * k, 0.13), val(b * n, 0.21), val(n, 0.5));
-        let (mut y1, mut y2) = (vec![0f32; b * n], vec![0f32; b * n]);
+        let (mut y1, mut y2, mut y3) = (vec![0f32; b * n], vec![0f32; b * n], vec![0f32; b * n]);
         let (mut g1, mut g2) = (vec![0f32; n * k], vec![0f32; n * k]);
         let (mut d1, mut d2) = (vec![0f32; b * k], vec![0f32; b * k]);
         let t = medians(&mut [
@@ -139,10 +140,26 @@ fn main() {
                     rsc: k,
                 })
             }),
+            Box::new(|| {
+                product(Product {
+                    m: b,
+                    k,
+                    n,
+                    a: &x,
+                    rsa: k,
+                    csa: 1,
+                    b: &wt,
+                    rsb: n,
+                    init: Init::Bias(&bias),
+                    then: Epilogue::Tanh,
+                    c: &mut y3,
+                    rsc: n,
+                })
+            }),
         ]);
         println!(
-            "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}",
-            t[0], t[1], t[2], t[3], t[4], t[5]
+            "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}  forward+tanh {:6.0}",
+            t[0], t[1], t[2], t[3], t[4], t[5], t[6]
         );
     }
 }

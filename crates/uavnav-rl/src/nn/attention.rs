@@ -92,20 +92,17 @@ impl<T: Scalar> SelfAttention<T> {
         tape.out.clear();
         tape.out.extend_from_slice(s);
         let (attn, vs, out) = (&mut tape.attn, &tape.v, &mut tape.out);
-        wide(
-            #[inline(always)]
-            || {
-                for b in 0..batch {
-                    let v = &vs[b * n..(b + 1) * n];
-                    for i in 0..n {
-                        let row = &mut attn[(b * n + i) * n..(b * n + i + 1) * n];
-                        let sum: T = row.iter().copied().sum();
-                        row.iter_mut().for_each(|a| *a = *a / sum);
-                        out[b * n + i] += row.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * *v);
-                    }
+        wide(|| {
+            for b in 0..batch {
+                let v = &vs[b * n..(b + 1) * n];
+                for i in 0..n {
+                    let row = &mut attn[(b * n + i) * n..(b * n + i + 1) * n];
+                    let sum: T = row.iter().copied().sum();
+                    row.iter_mut().for_each(|a| *a = *a / sum);
+                    out[b * n + i] += row.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * *v);
                 }
-            },
-        );
+            }
+        });
         tape.stamp.record(&self.id, batch);
         &tape.out
     }
@@ -122,29 +119,26 @@ impl<T: Scalar> SelfAttention<T> {
         }
         ds_row.clear();
         ds_row.resize(n, T::zero());
-        wide(
-            #[inline(always)]
-            || {
-                for b in 0..batch {
-                    let (q, k, v) = (&tq[b * n..(b + 1) * n], &tk[b * n..(b + 1) * n], &tv[b * n..(b + 1) * n]);
-                    let (dq, dk, dv) =
-                        (&mut dq[b * n..(b + 1) * n], &mut dk[b * n..(b + 1) * n], &mut dv[b * n..(b + 1) * n]);
-                    for i in 0..n {
-                        let a = &attn[(b * n + i) * n..(b * n + i + 1) * n];
-                        let g = d_out[b * n + i];
-                        // out_i = Σ_j a_ij v_j: dv_j += g a_ij; da_ij = g v_j.
-                        dv.iter_mut().zip(a).for_each(|(dv, a)| *dv += g * *a);
-                        let dot = a.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * g * *v);
-                        // Softmax backward: ds_ij = a_ij (da_ij − Σ_l a_il da_il); s_ij = q_i k_j·scale.
-                        for ((d, a), v) in ds_row.iter_mut().zip(a).zip(v) {
-                            *d = *a * (g * *v - dot) * scale;
-                        }
-                        dq[i] += ds_row.iter().zip(k).fold(T::zero(), |acc, (d, k)| acc + *d * *k);
-                        dk.iter_mut().zip(ds_row.iter()).for_each(|(dk, d)| *dk += *d * q[i]);
+        wide(|| {
+            for b in 0..batch {
+                let (q, k, v) = (&tq[b * n..(b + 1) * n], &tk[b * n..(b + 1) * n], &tv[b * n..(b + 1) * n]);
+                let (dq, dk, dv) =
+                    (&mut dq[b * n..(b + 1) * n], &mut dk[b * n..(b + 1) * n], &mut dv[b * n..(b + 1) * n]);
+                for i in 0..n {
+                    let a = &attn[(b * n + i) * n..(b * n + i + 1) * n];
+                    let g = d_out[b * n + i];
+                    // out_i = Σ_j a_ij v_j: dv_j += g a_ij; da_ij = g v_j.
+                    dv.iter_mut().zip(a).for_each(|(dv, a)| *dv += g * *a);
+                    let dot = a.iter().zip(v).fold(T::zero(), |acc, (a, v)| acc + *a * g * *v);
+                    // Softmax backward: ds_ij = a_ij (da_ij − Σ_l a_il da_il); s_ij = q_i k_j·scale.
+                    for ((d, a), v) in ds_row.iter_mut().zip(a).zip(v) {
+                        *d = *a * (g * *v - dot) * scale;
                     }
+                    dq[i] += ds_row.iter().zip(k).fold(T::zero(), |acc, (d, k)| acc + *d * *k);
+                    dk.iter_mut().zip(ds_row.iter()).for_each(|(dk, d)| *dk += *d * q[i]);
                 }
-            },
-        );
+            }
+        });
         ds.clear();
         ds.extend_from_slice(d_out); // the residual path
         for (lin, d) in [(&mut self.wq, &*dq), (&mut self.wk, &*dk), (&mut self.wv, &*dv)] {

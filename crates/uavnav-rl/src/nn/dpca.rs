@@ -4,7 +4,6 @@
 //! `f̃ = f ⊙ g` (30). The gate `g` of a pass stays on its tape, so that it
 //! can be logged per feature.
 
-use super::activation::sigmoid;
 use super::activation::Activation;
 use super::mlp::Mlp;
 use super::mlp::MlpTape;
@@ -75,7 +74,8 @@ impl<T: Scalar> Dpca<T> {
         let z = self.phi.forward(phi, 2 * batch, stacked);
         let (direct, maxpath) = z.split_at(batch * d);
         gate.clear();
-        gate.extend(direct.iter().zip(maxpath).map(|(a, b)| sigmoid(*a + *b)));
+        gate.extend(direct.iter().zip(maxpath).map(|(a, b)| *a + *b));
+        T::sigmoid_slice(gate);
         out.clear();
         out.extend(f.iter().zip(gate.iter()).map(|(x, g)| *x * *g));
         tape.stamp.record(&self.id, batch);

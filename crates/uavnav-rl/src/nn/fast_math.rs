@@ -87,6 +87,29 @@ pub fn squash_slice_f32(x: &mut [f32]) {
     );
 }
 
+/// The logistic `σ(x) = 1/(1 + e^{−x})` as `activation::sigmoid` writes it
+/// (stable at both ends: `e = e^{−|x|}`, then `1/(1 + e)` or `e/(1 + e)`),
+/// with `exp_f32` and no branch, so the DPCA gate's loop vectorises (libm's
+/// `expf` there was 3.5 % of a step). Within 2e-7 of the f64 logistic.
+#[inline(always)]
+pub fn sigmoid_f32(x: f32) -> f32 {
+    let e = exp_f32(-x.abs());
+    let s = 1.0 / (1.0 + e);
+    if x >= 0.0 {
+        s
+    } else {
+        e * s
+    }
+}
+
+/// `sigmoid_f32` over a slice, widened like `tanh_slice_f32`.
+pub fn sigmoid_slice_f32(x: &mut [f32]) {
+    wide(
+        #[inline(always)]
+        || x.iter_mut().for_each(|v| *v = sigmoid_f32(*v)),
+    );
+}
+
 /// `ln(x)` for positive normal `x`, within 2 ulp (a relative error of
 /// 2.4e-7 of the result, or 1e-7 absolute near x = 1): `x = 2^e·m` with
 /// m in [√½, √2), `ln m = 2·atanh(s)` with `s = (m − 1)/(m + 1)` by its
@@ -186,6 +209,25 @@ mod tests {
         let mut v = vec![-1.5f32, 0.25, 3.0];
         squash_slice_f32(&mut v);
         assert_eq!(v, vec![squash_f32(-1.5), squash_f32(0.25), squash_f32(3.0)]);
+    }
+
+    #[test]
+    fn sigmoid_is_within_2e_7_and_saturates() {
+        let mut worst = 0.0f64;
+        let mut x = -60.0f64;
+        while x <= 60.0 {
+            let xf = x as f32;
+            let want = 1.0 / (1.0 + (-(xf as f64)).exp());
+            worst = worst.max((sigmoid_f32(xf) as f64 - want).abs());
+            x += 1e-4;
+        }
+        assert!(worst <= 2e-7, "worst error {worst}");
+        assert_eq!(sigmoid_f32(0.0), 0.5);
+        assert_eq!(sigmoid_f32(100.0), 1.0);
+        assert_eq!(sigmoid_f32(-100.0), 0.0);
+        let mut v = vec![-1.5f32, 0.25, 3.0];
+        sigmoid_slice_f32(&mut v);
+        assert_eq!(v, vec![sigmoid_f32(-1.5), sigmoid_f32(0.25), sigmoid_f32(3.0)]);
     }
 
     #[test]

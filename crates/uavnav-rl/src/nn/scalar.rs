@@ -31,6 +31,8 @@ pub trait Scalar:
     fn squash_slice(x: &mut [Self]);
     /// `ln` over a slice of positive values; in f32 `ln_f32` (2 ulp).
     fn ln_slice(x: &mut [Self]);
+    /// The logistic `σ` over a slice; in f32 `sigmoid_f32` (via `exp_f32`).
+    fn sigmoid_slice(x: &mut [Self]);
     /// `product` on a kernel made for this type and CPU, if there is one;
     /// `false` leaves `p.c` untouched (operands are already checked).
     fn small_product(_p: &mut Product<Self>) -> bool {
@@ -66,7 +68,7 @@ fn fits(rows: usize, cols: usize, rs: isize, cs: isize, len: usize) -> bool {
 }
 
 macro_rules! scalar_impl {
-    ($t:ty, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr, $squash_slice:expr, $ln_slice:expr $(, $extra:item)*) => {
+    ($t:ty, $gemm:ident, $dtype:expr, $tanh:expr, $tanh_slice:expr, $exp_slice:expr, $squash_slice:expr, $ln_slice:expr, $sigmoid_slice:expr $(, $extra:item)*) => {
         impl Scalar for $t {
             $($extra)*
             const DTYPE: safetensors::Dtype = $dtype;
@@ -90,6 +92,9 @@ macro_rules! scalar_impl {
             }
             fn ln_slice(x: &mut [Self]) {
                 $ln_slice(x)
+            }
+            fn sigmoid_slice(x: &mut [Self]) {
+                $sigmoid_slice(x)
             }
             fn gemm(
                 m: usize,
@@ -158,6 +163,7 @@ scalar_impl!(
     fast_math::exp_slice_f32,
     fast_math::squash_slice_f32,
     fast_math::ln_slice_f32,
+    fast_math::sigmoid_slice_f32,
     fn small_product(p: &mut Product<f32>) -> bool {
         product_f32(p)
     }
@@ -170,7 +176,8 @@ scalar_impl!(
     tanh_slice_f64,
     exp_slice_f64,
     tanh_slice_f64,
-    ln_slice_f64
+    ln_slice_f64,
+    sigmoid_slice_f64
 );
 
 fn tanh_slice_f64(x: &mut [f64]) {
@@ -183,6 +190,10 @@ fn exp_slice_f64(x: &mut [f64]) {
 
 fn ln_slice_f64(x: &mut [f64]) {
     x.iter_mut().for_each(|v| *v = v.ln());
+}
+
+fn sigmoid_slice_f64(x: &mut [f64]) {
+    x.iter_mut().for_each(|v| *v = super::activation::sigmoid(*v));
 }
 
 /// Runs the product `p` (`Product`): on our kernel in f32, else on the

@@ -30,6 +30,9 @@ pub(super) trait Lanes {
     /// x86's `min`/`max`: `b` when either is NaN.
     unsafe fn min(a: Self::V, b: Self::V) -> Self::V;
     unsafe fn max(a: Self::V, b: Self::V) -> Self::V;
+    /// The sum of sixteen lanes (one AVX-512 vector; two AVX2 ones, low
+    /// lanes first) in a fixed tree: lane l with l + 8, then + 4, + 2, + 1.
+    unsafe fn sum16(v: [Self::V; 2]) -> f32;
 }
 
 /// `fast_math::tanh_f32` on a vector, operation for operation. `clamp`
@@ -129,6 +132,19 @@ pub(super) mod x86 {
         unsafe fn max(a: __m512, b: __m512) -> __m512 {
             _mm512_max_ps(a, b)
         }
+        #[inline(always)]
+        unsafe fn sum16(v: [__m512; 2]) -> f32 {
+            let hi = _mm256_castpd_ps(_mm512_extractf64x4_pd::<1>(_mm512_castps_pd(v[0])));
+            sum8(_mm256_add_ps(_mm512_castps512_ps256(v[0]), hi))
+        }
+    }
+
+    /// Eight lanes: l with l + 4, then + 2, then + 1.
+    #[inline(always)]
+    unsafe fn sum8(v: __m256) -> f32 {
+        let s4 = _mm_add_ps(_mm256_castps256_ps128(v), _mm256_extractf128_ps::<1>(v));
+        let s2 = _mm_add_ps(s4, _mm_movehl_ps(s4, s4));
+        _mm_cvtss_f32(_mm_add_ss(s2, _mm_shuffle_ps::<1>(s2, s2)))
     }
 
     impl Lanes for Avx2 {
@@ -184,6 +200,10 @@ pub(super) mod x86 {
         #[inline(always)]
         unsafe fn max(a: __m256, b: __m256) -> __m256 {
             _mm256_max_ps(a, b)
+        }
+        #[inline(always)]
+        unsafe fn sum16(v: [__m256; 2]) -> f32 {
+            sum8(_mm256_add_ps(v[0], v[1]))
         }
     }
 }

@@ -13,7 +13,8 @@
 //! `Wᵀ` as `B`, the input gradient with `W`, and the weight gradient with
 //! `dyᵀ` (a strided `A`) and `x`.
 //!
-//! Each element of `C` is one chain of FMAs in `p` order, so a product is
+//! Each element of `C` is one chain of FMAs in `p` order (in the narrow
+//! dot-product form, sixteen chains and a fixed tree), so a product is
 //! deterministic and rounds the same on AVX-512 and AVX2. Other CPUs take
 //! the general GEMM (`scalar::general_product`).
 
@@ -23,6 +24,7 @@
 // The generic kernel is instantiated only for x86's vector units.
 #![cfg_attr(not(target_arch = "x86_64"), allow(dead_code))]
 
+mod dot;
 mod lanes;
 #[cfg(all(test, target_arch = "x86_64"))]
 mod tests;
@@ -161,11 +163,27 @@ unsafe fn product_avx2(g: &Geometry) {
     unsafe { panels::<x86::Avx2>(g) }
 }
 
+/// The product, then the activation. A narrow `C` (the heads, a critic's
+/// action gradient) takes the dot-product form (`dot.rs`); the rest, the
+/// register tiles.
+#[inline(always)]
+unsafe fn panels<L: Lanes>(g: &Geometry) {
+    // SAFETY (both): as `product_on`.
+    unsafe {
+        if dot::suits(g) {
+            dot::columns::<L>(g);
+        } else {
+            tiles::<L>(g);
+        }
+        activate::<L>(g);
+    }
+}
+
 /// Column panels of up to `PANEL` vectors; rows per tile chosen so the
 /// accumulators, one row of `B` and a broadcast fit the register file
 /// (32 registers with AVX-512, 16 with AVX2).
 #[inline(always)]
-unsafe fn panels<L: Lanes>(g: &Geometry) {
+unsafe fn tiles<L: Lanes>(g: &Geometry) {
     let width = L::PANEL * L::N;
     let mut j0 = 0;
     while j0 < g.n {
@@ -185,22 +203,29 @@ unsafe fn panels<L: Lanes>(g: &Geometry) {
         }
         j0 += w;
     }
-    // The activation, over C while it is still in cache. Not in the tile:
-    // its constants there were hoisted above the product's loop and took
-    // the registers the accumulators need (the kernel ran at half speed).
-    // No closure in this loop either: one the compiler left un-inlined was
-    // compiled without the vector unit's features, its intrinsics became
-    // calls (40× slower).
+}
+
+/// The activation, over C while it is still in cache. Not in the tile:
+/// its constants there were hoisted above the product's loop and took the
+/// registers the accumulators need (the kernel ran at half speed). No
+/// closure in this loop either: one the compiler left un-inlined was
+/// compiled without the vector unit's features, its intrinsics became
+/// calls (40× slower). A `C` without padding is one run of `m·n` values,
+/// so that no masked store of one row overlaps the next row's load (a
+/// one-column `C` ran 7× slower row by row).
+#[inline(always)]
+unsafe fn activate<L: Lanes>(g: &Geometry) {
     let then = match g.then {
         Epilogue::None => return,
         then => then,
     };
-    for r in 0..g.m {
+    let (rows, width) = if g.rsc == g.n { (1, g.m * g.n) } else { (g.m, g.n) };
+    for r in 0..rows {
         let mut j = 0;
-        while j < g.n {
-            // SAFETY: row r < m, columns j..j + N masked to n.
+        while j < width {
+            // SAFETY: row r < m, columns j..j + N masked to the row's width.
             unsafe {
-                let (p, m) = (g.c.add(r * g.rsc + j), L::mask(g.n - j));
+                let (p, m) = (g.c.add(r * g.rsc + j), L::mask(width - j));
                 let x = L::load(p, m);
                 let y = if then == Epilogue::Tanh { tanh_v::<L>(x) } else { relu_v::<L>(x) };
                 L::store(p, y, m);

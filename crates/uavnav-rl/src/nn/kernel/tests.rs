@@ -82,25 +82,29 @@ fn the_kernel_matches_the_general_gemm_and_f64() {
 }
 
 /// AVX-512 and AVX2 give the same bits (one FMA chain per element in
-/// the same order), so a run does not depend on which one the CPU has.
+/// the same order; sixteen chains and one tree in the narrow form), so a
+/// run does not depend on which one the CPU has.
 #[test]
 fn avx512_and_avx2_round_the_same() {
     if !(is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx2")) {
         return;
     }
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
-    let (m, k, n) = (37, 29, 70);
-    let a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-1.0f32..1.0)).collect();
-    let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
-    let run = |level| {
-        let mut c = vec![0.0f32; m * n];
-        let (rsa, rsb, then) = (k, n, Epilogue::None);
-        let mut p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init: Init::Zero, then, c: &mut c, rsc: n };
-        assert!(product_on(level, &mut p));
-        c
-    };
-    let (x, y) = (run(Level::Avx512), run(Level::Avx2));
-    assert!(x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits()));
+    // Register tiles; the dot form with one column and with three.
+    for (m, k, n) in [(37, 29, 70), (37, 71, 1), (21, 40, 3), (5, 9, 1)] {
+        let a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+        let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+        let bias: Vec<f32> = (0..n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
+        let run = |level| {
+            let mut c = vec![0.0f32; m * n];
+            let (rsa, rsb, then, init) = (k, n, Epilogue::None, Init::Bias(&bias));
+            let mut p = Product { m, k, n, a: &a, rsa, csa: 1, b: &b, rsb, init, then, c: &mut c, rsc: n };
+            assert!(product_on(level, &mut p));
+            c
+        };
+        let (x, y) = (run(Level::Avx512), run(Level::Avx2));
+        assert!(x.iter().zip(&y).all(|(p, q)| p.to_bits() == q.to_bits()), "{m}x{k}x{n}");
+    }
 }
 
 /// A fused activation stores what the product followed by the
