@@ -1,65 +1,53 @@
 //! The statistical report of a study directory (`uavnav report DIR`),
-//! built from its run directories alone: per metric, mean with a 95%
-//! bootstrap interval over seeds, IQM and per-seed values beside the paper's
-//! single-seed numbers; the probability that the proposed method beats each
-//! baseline; and a paired comparison on the shared test episodes.
+//! built from its run directories alone: per metric (the declared primary
+//! one first), the mean with a 95 % interval over seeds, the IQM and the
+//! per-seed values beside the paper's single-seed numbers; then the
+//! study's comparisons (`Study::comparisons`), each with the difference of
+//! means and its interval, permutation and Holm-adjusted p-values, the
+//! probability of improvement with its interval, and what the seeds could
+//! resolve (`power.rs`).
 
-use crate::error::{io, Result, StudyError};
+use crate::error::{io, Result};
 use crate::figures::{self, Bar, Curve, Track, PALETTE};
-use crate::stats::{bootstrap_ci, iqm, mean, probability_of_improvement};
+use crate::metric::{self, Metric};
+use crate::power::{ALPHA, POWER};
+use crate::stats::mean;
 use crate::study::Study;
+use crate::summary::{metric_interval, Results, StudySummary};
 use std::fmt::Write as _;
 use std::path::Path;
 use uavnav_rl::run_dir::RunDir;
 use uavnav_sim::rollout::{Episode, Summary};
-use uavnav_sim::Outcome;
-
-/// A reported metric: its name, how to read it from a `Summary`, and
-/// whether higher is better.
-type Metric = (&'static str, fn(&Summary) -> f64, bool);
-
-const METRICS: [Metric; 4] = [
-    ("Success rate", |s| s.success_rate, true),
-    ("Collision rate", |s| s.collision_rate, false),
-    ("Average episode length", |s| s.avg_episode_length, false),
-    ("Normalized return", |s| s.normalized_return, true),
-];
-
-fn read_summary(run: &Path) -> Result<Option<Summary>> {
-    Ok(RunDir::new(run).read_test()?.map(|t| t.summary))
-}
 
 fn read_episodes(run: &Path) -> Result<Vec<Episode>> {
     Ok(RunDir::new(run).read_test_episodes()?)
 }
 
-fn fmt(x: f64, length: bool) -> String {
-    if length {
-        format!("{x:.1}")
-    } else {
-        format!("{x:.3}")
-    }
+fn seeds(n: Option<usize>) -> String {
+    n.map_or("—".into(), |n| n.to_string())
 }
 
-/// Writes `DIR/report.md` and `DIR/figures/` from the study's run directories.
-pub fn build(dir: &Path) -> Result<()> {
-    let study = Study::read(dir)?;
-    // summaries[m][s]
-    let mut summaries: Vec<Vec<Option<Summary>>> = Vec::new();
-    let mut missing = Vec::new();
-    for m in &study.methods {
-        let mut row = Vec::new();
-        for s in 0..study.seeds {
-            let r = read_summary(&study.run_dir(dir, m, s))?;
-            if r.is_none() {
-                missing.push(format!("{m}/seed{s}"));
-            }
-            row.push(r);
-        }
-        summaries.push(row);
-    }
-    let values = |mi: usize, f: fn(&Summary) -> f64| -> Vec<f64> { summaries[mi].iter().flatten().map(f).collect() };
+fn write(path: &Path, bytes: &[u8]) -> Result<()> {
+    uavnav_sim::scene::file::write_atomic(path, bytes).map_err(|e| io(path, format!("cannot write: {e}")))
+}
 
+/// Writes `DIR/report.md`, `DIR/report.json`, `DIR/tables/*.csv` and
+/// `DIR/figures/` from the study's run directories; returns the numbers.
+pub fn build(dir: &Path) -> Result<StudySummary> {
+    let study = Study::read(dir)?;
+    let results = Results::read(dir, &study)?;
+    let summary = StudySummary::compute(&study, &results);
+    let mut md = markdown(dir, &study, &summary);
+    draw_figures(dir, &study, &results.summaries, &mut md)?;
+    write(&dir.join("report.md"), md.as_bytes())?;
+    let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");
+    write(&dir.join("report.json"), json.as_bytes())?;
+    crate::tables::write_all(&dir.join("tables"), &summary)?;
+    Ok(summary)
+}
+
+/// `report.md` up to the figures.
+fn markdown(dir: &Path, study: &Study, summary: &StudySummary) -> String {
     let mut md = String::new();
     let _ = writeln!(
         md,
@@ -70,113 +58,86 @@ pub fn build(dir: &Path) -> Result<()> {
         study.seeds,
         study.steps
     );
-    let _ = writeln!(md, "Built by `uavnav report {}` from the run directories alone. Each value is one run's result on the fixed test episodes shared by all methods (seeds from 1000000); intervals are 95% percentile-bootstrap intervals of the mean over seeds (exact enumeration for ≤ 6 seeds); IQM is the interquartile mean. The paper's column is its own single-seed AirSim result.\n", dir.display());
-    if !missing.is_empty() {
-        let _ = writeln!(md, "**Missing runs** (not finished, left out of every statistic): {}.\n", missing.join(", "));
+    let primary = summary.metrics.iter().find(|m| m.primary).map_or("", |m| m.title);
+    let _ = writeln!(md, "Built by `uavnav report {}` from the run directories alone; every number is also in `report.json` and `tables/*.csv`. Each value is one run's result on the fixed test episodes shared by all methods (seeds from 1000000). The study declared its primary metric, **{primary}**, before any run; the others are secondary. Intervals are 95 % intervals of the mean over seeds: Student's t below 10 seeds, the studentized bootstrap from 10, which hold their level on simulated populations like ours where the percentile bootstrap does not (`docs/statistics.md`). IQM is the interquartile mean. The paper's column is its own single-seed AirSim result.\n", dir.display());
+    if !summary.missing.is_empty() {
+        let _ = writeln!(
+            md,
+            "**Missing runs** (not finished, left out of every statistic): {}.\n",
+            summary.missing.join(", ")
+        );
     }
-    for (name, f, higher) in METRICS {
-        let length = name.starts_with("Average");
-        let _ = writeln!(md, "## {name} ({} is better)\n", if higher { "higher" } else { "lower" });
-        if length {
+    let role = |primary: bool| if primary { "primary" } else { "secondary" };
+    for m in &summary.metrics {
+        let metric: Metric = metric::by_key(m.key).expect("summaries hold known metrics");
+        let better = if m.higher_is_better { "higher" } else { "lower" };
+        let _ = writeln!(md, "## {} ({}; {better} is better)\n", m.title, role(m.primary));
+        if m.key == "avg_episode_length" {
             let _ = writeln!(md, "Collisions end episodes early too: read lengths together with the success rate.\n");
         }
         let _ = writeln!(md, "| method | mean [95% CI] | IQM | per seed | paper (1 seed) |\n|---|---|---|---|---|");
-        for (mi, m) in study.methods.iter().enumerate() {
-            let v = values(mi, f);
-            let paper = study.paper.get(m).and_then(|p| match name {
-                "Success rate" => p.success_rate,
-                "Collision rate" => p.collision_rate,
-                "Average episode length" => p.avg_episode_length,
-                _ => None,
-            });
-            let paper = paper.map_or("—".to_string(), |x| fmt(x, length));
-            if v.is_empty() {
-                let _ = writeln!(md, "| `{m}` | no finished run | | | {paper} |");
+        for s in &m.methods {
+            let paper = s.paper.map_or("—".to_string(), |x| metric.fmt(x));
+            let (Some(mean), Some(ci), Some(iqm)) = (s.mean, s.ci, s.iqm) else {
+                let _ = writeln!(md, "| `{}` | no finished run | | | {paper} |", s.method);
                 continue;
-            }
-            let (lo, hi) = bootstrap_ci(&v);
-            let per_seed: Vec<String> =
-                summaries[mi].iter().map(|s| s.as_ref().map_or("–".into(), |s| fmt(f(s), length))).collect();
+            };
+            let per_seed: Vec<String> = s.per_seed.iter().map(|v| v.map_or("–".into(), |v| metric.fmt(v))).collect();
+            let (f, name) = (|x| metric.fmt(x), &s.method);
             let _ = writeln!(
                 md,
-                "| `{m}` | {} [{}, {}] | {} | {} | {paper} |",
-                fmt(mean(&v), length),
-                fmt(lo, length),
-                fmt(hi, length),
-                fmt(iqm(&v), length),
+                "| `{name}` | {} [{}, {}] | {} | {} | {paper} |",
+                f(mean),
+                f(ci.lo),
+                f(ci.hi),
+                f(iqm),
                 per_seed.join(", ")
             );
         }
         md.push('\n');
     }
 
-    let p = study.methods.iter().position(|m| *m == study.proposed).expect("validated: proposed is a method");
-    let _ = writeln!(md, "## Probability that `{}` beats each baseline\n", study.proposed);
-    let _ = writeln!(md, "P(X > Y) + ½ P(X = Y) over pairs of runs (the Mann–Whitney statistic as rliable defines it); 0.5 means no difference, and with few seeds values near 0.5 say nothing either way.\n");
-    let _ = writeln!(
-        md,
-        "| baseline | success rate | collision rate | episode length | normalized return |\n|---|---|---|---|---|"
-    );
-    for (mi, m) in study.methods.iter().enumerate() {
-        if mi == p {
-            continue;
+    let _ = writeln!(md, "## Comparisons\n");
+    let who = match &study.reference {
+        Some(r) => {
+            format!(
+                "every method against the reference `{r}`, and the proposed `{}` against every other",
+                study.proposed
+            )
         }
-        let cells: Vec<String> = METRICS
-            .iter()
-            .map(|(_, f, higher)| {
-                let (x, y) = (values(p, *f), values(mi, *f));
-                if x.is_empty() || y.is_empty() {
-                    "—".into()
-                } else {
-                    format!("{:.2}", probability_of_improvement(&x, &y, *higher))
-                }
-            })
-            .collect();
-        let _ = writeln!(md, "| `{m}` | {} |", cells.join(" | "));
-    }
-
-    let _ = writeln!(md, "\n## Paired comparison on the shared test episodes\n");
-    let _ = writeln!(md, "Test episode i of seed s of `{}` against the same episode (same start, goal and map) of the same seed of each baseline, pooled over seeds.\n", study.proposed);
-    let _ = writeln!(
-        md,
-        "| baseline | pairs | both succeed | only `{}` | only baseline | neither |\n|---|---|---|---|---|---|",
-        study.proposed
-    );
-    for (mi, m) in study.methods.iter().enumerate() {
-        if mi == p {
-            continue;
-        }
-        let (mut n, mut both, mut only_p, mut only_b, mut neither) = (0, 0, 0, 0, 0);
-        for s in 0..study.seeds {
-            let (rp, rb) = (study.run_dir(dir, &study.proposed, s), study.run_dir(dir, m, s));
-            if summaries[p][s as usize].is_none() || summaries[mi][s as usize].is_none() {
+        None => format!("the proposed `{}` against every other method", study.proposed),
+    };
+    let _ = writeln!(md, "The study's comparisons: {who}. Seed k of two methods are unrelated runs, so each method's seeds are resampled on their own and no episodes are pooled. Difference: mean of the first minus mean of the second, with a 95 % studentized-bootstrap interval (Welch's standard error). p: two-sided permutation test of the difference of means (exact up to 200 000 splits; with 5 seeds a side it cannot go below 2/252 = 0.008). Holm: adjusted across the comparisons of that metric, so that the chance of any false claim among them stays at the level read. P(improvement): the probability that a run of the first beats a run of the second (ties half; rliable's definition), with a 95 % percentile-bootstrap interval. Detectable: the smallest difference a two-sided t-test at α = {ALPHA} detects with {:.0} % power at these seed counts and the observed spread; the last two columns are the seeds per method that differences of 0.05 and 0.10 would need. A non-significant difference below the detectable one is not evidence of no difference.\n", POWER * 100.0);
+    for m in &summary.metrics {
+        let metric: Metric = metric::by_key(m.key).expect("summaries hold known metrics");
+        let _ = writeln!(md, "### {} ({})\n", m.title, role(m.primary));
+        let _ = writeln!(md, "| comparison | difference [95% CI] | p | Holm p | P(improvement) [95% CI] | detectable (80 %) | seeds for 0.05 | seeds for 0.10 |\n|---|---|---|---|---|---|---|---|");
+        for c in &m.comparisons {
+            let name = format!("`{}` − `{}`", c.method, c.against);
+            let Some(r) = &c.result else {
+                let _ = writeln!(md, "| {name} | no finished runs | | | | | | |");
                 continue;
-            }
-            let (ep, eb) = (read_episodes(&rp)?, read_episodes(&rb)?);
-            for (a, b) in ep.iter().zip(&eb) {
-                if a.seed != b.seed {
-                    return Err(StudyError::Invalid(format!(
-                        "{} and {}: test episodes differ (seed {} vs {})",
-                        rp.display(),
-                        rb.display(),
-                        a.seed,
-                        b.seed
-                    )));
-                }
-                n += 1;
-                match (a.outcome == Outcome::Success, b.outcome == Outcome::Success) {
-                    (true, true) => both += 1,
-                    (true, false) => only_p += 1,
-                    (false, true) => only_b += 1,
-                    (false, false) => neither += 1,
-                }
-            }
+            };
+            let f = |x: f64| metric.fmt(x);
+            let _ = writeln!(
+                md,
+                "| {name} | {} [{}, {}] | {:.3} | {:.3} | {:.2} [{:.2}, {:.2}] | {} | {} | {} |",
+                f(r.difference),
+                f(r.difference_ci.lo),
+                f(r.difference_ci.hi),
+                r.p,
+                r.p_holm,
+                r.improvement,
+                r.improvement_ci.lo,
+                r.improvement_ci.hi,
+                f(r.detectable),
+                seeds(r.seeds_for_005),
+                seeds(r.seeds_for_010)
+            );
         }
-        let _ = writeln!(md, "| `{m}` | {n} | {both} | {only_p} | {only_b} | {neither} |");
+        md.push('\n');
     }
-    draw_figures(dir, &study, &summaries, &mut md)?;
-    let path = dir.join("report.md");
-    uavnav_sim::scene::file::write_atomic(&path, md.as_bytes()).map_err(|e| io(&path, format!("cannot write: {e}")))
+    md
 }
 
 /// The evaluation curves of one run: (step, success, collision, length, normalized return).
@@ -208,21 +169,22 @@ fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], m
                 Curve { label: m.clone(), colour, x: Vec::new(), mean: Vec::new(), lo: Vec::new(), hi: Vec::new() };
             for j in 0..n_points {
                 let v: Vec<f64> = runs.iter().map(|r| r[j][k + 1]).collect();
-                let (lo, hi) = bootstrap_ci(&v);
+                let ci = metric_interval(&crate::metric::METRICS[k], &v);
                 c.x.push(runs[0][j][0]);
                 c.mean.push(mean(&v));
-                c.lo.push(lo);
-                c.hi.push(hi);
+                c.lo.push(ci.lo);
+                c.hi.push(ci.hi);
             }
             if n_points > 0 {
                 curves.push(c);
             }
         }
         for (k, (_, bars)) in bar_panels.iter_mut().enumerate() {
-            let v: Vec<f64> = summaries[mi].iter().flatten().map(METRICS[k].1).collect();
+            let metric = &crate::metric::METRICS[k];
+            let v: Vec<f64> = summaries[mi].iter().flatten().map(metric.read).collect();
             if !v.is_empty() {
-                let (lo, hi) = bootstrap_ci(&v);
-                bars.push(Bar { label: m.clone(), colour, mean: mean(&v), lo, hi });
+                let ci = metric_interval(metric, &v);
+                bars.push(Bar { label: m.clone(), colour, mean: mean(&v), lo: ci.lo, hi: ci.hi });
             }
         }
     }

@@ -1,12 +1,8 @@
-//! Statistics over seeds, as the rliable library defines them (Agarwal et
-//! al., 2021): mean with a 95% bootstrap confidence interval, the
-//! interquartile mean, and the probability of improvement (the Mann–Whitney
-//! U statistic scaled to [0, 1]).
-//!
-//! With one task per study the stratified bootstrap is a bootstrap over the
-//! seeds of each method. For up to 6 seeds every one of the n^n resamples is
-//! enumerated, so the interval is the exact bootstrap interval, not a Monte
-//! Carlo estimate of it.
+//! Statistics over seeds: the mean and sample standard deviation, the
+//! interquartile mean and the probability of improvement as the rliable
+//! library defines them (Agarwal et al., 2021; the latter is the
+//! Mann–Whitney U statistic scaled to [0, 1]), and Student's t quantiles.
+//! Intervals are in `interval.rs`, comparisons in `compare.rs`.
 
 /// Mean of the values.
 pub fn mean(x: &[f64]) -> f64 {
@@ -22,41 +18,22 @@ pub fn iqm(x: &[f64]) -> f64 {
     mean(&v[cut..v.len() - cut])
 }
 
-/// The 95% percentile-bootstrap interval of the mean: the 2.5% and 97.5%
-/// quantiles (smallest value whose cumulative share reaches the level) of the
-/// means of all resamples with replacement. Exact for n ≤ 6; above, 20 000
-/// resamples from a fixed generator.
-pub fn bootstrap_ci(x: &[f64]) -> (f64, f64) {
-    let n = x.len();
-    assert!(n > 0, "no values");
-    let mut means: Vec<f64> = if n <= 6 {
-        let total = n.pow(n as u32);
-        (0..total)
-            .map(|mut code| {
-                let mut s = 0.0;
-                for _ in 0..n {
-                    s += x[code % n];
-                    code /= n;
-                }
-                s / n as f64
-            })
-            .collect()
-    } else {
-        let mut state = 0x2545_F491_4F6C_DD1Du64;
-        let mut next = || {
-            state ^= state << 13;
-            state ^= state >> 7;
-            state ^= state << 17;
-            (state % n as u64) as usize
-        };
-        (0..20_000).map(|_| (0..n).map(|_| x[next()]).sum::<f64>() / n as f64).collect()
-    };
-    means.sort_by(f64::total_cmp);
-    let q = |level: f64| {
-        let k = ((level * means.len() as f64).ceil() as usize).clamp(1, means.len());
-        means[k - 1]
-    };
-    (q(0.025), q(0.975))
+/// The sample standard deviation (n − 1 in the denominator); 0 for one value.
+pub fn sd(x: &[f64]) -> f64 {
+    if x.len() < 2 {
+        return 0.0;
+    }
+    let m = mean(x);
+    (x.iter().map(|v| (v - m) * (v - m)).sum::<f64>() / (x.len() - 1) as f64).sqrt()
+}
+
+/// The `p` quantile of Student's t with `df` degrees of freedom (`statrs`).
+pub fn t_quantile(p: f64, df: f64) -> f64 {
+    use statrs::distribution::{ContinuousCDF, StudentsT};
+    match StudentsT::new(0.0, 1.0, df) {
+        Ok(t) => t.inverse_cdf(p),
+        Err(_) => f64::NAN,
+    }
 }
 
 /// P(X > Y) + ½ P(X = Y) for independent draws from the two samples: the
@@ -94,23 +71,14 @@ mod tests {
     }
 
     #[test]
-    fn bootstrap_by_hand() {
-        // {0, 1}: resample means 0 (1/4), 1/2 (1/2), 1 (1/4).
-        assert_eq!(bootstrap_ci(&[0.0, 1.0]), (0.0, 1.0));
-        // {0, 0, 1}: the mean is k/3 with k ~ Binomial(3, 1/3):
-        // P(0) = 8/27 ≥ 2.5%; P(k ≤ 2) = 26/27 < 97.5%, so the upper end is 1.
-        assert_eq!(bootstrap_ci(&[0.0, 0.0, 1.0]), (0.0, 1.0));
-        // {0, 0, 0, 0, 1}: P(mean = 0) = (4/5)^5 = 0.328; P(k ≤ 2) = 0.942,
-        // P(k ≤ 3) = 0.993 -> upper end 3/5.
-        let (lo, hi) = bootstrap_ci(&[0.0, 0.0, 0.0, 0.0, 1.0]);
-        assert_eq!(lo, 0.0);
-        assert!((hi - 0.6).abs() < 1e-12, "{hi}");
-        // All equal: a single point.
-        assert_eq!(bootstrap_ci(&[0.9, 0.9, 0.9]), (0.9, 0.9));
-        // Monte Carlo branch (n = 10) brackets the mean and stays in range.
-        let x: Vec<f64> = (0..10).map(|i| i as f64).collect();
-        let (lo, hi) = bootstrap_ci(&x);
-        assert!(lo < 4.5 && hi > 4.5 && lo >= 0.0 && hi <= 9.0);
+    fn sd_and_t_quantiles_by_hand() {
+        // {1, 2, 3, 4}: mean 2.5, squared deviations 5, /3.
+        assert!((sd(&[1.0, 2.0, 3.0, 4.0]) - (5.0f64 / 3.0).sqrt()).abs() < 1e-15);
+        assert_eq!(sd(&[3.0]), 0.0);
+        // Tables: t(0.975, 4) = 2.776445, t(0.975, 1) = 12.706205, t(0.8, 8) = 0.888889.
+        for (p, df, want) in [(0.975, 4.0, 2.776_445), (0.975, 1.0, 12.706_205), (0.8, 8.0, 0.888_889)] {
+            assert!((t_quantile(p, df) - want).abs() < 1e-5, "t({p}, {df})");
+        }
     }
 
     #[test]

@@ -5,6 +5,7 @@
 //! study continues there, more seeds extend it, and anything else is refused.
 
 use crate::error::{io, Result, StudyError};
+use crate::metric::{self, Metric};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -40,6 +41,17 @@ pub struct Study {
     pub methods: Vec<String>,
     /// The method compared against each of the others.
     pub proposed: String,
+    /// The baseline every other method is compared with (`sac` in the 3D
+    /// studies); left out, only `proposed` is compared with the rest.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub reference: Option<String>,
+    /// The metric the study's conclusions rest on, declared before any run
+    /// (`metric::METRICS`; default final test success).
+    #[serde(default = "default_primary")]
+    pub primary: String,
+    /// Metrics reported beside it, marked secondary; default the others.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub secondary: Option<Vec<String>>,
     pub seeds: u64,
     pub steps: u64,
     /// Settings passed to every run, as `--set` pairs.
@@ -47,6 +59,10 @@ pub struct Study {
     pub set: Vec<String>,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
+}
+
+fn default_primary() -> String {
+    metric::DEFAULT_PRIMARY.to_string()
 }
 
 /// One run of a study.
@@ -95,6 +111,19 @@ impl Study {
         if s.seeds == 0 {
             return invalid("seeds = 0 is not allowed: expected a whole number > 0".into());
         }
+        if let Some(r) = s.reference.as_ref().filter(|r| !s.methods.contains(r)) {
+            return invalid(format!(
+                "reference = {r} is not allowed: expected one of the study's methods ({})",
+                s.methods.join(", ")
+            ));
+        }
+        for (field, key) in
+            std::iter::once(("primary", &s.primary)).chain(s.secondary.iter().flatten().map(|k| ("secondary", k)))
+        {
+            if metric::by_key(key).is_none() {
+                return invalid(format!("{field} = {key} is not allowed: expected one of {}", metric::keys()));
+            }
+        }
         Ok(s)
     }
 
@@ -120,6 +149,32 @@ impl Study {
         }
         self.set.extend(set.iter().cloned());
         Ok(self)
+    }
+
+    /// The declared primary metric, then the secondary ones.
+    pub fn metrics(&self) -> (Metric, Vec<Metric>) {
+        let primary = metric::by_key(&self.primary).expect("validated in parse");
+        let secondary = match &self.secondary {
+            Some(keys) => keys.iter().filter_map(|k| metric::by_key(k)).collect(),
+            None => metric::METRICS.iter().copied().filter(|m| m.key != primary.key).collect(),
+        };
+        (primary, secondary)
+    }
+
+    /// The comparisons the report makes, as (method, compared with): every
+    /// method with the reference, then the proposed method with every
+    /// other one not already paired with it.
+    pub fn comparisons(&self) -> Vec<(String, String)> {
+        let mut out = Vec::new();
+        if let Some(r) = &self.reference {
+            out.extend(self.methods.iter().filter(|m| *m != r).map(|m| (m.clone(), r.clone())));
+        }
+        for m in self.methods.iter().filter(|m| **m != self.proposed) {
+            if self.reference.as_ref() != Some(m) {
+                out.push((self.proposed.clone(), m.clone()));
+            }
+        }
+        out
     }
 
     /// `runs/experiments/NAME`, where a study goes by default.
@@ -166,7 +221,11 @@ impl Study {
         let record = out.join(RECORD);
         if record.exists() {
             let old = Study::read(out)?;
-            let same_but_seeds = Study { seeds: self.seeds, ..old.clone() } == *self;
+            // What the runs do must match; the analysis (reference and
+            // metrics) is the new file's and does not touch a run.
+            let analysis = (self.reference.clone(), self.primary.clone(), self.secondary.clone());
+            let (reference, primary, secondary) = analysis;
+            let same_but_seeds = Study { seeds: self.seeds, reference, primary, secondary, ..old.clone() } == *self;
             if !same_but_seeds || self.seeds < old.seeds {
                 return Err(StudyError::Invalid(format!(
                     "{} holds a different experiment (other methods, steps or settings, or fewer seeds): choose another --out",

@@ -35,13 +35,39 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     }
     let report = std::fs::read_to_string(out.join("report.md")).unwrap();
     for needle in [
-        "## Success rate",
-        "## Probability that `dpca-arf-per-sac` beats each baseline",
-        "| `sac` | 12 |",
+        "## Success rate (primary; higher is better)",
+        "## Collision rate (secondary; lower is better)",
+        "## Comparisons",
+        "| `dpca-arf-per-sac` − `sac` |",
         "paper (1 seed)",
     ] {
         assert!(report.contains(needle), "report lacks {needle}:\n{report}");
     }
+    // report.json holds what the runs' test results say, seed by seed.
+    let json: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(out.join("report.json")).unwrap()).unwrap();
+    let success = &json["metrics"][0];
+    assert_eq!(success["key"], "success_rate");
+    assert_eq!(success["primary"], true);
+    let sac = &success["methods"][0];
+    let mut sum = 0.0;
+    for seed in 0..2 {
+        let test: serde_json::Value = serde_json::from_str(
+            &std::fs::read_to_string(out.join("sac").join(format!("seed{seed}")).join("test.json")).unwrap(),
+        )
+        .unwrap();
+        let want = test["summary"]["success_rate"].as_f64().unwrap();
+        assert_eq!(sac["per_seed"][seed].as_f64().unwrap(), want);
+        sum += want;
+    }
+    assert!((sac["mean"].as_f64().unwrap() - sum / 2.0).abs() < 1e-12);
+    let comparison = &success["comparisons"][0];
+    assert_eq!(
+        (comparison["method"].as_str(), comparison["against"].as_str()),
+        (Some("dpca-arf-per-sac"), Some("sac"))
+    );
+    let csv = std::fs::read_to_string(out.join("tables").join("summary.csv")).unwrap();
+    assert_eq!(csv.lines().count(), 1 + 4 * 2, "{csv}");
     for f in ["training_curves", "test_metrics", "trajectories_sac", "trajectories_dpca-arf-per-sac"] {
         for ext in ["svg", "png"] {
             let path = out.join("figures").join(format!("{f}.{ext}"));

@@ -1,4 +1,5 @@
-//! `uavnav report DIR`: rebuilds a study directory's report and figures.
+//! `uavnav report DIR [--json]`: rebuilds a study directory's report, its
+//! JSON and CSV tables, and its figures.
 
 use anyhow::Result;
 use clap::Args;
@@ -8,10 +9,20 @@ use std::path::PathBuf;
 pub struct ReportArgs {
     /// A study directory (holds experiment.toml).
     pub dir: PathBuf,
+    /// Print every number of the report as JSON (what report.json holds)
+    /// instead of the paths written.
+    #[arg(long)]
+    pub json: bool,
 }
 
 pub fn run(a: ReportArgs) -> Result<()> {
-    uavnav_study::report::build(&a.dir)?;
-    println!("wrote {}", a.dir.join("report.md").display());
+    let summary = uavnav_study::report::build(&a.dir)?;
+    if a.json {
+        println!("{}", serde_json::to_string_pretty(&summary)?);
+    } else {
+        for f in ["report.md", "report.json", "tables/"] {
+            println!("wrote {}", a.dir.join(f).display());
+        }
+    }
     Ok(())
 }

@@ -1,0 +1,86 @@
+//! The report's tables as CSV (the `csv` crate), one file per table, for
+//! users' own analysis: `summary.csv` (per metric and method), `seeds.csv`
+//! (per metric, method and seed) and `comparisons.csv`.
+
+use crate::error::{io, Result};
+use crate::summary::StudySummary;
+use std::path::Path;
+
+/// Writes the three tables into `dir` (created if needed).
+pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
+    std::fs::create_dir_all(dir).map_err(|e| io(dir, format!("cannot create: {e}")))?;
+    let num = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+    let count = |x: Option<usize>| x.map_or(String::new(), |v| v.to_string());
+    let mut summary = vec![csv_row(&["metric", "role", "method", "n", "mean", "ci_lo", "ci_hi", "iqm", "paper"])];
+    let mut seeds = vec![csv_row(&["metric", "method", "seed", "value"])];
+    let mut comparisons = vec![csv_row(&[
+        "metric",
+        "role",
+        "method",
+        "against",
+        "difference",
+        "difference_ci_lo",
+        "difference_ci_hi",
+        "p",
+        "p_holm",
+        "improvement",
+        "improvement_ci_lo",
+        "improvement_ci_hi",
+        "detectable_80",
+        "seeds_for_0.05",
+        "seeds_for_0.10",
+    ])];
+    for m in &s.metrics {
+        let role = if m.primary { "primary" } else { "secondary" };
+        for ms in &m.methods {
+            summary.push(csv_row(&[
+                m.key,
+                role,
+                &ms.method,
+                &ms.n.to_string(),
+                &num(ms.mean),
+                &num(ms.ci.map(|c| c.lo)),
+                &num(ms.ci.map(|c| c.hi)),
+                &num(ms.iqm),
+                &num(ms.paper),
+            ]));
+            for (seed, v) in ms.per_seed.iter().enumerate() {
+                seeds.push(csv_row(&[m.key, &ms.method, &seed.to_string(), &num(*v)]));
+            }
+        }
+        for c in &m.comparisons {
+            let r = c.result.as_ref();
+            comparisons.push(csv_row(&[
+                m.key,
+                role,
+                &c.method,
+                &c.against,
+                &num(r.map(|r| r.difference)),
+                &num(r.map(|r| r.difference_ci.lo)),
+                &num(r.map(|r| r.difference_ci.hi)),
+                &num(r.map(|r| r.p)),
+                &num(r.map(|r| r.p_holm)),
+                &num(r.map(|r| r.improvement)),
+                &num(r.map(|r| r.improvement_ci.lo)),
+                &num(r.map(|r| r.improvement_ci.hi)),
+                &num(r.map(|r| r.detectable)),
+                &count(r.and_then(|r| r.seeds_for_005)),
+                &count(r.and_then(|r| r.seeds_for_010)),
+            ]));
+        }
+    }
+    for (name, rows) in [("summary.csv", summary), ("seeds.csv", seeds), ("comparisons.csv", comparisons)] {
+        let path = dir.join(name);
+        let mut w = csv::Writer::from_writer(Vec::new());
+        for row in rows {
+            w.write_record(&row).map_err(|e| io(&path, format!("cannot write: {e}")))?;
+        }
+        let bytes = w.into_inner().map_err(|e| io(&path, format!("cannot write: {e}")))?;
+        uavnav_sim::scene::file::write_atomic(&path, &bytes).map_err(|e| io(&path, format!("cannot write: {e}")))?;
+    }
+    Ok(())
+}
+
+fn csv_row(fields: &[&str]) -> Vec<String> {
+    fields.iter().map(|f| f.to_string()).collect()
+}
