@@ -1,5 +1,6 @@
 """Studies from Python: the same runs and report as `uavnav experiment`."""
 
+import json
 import subprocess
 
 import pytest
@@ -36,6 +37,16 @@ def test_run_study_is_uavnav_experiment(tmp_path, uavnav_bin):
     (tmp_path / "py" / "report.md").unlink()
     assert uavnav.report(tmp_path / "py") == str(tmp_path / "py" / "report.md")
     assert (tmp_path / "py" / "report.md").read_text().startswith("# tiny:")
+    # The runs as plain records, each equal to its test.json; the report's numbers agree.
+    runs = uavnav.load_results(tmp_path / "py", as_frame=False)
+    assert [(r["method"], r["seed"]) for r in runs] == [("sac", 0), ("per-sac", 0)]
+    for r in runs:
+        test = json.loads((tmp_path / "py" / r["method"] / "seed0" / "test.json").read_text())
+        assert r["success_rate"] == test["summary"]["success_rate"]
+    rep = uavnav.load_report(tmp_path / "py")
+    success = rep["metrics"][0]
+    assert success["key"] == "success_rate" and success["primary"]
+    assert [m["mean"] for m in success["methods"]] == [r["success_rate"] for r in runs]
     with pytest.raises(ValueError, match="unknown study `nope`"):
         uavnav.run_study("nope")
     with pytest.raises(OSError, match="experiment.toml"):

@@ -9,6 +9,7 @@ the Rust trainer of every method.
     metrics = uavnav.train(method="dpca-arf-per-sac", scenario="simple-avoid", steps=200_000, seed=0)
     policy = uavnav.load_policy(metrics["run_dir"])
     result = uavnav.run_study("ablation-2d", seeds=5, jobs=2)   # a whole study, then its report
+    runs = uavnav.load_results(result["dir"])                   # one record per run (a DataFrame with pandas)
 """
 
 from __future__ import annotations
@@ -20,6 +21,7 @@ import numpy as np
 
 from . import _native
 from .envs import UavNavEnv, UavNavVectorEnv
+from .results import load_report, load_results
 
 __all__ = [
     "UavNavEnv",
@@ -31,6 +33,8 @@ __all__ = [
     "studies",
     "run_study",
     "report",
+    "load_results",
+    "load_report",
     "METHODS",
     "ENV_IDS",
 ]
@@ -134,5 +138,6 @@ def run_study(
 
 
 def report(study_dir: str | os.PathLike) -> str:
-    """Rebuild a study directory's ``report.md`` and figures; returns its path."""
+    """Rebuild a study directory's ``report.md``, ``report.json``, CSV tables
+    and figures; returns the report's path."""
     return str(_native.report(_path(study_dir)))
