@@ -13,6 +13,10 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
     std::fs::write(d.join("trunc.json"), "{\"version\":1").unwrap();
     std::fs::write(d.join("partial.toml"), "name=\"x\"\n[map]\ngenerator=\"simple-avoid\"\n").unwrap();
+    // Studies whose declared analysis names something that is not there.
+    let study = "name = \"s\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"per-sac\"]\nproposed = \"per-sac\"\nseeds = 1\nsteps = 500\n";
+    std::fs::write(d.join("bad_reference.toml"), format!("{study}reference = \"td3\"\n")).unwrap();
+    std::fs::write(d.join("bad_primary.toml"), format!("{study}primary = \"best\"\n")).unwrap();
     // Scene files: the built-in map saved, then broken one way each.
     let base = d.join("base.json");
     let saved = Command::new(env!("CARGO_BIN_EXE_uavnav"))
@@ -156,6 +160,14 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),
         (vec!["bench".into(), "train".into(), "--method".into(), "nope".into()], "unknown method `nope`"),
+        (
+            vec!["experiment".into(), p("bad_reference.toml"), "--out".into(), out.clone()],
+            "reference = td3 is not allowed: expected one of the study's methods (sac, per-sac)",
+        ),
+        (
+            vec!["experiment".into(), p("bad_primary.toml"), "--out".into(), out.clone()],
+            "primary = best is not allowed: expected one of success_rate, collision_rate",
+        ),
     ];
     assert!(cases.len() >= 30);
     for (args, needle) in cases {
