@@ -138,10 +138,43 @@ fn a_run_writes_its_files_and_the_schedule_in_force() {
     assert_eq!(first["trajectory"][0], serde_json::json!([0.0, 0.0, 5.0]));
 }
 
+/// The `arf-final-sac` control holds ARF's final weights λ⁰ + k from the
+/// first evaluation on: goal 1.25 − 0.5, the others 0.5 + 1.
+#[test]
+fn arf_final_holds_the_final_weights_throughout() {
+    let cfg = small("arf-final-sac", "simple-avoid");
+    let tmp = dir();
+    let d = tmp.path();
+    let mut t = Trainer::create(cfg, d, false).unwrap();
+    t.run(&AtomicBool::new(false), &mut uavnav_rl::trainer::Quiet).unwrap();
+    let evals: Vec<serde_json::Value> = std::fs::read_to_string(d.join("evals.jsonl"))
+        .unwrap()
+        .lines()
+        .map(|l| serde_json::from_str(l).unwrap())
+        .collect();
+    assert_eq!(evals.len(), 3);
+    for e in &evals {
+        let l = &e["lambda"];
+        let got = ["goal", "obstacle", "altitude", "heading"].map(|k| l[k].as_f64().unwrap());
+        assert_eq!(got, [0.75, 1.5, 1.5, 1.5], "step {}", e["step"]);
+    }
+}
+
 #[test]
 fn every_method_of_the_file_is_in_the_table() {
-    // The eight methods of the paper, in the order of the method table.
-    let want = ["sac", "per-sac", "arf-sac", "arf-per-sac", "dpca-arf-per-sac", "am-sac", "td3", "ddpg"];
+    // The eight methods of the paper and the two controls, in the order of the method table.
+    let want = [
+        "sac",
+        "per-sac",
+        "arf-sac",
+        "arf-per-sac",
+        "dpca-arf-per-sac",
+        "dpca-sac",
+        "arf-final-sac",
+        "am-sac",
+        "td3",
+        "ddpg",
+    ];
     assert_eq!(names(), want);
     // Table 1 defaults for all.
     for m in want {

@@ -24,6 +24,8 @@ pub enum ReplayKind {
 pub enum RewardKind {
     Fixed,
     Arf,
+    /// ARF's final weights λ⁰ + k (Eq. 38 at ρ = 1) from the first step.
+    ArfFinal,
 }
 
 /// The loop and the settings every algorithm shares (Table 1).
@@ -149,11 +151,13 @@ impl RunConfig {
         toml::to_string(self).expect("configs serialise")
     }
 
-    /// The reward weights over training: ARF's schedule, or every λ = 1.
+    /// The reward weights over training: ARF's schedule, its final
+    /// weights throughout, or every λ = 1.
     pub fn schedule(&self) -> RewardSchedule {
         match self.reward {
             RewardKind::Fixed => RewardSchedule::Fixed,
             RewardKind::Arf => self.arf_schedule(),
+            RewardKind::ArfFinal => RewardSchedule::Constant { weights: self.arf_schedule().weights(1.0) },
         }
     }
 

@@ -1,6 +1,8 @@
 //! Adaptive reward feedback (Eq. 37–39): `ρ = min(n/N_train, 1)` and
 //! `λ_i(ρ) = λ_i⁰ + k_i ρ`, with k_g < 0 and k_o, k_z, k_ψ > 0: first reach the
-//! goal, later fly safely and steadily. Without ARF every λ is 1.
+//! goal, later fly safely and steadily. Without ARF every λ is 1; the
+//! `arf-final-sac` control holds λ at ARF's final values from the start, so
+//! that the schedule is separated from the reweighting.
 
 use serde::{Deserialize, Serialize};
 use uavnav_sim::RewardWeights;
@@ -9,7 +11,14 @@ use uavnav_sim::RewardWeights;
 #[serde(tag = "kind", rename_all = "snake_case", deny_unknown_fields)]
 pub enum RewardSchedule {
     Fixed,
-    Arf { lambda0: RewardWeights, k: RewardWeights },
+    Arf {
+        lambda0: RewardWeights,
+        k: RewardWeights,
+    },
+    /// The same weights all through training.
+    Constant {
+        weights: RewardWeights,
+    },
 }
 
 /// Eq. 37.
@@ -22,6 +31,7 @@ impl RewardSchedule {
     pub fn weights(&self, rho: f64) -> RewardWeights {
         match self {
             RewardSchedule::Fixed => RewardWeights::REFERENCE,
+            RewardSchedule::Constant { weights } => *weights,
             RewardSchedule::Arf { lambda0: l, k } => RewardWeights {
                 goal: l.goal + k.goal * rho,
                 obstacle: l.obstacle + k.obstacle * rho,
@@ -35,6 +45,10 @@ impl RewardSchedule {
     pub fn invalid_reason(&self) -> Option<String> {
         match self {
             RewardSchedule::Fixed => None,
+            RewardSchedule::Constant { weights: w } => {
+                let all = [w.goal, w.obstacle, w.altitude, w.heading];
+                all.iter().any(|x| !x.is_finite()).then(|| "reward weights must be finite".into())
+            }
             RewardSchedule::Arf { lambda0, k } => {
                 let all = [
                     lambda0.goal,
