@@ -97,6 +97,11 @@ fn resumed_td3_and_am_sac_are_bit_identical() {
     resume_is_exact("am-sac", "simple-avoid");
 }
 
+/// A run directory's evaluation records.
+fn read_evals(d: &std::path::Path) -> Vec<serde_json::Value> {
+    std::fs::read_to_string(d.join("evals.jsonl")).unwrap().lines().map(|l| serde_json::from_str(l).unwrap()).collect()
+}
+
 #[test]
 fn a_run_writes_its_files_and_the_schedule_in_force() {
     let cfg = small("arf-sac", "simple-avoid");
@@ -118,11 +123,7 @@ fn a_run_writes_its_files_and_the_schedule_in_force() {
         assert!(d.join(f).exists(), "{f} missing");
     }
     // ARF weights logged at steps 1000, 2000, 2500 of 2500: λ_g = 1.25 − 0.5ρ.
-    let evals: Vec<serde_json::Value> = std::fs::read_to_string(d.join("evals.jsonl"))
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let evals = read_evals(d);
     let steps: Vec<u64> = evals.iter().map(|e| e["step"].as_u64().unwrap()).collect();
     assert_eq!(steps, vec![1000, 2000, 2500]);
     for e in &evals {
@@ -147,11 +148,7 @@ fn arf_final_holds_the_final_weights_throughout() {
     let d = tmp.path();
     let mut t = Trainer::create(cfg, d, false).unwrap();
     t.run(&AtomicBool::new(false), &mut uavnav_rl::trainer::Quiet).unwrap();
-    let evals: Vec<serde_json::Value> = std::fs::read_to_string(d.join("evals.jsonl"))
-        .unwrap()
-        .lines()
-        .map(|l| serde_json::from_str(l).unwrap())
-        .collect();
+    let evals = read_evals(d);
     assert_eq!(evals.len(), 3);
     for e in &evals {
         let l = &e["lambda"];
