@@ -223,9 +223,13 @@ impl Study {
             let old = Study::read(out)?;
             // What the runs do must match; the analysis (reference and
             // metrics) is the new file's and does not touch a run.
-            let analysis = (self.reference.clone(), self.primary.clone(), self.secondary.clone());
-            let (reference, primary, secondary) = analysis;
-            let same_but_seeds = Study { seeds: self.seeds, reference, primary, secondary, ..old.clone() } == *self;
+            let same_but_seeds = Study {
+                seeds: self.seeds,
+                reference: self.reference.clone(),
+                primary: self.primary.clone(),
+                secondary: self.secondary.clone(),
+                ..old.clone()
+            } == *self;
             if !same_but_seeds || self.seeds < old.seeds {
                 return Err(StudyError::Invalid(format!(
                     "{} holds a different experiment (other methods, steps or settings, or fewer seeds): choose another --out",
