@@ -4,6 +4,7 @@ use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use uavnav_rl::nn::attention::{AttentionTape, SelfAttention};
 use uavnav_rl::nn::dpca::{Dpca, DpcaTape};
+use uavnav_rl::nn::scale::{Scale, ScaleTape};
 use uavnav_rl::nn::{Activation, Linear, Mlp, MlpTape, Name, Params};
 use uavnav_rl::policy::critic::{Critics, CriticsTape};
 use uavnav_rl::policy::deterministic::DeterministicActor;
@@ -173,6 +174,55 @@ fn dpca_gate() {
 }
 
 #[test]
+fn scale_gate() {
+    let mut r = rng();
+    let (d, b) = (6, 4);
+    let mut g = Scale::<f64>::new(d);
+    // Move w off its start (0, where σ' is largest) so the check sees a
+    // general point: w_j = j/2 − 1.
+    g.visit(&Name::ROOT, &mut |_, w, _| w.iter_mut().enumerate().for_each(|(j, x)| *x = j as f64 / 2.0 - 1.0));
+    let mut f = randv(&mut r, b * d);
+    let c = randv(&mut r, b * d);
+    let mut t = ScaleTape::default();
+    let out = g.forward(&mut t, b, &f).to_vec();
+    for (i, (o, x)) in out.iter().zip(&f).enumerate() {
+        let w = (i % d) as f64 / 2.0 - 1.0;
+        assert!((o - x / (1.0 + (-w).exp())).abs() < 1e-14, "f̃ = σ(w) ⊙ f at {i}");
+    }
+    g.zero_grad();
+    let df = g.backward(&mut t, &c).to_vec();
+    let ff = f.clone();
+    check_params(&mut g, &mut |g| dot(g.forward(&mut t, b, &ff), &c), "scale");
+    let g2 = g.clone();
+    check_input(&mut f, &df, &mut |x| dot(g2.forward(&mut t, b, x), &c), "scale");
+}
+
+/// wide-sac's actor has DPCA's actor's parameter count, to within half a
+/// unit of its first layer, counted over the parameters each visits.
+#[test]
+fn wide_actor_matches_dpca_parameter_count() {
+    let count = |body, hidden: &[usize], d, k| {
+        let mut a = GaussianActor::<f64>::new(&spec(d, k, hidden, Activation::Tanh, body, (d / 2).max(4)), &mut rng());
+        let mut n = 0;
+        a.visit(&Name::ROOT, &mut |_, p, _| n += p.len());
+        n as i64
+    };
+    for (d, k, hidden) in [(10, 3, vec![64, 32, 16]), (9, 2, vec![64, 32, 16]), (13, 3, vec![8]), (3, 1, vec![64, 64])]
+    {
+        let (mlp, dpca, wide) = (
+            count(BodyKind::Mlp, &hidden, d, k),
+            count(BodyKind::Dpca, &hidden, d, k),
+            count(BodyKind::Wide, &hidden, d, k),
+        );
+        let unit = (d + 1 + hidden.get(1).copied().unwrap_or(2 * k)) as i64;
+        assert!(
+            wide >= mlp && (wide - dpca).abs() * 2 <= unit,
+            "d={d} {hidden:?}: mlp {mlp}, dpca {dpca}, wide {wide}"
+        );
+    }
+}
+
+#[test]
 fn self_attention() {
     let mut r = rng();
     let n = 8;
@@ -197,7 +247,7 @@ fn self_attention() {
 
 #[test]
 fn gaussian_actor_all_bodies() {
-    for body in [BodyKind::Mlp, BodyKind::Dpca, BodyKind::Attention] {
+    for body in [BodyKind::Mlp, BodyKind::Dpca, BodyKind::Attention, BodyKind::Scale, BodyKind::Wide] {
         let mut r = rng();
         let (d, k, b) = (10, 3, 5);
         let mut actor = GaussianActor::<f64>::new(&spec(d, k, &[8, 6], Activation::Tanh, body, 5), &mut r);

@@ -159,7 +159,7 @@ fn arf_final_holds_the_final_weights_throughout() {
 
 #[test]
 fn every_method_of_the_file_is_in_the_table() {
-    // The eight methods of the paper and the two controls, in the order of the method table.
+    // The eight methods of the paper and the four controls, in the order of the method table.
     let want = [
         "sac",
         "per-sac",
@@ -168,6 +168,8 @@ fn every_method_of_the_file_is_in_the_table() {
         "dpca-arf-per-sac",
         "dpca-sac",
         "arf-final-sac",
+        "scale-sac",
+        "wide-sac",
         "am-sac",
         "td3",
         "ddpg",

@@ -26,6 +26,7 @@ pub mod linear;
 pub mod mlp;
 pub mod params;
 pub mod scalar;
+pub mod scale;
 pub mod simd;
 pub mod tape;
 

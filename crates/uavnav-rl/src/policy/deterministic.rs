@@ -44,7 +44,7 @@ impl<T: Scalar> DeterministicActor<T> {
         let (obs_dim, act_dim, activation) = (spec.obs_dim, spec.act_dim, spec.activation);
         let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
         let mut sizes = vec![obs_dim];
-        sizes.extend_from_slice(&spec.hidden);
+        sizes.extend_from_slice(&spec.actor_hidden());
         sizes.push(act_dim);
         // With tanh hidden layers the MLP's own "activate last" is the squash.
         let same = activation == Activation::Tanh;

@@ -69,7 +69,7 @@ impl<T: Scalar> GaussianActor<T> {
         let (obs_dim, act_dim) = (spec.obs_dim, spec.act_dim);
         let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
         let mut sizes = vec![obs_dim];
-        sizes.extend_from_slice(&spec.hidden);
+        sizes.extend_from_slice(&spec.actor_hidden());
         let latent = Mlp::new(&sizes, spec.activation, true, rng);
         let last = *sizes.last().expect("sizes has the input");
         GaussianActor {

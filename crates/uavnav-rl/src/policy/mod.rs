@@ -1,5 +1,6 @@
 //! The networks of the three algorithms: an actor body in front of the actor
-//! MLP (plain, DPCA gate, or self-attention), the squashed-Gaussian actor of
+//! MLP (plain, DPCA gate, self-attention, or the two controls: a learned
+//! constant scale, and a plain MLP widened to DPCA's parameter count), the squashed-Gaussian actor of
 //! SAC, the deterministic actor of TD3/DDPG, and the Q critics.
 
 pub mod critic;
@@ -8,6 +9,7 @@ pub mod gaussian;
 
 use crate::nn::attention::{AttentionTape, SelfAttention};
 use crate::nn::dpca::{Dpca, DpcaTape};
+use crate::nn::scale::{Scale, ScaleTape};
 use crate::nn::{Access, Name, Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -32,6 +34,32 @@ pub enum BodyKind {
     Mlp,
     Dpca,
     Attention,
+    /// `σ(w) ⊙ s`, a learned per-feature scale (`nn/scale.rs`).
+    Scale,
+    /// No body; the actor's first hidden layer widened until the actor has
+    /// as many parameters as with DPCA (`NetSpec::actor_hidden`).
+    Wide,
+}
+
+impl NetSpec {
+    /// The actor MLP's hidden widths: `hidden`, except for `Wide`, whose
+    /// first layer gains the units that DPCA's gate has parameters for.
+    /// A unit of the first layer costs `obs_dim + 1` weights in and one per
+    /// unit of the layer after it (or per output head), so the widening is
+    /// the gate's count over that, rounded to the nearest unit.
+    pub fn actor_hidden(&self) -> Vec<usize> {
+        let mut hidden = self.hidden.clone();
+        if self.body == BodyKind::Wide {
+            if let Some(first) = hidden.first_mut() {
+                let (d, h) = (self.obs_dim, self.dpca_hidden);
+                let gate = (d * h + h) + (h * d + d);
+                let next = self.hidden.get(1).copied().unwrap_or(2 * self.act_dim);
+                let per_unit = d + 1 + next;
+                *first += (gate + per_unit / 2) / per_unit;
+            }
+        }
+        hidden
+    }
 }
 
 /// The actor's feature stage: the extractor E is the identity over the state
@@ -43,6 +71,7 @@ pub enum Body<T: Scalar> {
     Identity,
     Dpca(Dpca<T>),
     Attention(SelfAttention<T>),
+    Scale(Scale<T>),
 }
 
 /// One pass of a body (the identity keeps nothing).
@@ -52,13 +81,16 @@ pub enum BodyTape<T: Scalar> {
     Identity,
     Dpca(DpcaTape<T>),
     Attention(AttentionTape<T>),
+    Scale(ScaleTape<T>),
 }
 
 impl<T: Scalar> BodyTape<T> {
-    /// The DPCA gate g of the pass this tape holds, if the body has one.
+    /// The gate of the pass this tape holds (DPCA's g, or the scale σ(w)),
+    /// if the body has one.
     pub fn gate(&self) -> Option<&[T]> {
         match self {
             BodyTape::Dpca(t) => Some(t.gate()),
+            BodyTape::Scale(t) => Some(t.gate()),
             _ => None,
         }
     }
@@ -67,9 +99,10 @@ impl<T: Scalar> BodyTape<T> {
 impl<T: Scalar> Body<T> {
     pub fn new(kind: BodyKind, dim: usize, dpca_hidden: usize, rng: &mut impl Rng) -> Self {
         match kind {
-            BodyKind::Mlp => Body::Identity,
+            BodyKind::Mlp | BodyKind::Wide => Body::Identity,
             BodyKind::Dpca => Body::Dpca(Dpca::new(dim, dpca_hidden, rng)),
             BodyKind::Attention => Body::Attention(SelfAttention::new(dim, rng)),
+            BodyKind::Scale => Body::Scale(Scale::new(dim)),
         }
     }
 
@@ -79,6 +112,7 @@ impl<T: Scalar> Body<T> {
             Body::Identity => BodyTape::Identity,
             Body::Dpca(_) => BodyTape::Dpca(DpcaTape::default()),
             Body::Attention(_) => BodyTape::Attention(AttentionTape::default()),
+            Body::Scale(_) => BodyTape::Scale(ScaleTape::default()),
         }
     }
 
@@ -88,6 +122,7 @@ impl<T: Scalar> Body<T> {
             (Body::Identity, _) => s,
             (Body::Dpca(d), BodyTape::Dpca(t)) => d.forward(t, batch, s),
             (Body::Attention(a), BodyTape::Attention(t)) => a.forward(t, batch, s),
+            (Body::Scale(x), BodyTape::Scale(t)) => x.forward(t, batch, s),
             _ => panic!("Body::forward: the tape is another kind of body's"),
         }
     }
@@ -100,6 +135,9 @@ impl<T: Scalar> Body<T> {
                 x.backward(t, d);
             }
             (Body::Attention(x), BodyTape::Attention(t)) => {
+                x.backward(t, d);
+            }
+            (Body::Scale(x), BodyTape::Scale(t)) => {
                 x.backward(t, d);
             }
             _ => panic!("Body::backward: the tape is another kind of body's"),
@@ -117,6 +155,7 @@ impl<T: Scalar> Params<T> for Body<T> {
             Body::Identity => {}
             Body::Dpca(d) => d.visit_with(&prefix.join("dpca."), access, f),
             Body::Attention(a) => a.visit_with(&prefix.join("attention."), access, f),
+            Body::Scale(x) => x.visit_with(&prefix.join("scale."), access, f),
         }
     }
 }
