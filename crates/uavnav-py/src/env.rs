@@ -33,6 +33,11 @@ pub fn check_size(width: usize, height: usize) -> PyResult<()> {
     Ok(())
 }
 
+/// Env options from the JSON object Python passes (its keyword arguments).
+pub(crate) fn env_options(json: &str) -> PyResult<uavnav_sim::registry::EnvOptions> {
+    serde_json::from_str(json).map_err(|e| value_error(format!("env options {json}: {e}")))
+}
+
 #[pyclass(module = "uavnav._native")]
 pub struct NativeEnv {
     // A Mutex makes the class Sync for Python; `&mut self` methods reach it
@@ -49,10 +54,13 @@ impl NativeEnv {
 #[pymethods]
 impl NativeEnv {
     /// `scenario`: `simple-avoid`, `nh-center`, `pendulum`, or a scenario
-    /// `.toml` / scene `.json` path.
+    /// `.toml` / scene `.json` path; `options`: the env options (a run
+    /// config's `[env]` section) as a JSON object.
     #[new]
-    fn new(scenario: &str) -> PyResult<Self> {
-        let env = uavnav_sim::registry::make_envs(scenario, &Default::default(), 1).map_err(value_error)?.remove(0);
+    #[pyo3(signature = (scenario, options="{}"))]
+    fn new(scenario: &str, options: &str) -> PyResult<Self> {
+        let options = env_options(options)?;
+        let env = uavnav_sim::registry::make_envs(scenario, &options, 1).map_err(value_error)?.remove(0);
         Ok(NativeEnv { env: Mutex::new(env) })
     }
 

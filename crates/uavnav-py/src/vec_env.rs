@@ -46,12 +46,13 @@ impl NativeVecEnv {
 impl NativeVecEnv {
     /// `num_envs` copies of `scenario` (UAV envs share one world).
     #[new]
-    #[pyo3(signature = (scenario, num_envs, seed=0))]
-    fn new(scenario: &str, num_envs: usize, seed: u64) -> PyResult<Self> {
+    #[pyo3(signature = (scenario, num_envs, seed=0, options="{}"))]
+    fn new(scenario: &str, num_envs: usize, seed: u64, options: &str) -> PyResult<Self> {
         if num_envs == 0 {
             return Err(value_error("num_envs = 0: a vector env needs at least 1 env"));
         }
-        let envs = uavnav_sim::registry::make_envs(scenario, &Default::default(), num_envs).map_err(value_error)?;
+        let options = crate::env::env_options(options)?;
+        let envs = uavnav_sim::registry::make_envs(scenario, &options, num_envs).map_err(value_error)?;
         let (obs_dim, act_dim) = (envs[0].spec().obs_dim, envs[0].spec().act_dim);
         Ok(NativeVecEnv { v: Mutex::new(VecEnv::new(envs, seed)), obs_dim, act_dim })
     }

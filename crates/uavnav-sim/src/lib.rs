@@ -7,6 +7,7 @@
 
 pub mod dynamics;
 pub mod env;
+pub mod env_options;
 pub mod geometry;
 pub mod heuristics;
 pub mod pendulum;

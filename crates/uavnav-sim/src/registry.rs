@@ -3,16 +3,10 @@
 //! The one place that knows every kind of env.
 
 use crate::env::{Env, EnvSpec};
+pub use crate::env_options::EnvOptions;
 use crate::pendulum::Pendulum;
-use crate::scenario::{self, ScenarioConfig};
+use crate::scenario::{self, ScenarioConfig, ScenarioError};
 use crate::uav_env::{uav_spec, EnvError, UavEnv};
-
-/// Options of the environment (a run config's `[env]` section). None yet:
-/// the paper's scenarios as they are; reward variants and sensor or
-/// actuation imperfections will be options here, each off by default.
-#[derive(Clone, Debug, Default, PartialEq, Eq, serde::Serialize, serde::Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct EnvOptions {}
 
 /// Gymnasium's Pendulum-v1 (for validating the learners).
 pub const PENDULUM: &str = "pendulum";
@@ -25,11 +19,20 @@ pub fn names() -> Vec<&'static str> {
 }
 
 /// Builds `n` environments of a scenario; UAV envs share one world.
-pub fn make_envs(name: &str, _options: &EnvOptions, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
+pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
     if name == PENDULUM {
+        if *options != EnvOptions::default() {
+            return Err(ScenarioError::Invalid {
+                origin: "[env]".into(),
+                field: "env".into(),
+                value: toml::to_string(options).unwrap_or_default().trim().replace('\n', ", "),
+                allowed: "no env options for pendulum (they are options of the UAV scenarios)".into(),
+            });
+        }
         return Ok((0..n).map(|_| Box::new(Pendulum::new()) as Box<dyn Env>).collect());
     }
-    let cfg = ScenarioConfig::resolve(name)?;
+    let cfg = options.apply(ScenarioConfig::resolve(name)?);
+    cfg.validate("[env] options")?;
     let first = UavEnv::new(&cfg)?;
     let world = first.world().clone();
     let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];

@@ -8,11 +8,13 @@ use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
 use crate::snapshot::{EnvSnapshot, SnapshotError, UavSnapshot};
-use crate::task::reward::shaped_terms;
+use crate::task::reward::{code_base_terms, shaped_terms, CodeBaseInputs};
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::termination::judge;
+use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use crate::task::Mode;
 use crate::world::{Scratch, World};
+use crate::RewardTerms;
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -174,6 +176,16 @@ impl UavEnv {
     }
 }
 
+/// Horizontal distance from `pos` to the line through `start` and `goal`.
+fn cross_track(start: DVec3, goal: DVec3, pos: DVec3) -> f64 {
+    let (a, d) = (start.truncate(), (goal - start).truncate());
+    let len = d.length();
+    if len < 1e-12 {
+        return (pos.truncate() - a).length();
+    }
+    d.perp_dot(pos.truncate() - a).abs() / len
+}
+
 fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
     // `clearance` is exact below its radius, which is all this test needs.
     let need = cfg.task.crash_distance;
@@ -246,6 +258,9 @@ impl Env for UavEnv {
         self.yaw = scene.start_yaw;
         self.cmd = Command::default();
         self.goal = self.draw_goal();
+        if self.cfg.task.start_yaw == StartYaw::Uniform {
+            self.yaw = self.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+        }
         self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
         self.d_prev = self.d0;
         self.steps = 0;
@@ -279,10 +294,28 @@ impl Env for UavEnv {
         let rel = self.observe();
         let task = &self.cfg.task;
         let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
-        let mut terms = shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk);
+        let mut terms = match task.reward_form {
+            RewardForm::Paper => shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk),
+            RewardForm::CodeBase => {
+                let inputs = CodeBaseInputs {
+                    min_depth: self.cfg.camera.range * (1.0 - max_risk),
+                    cross_track: cross_track(self.world.scene.start, self.goal, self.pos),
+                    v_z: self.cmd.v_z,
+                    omega: self.cmd.omega,
+                };
+                code_base_terms(task, self.d0, self.d_prev, &rel, &inputs)
+            }
+        };
         let clearance = self.world.clearance(self.pos, task.crash_distance, &mut self.scratch);
         let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
-        let (outcome, r_term) = judge(task, clearance, inside, rel.d_xy, self.steps);
+        let d_goal = match task.success {
+            SuccessDistance::Horizontal => rel.d_xy,
+            SuccessDistance::ThreeD => rel.d_xy.hypot(rel.dz),
+        };
+        let (outcome, r_term) = judge(task, clearance, inside, d_goal, self.steps);
+        if task.reward_form == RewardForm::CodeBase && outcome.terminated() {
+            terms = RewardTerms::default();
+        }
         terms.terminal = r_term;
         self.d_prev = rel.d_xy;
         self.outcome = outcome;

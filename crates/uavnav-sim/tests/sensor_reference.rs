@@ -8,6 +8,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use uavnav_sim::geometry::query::{ray_hit, ray_hit_ground};
 use uavnav_sim::geometry::{Cylinder, OrientedBox, Primitive, Sphere};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
+use uavnav_sim::sensor::depth::CameraRows;
 use uavnav_sim::sensor::DepthCamera;
 use uavnav_sim::world::{Scratch, World};
 use uavnav_sim::ScenarioConfig;
@@ -18,12 +19,17 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
     let fwd = DVec3::new(c, s, 0.0);
     let right = DVec3::new(s, -c, 0.0);
     let mut band_min = vec![cam.range; cam.bands];
+    // Cropped: only the rows whose ray points above the horizon (v > 0).
+    let cropped = cam.rows == CameraRows::AboveHorizon;
     for col in 0..cam.width {
         for row in 0..cam.height {
             // Independent of the sensor's own helpers: the pinhole model written out.
             let u = (cam.hfov_deg.to_radians() / 2.0).tan() * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
             let v = (cam.hfov_deg.to_radians() / 2.0).tan() * cam.height as f64 / cam.width as f64
                 * (1.0 - (2 * row + 1) as f64 / cam.height as f64);
+            if cropped && v <= 0.0 {
+                continue;
+            }
             let dir = fwd + right * u + DVec3::Z * v; // forward component 1: t is planar depth
             let mut depth = ray_hit_ground(pos, dir).unwrap_or(f64::INFINITY);
             for o in obstacles {
@@ -109,8 +115,21 @@ fn assert_agree(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64, case: &s
 
 #[test]
 fn agrees_with_ray_caster_on_random_scenes() {
-    let cam = DepthCamera::default();
-    let mut rng = Xoshiro256PlusPlus::seed_from_u64(42);
+    random_scenes(&DepthCamera::default(), 42);
+}
+
+/// The rows above the horizon only (the ground-cropped variant): no ground,
+/// and obstacles below the camera out of view.
+#[test]
+fn cropped_camera_agrees_with_ray_caster_on_random_scenes() {
+    random_scenes(&DepthCamera { rows: CameraRows::AboveHorizon, ..Default::default() }, 43);
+    // An odd height: the middle row (v = 0) is not above the horizon.
+    let odd = DepthCamera { height: 37, width: 64, bands: 4, rows: CameraRows::AboveHorizon, ..Default::default() };
+    random_scenes(&odd, 44);
+}
+
+fn random_scenes(cam: &DepthCamera, seed: u64) {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed);
     let kinds = ["open", "next to a wall", "over a roof", "low over ground", "under a canopy"];
     for case in 0..1000 {
         let kind = kinds[case % kinds.len()];
@@ -147,7 +166,7 @@ fn agrees_with_ray_caster_on_random_scenes() {
             _ => {}
         }
         let world = World::new(scene_of(obstacles));
-        assert_agree(&world, &cam, pos, yaw, &format!("case {case} ({kind})"));
+        assert_agree(&world, cam, pos, yaw, &format!("case {case} ({kind}, rows {:?})", cam.rows));
     }
 }
 
@@ -180,7 +199,7 @@ fn agrees_with_ray_caster_on_the_built_in_maps_at_every_yaw() {
 #[test]
 fn other_camera_shapes_agree_too() {
     // An odd-sized image and a narrow lens exercise the row/column formulas.
-    let cam = DepthCamera { width: 64, height: 37, hfov_deg: 60.0, range: 20.0, bands: 4 };
+    let cam = DepthCamera { width: 64, height: 37, hfov_deg: 60.0, range: 20.0, bands: 4, ..Default::default() };
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
     for case in 0..100 {
         let obstacles: Vec<Primitive> = (0..6).map(|_| random_primitive(&mut rng, DVec2::ZERO)).collect();

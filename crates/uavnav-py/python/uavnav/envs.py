@@ -9,6 +9,7 @@ Actions are in [-1, 1] per component; the pendulum's torque is 2·a.
 
 from __future__ import annotations
 
+import json
 from typing import Any
 
 import gymnasium as gym
@@ -38,16 +39,23 @@ class UavNavEnv(gym.Env):
     ``info`` holds ``outcome`` (running, success, collision, out_of_bounds,
     timeout) and ``reward_terms`` (goal, obstacle, altitude, heading,
     terminal) after every step.
+
+    Further keyword arguments are env options, as a run config's ``[env]``
+    section has them (docs/architecture.md, "Design variants"):
+    ``reward_form`` ("paper", "code_base"), ``success`` ("horizontal",
+    "3d"), ``start_yaw`` ("fixed", "uniform"), ``camera_rows`` ("all",
+    "above_horizon").
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}
 
-    def __init__(self, scenario: str = "simple-avoid", render_mode: str | None = None):
+    def __init__(self, scenario: str = "simple-avoid", render_mode: str | None = None, **env_options):
         if render_mode is not None and render_mode not in self.metadata["render_modes"]:
             raise ValueError(f"render_mode={render_mode!r}: allowed are None and 'rgb_array'")
         self.scenario = scenario
         self.render_mode = render_mode
-        self._native = _native.NativeEnv(scenario)
+        self.env_options = dict(env_options)
+        self._native = _native.NativeEnv(scenario, json.dumps(self.env_options))
         self.observation_space, self.action_space, self.name, self.max_steps, self.obs_names = _spaces(self._native)
         self._seeded = False
 
@@ -93,16 +101,16 @@ class UavNavVectorEnv(gym.vector.VectorEnv):
 
     metadata = {"render_modes": ["rgb_array"], "autoreset_mode": AutoresetMode.SAME_STEP}
 
-    def __init__(self, num_envs: int, scenario: str = "simple-avoid", render_mode: str | None = None, **kwargs):
-        if kwargs:
-            raise TypeError(f"unexpected arguments {sorted(kwargs)}: allowed are num_envs, scenario, render_mode")
+    def __init__(self, num_envs: int, scenario: str = "simple-avoid", render_mode: str | None = None, **env_options):
         if render_mode is not None and render_mode != "rgb_array":
             raise ValueError(f"render_mode={render_mode!r}: allowed are None and 'rgb_array'")
         self.num_envs = int(num_envs)
         self.scenario = scenario
         self.render_mode = render_mode
-        self._native = _native.NativeVecEnv(scenario, self.num_envs)
-        probe = _native.NativeEnv(scenario)
+        self.env_options = dict(env_options)
+        options = json.dumps(self.env_options)
+        self._native = _native.NativeVecEnv(scenario, self.num_envs, 0, options)
+        probe = _native.NativeEnv(scenario, options)
         self.single_observation_space, self.single_action_space, self.name, self.max_steps, self.obs_names = _spaces(
             probe
         )

@@ -38,11 +38,34 @@ pub struct DepthCamera {
     pub hfov_deg: f64,
     pub range: f64,
     pub bands: usize,
+    /// Which rows the band minima are taken over (a design variant; the
+    /// paper does not say): the whole image, ground included (default), or
+    /// the rows above the horizon only, where the ground never appears.
+    #[serde(default, skip_serializing_if = "CameraRows::is_all")]
+    pub rows: CameraRows,
+}
+
+/// The image rows the band risks read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraRows {
+    /// Every row: the ground ahead is seen like any obstacle.
+    #[default]
+    All,
+    /// The rows whose rays point above the horizon (slope v > 0: the top
+    /// ⌊H/2⌋ rows), as a code base that crops the ground away would read.
+    AboveHorizon,
+}
+
+impl CameraRows {
+    pub fn is_all(&self) -> bool {
+        *self == CameraRows::All
+    }
 }
 
 impl Default for DepthCamera {
     fn default() -> Self {
-        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5 }
+        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5, rows: CameraRows::All }
     }
 }
 
@@ -62,6 +85,13 @@ impl DepthCamera {
     /// Vertical slope of row `r` (row 0 is the top, looking up).
     pub fn row_v(&self, r: usize) -> f64 {
         self.tan_half_v() * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
+    }
+    /// How many rows, from the top, the band minima read.
+    pub fn rows_read(&self) -> usize {
+        match self.rows {
+            CameraRows::All => self.height,
+            CameraRows::AboveHorizon => self.height / 2,
+        }
     }
     /// Band of column `c`: bands are equal, so W must be a multiple of bands.
     pub fn band_of(&self, c: usize) -> usize {
@@ -84,6 +114,9 @@ impl DepthCamera {
         }
         if !(self.range.is_finite() && self.range > 0.0) {
             return Some(format!("range = {}: must be a finite number > 0", self.range));
+        }
+        if self.rows_read() == 0 {
+            return Some(format!("rows = \"above_horizon\" needs a height of at least 2, got {}", self.height));
         }
         None
     }
@@ -189,8 +222,13 @@ impl DepthCamera {
         let tu = self.tan_half_h();
         let v_top = self.row_v(0);
 
-        // Ground: the steepest row (the bottom one) meets it first, in every column.
-        let ground = if pos.z <= 0.0 { 0.0 } else { pos.z / v_top };
+        // Ground: the steepest row (the bottom one) meets it first, in every
+        // column; rows above the horizon never meet it.
+        let ground = match self.rows {
+            CameraRows::AboveHorizon => f64::INFINITY,
+            CameraRows::All if pos.z <= 0.0 => 0.0,
+            CameraRows::All => pos.z / v_top,
+        };
         scratch.column_min.clear();
         scratch.column_min.resize(w, ground.min(range));
 
@@ -322,7 +360,7 @@ impl DepthCamera {
     /// column's ground track crosses over depths `[a, b]`, its heights being
     /// `[lo, hi]` relative to the camera.
     fn extrusion_column_min(&self, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
-        let last = self.height - 1;
+        let last = self.rows_read() - 1;
         let mut best = f64::INFINITY;
         let mut try_row = |r: usize| {
             let t = extrusion_row_hit(self.row_v(r), a, b, lo, hi);
@@ -341,7 +379,7 @@ impl DepthCamera {
             // The rows on either side of the front edge's top (hi/a) and, in
             // the same way, of its bottom; `r_hi` is the first row at or below hi/a.
             let r_hi = self.first_row_at_or_below(hi / a);
-            for r in r_hi.saturating_sub(2)..=(r_hi + 1).min(last) {
+            for r in r_hi.saturating_sub(2).min(last)..=(r_hi + 1).min(last) {
                 try_row(r);
             }
         }
@@ -387,12 +425,13 @@ impl DepthCamera {
             // The disc's nearest point (s_c − ρ, cz) is in view; the entry
             // depth is unimodal in the slope, so the rows around it win.
             let v_star = cz / (s_c - rho) * l;
-            let r = self.first_row_at_or_below(v_star);
-            for r in r.saturating_sub(2)..=(r + 1).min(self.height - 1) {
+            // Below the rows read, the nearest of them (the last) wins.
+            let (r, last) = (self.first_row_at_or_below(v_star), self.rows_read() - 1);
+            for r in r.saturating_sub(2).min(last)..=(r + 1).min(last) {
                 best = best.min(row_hit(self.row_v(r)));
             }
         } else {
-            for r in 0..self.height {
+            for r in 0..self.rows_read() {
                 best = best.min(row_hit(self.row_v(r)));
             }
         }

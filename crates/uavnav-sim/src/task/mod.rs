@@ -5,6 +5,9 @@
 pub mod reward;
 pub mod state;
 pub mod termination;
+pub mod variant;
+
+use variant::{is_default, RewardForm, StartYaw, SuccessDistance};
 
 use serde::{Deserialize, Serialize};
 
@@ -37,6 +40,13 @@ pub struct TaskConfig {
     pub crash_distance: f64,
     /// Δz is normalised as Δz / (2·dz_scale) + 1/2 in the state.
     pub dz_scale: f64,
+    /// Design variants (`variant.rs`), the paper's reading by default.
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub reward_form: RewardForm,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub success: SuccessDistance,
+    #[serde(default, skip_serializing_if = "is_default")]
+    pub start_yaw: StartYaw,
     pub reward: RewardConfig,
 }
 

@@ -34,14 +34,16 @@ impl Outcome {
     }
 }
 
-/// Decides the outcome of a step and its terminal reward `r^term` (Eq. 24).
-pub fn judge(cfg: &TaskConfig, clearance: f64, in_workspace: bool, d_xy: f64, steps: usize) -> (Outcome, f64) {
+/// Decides the outcome of a step and its terminal reward `r^term` (Eq. 24);
+/// `d_goal` is the distance the task's success test measures (d_xy unless
+/// the 3D variant).
+pub fn judge(cfg: &TaskConfig, clearance: f64, in_workspace: bool, d_goal: f64, steps: usize) -> (Outcome, f64) {
     let r = &cfg.reward;
     if clearance < cfg.crash_distance {
         (Outcome::Collision, -r.r_col)
     } else if !in_workspace {
         (Outcome::OutOfBounds, -r.r_out)
-    } else if d_xy <= cfg.accept_radius {
+    } else if d_goal <= cfg.accept_radius {
         (Outcome::Success, r.r_goal)
     } else if steps >= cfg.max_steps {
         (Outcome::Timeout, 0.0)
