@@ -125,3 +125,23 @@ def test_rgb_array_render_draws_the_vehicle_and_goal():
     assert (210, 40, 40) in colours  # the vehicle (render.rs VEHICLE)
     assert (40, 160, 60) in colours  # the goal
     assert gym.make("uavnav/SimpleAvoid-v0").unwrapped.render() is None  # no render_mode: nothing
+
+
+def test_env_options_are_keyword_arguments_of_make():
+    # At the start of nh-center the full image sees the ground in every band
+    # (risk 1 - (5 / v_bottom) / 15 with v_bottom the bottom row's slope);
+    # the rows above the horizon do not see it.
+    v_bottom = np.tan(np.radians(45)) * 60 / 90 * (1 - 1 / 60)
+    ground = 1 - (5 / v_bottom) / 15
+    full, _ = gym.make("uavnav/NHCenter-v0").reset(seed=0)
+    cropped, _ = gym.make("uavnav/NHCenter-v0", camera_rows="above_horizon").reset(seed=0)
+    assert np.all(full[:5] >= ground - 1e-6)
+    assert np.all(cropped[:5] <= full[:5]) and np.any(cropped[:5] < full[:5])
+    assert np.array_equal(full[5:], cropped[5:])
+    vec = gym.make_vec("uavnav/NHCenter-v0", num_envs=2, vectorization_mode="vector_entry_point", camera_rows="above_horizon")
+    obs, _ = vec.reset(seed=0)
+    assert np.array_equal(obs[0], cropped)
+    with pytest.raises(ValueError, match="unknown variant `codebase`"):
+        gym.make("uavnav/NHCenter-v0", reward_form="codebase")
+    with pytest.raises(ValueError, match="unknown field `wind`"):
+        gym.make("uavnav/NHCenter-v0", wind=3.0)

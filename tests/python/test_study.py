@@ -51,3 +51,31 @@ def test_run_study_is_uavnav_experiment(tmp_path, uavnav_bin):
         uavnav.run_study("nope")
     with pytest.raises(OSError, match="experiment.toml"):
         uavnav.report(tmp_path / "nothing-here")
+
+
+GRID = STUDY.replace('name = "tiny"', 'name = "tiny-grid"') + """
+[grid]
+[[grid.factor]]
+name = "kappa"
+key = "per.kappa"
+levels = [0.6, 0.8]
+default = 0.6
+methods = ["per-sac"]
+"""
+
+
+def test_grid_points_are_records_with_their_levels(tmp_path):
+    study = tmp_path / "grid.toml"
+    study.write_text(GRID)
+    res = uavnav.run_study(str(study), out=tmp_path / "g", jobs=2)
+    assert res["finished"] == 3
+    runs = uavnav.load_results(tmp_path / "g", as_frame=False)
+    assert [(r["arm"], r["method"], r["levels"]) for r in runs] == [
+        ("sac", "sac", {}),
+        ("per-sac", "per-sac", {}),
+        ("per-sac@kappa=0.8", "per-sac", {"kappa": "0.8"}),
+    ]
+    config = (tmp_path / "g" / "per-sac@kappa=0.8" / "seed0" / "config.toml").read_text()
+    assert "kappa = 0.8" in config
+    point = uavnav.load_report(tmp_path / "g")["metrics"][0]["grid"][0]["curves"][0]["points"][1]
+    assert point["arm"] == "per-sac@kappa=0.8" and point["mean"] == runs[2]["success_rate"]

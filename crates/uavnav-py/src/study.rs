@@ -70,7 +70,7 @@ pub fn run_study(
     } else {
         None
     };
-    let failed: Vec<(String, u64, String)> = tally.failed.into_iter().map(|(j, e)| (j.method, j.seed, e)).collect();
+    let failed: Vec<(String, u64, String)> = tally.failed.into_iter().map(|(j, e)| (j.arm.label, j.seed, e)).collect();
     let d = pyo3::types::PyDict::new(py);
     d.set_item("study", &study.name)?;
     d.set_item("dir", out.display().to_string())?;

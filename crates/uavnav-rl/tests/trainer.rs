@@ -250,3 +250,20 @@ fn the_default_arf_schedule_averages_one_for_every_weight() {
     t.insert("seed".into(), toml::Value::Integer(0));
     assert!(RunConfig::from_table(t, "t").unwrap().schedule().weights(0.3) == RewardWeights::REFERENCE);
 }
+
+/// `arf.scale = s` scales the schedule's deviation from 1: at s = 2 the
+/// obstacle weight runs 1 + 2(0.5 − 1) = 0 → 2, the goal weight 1.5 → 0.5;
+/// at s = 0.5, 0.75 → 1.25 and 1.125 → 0.875.
+#[test]
+fn arf_scale_halves_and_doubles_the_deviation_from_one() {
+    for (scale, obstacle, goal) in [(2.0, (0.0, 2.0), (1.5, 0.5)), (0.5, (0.75, 1.25), (1.125, 0.875))] {
+        let mut t = base_table("arf-sac").unwrap();
+        t.insert("scenario".into(), toml::Value::String("simple-avoid".into()));
+        t.insert("seed".into(), toml::Value::Integer(0));
+        t["arf"].as_table_mut().unwrap().insert("scale".into(), toml::Value::Float(scale));
+        let s = RunConfig::from_table(t, "t").unwrap().schedule();
+        assert_eq!((s.weights(0.0).obstacle, s.weights(1.0).obstacle), obstacle, "scale {scale}");
+        assert_eq!((s.weights(0.0).goal, s.weights(1.0).goal), goal, "scale {scale}");
+        assert_eq!((s.weights(0.0).heading + s.weights(1.0).heading) / 2.0, 1.0);
+    }
+}

@@ -67,6 +67,9 @@ pub struct Telemetry {
     pub yaw: f64,
     /// The band risks p_1..p_n of Eq. 7, unclipped.
     pub risks: Vec<f64>,
+    /// The episode's start and goal, x, y, z in metres.
+    pub start: [f64; 3],
+    pub goal: [f64; 3],
 }
 
 /// A reinforcement-learning environment with reward terms kept apart.

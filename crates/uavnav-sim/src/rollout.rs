@@ -30,6 +30,12 @@ pub struct Episode {
     pub reference_return: f64,
     /// `reference_return / (R_goal + c_g·d_0)` (docs/architecture.md, "Metrics").
     pub normalized_return: f64,
+    /// Metres flown, and the straight line from the start to the goal ℓ
+    /// (envs with a vehicle; absent in runs made before they were recorded).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub path_length: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub straight_line: Option<f64>,
     /// Positions from the start through every step (empty unless recorded).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub trajectory: Vec<[f64; 3]>,
@@ -82,8 +88,15 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     let mut action = vec![0.0f32; k];
     let mut trajectory = Vec::new();
     let mut steps = StepLog::default();
+    let (mut last, mut flown, mut straight) = (None::<[f64; 3]>, 0.0, None);
     let mut record_state = |env: &dyn Env, steps: &mut StepLog| {
-        if let Some(t) = env.telemetry().filter(|_| record) {
+        let Some(t) = env.telemetry() else { return };
+        if let Some(p) = last {
+            flown += distance(p, t.position);
+        }
+        last = Some(t.position);
+        straight.get_or_insert(distance(t.start, t.goal));
+        if record {
             trajectory.push(t.position);
             steps.state(&t);
         }
@@ -109,6 +122,8 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
                 length,
                 reference_return: ret,
                 normalized_return: env.spec().normalize(ret),
+                path_length: last.map(|_| flown),
+                straight_line: straight,
                 trajectory,
                 steps: (!steps.yaw.is_empty()).then_some(steps),
             });
@@ -129,6 +144,19 @@ pub struct Summary {
     pub avg_episode_length: f64,
     pub avg_return: f64,
     pub normalized_return: f64,
+    /// The average length (steps) of the successful episodes; absent
+    /// without a success.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub success_length: Option<f64>,
+    /// Success weighted by path length (Anderson et al. 2018):
+    /// mean of S_i · ℓ_i / max(p_i, ℓ_i), ℓ the straight line from start
+    /// to goal, p the metres flown; absent for envs without a vehicle.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub spl: Option<f64>,
+}
+
+fn distance(a: [f64; 3], b: [f64; 3]) -> f64 {
+    a.iter().zip(&b).map(|(x, y)| (x - y).powi(2)).sum::<f64>().sqrt()
 }
 
 impl Summary {
@@ -136,6 +164,7 @@ impl Summary {
         let n = episodes.len().max(1) as f64;
         let rate = |o: Outcome| episodes.iter().filter(|e| e.outcome == o).count() as f64 / n;
         let mean = |f: &dyn Fn(&Episode) -> f64| episodes.iter().map(f).sum::<f64>() / n;
+        let successes = episodes.iter().filter(|e| e.outcome == Outcome::Success).count();
         Summary {
             episodes: episodes.len(),
             success_rate: rate(Outcome::Success),
@@ -145,6 +174,18 @@ impl Summary {
             avg_episode_length: mean(&|e| e.length as f64),
             avg_return: mean(&|e| e.reference_return),
             normalized_return: mean(&|e| e.normalized_return),
+            success_length: (successes > 0).then(|| {
+                episodes.iter().filter(|e| e.outcome == Outcome::Success).map(|e| e.length as f64).sum::<f64>()
+                    / successes as f64
+            }),
+            spl: episodes
+                .iter()
+                .map(|e| {
+                    let (p, l) = (e.path_length?, e.straight_line?);
+                    Some(if e.outcome == Outcome::Success { l / p.max(l).max(f64::MIN_POSITIVE) } else { 0.0 })
+                })
+                .sum::<Option<f64>>()
+                .map(|s| s / n),
         }
     }
 }

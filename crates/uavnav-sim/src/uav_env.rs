@@ -327,7 +327,13 @@ impl Env for UavEnv {
     }
 
     fn telemetry(&self) -> Option<Telemetry> {
-        Some(Telemetry { position: self.pos.to_array(), yaw: self.yaw, risks: self.risks.clone() })
+        Some(Telemetry {
+            position: self.pos.to_array(),
+            yaw: self.yaw,
+            risks: self.risks.clone(),
+            start: self.world.scene.start.to_array(),
+            goal: self.goal.to_array(),
+        })
     }
 
     fn snapshot(&self) -> EnvSnapshot {

@@ -303,7 +303,41 @@ fn recorded_steps_replay_the_episode() {
         assert_eq!([r.goal, r.obstacle, r.altitude, r.heading, r.terminal], s.terms[t], "step {t}: terms");
     }
     assert_eq!(fresh.telemetry().unwrap().position, *ep.trajectory.last().unwrap());
-    // Not recorded, nothing is kept.
+    // Not recorded, nothing is kept but the path's length.
     let quiet = run_episode(&mut env, policy.as_mut(), 1_000_003, false).unwrap();
     assert!(quiet.steps.is_none() && quiet.trajectory.is_empty());
+    // Metres flown: the recorded trajectory's segments, summed here; ℓ the
+    // straight line from the start to this episode's goal.
+    let flown: f64 = ep.trajectory.windows(2).map(|w| DVec3::from(w[0]).distance(DVec3::from(w[1]))).sum();
+    assert!((quiet.path_length.unwrap() - flown).abs() < 1e-9 && flown > 0.0);
+    fresh.reset(Some(1_000_003));
+    let ell = fresh.goal().distance(DVec3::from(ep.trajectory[0]));
+    assert_eq!(quiet.straight_line, Some(ell));
+}
+
+/// SPL and the successful episodes' length, by hand on three episodes:
+/// a success flown 20 m for ℓ = 16 m (16/20), a success shorter than ℓ
+/// (counts 1: max(p, ℓ) = ℓ), a collision (0); lengths 100 and 60 steps.
+#[test]
+fn spl_and_success_length_by_hand() {
+    use uavnav_sim::rollout::{Episode, Summary};
+    let ep = |outcome, length, p: f64, l: f64| Episode {
+        seed: 0,
+        outcome,
+        length,
+        reference_return: 0.0,
+        normalized_return: 0.0,
+        path_length: Some(p),
+        straight_line: Some(l),
+        trajectory: Vec::new(),
+        steps: None,
+    };
+    let s = Summary::of(&[
+        ep(Outcome::Success, 100, 20.0, 16.0),
+        ep(Outcome::Success, 60, 9.0, 10.0),
+        ep(Outcome::Collision, 30, 5.0, 16.0),
+    ]);
+    assert!((s.spl.unwrap() - (0.8 + 1.0 + 0.0) / 3.0).abs() < 1e-15);
+    assert_eq!(s.success_length, Some(80.0));
+    assert_eq!(Summary::of(&[ep(Outcome::Collision, 30, 5.0, 16.0)]).success_length, None);
 }

@@ -156,7 +156,7 @@ pub const PALETTE: [RGBColor; 8] = [
 ];
 
 /// Draws into `stem.svg` and `stem.png`.
-fn svg_and_png(
+pub(crate) fn svg_and_png(
     stem: &Path,
     size: (u32, u32),
     draw_svg: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,

@@ -1,5 +1,6 @@
-//! `uavnav-study`: whole studies of the learners — every (method, seed) run
-//! of a study file (`study`, `runner`), and the statistical report with its
+//! `uavnav-study`: whole studies of the learners — every (arm, seed) run
+//! of a study file (`study`, its `grid` of settings around the defaults,
+//! `runner`), and the statistical report with its
 //! figures, built from the run directories alone (`report`, with `metric`,
 //! `stats`, `interval`, `compare`, `power` and `figures`). The CLI and the
 //! Python package both drive studies through it.
@@ -8,11 +9,16 @@
 
 pub mod compare;
 pub mod error;
+pub mod factor_figure;
 pub mod figures;
+pub mod grid;
+pub mod grid_report;
+pub mod grid_summary;
 pub mod interval;
 pub mod metric;
 pub mod power;
 pub mod report;
+pub mod results;
 pub mod runner;
 pub mod stats;
 pub mod study;

@@ -1,7 +1,21 @@
 //! The metrics a study reports, by the names a study file declares them
-//! with: each read from a run's test summary (the 50 fixed test episodes).
+//! with: each read from one run's results — its test summary (the 50 fixed
+//! test episodes) or its last evaluations.
 
+use crate::interval::{mean_interval, Interval};
 use uavnav_sim::rollout::Summary;
+
+/// How many of a run's last evaluations `late_success` averages.
+pub const LATE_EVALUATIONS: usize = 5;
+
+/// What one finished run gives the metrics.
+#[derive(Clone, Debug)]
+pub struct RunResult {
+    pub test: Summary,
+    /// The mean success rate of the last `LATE_EVALUATIONS` evaluations
+    /// (fewer if the run had fewer; absent without any).
+    pub late_success: Option<f64>,
+}
 
 /// One reported metric.
 #[derive(Clone, Copy, Debug)]
@@ -9,35 +23,64 @@ pub struct Metric {
     /// The name in a study file (`primary = "success_rate"`).
     pub key: &'static str,
     pub title: &'static str,
-    pub read: fn(&Summary) -> f64,
+    /// `None` where a run has no value (no success to measure, or a run
+    /// made before the metric was recorded): that seed is left out.
+    pub read: fn(&RunResult) -> Option<f64>,
     pub higher_is_better: bool,
     /// A rate in [0, 1]: intervals are cut to it.
     pub rate: bool,
 }
 
 /// Every metric, in the report's order.
-pub const METRICS: [Metric; 4] = [
-    Metric { key: "success_rate", title: "Success rate", read: |s| s.success_rate, higher_is_better: true, rate: true },
+pub const METRICS: [Metric; 7] = [
+    Metric {
+        key: "success_rate",
+        title: "Success rate",
+        read: |r| Some(r.test.success_rate),
+        higher_is_better: true,
+        rate: true,
+    },
     Metric {
         key: "collision_rate",
         title: "Collision rate",
-        read: |s| s.collision_rate,
+        read: |r| Some(r.test.collision_rate),
         higher_is_better: false,
         rate: true,
     },
     Metric {
         key: "avg_episode_length",
         title: "Average episode length",
-        read: |s| s.avg_episode_length,
+        read: |r| Some(r.test.avg_episode_length),
         higher_is_better: false,
         rate: false,
     },
     Metric {
         key: "normalized_return",
         title: "Normalized return",
-        read: |s| s.normalized_return,
+        read: |r| Some(r.test.normalized_return),
         higher_is_better: true,
         rate: false,
+    },
+    Metric {
+        key: "success_length",
+        title: "Episode length of successes",
+        read: |r| r.test.success_length,
+        higher_is_better: false,
+        rate: false,
+    },
+    Metric {
+        key: "spl",
+        title: "SPL (success weighted by path length)",
+        read: |r| r.test.spl,
+        higher_is_better: true,
+        rate: true,
+    },
+    Metric {
+        key: "late_success",
+        title: "Success over the last 5 evaluations",
+        read: |r| r.late_success,
+        higher_is_better: true,
+        rate: true,
     },
 ];
 
@@ -54,9 +97,19 @@ pub fn keys() -> String {
 }
 
 impl Metric {
+    /// The 95 % interval of this metric's mean over seeds, cut to [0, 1] for rates.
+    pub fn interval(&self, v: &[f64]) -> Interval {
+        let i = mean_interval(v);
+        if self.rate {
+            i.within(0.0, 1.0)
+        } else {
+            i
+        }
+    }
+
     /// A value as the report prints it: lengths to 0.1, the rest to 0.001.
     pub fn fmt(&self, x: f64) -> String {
-        if self.key == "avg_episode_length" {
+        if matches!(self.key, "avg_episode_length" | "success_length") {
             format!("{x:.1}")
         } else {
             format!("{x:.3}")

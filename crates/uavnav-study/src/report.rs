@@ -11,13 +11,14 @@ use crate::error::{io, Result};
 use crate::figures::{self, Bar, Curve, Track, PALETTE};
 use crate::metric::{self, Metric};
 use crate::power::{ALPHA, POWER};
+use crate::results::Results;
 use crate::stats::mean;
 use crate::study::Study;
-use crate::summary::{metric_interval, Results, StudySummary};
+use crate::summary::StudySummary;
 use std::fmt::Write as _;
 use std::path::Path;
 use uavnav_rl::run_dir::RunDir;
-use uavnav_sim::rollout::{Episode, Summary};
+use uavnav_sim::rollout::Episode;
 
 fn read_episodes(run: &Path) -> Result<Vec<Episode>> {
     Ok(RunDir::new(run).read_test_episodes()?)
@@ -38,7 +39,8 @@ pub fn build(dir: &Path) -> Result<StudySummary> {
     let results = Results::read(dir, &study)?;
     let summary = StudySummary::compute(&study, &results);
     let mut md = markdown(dir, &study, &summary);
-    draw_figures(dir, &study, &results.summaries, &mut md)?;
+    crate::grid_report::write(dir, &study, &summary, &mut md)?;
+    draw_figures(dir, &study, &results, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
     let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");
     write(&dir.join("report.json"), json.as_bytes())?;
@@ -151,7 +153,7 @@ fn read_evals(run: &Path) -> Result<Vec<[f64; 5]>> {
 
 /// Training curves with CI bands, bar charts of the test metrics, and test
 /// trajectories over the map; links are appended to the report.
-fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], md: &mut String) -> Result<()> {
+fn draw_figures(dir: &Path, study: &Study, results: &Results, md: &mut String) -> Result<()> {
     let fig = dir.join("figures");
     std::fs::create_dir_all(&fig).map_err(|e| io(&fig, format!("cannot create: {e}")))?;
     let names = ["Success rate", "Collision rate", "Episode length", "Normalized return"];
@@ -160,7 +162,7 @@ fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], m
     for (mi, m) in study.methods.iter().enumerate() {
         let colour = PALETTE[mi % PALETTE.len()];
         let runs: Vec<Vec<[f64; 5]>> = (0..study.seeds)
-            .filter(|&s| summaries[mi][s as usize].is_some())
+            .filter(|&s| results.finished(mi, s as usize))
             .map(|s| read_evals(&study.run_dir(dir, m, s)))
             .collect::<Result<_>>()?;
         let n_points = runs.iter().map(Vec::len).min().unwrap_or(0);
@@ -169,7 +171,7 @@ fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], m
                 Curve { label: m.clone(), colour, x: Vec::new(), mean: Vec::new(), lo: Vec::new(), hi: Vec::new() };
             for j in 0..n_points {
                 let v: Vec<f64> = runs.iter().map(|r| r[j][k + 1]).collect();
-                let ci = metric_interval(&crate::metric::METRICS[k], &v);
+                let ci = crate::metric::METRICS[k].interval(&v);
                 c.x.push(runs[0][j][0]);
                 c.mean.push(mean(&v));
                 c.lo.push(ci.lo);
@@ -181,9 +183,9 @@ fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], m
         }
         for (k, (_, bars)) in bar_panels.iter_mut().enumerate() {
             let metric = &crate::metric::METRICS[k];
-            let v: Vec<f64> = summaries[mi].iter().flatten().map(metric.read).collect();
+            let v = results.values(mi, metric);
             if !v.is_empty() {
-                let ci = metric_interval(metric, &v);
+                let ci = metric.interval(&v);
                 bars.push(Bar { label: m.clone(), colour, mean: mean(&v), lo: ci.lo, hi: ci.hi });
             }
         }
@@ -201,7 +203,7 @@ fn draw_figures(dir: &Path, study: &Study, summaries: &[Vec<Option<Summary>>], m
     let scene = cfg.scene(cfg.map.seed)?;
     let three_d = cfg.task.mode == uavnav_sim::task::Mode::ThreeD;
     for (mi, m) in study.methods.iter().enumerate() {
-        let Some(seed) = (0..study.seeds).find(|&s| summaries[mi][s as usize].is_some()) else { continue };
+        let Some(seed) = (0..study.seeds).find(|&s| results.finished(mi, s as usize)) else { continue };
         let episodes = read_episodes(&study.run_dir(dir, m, seed))?;
         let shown: Vec<&Episode> = episodes.iter().take(12).collect();
         let tracks: Vec<Track> =

@@ -52,7 +52,7 @@ pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn Study
     let mut trainer = if uavnav_rl::checkpoint::find(&job.dir).is_some() {
         Trainer::resume(&job.dir)?
     } else {
-        let cfg = study.request(&job.method, job.seed).resolve()?;
+        let cfg = study.request(&job.arm, job.seed).resolve()?;
         Trainer::create(cfg, &job.dir, true)?
     };
     let start = trainer.step();

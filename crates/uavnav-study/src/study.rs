@@ -5,6 +5,7 @@
 //! study continues there, more seeds extend it, and anything else is refused.
 
 use crate::error::{io, Result, StudyError};
+use crate::grid::{Arm, Grid};
 use crate::metric::{self, Metric};
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -14,6 +15,9 @@ use uavnav_rl::config::RunRequest;
 const STUDIES: &[(&str, &str)] = &[
     ("ablation-2d", include_str!("../../../configs/experiments/ablation-2d.toml")),
     ("main-3d", include_str!("../../../configs/experiments/main-3d.toml")),
+    ("ablation-3d", include_str!("../../../configs/experiments/ablation-3d.toml")),
+    ("sensitivity-3d", include_str!("../../../configs/experiments/sensitivity-3d.toml")),
+    ("variants-3d", include_str!("../../../configs/experiments/variants-3d.toml")),
 ];
 
 /// The file a study directory keeps its study in.
@@ -57,6 +61,10 @@ pub struct Study {
     /// Settings passed to every run, as `--set` pairs.
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub set: Vec<String>,
+    /// Settings varied around the defaults (`grid.rs`); each point is run
+    /// on the study's seeds beside the methods' own runs.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub grid: Option<Grid>,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
 }
@@ -65,10 +73,11 @@ fn default_primary() -> String {
     metric::DEFAULT_PRIMARY.to_string()
 }
 
-/// One run of a study.
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// One run of a study: an arm (a method, at its defaults or at a grid
+/// point) and a seed.
+#[derive(Clone, Debug, PartialEq)]
 pub struct Job {
-    pub method: String,
+    pub arm: Arm,
     pub seed: u64,
     pub dir: PathBuf,
 }
@@ -116,6 +125,9 @@ impl Study {
                 "reference = {r} is not allowed: expected one of the study's methods ({})",
                 s.methods.join(", ")
             ));
+        }
+        if let Some(why) = s.grid.as_ref().and_then(|g| g.invalid_reason(&s.methods)) {
+            return invalid(why);
         }
         for (field, key) in
             std::iter::once(("primary", &s.primary)).chain(s.secondary.iter().flatten().map(|k| ("secondary", k)))
@@ -182,41 +194,84 @@ impl Study {
         PathBuf::from("runs/experiments").join(&self.name)
     }
 
-    pub fn run_dir(&self, out: &Path, method: &str, seed: u64) -> PathBuf {
-        out.join(method).join(format!("seed{seed}"))
+    /// The run directory of an arm's seed: `OUT/LABEL/seedS`.
+    pub fn run_dir(&self, out: &Path, label: &str, seed: u64) -> PathBuf {
+        out.join(label).join(format!("seed{seed}"))
     }
 
-    /// Every job, method by method, seed by seed.
+    /// Every arm: the methods at their defaults (in the study's order, so
+    /// arm i is method i), then the grid's points.
+    pub fn arms(&self) -> Vec<Arm> {
+        let mut arms: Vec<Arm> = self.methods.iter().map(|m| Arm::default_of(m)).collect();
+        if let Some(g) = &self.grid {
+            arms.extend(g.arms(&self.methods));
+        }
+        arms
+    }
+
+    /// Every job, arm by arm, seed by seed.
     pub fn jobs(&self, out: &Path) -> Vec<Job> {
-        self.methods
-            .iter()
-            .flat_map(|m| {
-                (0..self.seeds).map(move |seed| Job { method: m.clone(), seed, dir: self.run_dir(out, m, seed) })
+        self.arms()
+            .into_iter()
+            .flat_map(|arm| {
+                (0..self.seeds).map(move |seed| Job {
+                    dir: self.run_dir(out, &arm.label, seed),
+                    arm: arm.clone(),
+                    seed,
+                })
             })
             .collect()
     }
 
-    /// One run of this study, as `uavnav train` would ask for it.
-    pub fn request(&self, method: &str, seed: u64) -> RunRequest {
+    /// One run of this study, as `uavnav train` would ask for it: the
+    /// study's settings, then the arm's.
+    pub fn request(&self, arm: &Arm, seed: u64) -> RunRequest {
         RunRequest {
-            method: method.to_string(),
+            method: arm.method.clone(),
             scenario: self.scenario.clone(),
             seed,
             steps: Some(self.steps),
             config: None,
-            set: self.set.clone(),
+            set: self.set.iter().chain(&arm.set).cloned().collect(),
         }
+    }
+
+    /// Checks that every arm's config resolves and that each factor's
+    /// declared default is the value its methods' configs hold (a key the
+    /// config leaves out, such as `dpca.hidden`, takes the declared default
+    /// on trust: its value is derived in code).
+    fn check_runs(&self) -> Result<()> {
+        let invalid = |m: String| StudyError::Invalid(format!("study {}, {m}", self.name));
+        for arm in self.arms() {
+            let cfg = self.request(&arm, 0).resolve().map_err(|e| invalid(format!("arm {}: {e}", arm.label)))?;
+            let Some(grid) = self.grid.as_ref().filter(|_| arm.is_default()) else { continue };
+            let table: toml::Table = cfg.to_toml().parse().expect("a resolved config parses");
+            for f in grid.factors.iter().filter(|f| f.applies_to(&arm.method)) {
+                let mut value = Some(&toml::Value::Table(table.clone()));
+                for part in f.key.split('.') {
+                    value = value.and_then(|v| v.get(part));
+                }
+                let Some(v) = value.filter(|v| !v.is_table()) else { continue };
+                let same = match (v.as_float(), f.default.as_float().or(f.default.as_integer().map(|i| i as f64))) {
+                    (Some(a), Some(b)) => a == b,
+                    _ => *v == f.default,
+                };
+                if !same {
+                    return Err(invalid(format!(
+                        "grid factor {}: default = {} is not allowed: {} runs with {} = {v}",
+                        f.name, f.default, arm.method, f.key
+                    )));
+                }
+            }
+        }
+        Ok(())
     }
 
     /// Makes `out` this study's directory: every run's config must resolve
     /// first; a directory holding another study (other than in having fewer
     /// seeds) is refused.
     pub fn prepare(&self, out: &Path) -> Result<()> {
-        for m in &self.methods {
-            self.request(m, 0)
-                .resolve()
-                .map_err(|e| StudyError::Invalid(format!("study {}, method {m}: {e}", self.name)))?;
-        }
+        self.check_runs()?;
         std::fs::create_dir_all(out).map_err(|e| io(out, format!("cannot create the study directory: {e}")))?;
         let record = out.join(RECORD);
         if record.exists() {

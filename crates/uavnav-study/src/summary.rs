@@ -1,65 +1,21 @@
 //! A study's numbers, computed once from its run directories: per metric
 //! (declared primary first) each method's mean, interval, IQM and per-seed
-//! values, and the study's comparisons. `report.md`, `report.json` and the
+//! values, the study's comparisons (default against default), and its
+//! grid's factors (`grid_summary.rs`). `report.md`, `report.json` and the
 //! CSV tables are all written from this one record (`report.rs`).
 
 use crate::compare::{compare, holm, Comparison};
-use crate::error::Result;
-use crate::interval::{mean_interval, Interval};
+use crate::grid_summary::{factor_summaries, FactorSummary};
+use crate::interval::Interval;
 use crate::metric::Metric;
+use crate::results::Results;
 use crate::stats::{iqm, mean};
 use crate::study::Study;
 use serde::Serialize;
-use std::path::Path;
-use uavnav_rl::run_dir::RunDir;
-use uavnav_sim::rollout::Summary;
 
-/// The version of `report.json`'s layout.
-pub const FORMAT_VERSION: u32 = 1;
-
-fn read_summary(run: &Path) -> Result<Option<Summary>> {
-    Ok(RunDir::new(run).read_test()?.map(|t| t.summary))
-}
-
-/// The 95 % interval of a metric's mean over seeds, cut to [0, 1] for rates.
-pub fn metric_interval(metric: &Metric, v: &[f64]) -> Interval {
-    let i = mean_interval(v);
-    if metric.rate {
-        i.within(0.0, 1.0)
-    } else {
-        i
-    }
-}
-
-/// Every finished run's test summary, `[method][seed]`.
-pub struct Results {
-    pub summaries: Vec<Vec<Option<Summary>>>,
-    /// `METHOD/seedS` of the runs without a test result.
-    pub missing: Vec<String>,
-}
-
-impl Results {
-    pub fn read(dir: &Path, study: &Study) -> Result<Self> {
-        let (mut summaries, mut missing) = (Vec::new(), Vec::new());
-        for m in &study.methods {
-            let mut row = Vec::new();
-            for s in 0..study.seeds {
-                let r = read_summary(&study.run_dir(dir, m, s))?;
-                if r.is_none() {
-                    missing.push(format!("{m}/seed{s}"));
-                }
-                row.push(r);
-            }
-            summaries.push(row);
-        }
-        Ok(Results { summaries, missing })
-    }
-
-    /// A metric's value for every finished seed of method `mi`.
-    pub fn values(&self, mi: usize, metric: &Metric) -> Vec<f64> {
-        self.summaries[mi].iter().flatten().map(metric.read).collect()
-    }
-}
+/// The version of `report.json`'s layout (2: per-metric `grid`, and the
+/// metrics `success_length`, `spl`, `late_success`).
+pub const FORMAT_VERSION: u32 = 2;
 
 /// One comparison of a study on one metric: the two methods and the result
 /// (`None` when either has no finished run).
@@ -116,6 +72,8 @@ pub struct MetricSummary {
     pub higher_is_better: bool,
     pub methods: Vec<MethodStats>,
     pub comparisons: Vec<Compared>,
+    /// The grid's factors, each as curves over its levels (empty without a grid).
+    pub grid: Vec<FactorSummary>,
 }
 
 /// Everything the report shows, as `report.json` holds it.
@@ -149,6 +107,7 @@ impl StudySummary {
                     .map(|(mi, m)| method_stats(study, results, mi, m, &metric))
                     .collect(),
                 comparisons: comparisons(study, results, &metric),
+                grid: factor_summaries(study, results, &metric),
             })
             .collect();
         StudySummary {
@@ -178,9 +137,9 @@ fn method_stats(study: &Study, results: &Results, mi: usize, method: &str, metri
         method: method.to_string(),
         n: v.len(),
         mean: some.then(|| mean(&v)),
-        ci: some.then(|| metric_interval(metric, &v)),
+        ci: some.then(|| metric.interval(&v)),
         iqm: some.then(|| iqm(&v)),
-        per_seed: results.summaries[mi].iter().map(|s| s.as_ref().map(metric.read)).collect(),
+        per_seed: results.per_seed(mi, metric),
         paper,
     }
 }

@@ -1,6 +1,7 @@
 //! The report's tables as CSV (the `csv` crate), one file per table, for
 //! users' own analysis: `summary.csv` (per metric and method), `seeds.csv`
-//! (per metric, method and seed) and `comparisons.csv`.
+//! (per metric, method and seed), `comparisons.csv`, and for a study with
+//! a grid `grid.csv` (per metric, factor, level and method).
 
 use crate::error::{io, Result};
 use crate::summary::StudySummary;
@@ -69,7 +70,11 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
             ]));
         }
     }
-    for (name, rows) in [("summary.csv", summary), ("seeds.csv", seeds), ("comparisons.csv", comparisons)] {
+    let mut tables = vec![("summary.csv", summary), ("seeds.csv", seeds), ("comparisons.csv", comparisons)];
+    if s.metrics.iter().any(|m| !m.grid.is_empty()) {
+        tables.push(("grid.csv", grid_rows(s)));
+    }
+    for (name, rows) in tables {
         let path = dir.join(name);
         let mut w = csv::Writer::from_writer(Vec::new());
         for row in rows {
@@ -79,6 +84,62 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
         uavnav_sim::scene::file::write_atomic(&path, &bytes).map_err(|e| io(&path, format!("cannot write: {e}")))?;
     }
     Ok(())
+}
+
+/// One row per metric, factor, level and method; the proposed method's
+/// rows also carry its difference to the reference at that level.
+fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
+    let num = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+    let mut rows = vec![csv_row(&[
+        "metric",
+        "role",
+        "factor",
+        "key",
+        "level",
+        "is_default",
+        "method",
+        "arm",
+        "n",
+        "mean",
+        "ci_lo",
+        "ci_hi",
+        "difference_to_reference",
+        "difference_ci_lo",
+        "difference_ci_hi",
+        "p",
+        "same_order",
+    ])];
+    for m in &s.metrics {
+        let role = if m.primary { "primary" } else { "secondary" };
+        for f in &m.grid {
+            for c in &f.curves {
+                for (i, p) in c.points.iter().enumerate() {
+                    let contrast = (c.method == s.proposed).then(|| f.contrasts.get(i)).flatten();
+                    let r = contrast.and_then(|k| k.result.as_ref());
+                    rows.push(csv_row(&[
+                        m.key,
+                        role,
+                        &f.name,
+                        &f.key,
+                        &p.level,
+                        &(p.level == f.default).to_string(),
+                        &c.method,
+                        &p.arm,
+                        &p.n.to_string(),
+                        &num(p.mean),
+                        &num(p.ci.map(|c| c.lo)),
+                        &num(p.ci.map(|c| c.hi)),
+                        &num(r.map(|r| r.difference)),
+                        &num(r.map(|r| r.difference_ci.lo)),
+                        &num(r.map(|r| r.difference_ci.hi)),
+                        &num(r.map(|r| r.p)),
+                        &contrast.and_then(|k| k.same_order).map_or(String::new(), |b| b.to_string()),
+                    ]));
+                }
+            }
+        }
+    }
+    rows
 }
 
 fn csv_row(fields: &[&str]) -> Vec<String> {

@@ -67,7 +67,7 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
         (Some("dpca-arf-per-sac"), Some("sac"))
     );
     let csv = std::fs::read_to_string(out.join("tables").join("summary.csv")).unwrap();
-    assert_eq!(csv.lines().count(), 1 + 4 * 2, "{csv}");
+    assert_eq!(csv.lines().count(), 1 + 7 * 2, "{csv}");
     for f in ["training_curves", "test_metrics", "trajectories_sac", "trajectories_dpca-arf-per-sac"] {
         for ext in ["svg", "png"] {
             let path = out.join("figures").join(format!("{f}.{ext}"));

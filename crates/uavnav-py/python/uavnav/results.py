@@ -14,23 +14,31 @@ from pathlib import Path
 
 def load_results(study_dir: str | os.PathLike, as_frame: bool | None = None):
     """One record per finished run of the study in ``study_dir``: ``study``,
-    ``method``, ``seed`` and every field of the run's test summary
-    (``success_rate``, ``collision_rate``, ``avg_episode_length``,
-    ``normalized_return``, ...), read from ``METHOD/seedS/test.json``.
-    Unfinished runs are left out. ``as_frame``: ``True`` for a pandas
-    DataFrame, ``False`` for a list of dicts, ``None`` (default) for a
-    DataFrame when pandas is installed and a list otherwise.
+    ``arm`` (the run directory's name: the method, or for a grid point
+    ``METHOD@FACTOR=LEVEL,...``), ``method``, ``levels`` (the grid point's
+    factors and levels as strings; empty at the defaults), ``seed`` and
+    every field of the run's test summary (``success_rate``,
+    ``collision_rate``, ``avg_episode_length``, ``spl``, ...), read from
+    ``ARM/seedS/test.json``. Unfinished runs are left out. ``as_frame``:
+    ``True`` for a pandas DataFrame, ``False`` for a list of dicts, ``None``
+    (default) for a DataFrame when pandas is installed and a list otherwise.
     """
     d = Path(study_dir)
     with open(d / "experiment.toml", "rb") as f:
         study = tomllib.load(f)
+    # The methods at their defaults first (the study's order), then the grid's points.
+    grid = sorted(p.name for p in d.iterdir() if p.is_dir() and "@" in p.name and p.name.split("@")[0] in study["methods"])
     records = []
-    for method in study["methods"]:
+    for arm in list(study["methods"]) + grid:
+        method, _, point = arm.partition("@")
+        levels = dict(part.split("=", 1) for part in point.split(",")) if point else {}
         for seed in range(study["seeds"]):
-            test = d / method / f"seed{seed}" / "test.json"
+            test = d / arm / f"seed{seed}" / "test.json"
             if test.exists():
                 summary = json.loads(test.read_text())["summary"]
-                records.append({"study": study["name"], "method": method, "seed": seed, **summary})
+                records.append(
+                    {"study": study["name"], "arm": arm, "method": method, "levels": levels, "seed": seed, **summary}
+                )
     if as_frame is False:
         return records
     try:

@@ -102,6 +102,11 @@ pub struct EvalSection {
 pub struct ArfConfig {
     pub lambda0: RewardWeights,
     pub k: RewardWeights,
+    /// s scales the schedule's deviation from 1 (the sensitivity study's
+    /// factor): λ⁰ → 1 + s(λ⁰ − 1) and k → s·k, so every weight still
+    /// averages what it did over training. Left out, 1: the schedule as given.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub scale: Option<f64>,
 }
 
 /// Everything a run is made from; written to `RUN_DIR/config.toml`.
@@ -162,7 +167,23 @@ impl RunConfig {
     }
 
     pub(super) fn arf_schedule(&self) -> RewardSchedule {
-        RewardSchedule::Arf { lambda0: self.arf.lambda0, k: self.arf.k }
+        let s = self.arf.scale.unwrap_or(1.0);
+        let (l, k) = (self.arf.lambda0, self.arf.k);
+        let lambda0 = |x: f64| 1.0 + s * (x - 1.0);
+        RewardSchedule::Arf {
+            lambda0: RewardWeights {
+                goal: lambda0(l.goal),
+                obstacle: lambda0(l.obstacle),
+                altitude: lambda0(l.altitude),
+                heading: lambda0(l.heading),
+            },
+            k: RewardWeights {
+                goal: s * k.goal,
+                obstacle: s * k.obstacle,
+                altitude: s * k.altitude,
+                heading: s * k.heading,
+            },
+        }
     }
 
     /// Width of the DPCA gate's hidden layer for `obs_dim` state features.

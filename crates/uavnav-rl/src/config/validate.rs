@@ -89,6 +89,9 @@ impl RunConfig {
             return bad("train.hidden", format!("{:?}", t.hidden), "a non-empty list of layer widths > 0");
         }
         // Checked whether or not this method uses ARF: a bad value is bad input.
+        if let Some(s) = self.arf.scale.filter(|s| !(s.is_finite() && *s > 0.0)) {
+            return bad("arf.scale", s.to_string(), "a finite number > 0");
+        }
         if let Some(why) = self.arf_schedule().invalid_reason() {
             return bad("arf", format!("{:?}", self.arf), &why);
         }

@@ -67,7 +67,7 @@ pub fn run(a: ExperimentArgs) -> Result<()> {
         t.failed.len()
     );
     for (job, e) in &t.failed {
-        eprintln!("failed: {} seed {}: {e}", job.method, job.seed);
+        eprintln!("failed: {} seed {}: {e}", job.arm.label, job.seed);
     }
     if t.interrupted > 0 {
         eprintln!("interrupted; run the same command again to continue");
