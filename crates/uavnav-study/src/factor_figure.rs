@@ -76,7 +76,9 @@ pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str,
                     .label(&c.method)
                     .legend(move |(x, y)| PathElement::new(vec![(x, y), (x + 18, y)], colour.stroke_width(3)));
                 for &(x, m, l, h) in &pts {
-                    chart.draw_series(std::iter::once(PathElement::new(vec![(x, l), (x, h)], colour.stroke_width(2)))).map_err(e)?;
+                    chart
+                        .draw_series(std::iter::once(PathElement::new(vec![(x, l), (x, h)], colour.stroke_width(2))))
+                        .map_err(e)?;
                     chart.draw_series(std::iter::once(Circle::new((x, m), 4, colour.filled()))).map_err(e)?;
                 }
                 // The default level, hollow.

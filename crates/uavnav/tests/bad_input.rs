@@ -17,6 +17,13 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     let study = "name = \"s\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"per-sac\"]\nproposed = \"per-sac\"\nseeds = 1\nsteps = 500\n";
     std::fs::write(d.join("bad_reference.toml"), format!("{study}reference = \"td3\"\n")).unwrap();
     std::fs::write(d.join("bad_primary.toml"), format!("{study}primary = \"best\"\n")).unwrap();
+    let factor = "[[grid.factor]]\nname = \"kappa\"\nkey = \"per.kappa\"\nlevels = [0.6, 0.8]\n";
+    std::fs::write(d.join("bad_grid_default.toml"), format!("{study}[grid]\n{factor}default = 0.7\n")).unwrap();
+    std::fs::write(
+        d.join("bad_grid_key.toml"),
+        format!("{study}[grid]\n{factor}default = 0.6\n").replace("per.kappa", "per.kapa").replace("500", "5000"),
+    )
+    .unwrap();
     // Scene files: the built-in map saved, then broken one way each.
     let base = d.join("base.json");
     let saved = Command::new(env!("CARGO_BIN_EXE_uavnav"))
@@ -167,6 +174,32 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (
             vec!["experiment".into(), p("bad_primary.toml"), "--out".into(), out.clone()],
             "primary = best is not allowed: expected one of success_rate, collision_rate",
+        ),
+        (
+            vec!["experiment".into(), p("bad_grid_default.toml"), "--out".into(), out.clone()],
+            "grid factor kappa: default = 0.7 is not allowed: expected one of its levels",
+        ),
+        (
+            vec!["experiment".into(), p("bad_grid_key.toml"), "--out".into(), out.clone()],
+            "arm sac@kappa=0.8: configuration: unknown field `kapa`",
+        ),
+        (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
+        (set("env.camera_rows=\"below\""), "unknown variant `below`, expected `all` or `above_horizon`"),
+        (
+            vec![
+                "train".into(),
+                "--method".into(),
+                "sac".into(),
+                "--scenario".into(),
+                "pendulum".into(),
+                "--out".into(),
+                out.clone(),
+                "--set".into(),
+                "env.success=\"3d\"".into(),
+                "--set".into(),
+                "train.steps=5000".into(),
+            ],
+            "success = \"3d\" is not allowed: expected no env options for pendulum",
         ),
     ];
     assert!(cases.len() >= 30);

@@ -1,0 +1,27 @@
+//! The built-in studies: each parses, every arm's config resolves and every
+//! grid default is the methods' own value (`Study::prepare` into a scratch
+//! directory), and the grids have the points counted here by hand.
+
+use uavnav_study::study::{builtin_names, Study};
+
+#[test]
+fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
+    // sensitivity-3d: 2 defaults + arf_scale 2 + kappa 2 + beta0 1 + width 2
+    // (dpca-arf-per-sac only) + lr 2 × 2 + batch 1 × 2 methods = 15.
+    // variants-3d: 2 defaults + 4 variants × 1 other level × 2 methods = 10.
+    let want = [("ablation-2d", 5), ("main-3d", 5), ("ablation-3d", 9), ("sensitivity-3d", 15), ("variants-3d", 10)];
+    assert_eq!(builtin_names(), want.map(|(n, _)| n));
+    for (name, arms) in want {
+        let study = Study::resolve(name).unwrap();
+        assert_eq!(study.arms().len(), arms, "{name}");
+        assert_eq!(study.jobs(std::path::Path::new("x")).len() as u64, arms as u64 * study.seeds);
+        let dir = tempfile::tempdir().unwrap();
+        study.prepare(dir.path()).unwrap_or_else(|e| panic!("{name}: {e}"));
+    }
+    let s = Study::resolve("sensitivity-3d").unwrap();
+    let labels: Vec<String> = s.arms().into_iter().map(|a| a.label).collect();
+    assert!(
+        labels.contains(&"sac@lr=0.001".to_string()) && labels.contains(&"dpca-arf-per-sac@dpca_width=10".to_string())
+    );
+    assert!(!labels.iter().any(|l| l.starts_with("sac@kappa")), "kappa is the proposed method's only");
+}
