@@ -3,7 +3,7 @@
 //! interval as a line with whiskers; the default level is marked.
 
 use crate::error::{Result, StudyError};
-use crate::figures::{svg_and_png, PALETTE};
+use crate::figures::{category_label, svg_and_png, PALETTE};
 use crate::grid_summary::FactorSummary;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -46,18 +46,11 @@ pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str,
                 .y_label_area_size(50)
                 .build_cartesian_2d(-0.5..(n as f64 - 0.5), (lo - pad)..(hi + pad))
                 .map_err(e)?;
-            let labels = levels.clone();
             chart
                 .configure_mesh()
                 .disable_x_mesh()
                 .x_labels(n)
-                .x_label_formatter(&|x| {
-                    let i = x.round();
-                    match labels.get(i as usize) {
-                        Some(l) if (x - i).abs() < 1e-6 && i >= 0.0 => l.clone(),
-                        _ => String::new(),
-                    }
-                })
+                .x_label_formatter(&|x| category_label(&levels, *x))
                 .draw()
                 .map_err(e)?;
             let shift = |k: usize| 0.06 * (k as f64 - (f.curves.len() as f64 - 1.0) / 2.0);

@@ -157,6 +157,15 @@ pub const PALETTE: [RGBColor; 10] = [
     RGBColor(23, 190, 207),
 ];
 
+/// The label at `x` of an axis of categories at 0, 1, 2, …; none between them.
+pub(crate) fn category_label(labels: &[String], x: f64) -> String {
+    let i = x.round();
+    match labels.get(i as usize) {
+        Some(l) if (x - i).abs() < 1e-6 && i >= 0.0 => l.clone(),
+        _ => String::new(),
+    }
+}
+
 /// Draws into `stem.svg` and `stem.png`.
 pub(crate) fn svg_and_png(
     stem: &Path,
@@ -279,14 +288,7 @@ pub fn bar_panels(panels: &[(String, Vec<Bar>)], title: &str, stem: &Path) -> Re
                 .configure_mesh()
                 .disable_x_mesh()
                 .x_labels(n)
-                .x_label_formatter(&|x| {
-                    let i = x.round();
-                    if (x - i).abs() < 1e-6 && i >= 0.0 && (i as usize) < labels.len() {
-                        labels[i as usize].clone()
-                    } else {
-                        String::new()
-                    }
-                })
+                .x_label_formatter(&|x| category_label(&labels, *x))
                 .draw()
                 .map_err(e)?;
             for (i, b) in bars.iter().enumerate() {
