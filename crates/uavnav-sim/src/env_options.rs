@@ -1,11 +1,11 @@
 //! Options of the environment, a run config's `[env]` section: each one
 //! overrides the scenario's own setting of the same name, and each left out
 //! keeps the scenario as it is (the paper's reading). Today the design
-//! variants (`task::variant`, `sensor::depth::CameraRows`); sensor and
+//! variants (`task::variant`, `sensor::CameraRows`); sensor and
 //! actuation imperfections will join them here, each off by default.
 
 use crate::scenario::ScenarioConfig;
-use crate::sensor::depth::CameraRows;
+use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use serde::{Deserialize, Serialize};
 

@@ -8,8 +8,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use uavnav_sim::geometry::query::{ray_hit, ray_hit_ground};
 use uavnav_sim::geometry::{Cylinder, OrientedBox, Primitive, Sphere};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
-use uavnav_sim::sensor::depth::CameraRows;
-use uavnav_sim::sensor::DepthCamera;
+use uavnav_sim::sensor::{CameraRows, DepthCamera};
 use uavnav_sim::world::{Scratch, World};
 use uavnav_sim::ScenarioConfig;
 

@@ -8,7 +8,7 @@ use uavnav_sim::env::{Env, Outcome};
 use uavnav_sim::geometry::{Primitive, Sphere};
 use uavnav_sim::registry::{make_envs, EnvOptions};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
-use uavnav_sim::sensor::depth::CameraRows;
+use uavnav_sim::sensor::CameraRows;
 use uavnav_sim::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::{ScenarioConfig, World};

@@ -5,12 +5,11 @@
 //! aspect ratio, and *planar* depth (distance along the optical axis), capped
 //! at `range`. The image is cut into `bands` equal vertical bands and
 //! `p_i = 1 − min(d_min,i, range)/range`, `d_min,i` the smallest depth in band i
-//! (band 1 is the leftmost), exactly what the public SB3/AirSim code computes
-//! from AirSim's depth image.
-//!
-//! Pixel (column c, row r) looks along `forward + u_c·right + v_r·up` with
-//! `u_c = tan(hfov/2)·(2(c+½)/W − 1)` and `v_r = tan(vfov/2)·(1 − 2(r+½)/H)`;
-//! with the forward component 1, the ray parameter *is* the planar depth.
+//! (band 1 is the leftmost), as the public SB3/AirSim code computes it from
+//! AirSim's depth image (which reads the top 40 of its 60 rows; our rows
+//! are the whole image or, as a variant, those above the horizon:
+//! `camera::CameraRows`). With the forward component of a pixel's ray 1
+//! (`camera.rs`), the ray parameter *is* the planar depth.
 //!
 //! Why this is fast: only the band minimum is needed, and a minimum of minima
 //! can be taken in any order, so occlusion never has to be resolved. For each
@@ -21,106 +20,14 @@
 //! the rectangle's front edge (or the disc's nearest point). The brute-force
 //! per-pixel ray caster in the tests is the reference this must match.
 //!
-//! Over 400 lines as one concept: the camera, the closed-form column minimum
-//! and its per-shape cases are one derivation and read together.
+//! The camera's parameters and pixel geometry are `camera.rs`; the
+//! closed-form column minimum and its per-shape cases here are one
+//! derivation and read together.
 
+use super::camera::{CameraRows, DepthCamera};
 use crate::geometry::index::Visited;
 use crate::geometry::{GridIndex, Primitive};
 use glam::{DVec2, DVec3};
-use serde::{Deserialize, Serialize};
-
-/// Camera parameters (defaults in `configs/scenarios/*.toml`).
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
-pub struct DepthCamera {
-    pub width: usize,
-    pub height: usize,
-    pub hfov_deg: f64,
-    pub range: f64,
-    pub bands: usize,
-    /// Which rows the band minima are taken over (a design variant; the
-    /// paper does not say): the whole image, ground included (default), or
-    /// the rows above the horizon only, where the ground never appears.
-    #[serde(default, skip_serializing_if = "CameraRows::is_all")]
-    pub rows: CameraRows,
-}
-
-/// The image rows the band risks read.
-#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(rename_all = "snake_case")]
-pub enum CameraRows {
-    /// Every row: the ground ahead is seen like any obstacle.
-    #[default]
-    All,
-    /// The rows whose rays point above the horizon (slope v > 0: the top
-    /// ⌊H/2⌋ rows), as a code base that crops the ground away would read.
-    AboveHorizon,
-}
-
-impl CameraRows {
-    pub fn is_all(&self) -> bool {
-        *self == CameraRows::All
-    }
-}
-
-impl Default for DepthCamera {
-    fn default() -> Self {
-        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5, rows: CameraRows::All }
-    }
-}
-
-impl DepthCamera {
-    /// `tan(hfov/2)`: the largest |u| at the image edge.
-    pub fn tan_half_h(&self) -> f64 {
-        (0.5 * self.hfov_deg.to_radians()).tan()
-    }
-    /// `tan(vfov/2)`, from the aspect ratio.
-    pub fn tan_half_v(&self) -> f64 {
-        self.tan_half_h() * self.height as f64 / self.width as f64
-    }
-    /// Lateral slope of column `c` (negative = left).
-    pub fn column_u(&self, c: usize) -> f64 {
-        self.tan_half_h() * (2.0 * (c as f64 + 0.5) / self.width as f64 - 1.0)
-    }
-    /// Vertical slope of row `r` (row 0 is the top, looking up).
-    pub fn row_v(&self, r: usize) -> f64 {
-        self.tan_half_v() * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
-    }
-    /// How many rows, from the top, the band minima read.
-    pub fn rows_read(&self) -> usize {
-        match self.rows {
-            CameraRows::All => self.height,
-            CameraRows::AboveHorizon => self.height / 2,
-        }
-    }
-    /// Band of column `c`: bands are equal, so W must be a multiple of bands.
-    pub fn band_of(&self, c: usize) -> usize {
-        c * self.bands / self.width
-    }
-
-    /// What is wrong with these parameters, if anything.
-    pub fn invalid_reason(&self) -> Option<String> {
-        if self.width == 0 || self.height == 0 || self.bands == 0 {
-            return Some(format!(
-                "width, height and bands must be > 0, got {}x{} with {} bands",
-                self.width, self.height, self.bands
-            ));
-        }
-        if !self.width.is_multiple_of(self.bands) {
-            return Some(format!("width {} must be a multiple of bands {} (equal bands)", self.width, self.bands));
-        }
-        if !(self.hfov_deg > 0.0 && self.hfov_deg < 180.0) {
-            return Some(format!("hfov_deg = {}: allowed 0 < hfov_deg < 180", self.hfov_deg));
-        }
-        if !(self.range.is_finite() && self.range > 0.0) {
-            return Some(format!("range = {}: must be a finite number > 0", self.range));
-        }
-        if self.rows_read() == 0 {
-            return Some(format!("rows = \"above_horizon\" needs a height of at least 2, got {}", self.height));
-        }
-        None
-    }
-}
 
 /// A primitive prepared for the camera: trigonometry done once per world.
 #[derive(Clone, Copy, Debug)]

@@ -1,3 +1,5 @@
 //! The UAV's perception: a forward depth camera reduced to five band risks.
+pub mod camera;
 pub mod depth;
-pub use depth::{DepthCamera, SensorScratch, Solid};
+pub use camera::{CameraRows, DepthCamera};
+pub use depth::{SensorScratch, Solid};

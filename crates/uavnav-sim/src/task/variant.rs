@@ -3,7 +3,7 @@
 //! `[task]`, or a run's `[env]` section), the paper-as-written reading by
 //! default; `variants-3d` trains under each one at a time
 //! (docs/architecture.md, "Design variants"). The camera's variant, the
-//! rows it reads, is `sensor::depth::CameraRows`.
+//! rows it reads, is `sensor::CameraRows`.
 
 use serde::{Deserialize, Serialize};
 

@@ -1,0 +1,102 @@
+//! The forward depth camera's parameters and pinhole geometry: `width ×
+//! height` pixels, a horizontal field of view (the vertical one from the
+//! aspect ratio), planar depth capped at `range`, `bands` equal vertical
+//! bands, and which rows the band minima read. Pixel (column c, row r)
+//! looks along `forward + u_c·right + v_r·up` with
+//! `u_c = tan(hfov/2)·(2(c+½)/W − 1)` and `v_r = tan(vfov/2)·(1 − 2(r+½)/H)`.
+//! The band risks themselves are `depth.rs`.
+
+use serde::{Deserialize, Serialize};
+
+/// Camera parameters (defaults in `configs/scenarios/*.toml`).
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct DepthCamera {
+    pub width: usize,
+    pub height: usize,
+    pub hfov_deg: f64,
+    pub range: f64,
+    pub bands: usize,
+    /// Which rows the band minima are taken over (a design variant; the
+    /// paper does not say): the whole image, ground included (default), or
+    /// the rows above the horizon only, where the ground never appears.
+    #[serde(default, skip_serializing_if = "CameraRows::is_all")]
+    pub rows: CameraRows,
+}
+
+/// The image rows the band risks read.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum CameraRows {
+    /// Every row: the ground ahead is seen like any obstacle.
+    #[default]
+    All,
+    /// The rows whose rays point above the horizon (slope v > 0: the top
+    /// ⌊H/2⌋ rows), as a code base that crops the ground away would read.
+    AboveHorizon,
+}
+
+impl CameraRows {
+    pub fn is_all(&self) -> bool {
+        *self == CameraRows::All
+    }
+}
+
+impl Default for DepthCamera {
+    fn default() -> Self {
+        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5, rows: CameraRows::All }
+    }
+}
+
+impl DepthCamera {
+    /// `tan(hfov/2)`: the largest |u| at the image edge.
+    pub fn tan_half_h(&self) -> f64 {
+        (0.5 * self.hfov_deg.to_radians()).tan()
+    }
+    /// `tan(vfov/2)`, from the aspect ratio.
+    pub fn tan_half_v(&self) -> f64 {
+        self.tan_half_h() * self.height as f64 / self.width as f64
+    }
+    /// Lateral slope of column `c` (negative = left).
+    pub fn column_u(&self, c: usize) -> f64 {
+        self.tan_half_h() * (2.0 * (c as f64 + 0.5) / self.width as f64 - 1.0)
+    }
+    /// Vertical slope of row `r` (row 0 is the top, looking up).
+    pub fn row_v(&self, r: usize) -> f64 {
+        self.tan_half_v() * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
+    }
+    /// How many rows, from the top, the band minima read.
+    pub fn rows_read(&self) -> usize {
+        match self.rows {
+            CameraRows::All => self.height,
+            CameraRows::AboveHorizon => self.height / 2,
+        }
+    }
+    /// Band of column `c`: bands are equal, so W must be a multiple of bands.
+    pub fn band_of(&self, c: usize) -> usize {
+        c * self.bands / self.width
+    }
+
+    /// What is wrong with these parameters, if anything.
+    pub fn invalid_reason(&self) -> Option<String> {
+        if self.width == 0 || self.height == 0 || self.bands == 0 {
+            return Some(format!(
+                "width, height and bands must be > 0, got {}x{} with {} bands",
+                self.width, self.height, self.bands
+            ));
+        }
+        if !self.width.is_multiple_of(self.bands) {
+            return Some(format!("width {} must be a multiple of bands {} (equal bands)", self.width, self.bands));
+        }
+        if !(self.hfov_deg > 0.0 && self.hfov_deg < 180.0) {
+            return Some(format!("hfov_deg = {}: allowed 0 < hfov_deg < 180", self.hfov_deg));
+        }
+        if !(self.range.is_finite() && self.range > 0.0) {
+            return Some(format!("range = {}: must be a finite number > 0", self.range));
+        }
+        if self.rows_read() == 0 {
+            return Some(format!("rows = \"above_horizon\" needs a height of at least 2, got {}", self.height));
+        }
+        None
+    }
+}
