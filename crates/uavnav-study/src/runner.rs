@@ -67,6 +67,28 @@ pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn Study
     })
 }
 
+/// Prepares `out` for `study` and runs job `index` alone (a scheduler's
+/// array task): resumed from its checkpoint, skipped if finished.
+pub fn run_one(
+    study: &Study,
+    out: &Path,
+    index: usize,
+    stop: &AtomicBool,
+    progress: &dyn StudyProgress,
+) -> Result<Done> {
+    let jobs = study.jobs(out);
+    let Some(job) = jobs.get(index) else {
+        return Err(StudyError::Invalid(format!(
+            "--job {index} is not allowed: study {} has {} jobs, 0 to {}",
+            study.name,
+            jobs.len(),
+            jobs.len().saturating_sub(1)
+        )));
+    };
+    study.prepare(out)?;
+    run_job(study, job, stop, progress)
+}
+
 /// What running a study did.
 #[derive(Debug, Default)]
 pub struct Tally {

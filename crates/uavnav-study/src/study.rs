@@ -82,6 +82,19 @@ pub struct Job {
     pub dir: PathBuf,
 }
 
+/// A job as `--list-jobs --json` prints it, for a scheduler to hand out.
+#[derive(Clone, Debug, Serialize)]
+pub struct JobListing {
+    /// The job's index, as `--job I` takes it.
+    pub index: usize,
+    pub arm: String,
+    pub method: String,
+    pub seed: u64,
+    pub dir: PathBuf,
+    /// The `uavnav train` arguments that make the same run.
+    pub train_args: Vec<String>,
+}
+
 impl Study {
     /// A built-in study by name, or a study file.
     pub fn resolve(spec: &str) -> Result<Self> {
@@ -219,6 +232,22 @@ impl Study {
                     arm: arm.clone(),
                     seed,
                 })
+            })
+            .collect()
+    }
+
+    /// Every job as a scheduler sees it.
+    pub fn listing(&self, out: &Path) -> Vec<JobListing> {
+        self.jobs(out)
+            .into_iter()
+            .enumerate()
+            .map(|(index, j)| JobListing {
+                index,
+                train_args: self.request(&j.arm, j.seed).train_args(&j.dir),
+                arm: j.arm.label,
+                method: j.arm.method,
+                seed: j.seed,
+                dir: j.dir,
             })
             .collect()
     }

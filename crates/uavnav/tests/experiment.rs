@@ -105,3 +105,72 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     assert_eq!(other.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&other.stderr).contains("holds a different experiment"));
 }
+
+/// Jobs as data: `--list-jobs --json` lists every job with its train
+/// arguments, and `--job I` run by separate processes in a shuffled order,
+/// some killed and run again, gives byte for byte the runs of one
+/// `uavnav experiment`; the listed arguments alone make the same run too.
+#[test]
+fn jobs_run_one_by_one_equal_the_whole_study() {
+    let tmp = tempfile::tempdir().unwrap();
+    let d = tmp.path();
+    let study = d.join("tiny.toml");
+    std::fs::write(
+        &study,
+        "name = \"tiny\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"per-sac\"]\nproposed = \"per-sac\"\nseeds = 2\nsteps = 3000\n\
+         set = [\"train.learning_starts=400\", \"eval.every=500\", \"eval.episodes=2\", \"eval.test_episodes=4\", \"train.batch_size=64\"]\n",
+    )
+    .unwrap();
+    let s = study.to_str().unwrap();
+    let (whole, split) = (d.join("whole"), d.join("split"));
+    let w = uavnav(&["experiment", s, "--out", whole.to_str().unwrap(), "--jobs", "2"]);
+    assert!(w.status.success(), "{}", String::from_utf8_lossy(&w.stderr));
+    let o = split.to_str().unwrap();
+    let listed = uavnav(&["experiment", s, "--out", o, "--list-jobs", "--json"]);
+    let jobs: Vec<serde_json::Value> = serde_json::from_slice(&listed.stdout).unwrap();
+    assert_eq!(jobs.len(), 4);
+    assert!(!split.exists(), "listing writes nothing");
+    assert_eq!((jobs[2]["arm"].as_str(), jobs[2]["seed"].as_u64()), (Some("per-sac"), Some(0)));
+    // Shuffled, the first two killed once mid-run (or before they start: either way they are run again).
+    for (k, i) in [3usize, 1, 0, 2].iter().enumerate() {
+        let arg = i.to_string();
+        if k < 2 {
+            let mut child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
+                .args(["experiment", s, "--out", o, "--job", &arg])
+                .stdout(std::process::Stdio::null())
+                .spawn()
+                .unwrap();
+            std::thread::sleep(std::time::Duration::from_millis(150 + 100 * k as u64));
+            let _ = child.kill();
+            let _ = child.wait();
+        }
+        let r = uavnav(&["experiment", s, "--out", o, "--job", &arg]);
+        assert!(r.status.success(), "job {i}: {}", String::from_utf8_lossy(&r.stderr));
+    }
+    let again = uavnav(&["experiment", s, "--out", o, "--job", "1"]);
+    assert_eq!(String::from_utf8_lossy(&again.stdout).trim(), "tiny job 1: skipped");
+    let bad = uavnav(&["experiment", s, "--out", o, "--job", "4"]);
+    assert_eq!(bad.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&bad.stderr).contains("--job 4 is not allowed: study tiny has 4 jobs, 0 to 3"));
+    // The listed train arguments of job 2, run by `uavnav train` into a third place.
+    let mut args: Vec<String> =
+        jobs[2]["train_args"].as_array().unwrap().iter().map(|a| a.as_str().unwrap().to_string()).collect();
+    let alone = d.join("alone");
+    *args.last_mut().unwrap() = alone.to_str().unwrap().to_string();
+    let t = Command::new(env!("CARGO_BIN_EXE_uavnav")).args(&args).output().unwrap();
+    assert!(t.status.success(), "{}", String::from_utf8_lossy(&t.stderr));
+    for m in ["sac", "per-sac"] {
+        for seed in 0..2 {
+            for f in ["model.safetensors", "test.json", "test_episodes.jsonl"] {
+                let a = std::fs::read(whole.join(m).join(format!("seed{seed}")).join(f)).unwrap();
+                let b = std::fs::read(split.join(m).join(format!("seed{seed}")).join(f)).unwrap();
+                assert!(a == b, "{m} seed {seed}: {f} differs");
+                if (m, seed) == ("per-sac", 0) {
+                    assert!(a == std::fs::read(alone.join(f)).unwrap(), "train_args: {f} differs");
+                }
+            }
+        }
+    }
+    let rep = uavnav(&["report", o]);
+    assert!(rep.status.success(), "{}", String::from_utf8_lossy(&rep.stderr));
+}

@@ -22,6 +22,24 @@ pub struct RunRequest {
 }
 
 impl RunRequest {
+    /// The `uavnav train` arguments that make this request's run in `dir`
+    /// (the program name left out).
+    pub fn train_args(&self, dir: &std::path::Path) -> Vec<String> {
+        let mut v: Vec<String> = vec!["train".into(), "--method".into(), self.method.clone()];
+        v.extend(["--scenario".into(), self.scenario.clone(), "--seed".into(), self.seed.to_string()]);
+        if let Some(n) = self.steps {
+            v.extend(["--steps".into(), n.to_string()]);
+        }
+        if let Some(c) = &self.config {
+            v.extend(["--config".into(), c.display().to_string()]);
+        }
+        for kv in &self.set {
+            v.extend(["--set".into(), kv.clone()]);
+        }
+        v.extend(["--out".into(), dir.display().to_string()]);
+        v
+    }
+
     /// The validated config: method defaults, then the config file, then
     /// `steps`, then each `set`. The scenario is built once so that a bad
     /// one fails before anything is written.
