@@ -115,3 +115,36 @@ def test_bad_config_and_existing_run_are_clear_errors(py_run):
         uavnav.resume(out)
     with pytest.raises(OSError, match="config.toml"):
         uavnav.load_policy(out / "missing")
+
+
+@pytest.mark.parametrize("sig", ["SIGTERM", "SIGHUP"])
+def test_sigterm_and_sighup_checkpoint_like_ctrl_c(tmp_path, uavnav_bin, sig):
+    import signal
+    import sys
+
+    run = tmp_path / "run"
+    script = (
+        "import uavnav, sys\n"
+        "try:\n"
+        f"    uavnav.train(method='sac', scenario='simple-avoid', steps=6000, seed=3, out={str(run)!r}, set={SETS!r})\n"
+        "except KeyboardInterrupt as e:\n"
+        "    print('interrupted:', e); sys.exit(3)\n"
+    )
+    child = subprocess.Popen([sys.executable, "-c", script], stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    deadline = time.time() + 120
+    while not (run / "evals.jsonl").exists() or not (run / "evals.jsonl").read_text():
+        assert time.time() < deadline and child.poll() is None, child.communicate()
+        time.sleep(0.02)
+    child.send_signal(getattr(signal, sig))
+    out, err = child.communicate(timeout=120)
+    assert child.returncode == 3, (out, err)
+    assert f"stopped by {sig}" in out
+    assert (run / "checkpoint" / "COMPLETE").exists() and not (run / "test.json").exists()
+    uavnav.resume(run)
+    full = tmp_path / "full"
+    cmd = [uavnav_bin, "train", "--method", "sac", "--scenario", "simple-avoid", "--steps", "6000", "--seed", "3",
+           "--out", str(full)]
+    for s in SETS:
+        cmd += ["--set", s]
+    subprocess.run(cmd, check=True, capture_output=True)
+    assert (run / "model.safetensors").read_bytes() == (full / "model.safetensors").read_bytes()

@@ -15,10 +15,12 @@ pub fn to_py(e: TrainError) -> PyErr {
         TrainError::File(_) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
         TrainError::Scenario(_) | TrainError::Exists(_) => value_error(e),
         TrainError::Diverged { .. } => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
+        TrainError::Memory(_) => pyo3::exceptions::PyMemoryError::new_err(e.to_string()),
     }
 }
 
-/// Stops the trainer when Python has a pending signal (Ctrl-C).
+/// Stops the trainer when Python has a pending signal (Ctrl-C; SIGTERM and
+/// SIGHUP through the handlers `uavnav.train` sets).
 struct Signals<'a> {
     stop: &'a AtomicBool,
     raised: Option<PyErr>,

@@ -81,7 +81,7 @@ impl RunDir {
             std::fs::remove_dir_all(path).map_err(|e| err(path, format!("cannot clear: {e}")))?;
         }
         std::fs::create_dir_all(path).map_err(|e| err(path, format!("cannot create run directory: {e}")))?;
-        space_check(path, 2 * checkpoint_bytes(cfg)? + (1 << 20))?;
+        crate::resources::check_disk(path, 2 * crate::resources::run_bytes(cfg)? + (1 << 20))?;
         dir.write_config(cfg)?;
         dir.empty_logs()?;
         Ok(dir)
@@ -175,39 +175,4 @@ impl RunDir {
         std::fs::rename(&tmp, self.file(MODEL)).map_err(|e| err(&self.file(MODEL), format!("cannot write: {e}")))?;
         write(TEST, result.to_json().as_bytes())
     }
-}
-
-/// About how many bytes a checkpoint of `cfg` takes: the replay buffer at
-/// full capacity (observations twice, actions, reward, done, write count,
-/// priority) plus the networks with their targets and Adam moments.
-pub fn checkpoint_bytes(cfg: &RunConfig) -> Result<u64, uavnav_sim::ScenarioError> {
-    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
-    let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
-    let row = 4 * (2 * d + k + 2) + 8 + 8;
-    let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
-    let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
-    // Generously: every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
-    let nets = 7 * 3 * 4 * (d + k + h) * widest;
-    Ok(cfg.train.buffer_size as u64 * row + nets)
-}
-
-/// Writes and removes `need` bytes in `dir`, so a read-only or too-full
-/// directory fails now.
-fn space_check(dir: &Path, need: u64) -> Result<(), FileError> {
-    let probe = dir.join(".space-check");
-    let written = std::fs::File::create(&probe).and_then(|mut f| {
-        use std::io::Write;
-        let chunk = vec![0u8; 1 << 20];
-        let mut left = need;
-        while left > 0 {
-            let n = left.min(chunk.len() as u64) as usize;
-            f.write_all(&chunk[..n])?;
-            left -= n as u64;
-        }
-        f.sync_all()
-    });
-    std::fs::remove_file(&probe).ok();
-    written.map_err(|e| {
-        err(dir, format!("run directory cannot take this run's checkpoints ({} MiB needed): {e}", need >> 20))
-    })
 }

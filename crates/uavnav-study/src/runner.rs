@@ -115,8 +115,18 @@ pub fn run_study(
     if threads == 0 {
         return Err(StudyError::Invalid("--jobs = 0 is not allowed: expected a whole number > 0".into()));
     }
-    study.prepare(out)?;
     let jobs = study.jobs(out);
+    study.check_runs()?;
+    // The largest run, `threads` at a time, must fit before anything is written.
+    let mut largest = 0;
+    for arm in study.arms() {
+        let cfg = study.request(&arm, 0).resolve()?;
+        largest = largest.max(uavnav_rl::resources::peak_bytes(&cfg)?);
+    }
+    let what = format!("the largest run of {}", study.name);
+    uavnav_rl::resources::check_memory(&what, largest, threads.min(jobs.len().max(1)))
+        .map_err(|e| StudyError::Invalid(e.to_string()))?;
+    study.prepare(out)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

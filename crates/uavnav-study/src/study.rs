@@ -269,7 +269,7 @@ impl Study {
     /// declared default is the value its methods' configs hold (a key the
     /// config leaves out, such as `dpca.hidden`, takes the declared default
     /// on trust: its value is derived in code).
-    fn check_runs(&self) -> Result<()> {
+    pub fn check_runs(&self) -> Result<()> {
         let invalid = |m: String| StudyError::Invalid(format!("study {}, {m}", self.name));
         for arm in self.arms() {
             let cfg = self.request(&arm, 0).resolve().map_err(|e| invalid(format!("arm {}: {e}", arm.label)))?;

@@ -184,6 +184,19 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "arm sac@kappa=0.8: configuration: unknown field `kapa`",
         ),
         (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
+        // Refused before anything is allocated or written (1e10 transitions: terabytes).
+        (set("train.buffer_size=10000000000"), "not enough memory: this run (10000000000 transitions of replay) needs"),
+        (
+            vec![
+                "experiment".into(),
+                "main-3d".into(),
+                "--out".into(),
+                out.clone(),
+                "--set".into(),
+                "train.buffer_size=10000000000".into(),
+            ],
+            "not enough memory: 2 × the largest run of main-3d at once needs",
+        ),
         (set("env.camera_rows=\"below\""), "unknown variant `below`, expected `all` or `above_horizon`"),
         (
             vec![

@@ -197,36 +197,42 @@ fn train_then_eval_a_run_directory() {
     assert!(r.status.success() && String::from_utf8_lossy(&r.stdout).contains("finished"));
 }
 
+/// Ctrl-C (SIGINT), a scheduler's preemption (SIGTERM) and a closed
+/// terminal (SIGHUP) all checkpoint and exit cleanly, and resume finishes
+/// like an uninterrupted run.
 #[test]
-fn ctrl_c_checkpoints_and_resume_finishes_like_an_uninterrupted_run() {
+fn ctrl_c_sigterm_and_sighup_checkpoint_and_resume_finishes_like_an_uninterrupted_run() {
     let tmp_dir = tempfile::tempdir().unwrap();
     let d = tmp_dir.path().to_path_buf();
-    let (a, b) = (d.join("a"), d.join("b"));
+    let a = d.join("a");
     let full = json(&small_train(&a, "6000", &["--json"]));
-    // Same run, interrupted with SIGINT once its first evaluation is logged.
-    let mut args = small_args(&b, "6000");
-    args.push("--json".into());
-    let child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
-        .args(&args)
-        .stdout(std::process::Stdio::piped())
-        .stderr(std::process::Stdio::piped())
-        .spawn()
-        .unwrap();
-    let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
-    while std::fs::read_to_string(b.join("evals.jsonl")).map(|s| s.is_empty()).unwrap_or(true) {
-        assert!(std::time::Instant::now() < deadline, "no evaluation logged");
-        std::thread::sleep(std::time::Duration::from_millis(20));
-    }
-    Command::new("kill").args(["-INT", &child.id().to_string()]).status().unwrap();
-    let out = child.wait_with_output().unwrap();
-    // 5 500 steps remain after the first evaluation: the signal lands mid-run.
-    assert_eq!(out.status.code(), Some(130), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(String::from_utf8_lossy(&out.stderr).contains("uavnav resume"));
-    assert!(b.join("checkpoint/COMPLETE").exists());
-    assert!(!b.join("test.json").exists());
-    let r = json(&uavnav(&["resume", b.to_str().unwrap(), "--json"]));
-    assert_eq!(r, full, "resumed run differs from the uninterrupted one");
     let wa = std::fs::read(a.join("model.safetensors")).unwrap();
-    let wb = std::fs::read(b.join("model.safetensors")).unwrap();
-    assert!(wa == wb, "final weights differ");
+    for signal in ["INT", "TERM", "HUP"] {
+        let b = d.join(signal);
+        // Same run, interrupted once its first evaluation is logged.
+        let mut args = small_args(&b, "6000");
+        args.push("--json".into());
+        let child = Command::new(env!("CARGO_BIN_EXE_uavnav"))
+            .args(&args)
+            .stdout(std::process::Stdio::piped())
+            .stderr(std::process::Stdio::piped())
+            .spawn()
+            .unwrap();
+        let deadline = std::time::Instant::now() + std::time::Duration::from_secs(120);
+        while std::fs::read_to_string(b.join("evals.jsonl")).map(|s| s.is_empty()).unwrap_or(true) {
+            assert!(std::time::Instant::now() < deadline, "no evaluation logged");
+            std::thread::sleep(std::time::Duration::from_millis(20));
+        }
+        Command::new("kill").args([&format!("-{signal}"), &child.id().to_string()]).status().unwrap();
+        let out = child.wait_with_output().unwrap();
+        // 5 500 steps remain after the first evaluation: the signal lands mid-run.
+        assert_eq!(out.status.code(), Some(130), "SIG{signal}: {}", String::from_utf8_lossy(&out.stderr));
+        assert!(String::from_utf8_lossy(&out.stderr).contains("uavnav resume"));
+        assert!(b.join("checkpoint/COMPLETE").exists());
+        assert!(!b.join("test.json").exists());
+        let r = json(&uavnav(&["resume", b.to_str().unwrap(), "--json"]));
+        assert_eq!(r, full, "SIG{signal}: resumed run differs from the uninterrupted one");
+        let wb = std::fs::read(b.join("model.safetensors")).unwrap();
+        assert!(wa == wb, "SIG{signal}: final weights differ");
+    }
 }

@@ -14,7 +14,10 @@ the Rust trainer of every method.
 
 from __future__ import annotations
 
+import contextlib
 import os
+import signal
+import threading
 
 import gymnasium
 import numpy as np
@@ -65,6 +68,27 @@ def _path(p: str | os.PathLike | None) -> str | None:
     return None if p is None else os.fspath(p)
 
 
+def _interrupt(signum, frame):
+    raise KeyboardInterrupt(f"stopped by {signal.Signals(signum).name}")
+
+
+@contextlib.contextmanager
+def _stops_on_termination():
+    """SIGTERM (a scheduler preempting, Ray cancelling) and SIGHUP (a closed
+    terminal) stop the trainer as Ctrl-C does: a checkpoint, then
+    ``KeyboardInterrupt``. Python can only set handlers in the main thread;
+    elsewhere the process's own handlers stay."""
+    if threading.current_thread() is not threading.main_thread():
+        yield
+        return
+    previous = {s: signal.signal(s, _interrupt) for s in (signal.SIGTERM, signal.SIGHUP)}
+    try:
+        yield
+    finally:
+        for s, h in previous.items():
+            signal.signal(s, h)
+
+
 def train(
     method: str,
     scenario: str,
@@ -79,15 +103,17 @@ def train(
     GIL released, and return the final test's metrics plus ``run_dir``.
 
     ``set`` takes ``"key=value"`` overrides, e.g. ``["train.lr=1e-3"]``.
-    Ctrl-C saves a checkpoint and raises ``KeyboardInterrupt``; continue
-    with :func:`resume`.
+    Ctrl-C, SIGTERM or SIGHUP save a checkpoint and raise
+    ``KeyboardInterrupt``; continue with :func:`resume`.
     """
-    return _native.train(method, scenario, steps, seed, _path(out), list(set), _path(config), force)
+    with _stops_on_termination():
+        return _native.train(method, scenario, steps, seed, _path(out), list(set), _path(config), force)
 
 
 def resume(run_dir: str | os.PathLike) -> dict:
     """Continue an interrupted run bit-exactly; returns its test metrics."""
-    return _native.resume(_path(run_dir))
+    with _stops_on_termination():
+        return _native.resume(_path(run_dir))
 
 
 class Policy:
@@ -131,10 +157,12 @@ def run_study(
     report. ``study`` is a built-in name or a study ``.toml``. Returns the
     counts of ``finished``, ``skipped``, ``interrupted`` runs, the ``failed``
     ones as ``(method, seed, error)``, the study ``dir`` and the ``report``
-    path (``None`` if interrupted). Ctrl-C stops every run at a checkpoint
-    and raises ``KeyboardInterrupt``; the same call continues the study.
+    path (``None`` if interrupted). Ctrl-C, SIGTERM or SIGHUP stop every run
+    at a checkpoint and raise ``KeyboardInterrupt``; the same call continues
+    the study.
     """
-    return _native.run_study(study, _path(out), seeds, steps, jobs, list(set))
+    with _stops_on_termination():
+        return _native.run_study(study, _path(out), seeds, steps, jobs, list(set))
 
 
 def report(study_dir: str | os.PathLike) -> str:

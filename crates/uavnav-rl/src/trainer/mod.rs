@@ -41,6 +41,14 @@ pub enum TrainError {
     /// The run directory already holds a run.
     #[error("{0}")]
     Exists(String),
+    #[error(transparent)]
+    Memory(#[from] crate::resources::MemoryError),
+}
+
+/// This run's replay buffer and networks fit in memory, before either is allocated.
+fn check_memory(cfg: &RunConfig) -> Result<(), TrainError> {
+    let what = format!("this run ({} transitions of replay)", cfg.train.buffer_size);
+    Ok(crate::resources::check_memory(&what, crate::resources::peak_bytes(cfg)?, 1)?)
 }
 
 impl From<RunDirError> for TrainError {
@@ -102,6 +110,7 @@ impl Trainer {
     /// A new run of `cfg` in `dir`: refuses to replace a run there unless
     /// `force`, checks the disk, writes the config, and starts at step 0.
     pub fn create(cfg: RunConfig, dir: &Path, force: bool) -> Result<Self, TrainError> {
+        check_memory(&cfg)?;
         let run = RunDir::create(dir, force, &cfg)?;
         Self::start(cfg, run)
     }
@@ -148,6 +157,7 @@ impl Trainer {
     pub fn resume(path: &Path) -> Result<Self, TrainError> {
         let dir = RunDir::new(path);
         let cfg = dir.read_config()?;
+        check_memory(&cfg)?;
         if checkpoint::find(path).is_none() {
             return Self::start(cfg, dir);
         }
