@@ -14,6 +14,7 @@ pub mod config;
 pub mod evaluate;
 pub mod file_error;
 pub mod jsonl;
+pub mod lock;
 pub mod method;
 pub mod nn;
 pub mod policy;

@@ -14,6 +14,7 @@
 use crate::config::{ConfigError, RunConfig};
 use crate::file_error::{err, FileError};
 use crate::jsonl;
+use crate::lock::{DirLock, LOCK_FILE};
 use crate::provenance::Provenance;
 use crate::records::{canonical, EpisodeRecord, EvalRecord, TestResult};
 use crate::tensor_file::TensorFile;
@@ -63,13 +64,17 @@ impl RunDir {
         self.file(TEST).exists()
     }
 
-    /// Makes the directory ready for a new run of `cfg`: refuses to replace
-    /// a run without `force`, checks that the disk takes two checkpoints
-    /// (the current one and the next, staged) before any training starts,
-    /// so an unwritable or full directory fails here and not hours later,
-    /// then writes the config (whole or not at all) and empty logs.
-    pub fn create(path: &Path, force: bool, cfg: &RunConfig) -> Result<Self, RunDirError> {
+    /// Makes the directory ready for a new run of `cfg` and holds it (the
+    /// lock, `lock.rs`, is the caller's for as long as it trains there):
+    /// refuses a directory another process holds, and a run without
+    /// `force`; checks that the disk takes two checkpoints (the current one
+    /// and the next, staged) before any training starts, so an unwritable
+    /// or full directory fails here and not hours later; then writes the
+    /// config (whole or not at all) and empty logs.
+    pub fn create(path: &Path, force: bool, cfg: &RunConfig) -> Result<(Self, DirLock), RunDirError> {
         let dir = RunDir::new(path);
+        std::fs::create_dir_all(path).map_err(|e| err(path, format!("cannot create run directory: {e}")))?;
+        let lock = DirLock::exclusive(path)?;
         if dir.file(CONFIG).exists() || dir.file("checkpoint").exists() {
             if !force {
                 return Err(RunDirError::Exists(format!(
@@ -78,13 +83,21 @@ impl RunDir {
                     path.display()
                 )));
             }
-            std::fs::remove_dir_all(path).map_err(|e| err(path, format!("cannot clear: {e}")))?;
+            // Everything but the lock we hold.
+            let entries = std::fs::read_dir(path).map_err(|e| err(path, format!("cannot clear: {e}")))?;
+            for entry in entries {
+                let p = entry.map_err(|e| err(path, format!("cannot clear: {e}")))?.path();
+                if p.file_name().is_some_and(|n| n == LOCK_FILE) {
+                    continue;
+                }
+                let removed = if p.is_dir() { std::fs::remove_dir_all(&p) } else { std::fs::remove_file(&p) };
+                removed.map_err(|e| err(&p, format!("cannot clear: {e}")))?;
+            }
         }
-        std::fs::create_dir_all(path).map_err(|e| err(path, format!("cannot create run directory: {e}")))?;
         crate::resources::check_disk(path, 2 * crate::resources::run_bytes(cfg)? + (1 << 20))?;
         dir.write_config(cfg)?;
         dir.empty_logs()?;
-        Ok(dir)
+        Ok((dir, lock))
     }
 
     /// Starts both logs empty (a run from step 0).

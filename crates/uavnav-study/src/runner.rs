@@ -8,6 +8,7 @@ use crate::study::{Job, Study};
 use rayon::prelude::*;
 use std::path::Path;
 use std::sync::atomic::AtomicBool;
+use uavnav_rl::lock::DirLock;
 use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
 
 /// How a job ended.
@@ -86,6 +87,7 @@ pub fn run_one(
         )));
     };
     study.prepare(out)?;
+    let _held = DirLock::shared(out)?;
     run_job(study, job, stop, progress)
 }
 
@@ -127,6 +129,8 @@ pub fn run_study(
     uavnav_rl::resources::check_memory(&what, largest, threads.min(jobs.len().max(1)))
         .map_err(|e| StudyError::Invalid(e.to_string()))?;
     study.prepare(out)?;
+    // Held shared while the jobs run: nothing rewrites the study under them.
+    let _held = DirLock::shared(out)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

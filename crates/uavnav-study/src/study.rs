@@ -303,6 +303,8 @@ impl Study {
         self.check_runs()?;
         std::fs::create_dir_all(out).map_err(|e| io(out, format!("cannot create the study directory: {e}")))?;
         let record = out.join(RECORD);
+        let text = toml::to_string(self).expect("studies serialise");
+        let mut _rewriting = None;
         if record.exists() {
             let old = Study::read(out)?;
             // What the runs do must match; the analysis (reference and
@@ -320,8 +322,13 @@ impl Study {
                     out.display()
                 )));
             }
+            if std::fs::read_to_string(&record).is_ok_and(|t| t == text) {
+                return Ok(());
+            }
+            // Rewriting the record (more seeds, another analysis) waits for no
+            // one: it is refused while other jobs of the study hold it.
+            _rewriting = Some(uavnav_rl::lock::DirLock::exclusive(out)?);
         }
-        let text = toml::to_string(self).expect("studies serialise");
         uavnav_sim::scene::file::write_atomic(&record, text.as_bytes())
             .map_err(|e| io(&record, format!("cannot write: {e}")))
     }

@@ -17,6 +17,7 @@ use crate::agent::Agent;
 use crate::checkpoint::{self, LoadError, SaveError, TrainState, UpdateSums, FORMAT_VERSION};
 use crate::config::RunConfig;
 use crate::file_error::{err, FileError};
+use crate::lock::DirLock;
 use crate::replay::Replay;
 use crate::run_dir::{RunDir, RunDirError};
 use crate::schedule::arf::progress;
@@ -95,6 +96,8 @@ pub struct Trainer {
     st: TrainState,
     /// When this process took over the run (wall time adds up across resumes).
     started: Instant,
+    /// The run directory, held alone while this trainer lives.
+    _lock: DirLock,
 }
 
 /// Distinct, reproducible streams from one run seed (SplitMix64's finaliser
@@ -111,12 +114,12 @@ impl Trainer {
     /// `force`, checks the disk, writes the config, and starts at step 0.
     pub fn create(cfg: RunConfig, dir: &Path, force: bool) -> Result<Self, TrainError> {
         check_memory(&cfg)?;
-        let run = RunDir::create(dir, force, &cfg)?;
-        Self::start(cfg, run)
+        let (run, lock) = RunDir::create(dir, force, &cfg)?;
+        Self::start(cfg, run, lock)
     }
 
     /// Step 0 of a run whose directory holds its config.
-    fn start(cfg: RunConfig, dir: RunDir) -> Result<Self, TrainError> {
+    fn start(cfg: RunConfig, dir: RunDir, lock: DirLock) -> Result<Self, TrainError> {
         let (mut env, eval_env) = env_pair(&cfg)?;
         let (d, k) = (env.spec().obs_dim, env.spec().act_dim);
         let agent = Agent::new(&cfg, d, k, &mut Xoshiro256PlusPlus::seed_from_u64(stream(cfg.seed, 1)));
@@ -146,7 +149,7 @@ impl Trainer {
         dir.empty_logs()?;
         dir.record_session(0)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now() })
+        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now(), _lock: lock })
     }
 
     /// Re-opens a run from its newest complete checkpoint.
@@ -157,9 +160,10 @@ impl Trainer {
     pub fn resume(path: &Path) -> Result<Self, TrainError> {
         let dir = RunDir::new(path);
         let cfg = dir.read_config()?;
+        let lock = DirLock::exclusive(path)?;
         check_memory(&cfg)?;
         if checkpoint::find(path).is_none() {
-            return Self::start(cfg, dir);
+            return Self::start(cfg, dir, lock);
         }
         let (agent, replay, st) = checkpoint::load(path, &cfg)?;
         let (mut env, eval_env) = env_pair(&cfg)?;
@@ -172,7 +176,7 @@ impl Trainer {
         dir.truncate_logs(st.log_bytes)?;
         dir.record_session(st.step)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now() })
+        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now(), _lock: lock })
     }
 
     pub fn config(&self) -> &RunConfig {
