@@ -5,25 +5,14 @@ use glam::{DVec2, DVec3};
 use std::f64::consts::PI;
 use std::sync::Arc;
 use uavnav_sim::env::{ActionError, Env, Outcome};
-use uavnav_sim::geometry::{OrientedBox, Primitive, Sphere};
-use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
+use uavnav_sim::geometry::{OrientedBox, Primitive};
+use uavnav_sim::scene::Scene;
 use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::vec_env::VecEnv;
 use uavnav_sim::{RewardWeights, ScenarioConfig, World};
 
-/// A scene with one far-away ball (scenes need an obstacle) and a fixed goal.
-fn open_scene(goal: DVec3, extra: Vec<Primitive>) -> Scene {
-    let mut obstacles = vec![Primitive::Sphere(Sphere { center: DVec3::new(-50.0, -50.0, 5.0), radius: 1.0 })];
-    obstacles.extend(extra);
-    Scene {
-        name: "test".into(),
-        workspace: Workspace { x: [-60.0, 60.0], y: [-60.0, 60.0], z: [0.5, 20.0] },
-        start: DVec3::new(0.0, 0.0, 5.0),
-        start_yaw: 0.0,
-        goal: GoalSpec::Fixed { position: goal },
-        obstacles,
-    }
-}
+mod common;
+use common::open_scene;
 
 fn env_on(preset: &str, scene: Scene) -> UavEnv {
     let cfg = ScenarioConfig::builtin(preset).unwrap();

@@ -7,26 +7,15 @@ use std::sync::Arc;
 use uavnav_sim::env::{Env, Outcome};
 use uavnav_sim::geometry::{Primitive, Sphere};
 use uavnav_sim::registry::{make_envs, EnvOptions};
-use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
 use uavnav_sim::sensor::CameraRows;
 use uavnav_sim::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::{ScenarioConfig, World};
 
-fn scene(goal: DVec3, obstacles: Vec<Primitive>) -> Scene {
-    let mut all = vec![Primitive::Sphere(Sphere { center: DVec3::new(-50.0, -50.0, 5.0), radius: 1.0 })];
-    all.extend(obstacles);
-    Scene {
-        name: "test".into(),
-        workspace: Workspace { x: [-60.0, 60.0], y: [-60.0, 60.0], z: [0.5, 20.0] },
-        start: DVec3::new(0.0, 0.0, 5.0),
-        start_yaw: 0.0,
-        goal: GoalSpec::Fixed { position: goal },
-        obstacles: all,
-    }
-}
+mod common;
+use common::open_scene;
 
-fn env_3d(scene: Scene, change: impl FnOnce(&mut ScenarioConfig)) -> UavEnv {
+fn env_3d(scene: uavnav_sim::scene::Scene, change: impl FnOnce(&mut ScenarioConfig)) -> UavEnv {
     let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
     change(&mut cfg);
     UavEnv::with_world(&cfg, Arc::new(World::new(scene))).unwrap()
@@ -39,7 +28,7 @@ fn env_3d(scene: Scene, change: impl FnOnce(&mut ScenarioConfig)) -> UavEnv {
 fn code_base_reward_by_hand() {
     let goal = DVec3::new(40.0, 10.0, 8.0);
     let ball = Primitive::Sphere(Sphere { center: DVec3::new(6.0, 1.0, 5.5), radius: 1.5 });
-    let mut env = env_3d(scene(goal, vec![ball]), |c| c.task.reward_form = RewardForm::CodeBase);
+    let mut env = env_3d(open_scene(goal, vec![ball]), |c| c.task.reward_form = RewardForm::CodeBase);
     env.reset(Some(3));
     let (v, vz, w) = (0.6f32, 0.5f32, -0.4f32);
     let step = env.step(&[v, vz, w]).unwrap();
@@ -79,7 +68,7 @@ fn code_base_reward_by_hand() {
 fn code_base_terminal_step_pays_only_the_terminal_reward() {
     let wall = Primitive::Sphere(Sphere { center: DVec3::new(8.0, 0.0, 5.0), radius: 3.0 });
     for form in [RewardForm::Paper, RewardForm::CodeBase] {
-        let mut env = env_3d(scene(DVec3::new(40.0, 0.0, 5.0), vec![wall]), |c| c.task.reward_form = form);
+        let mut env = env_3d(open_scene(DVec3::new(40.0, 0.0, 5.0), vec![wall]), |c| c.task.reward_form = form);
         env.reset(Some(0));
         let last = loop {
             let s = env.step(&[1.0, 0.0, 0.0]).unwrap();
@@ -105,13 +94,13 @@ fn success_by_3d_distance_counts_the_altitude_error() {
     for (success, want) in
         [(SuccessDistance::Horizontal, Outcome::Success), (SuccessDistance::ThreeD, Outcome::Running)]
     {
-        let mut env = env_3d(scene(goal, vec![]), |c| c.task.success = success);
+        let mut env = env_3d(open_scene(goal, vec![]), |c| c.task.success = success);
         env.reset(Some(0));
         assert_eq!(env.step(&[1.0, 0.0, 0.0]).unwrap().outcome, want, "{success:?}");
     }
     // Climbing while hovering over the point 2 m short: success once
     // √(2² + Δz²) ≤ 2, i.e. at the goal's altitude.
-    let mut env = env_3d(scene(DVec3::new(2.0, 0.0, 6.0), vec![]), |c| c.task.success = SuccessDistance::ThreeD);
+    let mut env = env_3d(open_scene(DVec3::new(2.0, 0.0, 6.0), vec![]), |c| c.task.success = SuccessDistance::ThreeD);
     env.reset(Some(0));
     let hover_up = [-1.0, 0.5, 0.0]; // v_xy = 0, v_z = 1 m/s
     let steps = (1..=20).find(|_| env.step(&hover_up).unwrap().outcome == Outcome::Success);
