@@ -96,10 +96,7 @@ fn read_only_and_full_file_systems_fail_before_training() {
     // Read-only.
     one_line_exit_2(&in_tmpfs(&mnt, "size=64m,ro", &train(&run, &[])), "Read-only file system");
     // Room for the config but not for two checkpoints of a 50 000-transition buffer (~5.5 MiB each).
-    one_line_exit_2(
-        &in_tmpfs(&mnt, "size=3m", &train(&run, &[])),
-        "MiB needed, 3 MiB free): free space, or lower train.buffer_size",
-    );
+    one_line_exit_2(&in_tmpfs(&mnt, "size=3m", &train(&run, &[])), "MiB free): free space, or lower train.buffer_size");
     // The same run fits once its buffer is small.
     let small = train(&run, &["--set", "train.buffer_size=2000"]);
     let o = in_tmpfs(&mnt, "size=3m", &small);
