@@ -10,8 +10,7 @@ use std::path::Path;
 /// Writes the three tables into `dir` (created if needed).
 pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
     std::fs::create_dir_all(dir).map_err(|e| io(dir, format!("cannot create: {e}")))?;
-    let num = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
-    let count = |x: Option<usize>| x.map_or(String::new(), |v| v.to_string());
+    let (num, count) = (cell::<f64>, cell::<usize>);
     let mut summary = vec![csv_row(&["metric", "role", "method", "n", "mean", "ci_lo", "ci_hi", "iqm", "paper"])];
     let mut seeds = vec![csv_row(&["metric", "method", "seed", "value"])];
     let mut comparisons = vec![csv_row(&[
@@ -89,7 +88,7 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
 /// One row per metric, factor, level and method; the proposed method's
 /// rows also carry its difference to the reference at that level.
 fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
-    let num = |x: Option<f64>| x.map_or(String::new(), |v| v.to_string());
+    let num = cell::<f64>;
     let mut rows = vec![csv_row(&[
         "metric",
         "role",
@@ -140,6 +139,11 @@ fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
         }
     }
     rows
+}
+
+/// A value as a CSV cell: empty where there is none.
+fn cell<T: ToString>(x: Option<T>) -> String {
+    x.map_or(String::new(), |v| v.to_string())
 }
 
 fn csv_row(fields: &[&str]) -> Vec<String> {
