@@ -38,6 +38,9 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::studies, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::report, m)?)?;
+    m.add_function(wrap_pyfunction!(study::list_jobs, m)?)?;
+    m.add_function(wrap_pyfunction!(study::run_job, m)?)?;
+    m.add_function(wrap_pyfunction!(study::prepare_study, m)?)?;
     m.add("OUTCOMES", OUTCOMES.iter().map(|o| o.as_str()).collect::<Vec<_>>())?;
     m.add("REWARD_TERMS", env::TERM_NAMES.to_vec())?;
     m.add("METHODS", uavnav_rl::method::names())?;

@@ -8,7 +8,7 @@ use pyo3::prelude::*;
 use std::path::PathBuf;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::sync::Mutex;
-use uavnav_study::runner::{default_threads, run_study as run, StudyProgress};
+use uavnav_study::runner::{default_threads, run_one, run_study as run, Done, StudyProgress};
 use uavnav_study::{Study, StudyError};
 
 fn to_py(e: StudyError) -> PyErr {
@@ -80,6 +80,62 @@ pub fn run_study(
     d.set_item("failed", failed)?;
     d.set_item("report", report)?;
     Ok(d.into_any().unbind())
+}
+
+/// The study's jobs as `uavnav experiment ... --list-jobs --json` prints them.
+#[pyfunction]
+#[pyo3(signature = (study, out=None, seeds=None, steps=None, set=Vec::new()))]
+pub fn list_jobs(
+    study: &str,
+    out: Option<PathBuf>,
+    seeds: Option<u64>,
+    steps: Option<u64>,
+    set: Vec<String>,
+) -> PyResult<String> {
+    let study = Study::resolve(study).and_then(|s| s.with(seeds, steps, &set)).map_err(to_py)?;
+    let out = out.unwrap_or_else(|| study.default_dir());
+    Ok(serde_json::to_string(&study.listing(&out)).expect("listings serialise"))
+}
+
+/// Makes `out` the study's directory (its record), as every job does first.
+#[pyfunction]
+#[pyo3(signature = (study, out, seeds=None, steps=None, set=Vec::new()))]
+pub fn prepare_study(
+    study: &str,
+    out: PathBuf,
+    seeds: Option<u64>,
+    steps: Option<u64>,
+    set: Vec<String>,
+) -> PyResult<()> {
+    let study = Study::resolve(study).and_then(|s| s.with(seeds, steps, &set)).map_err(to_py)?;
+    study.prepare(&out).map_err(to_py)
+}
+
+/// Runs job `index` of a study alone (as `--job I`), with the GIL released:
+/// `"finished"`, `"skipped"` (it had finished) or `"interrupted"`.
+#[pyfunction]
+#[pyo3(signature = (study, out, index, seeds=None, steps=None, set=Vec::new()))]
+pub fn run_job(
+    py: Python<'_>,
+    study: &str,
+    out: PathBuf,
+    index: usize,
+    seeds: Option<u64>,
+    steps: Option<u64>,
+    set: Vec<String>,
+) -> PyResult<&'static str> {
+    let study = Study::resolve(study).and_then(|s| s.with(seeds, steps, &set)).map_err(to_py)?;
+    let stop = AtomicBool::new(false);
+    let signals = Signals { stop: &stop, raised: Mutex::new(None) };
+    let done = py.detach(|| run_one(&study, &out, index, &stop, &signals)).map_err(to_py)?;
+    if let Some(e) = signals.raised.into_inner().unwrap_or_else(|p| p.into_inner()) {
+        return Err(e);
+    }
+    Ok(match done {
+        Done::Finished => "finished",
+        Done::Skipped => "skipped",
+        Done::Interrupted => "interrupted",
+    })
 }
 
 /// Rebuilds a study directory's `report.md` and figures; returns the report's path.
