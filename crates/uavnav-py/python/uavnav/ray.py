@@ -148,10 +148,11 @@ def run(
     bar = tqdm(total=len(jobs), initial=len(done), unit="job", disable=not progress, file=sys.stderr)
     started = time.time()
 
-    def show():
+    def show(refresh=True):
         # Ray runs as many as the cluster's CPUs allow; the rest wait.
         slots = int(ray.cluster_resources().get("CPU", 0) // cpus_per_job)
-        bar.set_postfix(running=min(len(refs), slots), queued=max(len(refs) - slots, 0), failed=len(tally["failed"]))
+        running = min(len(refs), slots)
+        bar.set_postfix(running=running, queued=len(refs) - running, failed=len(tally["failed"]), refresh=refresh)
 
     show()
     try:
@@ -168,8 +169,8 @@ def run(
                     if not shared_fs and status == "finished":
                         _write_run(Path(job["dir"]), result[1])
                     tally[status if status in ("finished", "skipped", "interrupted") else "failed"] += 1
+                show(refresh=False)
                 bar.update(1)
-                show()
     except KeyboardInterrupt:
         for ref in refs:
             ray.cancel(ref)
