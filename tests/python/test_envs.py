@@ -145,3 +145,20 @@ def test_env_options_are_keyword_arguments_of_make():
         gym.make("uavnav/NHCenter-v0", reward_form="codebase")
     with pytest.raises(ValueError, match="unknown field `wind`"):
         gym.make("uavnav/NHCenter-v0", wind=3.0)
+
+
+def test_imperfections_are_keyword_arguments_too():
+    # Hovering (v_xy = 0, v_z = 0, omega = 0) in a steady wind of (1, -0.5, 0) m/s
+    # drifts 0.1 s x wind per step; without the keyword the UAV stays put.
+    env = gym.make("uavnav/NHCenter-v0", wind_mean=[1.0, -0.5, 0.0]).unwrapped
+    still = gym.make("uavnav/NHCenter-v0").unwrapped
+    env.reset(seed=3)
+    still.reset(seed=3)
+    p0 = np.array(env.position())
+    for k in range(1, 6):
+        env.step(np.array([-1.0, 0.0, 0.0], dtype=np.float32))
+        still.step(np.array([-1.0, 0.0, 0.0], dtype=np.float32))
+        assert np.allclose(np.array(env.position()) - p0, [0.1 * k, -0.05 * k, 0.0], atol=1e-9)
+        assert np.allclose(still.position(), p0, atol=1e-12)
+    with pytest.raises(ValueError, match="imperfections.tau_velocity = 0 is not allowed"):
+        gym.make("uavnav/NHCenter-v0", tau_velocity=0.0)

@@ -1,17 +1,30 @@
-//! Options of the environment, a run config's `[env]` section: each one
-//! overrides the scenario's own setting of the same name, and each left out
-//! keeps the scenario as it is (the paper's reading). Today the design
-//! variants (`task::variant`, `sensor::CameraRows`); sensor and
-//! actuation imperfections will join them here, each off by default.
+//! Options of the environment, a run config's `[env]` section (and the
+//! Python envs' keyword arguments): each one overrides the scenario's own
+//! setting of the same name, and each left out keeps the scenario as it is
+//! (the paper's reading). Two groups, flat in the file: the design variants
+//! (`task::variant`, `sensor::CameraRows`) and the imperfections
+//! (`imperfection`), each of those off by default.
 
+use crate::imperfection::Imperfections;
 use crate::scenario::ScenarioConfig;
 use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
+use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
+use std::collections::BTreeMap;
 
-#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
-#[serde(deny_unknown_fields)]
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(try_from = "Checked")]
 pub struct EnvOptions {
+    #[serde(flatten)]
+    pub variants: Variants,
+    #[serde(flatten)]
+    pub imperfections: Imperfections,
+}
+
+/// The design choices the paper leaves open, each either way.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Variants {
     /// `paper` (Eq. 19–24) or `code_base` (the public code's reward).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub reward_form: Option<RewardForm>,
@@ -26,14 +39,107 @@ pub struct EnvOptions {
     pub camera_rows: Option<CameraRows>,
 }
 
+/// What the file holds, before unknown keys are refused: serde's `flatten`
+/// does not refuse them itself, so they are gathered here and named.
+#[derive(Deserialize)]
+struct Checked {
+    #[serde(flatten)]
+    variants: Variants,
+    #[serde(flatten)]
+    imperfections: Imperfections,
+    #[serde(flatten)]
+    unknown: BTreeMap<String, IgnoredAny>,
+}
+
+/// Every key of `[env]`, for the message that refuses another.
+const KEYS: &[&str] = &[
+    "reward_form",
+    "success",
+    "start_yaw",
+    "camera_rows",
+    "tau_velocity",
+    "tau_yaw_rate",
+    "accel_max_xy",
+    "accel_max_z",
+    "wind_mean",
+    "gust_sigma",
+    "gust_tau",
+    "gnss_sigma",
+    "gnss_bias_walk",
+    "compass_sigma_deg",
+    "compass_bias_walk_deg",
+    "dt_jitter",
+];
+
+impl TryFrom<Checked> for EnvOptions {
+    type Error = UnknownKey;
+    fn try_from(c: Checked) -> Result<Self, UnknownKey> {
+        match c.unknown.into_keys().next() {
+            Some(key) => Err(UnknownKey(key)),
+            None => Ok(EnvOptions { variants: c.variants, imperfections: c.imperfections }),
+        }
+    }
+}
+
+#[derive(Debug)]
+pub struct UnknownKey(String);
+
+impl std::fmt::Display for UnknownKey {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        let keys: Vec<String> = KEYS.iter().map(|k| format!("`{k}`")).collect();
+        write!(f, "unknown field `{}`, expected one of {}", self.0, keys.join(", "))
+    }
+}
+
 impl EnvOptions {
     /// The scenario with these options in force.
     pub fn apply(&self, mut cfg: ScenarioConfig) -> ScenarioConfig {
-        let task = &mut cfg.task;
-        task.reward_form = self.reward_form.unwrap_or(task.reward_form);
-        task.success = self.success.unwrap_or(task.success);
-        task.start_yaw = self.start_yaw.unwrap_or(task.start_yaw);
-        cfg.camera.rows = self.camera_rows.unwrap_or(cfg.camera.rows);
+        let (v, task) = (&self.variants, &mut cfg.task);
+        task.reward_form = v.reward_form.unwrap_or(task.reward_form);
+        task.success = v.success.unwrap_or(task.success);
+        task.start_yaw = v.start_yaw.unwrap_or(task.start_yaw);
+        cfg.camera.rows = v.camera_rows.unwrap_or(cfg.camera.rows);
+        cfg.imperfections = cfg.imperfections.overridden_by(&self.imperfections);
         cfg
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// KEYS, which the refusal lists, are exactly the keys the options have.
+    #[test]
+    fn the_refusal_lists_every_key() {
+        let all = EnvOptions {
+            variants: Variants {
+                reward_form: Some(RewardForm::Paper),
+                success: Some(SuccessDistance::Horizontal),
+                start_yaw: Some(StartYaw::Fixed),
+                camera_rows: Some(CameraRows::All),
+            },
+            imperfections: Imperfections {
+                tau_velocity: Some(1.0),
+                tau_yaw_rate: Some(1.0),
+                accel_max_xy: Some(1.0),
+                accel_max_z: Some(1.0),
+                wind_mean: Some([0.0; 3]),
+                gust_sigma: Some(1.0),
+                gust_tau: Some(1.0),
+                gnss_sigma: Some(1.0),
+                gnss_bias_walk: Some(1.0),
+                compass_sigma_deg: Some(1.0),
+                compass_bias_walk_deg: Some(1.0),
+                dt_jitter: Some(0.1),
+            },
+        };
+        let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();
+        let mut keys: Vec<&str> = table.keys().map(String::as_str).collect();
+        let mut expected = KEYS.to_vec();
+        keys.sort();
+        expected.sort();
+        assert_eq!(keys, expected);
+        let back: EnvOptions = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();
+        assert_eq!(back, all);
     }
 }

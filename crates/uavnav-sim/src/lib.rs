@@ -10,6 +10,7 @@ pub mod env;
 pub mod env_options;
 pub mod geometry;
 pub mod heuristics;
+pub mod imperfection;
 pub mod pendulum;
 pub mod registry;
 pub mod render;

@@ -3,6 +3,7 @@
 //! TOML files under `configs/scenarios/`, compiled in, so the files users read
 //! are the defaults the code runs.
 
+use crate::imperfection::Imperfections;
 use crate::scene::{file, nh_center, simple_avoid, Scene, SceneError};
 use crate::sensor::DepthCamera;
 use crate::task::TaskConfig;
@@ -26,6 +27,9 @@ pub struct ScenarioConfig {
     pub map: MapConfig,
     pub task: TaskConfig,
     pub camera: DepthCamera,
+    /// Off (empty) in the paper's scenarios.
+    #[serde(default, skip_serializing_if = "Imperfections::is_off")]
+    pub imperfections: Imperfections,
 }
 
 /// Where the map comes from: a generator and its seed, or a scene file.
@@ -161,6 +165,9 @@ impl ScenarioConfig {
         }
         if let Some(why) = self.camera.invalid_reason() {
             return Err(bad("camera", format!("{:?}", self.camera), &why));
+        }
+        if let Some((key, value, allowed)) = self.imperfections.invalid_field() {
+            return Err(bad(&format!("imperfections.{key}"), value, allowed));
         }
         Ok(())
     }

@@ -1,6 +1,7 @@
 //! What an env saves to continue exactly where it was (checkpoints): plain
 //! data, one type per kind of env, and the enum the `Env` trait passes.
 
+use crate::imperfection::perturber::PerturbState;
 use crate::task::termination::Outcome;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
@@ -48,6 +49,9 @@ pub struct UavSnapshot {
     pub d_prev: f64,
     pub steps: usize,
     pub outcome: Outcome,
+    /// Absent when no imperfection is on (and in checkpoints made before them).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub perturbations: Option<Box<PerturbState>>,
 }
 
 /// The pendulum's whole changing state (its checkpoint snapshot).

@@ -4,6 +4,7 @@
 
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
+use crate::imperfection::perturber::Perturber;
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
@@ -41,6 +42,8 @@ pub struct UavEnv {
     obs: Vec<f32>,
     /// The seed of the current map when maps are randomised.
     map_seed: Option<u64>,
+    /// The imperfections, when any is on (`imperfection`).
+    perturber: Option<Perturber>,
 }
 
 /// Environment errors at construction.
@@ -96,6 +99,7 @@ impl UavEnv {
             risks: vec![0.0; bands],
             obs: vec![0.0; obs_dim],
             map_seed: None,
+            perturber: Perturber::new(&cfg.imperfections),
         };
         env.reset(Some(0));
         Ok(env)
@@ -131,6 +135,7 @@ impl UavEnv {
             d_prev: self.d_prev,
             steps: self.steps,
             outcome: self.outcome,
+            perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
         }
     }
 
@@ -151,7 +156,10 @@ impl UavEnv {
         self.d_prev = s.d_prev;
         self.steps = s.steps;
         self.outcome = s.outcome;
-        self.observe();
+        if let (Some(p), Some(state)) = (&mut self.perturber, &s.perturbations) {
+            p.restore(state);
+        }
+        self.observe(None);
     }
 
     fn draw_goal(&mut self) -> DVec3 {
@@ -168,10 +176,25 @@ impl UavEnv {
         clear[self.rng.random_range(0..clear.len())]
     }
 
-    fn observe(&mut self) -> Relative {
+    /// Senses at the true pose and writes the observation from the pose
+    /// the policy is told (the estimate, after `dt` more seconds of bias
+    /// drift; `None`: the one last told, as after a restore). Returns the
+    /// true geometry, which the reward and termination use.
+    fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.pos, self.yaw, self.goal);
         self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
-        write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+        let told = match (&mut self.perturber, dt) {
+            (None, _) => rel,
+            (Some(p), Some(dt)) => {
+                let (pos, yaw) = p.estimate(self.pos, self.yaw, dt);
+                Relative::new(pos, yaw, self.goal)
+            }
+            (Some(p), None) => {
+                let (pos, yaw) = p.told();
+                Relative::new(pos, yaw, self.goal)
+            }
+        };
+        write_state(&self.cfg.task, &self.risks, &told, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
         rel
     }
 }
@@ -265,7 +288,10 @@ impl Env for UavEnv {
         self.d_prev = self.d0;
         self.steps = 0;
         self.outcome = Outcome::Running;
-        self.observe();
+        if let Some(p) = &mut self.perturber {
+            p.reset(seed);
+        }
+        self.observe(Some(0.0));
         &self.obs
     }
 
@@ -285,13 +311,30 @@ impl Env for UavEnv {
             a[i] = (x as f64).clamp(-1.0, 1.0);
         }
         let task = &self.cfg.task;
-        self.cmd = dynamics::command(task, &a[..n]);
-        let (pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, task.dt);
+        let command = dynamics::command(task, &a[..n]);
+        // `cmd` holds the rates flown: the command itself, or, with the
+        // imperfections, what the lagging autopilot makes of it in a
+        // jittered period, drifted by the wind.
+        let dt = match &mut self.perturber {
+            None => {
+                self.cmd = command;
+                task.dt
+            }
+            Some(p) => {
+                let dt = p.period(task.dt);
+                self.cmd = p.fly(self.cmd, command, dt);
+                dt
+            }
+        };
+        let (mut pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, dt);
+        if let Some(p) = &mut self.perturber {
+            pos += p.wind(dt) * dt;
+        }
         self.pos = pos;
         self.yaw = yaw;
         self.steps += 1;
 
-        let rel = self.observe();
+        let rel = self.observe(Some(dt));
         let task = &self.cfg.task;
         let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
         let mut terms = match task.reward_form {

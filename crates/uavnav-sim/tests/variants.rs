@@ -5,6 +5,7 @@ use glam::DVec3;
 use std::f64::consts::PI;
 use std::sync::Arc;
 use uavnav_sim::env::{Env, Outcome};
+use uavnav_sim::env_options::Variants;
 use uavnav_sim::geometry::{Primitive, Sphere};
 use uavnav_sim::registry::{make_envs, EnvOptions};
 use uavnav_sim::sensor::CameraRows;
@@ -113,8 +114,14 @@ fn success_by_3d_distance_counts_the_altitude_error() {
 fn uniform_start_yaw_keeps_the_goals_of_fixed() {
     let cfg = ScenarioConfig::builtin("nh-center").unwrap();
     let mut fixed = UavEnv::new(&cfg).unwrap();
-    let mut uniform =
-        UavEnv::new(&EnvOptions { start_yaw: Some(StartYaw::Uniform), ..Default::default() }.apply(cfg)).unwrap();
+    let mut uniform = UavEnv::new(
+        &EnvOptions {
+            variants: Variants { start_yaw: Some(StartYaw::Uniform), ..Default::default() },
+            ..Default::default()
+        }
+        .apply(cfg),
+    )
+    .unwrap();
     let mut yaws = Vec::new();
     for seed in 0..200 {
         fixed.reset(Some(seed));
@@ -143,7 +150,10 @@ fn env_options_reach_the_env() {
         env.telemetry().unwrap()
     };
     let full = read(&EnvOptions::default());
-    let cropped = read(&EnvOptions { camera_rows: Some(CameraRows::AboveHorizon), ..Default::default() });
+    let cropped = read(&EnvOptions {
+        variants: Variants { camera_rows: Some(CameraRows::AboveHorizon), ..Default::default() },
+        ..Default::default()
+    });
     assert_eq!(full.position, cropped.position);
     // The start of nh-center looks down its street: the ground bounds every
     // band of the full image, the cropped image sees less or the same.
@@ -154,8 +164,15 @@ fn env_options_reach_the_env() {
     }
     assert!(cropped.risks.iter().zip(&full.risks).any(|(c, f)| c < f));
     // Pendulum has no such options.
-    let err = make_envs("pendulum", &EnvOptions { success: Some(SuccessDistance::ThreeD), ..Default::default() }, 1)
-        .err()
-        .expect("refused");
+    let err = make_envs(
+        "pendulum",
+        &EnvOptions {
+            variants: Variants { success: Some(SuccessDistance::ThreeD), ..Default::default() },
+            ..Default::default()
+        },
+        1,
+    )
+    .err()
+    .expect("refused");
     assert!(err.to_string().contains("no env options for pendulum"), "{err}");
 }

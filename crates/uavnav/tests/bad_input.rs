@@ -198,6 +198,8 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "not enough memory: 2 × the largest run of main-3d at once needs",
         ),
         (set("env.camera_rows=\"below\""), "unknown variant `below`, expected `all` or `above_horizon`"),
+        (set("env.wind_speed=3.0"), "unknown field `wind_speed`, expected one of `reward_form`"),
+        (set("env.dt_jitter=1.5"), "imperfections.dt_jitter = 1.5 is not allowed: expected a number in [0, 1)"),
         (
             vec![
                 "train".into(),

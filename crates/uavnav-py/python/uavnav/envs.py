@@ -41,10 +41,11 @@ class UavNavEnv(gym.Env):
     terminal) after every step.
 
     Further keyword arguments are env options, as a run config's ``[env]``
-    section has them (docs/architecture.md, "Design variants"):
-    ``reward_form`` ("paper", "code_base"), ``success`` ("horizontal",
-    "3d"), ``start_yaw`` ("fixed", "uniform"), ``camera_rows`` ("all",
-    "above_horizon").
+    section has them (docs/architecture.md, "Design variants" and
+    "Imperfections"): ``reward_form`` ("paper", "code_base"), ``success``
+    ("horizontal", "3d"), ``start_yaw`` ("fixed", "uniform"),
+    ``camera_rows`` ("all", "above_horizon"), and the imperfections, e.g.
+    ``tau_velocity=0.3``, ``wind_mean=[2.0, 0.0, 0.0]``, ``gnss_sigma=0.5``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}

@@ -1,0 +1,128 @@
+//! What separates the simulator from flight: actuation that lags and is
+//! limited in acceleration, wind that drifts the vehicle, a noisy and
+//! biased state estimate, and a control period that jitters. Each is a key
+//! of a scenario's `[imperfections]` table (and of a run's `[env]`, and of
+//! the Python envs' keyword arguments), off when absent, so the paper's
+//! scenarios stay as they are. Each draws from its own random stream
+//! (`streams`), seeded from the episode seed, so switching one on changes
+//! nothing the others draw, and with all off every run is bit-identical to
+//! a build without them.
+
+pub mod actuation;
+pub mod estimate;
+pub mod perturber;
+pub mod wind;
+
+use serde::{Deserialize, Serialize};
+
+/// The imperfections in force; `None` is off.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Imperfections {
+    /// Time constant τ_v (s) of the first-order lag of v_xy and v_z behind
+    /// their commands.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tau_velocity: Option<f64>,
+    /// Time constant τ_ω (s) of the lag of the yaw rate.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub tau_yaw_rate: Option<f64>,
+    /// Largest change of v_xy per second, m/s² (the paper's code base: 2).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accel_max_xy: Option<f64>,
+    /// Largest change of v_z per second, m/s².
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub accel_max_z: Option<f64>,
+    /// Steady wind in the world frame (x, y, z), m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub wind_mean: Option<[f64; 3]>,
+    /// Stationary standard deviation of each horizontal gust component, m/s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gust_sigma: Option<f64>,
+    /// Correlation time of the gusts (first-order Gauss–Markov), s; 2 s when
+    /// `gust_sigma` is set without it.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gust_tau: Option<f64>,
+    /// White noise on each axis of the position estimate (GNSS), m.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_sigma: Option<f64>,
+    /// Random walk of the position bias, m/√s per axis (the bias starts at 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub gnss_bias_walk: Option<f64>,
+    /// White noise on the heading estimate (compass), degrees.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compass_sigma_deg: Option<f64>,
+    /// Random walk of the heading bias, degrees/√s.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub compass_bias_walk_deg: Option<f64>,
+    /// Each control period is Δt·(1 + u), u uniform on [−j, j]; j < 1.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub dt_jitter: Option<f64>,
+}
+
+/// Gust correlation time when only `gust_sigma` is given, s.
+pub const DEFAULT_GUST_TAU: f64 = 2.0;
+
+impl Imperfections {
+    /// Whether any imperfection is on.
+    pub fn any(&self) -> bool {
+        !self.is_off()
+    }
+
+    pub fn is_off(&self) -> bool {
+        *self == Imperfections::default()
+    }
+
+    /// `other`'s settings over these (the run's `[env]` over the scenario's).
+    pub fn overridden_by(&self, other: &Imperfections) -> Imperfections {
+        let pick = |a: Option<f64>, b: Option<f64>| b.or(a);
+        Imperfections {
+            tau_velocity: pick(self.tau_velocity, other.tau_velocity),
+            tau_yaw_rate: pick(self.tau_yaw_rate, other.tau_yaw_rate),
+            accel_max_xy: pick(self.accel_max_xy, other.accel_max_xy),
+            accel_max_z: pick(self.accel_max_z, other.accel_max_z),
+            wind_mean: other.wind_mean.or(self.wind_mean),
+            gust_sigma: pick(self.gust_sigma, other.gust_sigma),
+            gust_tau: pick(self.gust_tau, other.gust_tau),
+            gnss_sigma: pick(self.gnss_sigma, other.gnss_sigma),
+            gnss_bias_walk: pick(self.gnss_bias_walk, other.gnss_bias_walk),
+            compass_sigma_deg: pick(self.compass_sigma_deg, other.compass_sigma_deg),
+            compass_bias_walk_deg: pick(self.compass_bias_walk_deg, other.compass_bias_walk_deg),
+            dt_jitter: pick(self.dt_jitter, other.dt_jitter),
+        }
+    }
+
+    /// The first setting out of range: (key, value, what is allowed).
+    pub fn invalid_field(&self) -> Option<(String, String, &'static str)> {
+        let positive = [
+            ("tau_velocity", self.tau_velocity),
+            ("tau_yaw_rate", self.tau_yaw_rate),
+            ("accel_max_xy", self.accel_max_xy),
+            ("accel_max_z", self.accel_max_z),
+            ("gust_tau", self.gust_tau),
+        ];
+        for (k, v) in positive {
+            if let Some(v) = v.filter(|v| !(v.is_finite() && *v > 0.0)) {
+                return Some((k.into(), v.to_string(), "a finite number > 0"));
+            }
+        }
+        let non_negative = [
+            ("gust_sigma", self.gust_sigma),
+            ("gnss_sigma", self.gnss_sigma),
+            ("gnss_bias_walk", self.gnss_bias_walk),
+            ("compass_sigma_deg", self.compass_sigma_deg),
+            ("compass_bias_walk_deg", self.compass_bias_walk_deg),
+        ];
+        for (k, v) in non_negative {
+            if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
+                return Some((k.into(), v.to_string(), "a finite number >= 0"));
+            }
+        }
+        if let Some(j) = self.dt_jitter.filter(|j| !(j.is_finite() && (0.0..1.0).contains(j))) {
+            return Some(("dt_jitter".into(), j.to_string(), "a number in [0, 1)"));
+        }
+        if let Some(w) = self.wind_mean.filter(|w| !w.iter().all(|x| x.is_finite())) {
+            return Some(("wind_mean".into(), format!("{w:?}"), "three finite numbers, m/s"));
+        }
+        None
+    }
+}

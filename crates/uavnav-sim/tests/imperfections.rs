@@ -1,0 +1,202 @@
+//! The imperfections (`imperfection`) against hand-computed and
+//! statistical expectations, through the env where they act.
+
+use glam::DVec3;
+use std::sync::Arc;
+use uavnav_sim::env::Env;
+use uavnav_sim::imperfection::perturber::Perturber;
+use uavnav_sim::imperfection::wind::Wind;
+use uavnav_sim::imperfection::Imperfections;
+use uavnav_sim::registry::{make_envs, EnvOptions};
+use uavnav_sim::uav_env::UavEnv;
+use uavnav_sim::{ScenarioConfig, World};
+
+mod common;
+use common::open_scene;
+
+fn env_with(imp: Imperfections) -> UavEnv {
+    let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    cfg.imperfections = imp;
+    let goal = DVec3::new(45.0, 0.0, 5.0);
+    UavEnv::with_world(&cfg, Arc::new(World::new(open_scene(goal, vec![])))).unwrap()
+}
+
+fn position(env: &UavEnv) -> DVec3 {
+    DVec3::from_array(env.telemetry().unwrap().position)
+}
+
+/// Hovering (v_xy = 0, v_z = 0, ω = 0) in a steady wind drifts by w·t.
+#[test]
+fn steady_wind_drifts_by_wind_times_time() {
+    let w = [1.5, -0.5, 0.2];
+    let mut env = env_with(Imperfections { wind_mean: Some(w), ..Default::default() });
+    env.reset(Some(1));
+    let p0 = position(&env);
+    for k in 1..=20 {
+        env.step(&[-1.0, 0.0, 0.0]).unwrap();
+        let expect = p0 + DVec3::from_array(w) * (k as f64 * 0.1);
+        assert!((position(&env) - expect).length() < 1e-9, "step {k}");
+    }
+}
+
+/// From rest, full speed ahead through a lag of τ = 0.5 s: the distance
+/// flown after t is the integral of v(1 − e^(−s/τ)) with the speed held
+/// over each step (the env integrates the step's rate), and the state's
+/// v_xy component reads the lagged speed.
+#[test]
+fn lagged_speed_and_distance_by_hand() {
+    let tau = 0.5;
+    let mut env = env_with(Imperfections { tau_velocity: Some(tau), ..Default::default() });
+    env.reset(Some(2));
+    let (dt, v) = (0.1, 5.0);
+    let mut x = 0.0;
+    for k in 1..=15 {
+        env.step(&[1.0, 0.0, 0.0]).unwrap();
+        let u = v * (1.0 - (-(k as f64) * dt / tau).exp());
+        x += u * dt;
+        assert!((position(&env).x - x).abs() < 1e-9, "step {k}");
+        let obs = env.observation();
+        assert!((obs[5 + 3] as f64 - u / 5.0).abs() < 1e-6, "v_xy in the state at step {k}");
+    }
+}
+
+/// Gusts: stationary standard deviation σ and lag-one autocorrelation
+/// e^(−dt/τ), estimated from 200 000 steps.
+#[test]
+fn gusts_have_the_declared_variance_and_correlation() {
+    use rand::SeedableRng;
+    let w = Wind { mean: DVec3::ZERO, gust_sigma: 1.2, gust_tau: 2.0 };
+    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(5);
+    let mut g = w.initial_gust(&mut rng);
+    let n = 200_000;
+    let (mut s2, mut s11) = (0.0, 0.0);
+    for _ in 0..n {
+        let next = w.next_gust(g, 0.1, &mut rng);
+        s2 += g[0] * g[0];
+        s11 += g[0] * next[0];
+        g = next;
+    }
+    let var = s2 / n as f64;
+    let rho = s11 / s2;
+    // The series is correlated over τ/dt = 20 steps: about 10 000
+    // effective samples, so the variance is good to a few per cent.
+    assert!((var / 1.44 - 1.0).abs() < 0.06, "variance {var}");
+    assert!((rho - (-0.05f64).exp()).abs() < 0.005, "autocorrelation {rho}");
+}
+
+/// GNSS and compass: the told pose differs from the truth by a bias whose
+/// variance grows as σ_w²·t plus white noise of variance σ², across episodes.
+#[test]
+fn estimate_error_variance_grows_as_the_random_walk() {
+    let imp = Imperfections {
+        gnss_sigma: Some(0.3),
+        gnss_bias_walk: Some(0.2),
+        compass_sigma_deg: Some(2.0),
+        ..Default::default()
+    };
+    let mut p = Perturber::new(&imp).unwrap();
+    let (episodes, steps, dt) = (4000, 50, 0.1);
+    let (mut ex, mut ex2, mut ey2) = (0.0, 0.0, 0.0);
+    for e in 0..episodes {
+        p.reset(Some(e));
+        p.estimate(DVec3::ZERO, 0.0, 0.0);
+        let mut last = (DVec3::ZERO, 0.0);
+        for _ in 0..steps {
+            last = p.estimate(DVec3::ZERO, 0.0, dt);
+        }
+        ex += last.0.x;
+        ex2 += last.0.x * last.0.x;
+        ey2 += last.1 * last.1;
+    }
+    let n = episodes as f64;
+    let var = ex2 / n - (ex / n).powi(2);
+    let expect = 0.2f64.powi(2) * steps as f64 * dt + 0.3f64.powi(2);
+    assert!((ex / n).abs() < 4.0 * (expect / n).sqrt(), "mean error {}", ex / n);
+    assert!((var / expect - 1.0).abs() < 0.08, "variance {var}, expected {expect}");
+    let yaw_var = 2f64.to_radians().powi(2);
+    assert!((ey2 / n / yaw_var - 1.0).abs() < 0.08, "heading variance {}", ey2 / n);
+}
+
+/// The policy is told a noisy pose, but the flight, the reward and the
+/// end of the episode are the truth's: the same actions give the same
+/// path and rewards with and without the estimate error, and other
+/// observations.
+#[test]
+fn estimate_error_changes_what_is_seen_not_what_happens() {
+    let mut clean = env_with(Imperfections::default());
+    let mut noisy =
+        env_with(Imperfections { gnss_sigma: Some(1.0), compass_sigma_deg: Some(5.0), ..Default::default() });
+    clean.reset(Some(4));
+    noisy.reset(Some(4));
+    let mut differ = 0;
+    for k in 0..40 {
+        let a = [0.5, (k as f32 * 0.3).sin() * 0.2, (k as f32 * 0.2).cos() * 0.5];
+        let (s1, s2) = (clean.step(&a).unwrap(), noisy.step(&a).unwrap());
+        assert_eq!(s1.terms, s2.terms, "step {k}");
+        assert_eq!(position(&clean), position(&noisy));
+        differ += (clean.observation() != noisy.observation()) as usize;
+    }
+    assert_eq!(differ, 40);
+}
+
+/// Jittered periods average Δt with variance (jΔt)²/3; they move the UAV
+/// by v·Δt_k, so the distance over many steps is v·ΣΔt_k.
+#[test]
+fn jitter_has_the_uniform_mean_and_variance() {
+    let j = 0.3;
+    let mut p = Perturber::new(&Imperfections { dt_jitter: Some(j), ..Default::default() }).unwrap();
+    p.reset(Some(9));
+    let n = 100_000;
+    let d: Vec<f64> = (0..n).map(|_| p.period(0.1)).collect();
+    let mean = d.iter().sum::<f64>() / n as f64;
+    let var = d.iter().map(|x| (x - mean).powi(2)).sum::<f64>() / n as f64;
+    assert!((mean - 0.1).abs() < 4.0 * (0.03f64.powi(2) / 3.0 / n as f64).sqrt());
+    assert!((var / (0.03f64.powi(2) / 3.0) - 1.0).abs() < 0.02, "variance {var}");
+    assert!(d.iter().all(|x| (0.07..=0.13).contains(x)));
+}
+
+/// A snapshot taken mid-episode continues exactly: streams, gust and bias.
+#[test]
+fn a_restored_env_continues_exactly() {
+    let imp = Imperfections {
+        tau_velocity: Some(0.3),
+        accel_max_xy: Some(2.0),
+        gust_sigma: Some(0.8),
+        gnss_sigma: Some(0.2),
+        gnss_bias_walk: Some(0.1),
+        compass_bias_walk_deg: Some(1.0),
+        dt_jitter: Some(0.1),
+        ..Default::default()
+    };
+    let mut a = env_with(imp.clone());
+    a.reset(Some(11));
+    for _ in 0..7 {
+        a.step(&[0.8, 0.1, 0.2]).unwrap();
+    }
+    let snap = Env::snapshot(&a);
+    let mut b = env_with(imp);
+    Env::restore(&mut b, &snap).unwrap();
+    assert_eq!(a.observation(), b.observation());
+    for _ in 0..20 {
+        let (sa, sb) = (a.step(&[0.6, -0.1, 0.1]).unwrap(), b.step(&[0.6, -0.1, 0.1]).unwrap());
+        assert_eq!(sa.terms, sb.terms);
+        assert_eq!(a.observation(), b.observation());
+    }
+}
+
+/// As options: flat keys of `[env]`, over the scenario's; bad values and
+/// unknown keys are refused with the key's name.
+#[test]
+fn options_switch_them_and_refuse_bad_values() {
+    let opts: EnvOptions = toml::from_str("tau_velocity = 0.4\nwind_mean = [1.0, 0.0, 0.0]").unwrap();
+    assert_eq!(opts.imperfections.tau_velocity, Some(0.4));
+    let cfg = opts.apply(ScenarioConfig::builtin("nh-center").unwrap());
+    assert_eq!(cfg.imperfections.wind_mean, Some([1.0, 0.0, 0.0]));
+    let err = toml::from_str::<EnvOptions>("wind_speed = 3.0").unwrap_err().to_string();
+    assert!(err.contains("unknown field `wind_speed`"), "{err}");
+    let bad: EnvOptions = toml::from_str("tau_velocity = -1.0").unwrap();
+    let err = make_envs("nh-center", &bad, 1).err().unwrap().to_string();
+    assert!(err.contains("imperfections.tau_velocity = -1") && err.contains("> 0"), "{err}");
+    let err = make_envs("pendulum", &opts, 1).err().unwrap().to_string();
+    assert!(err.contains("pendulum"), "{err}");
+}
