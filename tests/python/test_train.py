@@ -62,6 +62,29 @@ def test_loaded_policy_replays_the_recorded_test_episodes(py_run):
     assert metrics["success_rate"] == success
 
 
+def test_evaluate_elsewhere_matches_flying_the_policy_in_that_env(py_run):
+    # uavnav.evaluate (the Rust transfer) against the loaded policy flown in
+    # gym.make with the same keyword argument, episode by episode.
+    out, _ = py_run
+    r = uavnav.evaluate(out, episodes=3, wind_mean=[1.5, -1.0, 0.0])
+    assert r["dir"] == str(out / "transfer" / "simple-avoid,wind_mean=1.5,-1.0,0.0")
+    assert r["env"] == {"wind_mean": [1.5, -1.0, 0.0]} and r["trained_on"] == "simple-avoid"
+    episodes = [json.loads(line) for line in (out / "transfer" / r["dir"].split("/")[-1] / "test_episodes.jsonl").read_text().splitlines()]
+    policy = uavnav.load_policy(out)
+    env = gym.make("uavnav/SimpleAvoid-v0", wind_mean=[1.5, -1.0, 0.0]).unwrapped
+    for ep in episodes:
+        obs, _ = env.reset(seed=ep["seed"])
+        length = 0
+        while True:
+            obs, r_, term, trunc, info = env.step(policy(obs))
+            length += 1
+            if term or trunc:
+                break
+        assert (info["outcome"], length) == (ep["outcome"], ep["length"])
+    with pytest.raises(ValueError, match="are not the policy's"):
+        uavnav.evaluate(out, scenario="nh-center")
+
+
 def test_policy_takes_batches_and_rejects_bad_shapes(py_run):
     out, _ = py_run
     policy = uavnav.load_policy(out)

@@ -38,6 +38,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::studies, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::report, m)?)?;
+    m.add_function(wrap_pyfunction!(policy::transfer, m)?)?;
     m.add_function(wrap_pyfunction!(study::list_jobs, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_job, m)?)?;
     m.add_function(wrap_pyfunction!(study::prepare_study, m)?)?;

@@ -66,3 +66,26 @@ impl NativePolicy {
         Ok(if shape.len() == 1 { a.into_any() } else { a.reshape([n, self.act_dim])?.into_any() })
     }
 }
+
+/// Flies a run's policy on another scenario or with other env options
+/// (`uavnav eval RUN_DIR --scenario S --set env.K=V`), with the GIL
+/// released; returns the results' directory and `transfer.json` as JSON.
+#[pyfunction]
+#[pyo3(signature = (run_dir, scenario=None, set=Vec::new(), name=None, episodes=50))]
+pub fn transfer(
+    py: Python<'_>,
+    run_dir: PathBuf,
+    scenario: Option<String>,
+    set: Vec<String>,
+    name: Option<String>,
+    episodes: usize,
+) -> PyResult<(String, String)> {
+    use uavnav_rl::transfer::{run, Target, TransferError};
+    let target = Target { scenario, set, name, episodes };
+    let (dir, result) = py.detach(|| run(&run_dir, &target)).map_err(|e| match e {
+        TransferError::Train(t) => crate::train::to_py(t),
+        TransferError::File(_) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
+        TransferError::Invalid(_) => value_error(e),
+    })?;
+    Ok((dir.display().to_string(), serde_json::to_string(&result).expect("results serialise")))
+}

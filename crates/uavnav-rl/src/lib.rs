@@ -26,3 +26,4 @@ pub mod run_dir;
 pub mod schedule;
 pub mod tensor_file;
 pub mod trainer;
+pub mod transfer;

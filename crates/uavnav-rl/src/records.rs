@@ -79,6 +79,7 @@ pub fn canonical<R: Serialize>(r: &R) -> String {
     serde_json::to_value(r).expect("records serialise").to_string()
 }
 
-fn canonical_pretty<R: Serialize>(r: &R) -> String {
+/// JSON with sorted keys, indented.
+pub fn canonical_pretty<R: Serialize>(r: &R) -> String {
     serde_json::to_string_pretty(&serde_json::to_value(r).expect("records serialise")).expect("values serialise")
 }

@@ -197,6 +197,43 @@ fn train_then_eval_a_run_directory() {
     assert!(r.status.success() && String::from_utf8_lossy(&r.stdout).contains("finished"));
 }
 
+/// `eval RUN_DIR --scenario/--set` flies the policy elsewhere: on its own
+/// scenario it reproduces the trainer's final test, episode for episode;
+/// in a steady wind hovering is no longer possible and the trajectories
+/// show the drift; the run's own files are untouched.
+#[test]
+fn eval_elsewhere_writes_under_transfer_and_never_over_the_run() {
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let run = tmp_dir.path().join("run");
+    json(&small_train(&run, "1000", &["--json"]));
+    let r = run.to_str().unwrap();
+    let own: Vec<Vec<u8>> = ["test.json", "test_episodes.jsonl", "model.safetensors"]
+        .iter()
+        .map(|f| std::fs::read(run.join(f)).unwrap())
+        .collect();
+    let same = json(&uavnav(&["eval", r, "--scenario", "simple-avoid", "--episodes", "4", "--json"]));
+    let dir = run.join("transfer/simple-avoid");
+    let saved: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("test.json")).unwrap()).unwrap();
+    assert_eq!(same, saved["summary"]);
+    assert_eq!(std::fs::read(dir.join("test_episodes.jsonl")).unwrap(), own[1]);
+    let windy = uavnav(&["eval", r, "--set", "env.wind_mean=[3.0,0.0,0.0]", "--episodes", "4", "--name", "windy"]);
+    assert!(windy.status.success(), "{}", String::from_utf8_lossy(&windy.stderr));
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(run.join("transfer/windy/transfer.json")).unwrap()).unwrap();
+    assert_eq!(result["env"]["wind_mean"], serde_json::json!([3.0, 0.0, 0.0]));
+    assert_eq!((result["format_version"].as_u64(), result["trained_on"].as_str()), (Some(1), Some("simple-avoid")));
+    assert_ne!(std::fs::read(run.join("transfer/windy/test_episodes.jsonl")).unwrap(), own[1]);
+    for (f, bytes) in ["test.json", "test_episodes.jsonl", "model.safetensors"].iter().zip(&own) {
+        assert_eq!(&std::fs::read(run.join(f)).unwrap(), bytes, "{f} changed");
+    }
+    // Another observation is refused before anything is written.
+    let other = uavnav(&["eval", r, "--scenario", "nh-center"]);
+    assert_eq!(other.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&other.stderr).contains("are not the policy's"));
+    assert!(!run.join("transfer/nh-center").exists());
+}
+
 /// Ctrl-C (SIGINT), a scheduler's preemption (SIGTERM) and a closed
 /// terminal (SIGHUP) all checkpoint and exit cleanly, and resume finishes
 /// like an uninterrupted run.

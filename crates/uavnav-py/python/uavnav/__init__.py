@@ -15,6 +15,7 @@ the Rust trainer of every method.
 from __future__ import annotations
 
 import contextlib
+import json
 import os
 import signal
 import threading
@@ -30,6 +31,7 @@ __all__ = [
     "UavNavEnv",
     "UavNavVectorEnv",
     "Policy",
+    "evaluate",
     "train",
     "resume",
     "load_policy",
@@ -137,6 +139,24 @@ class Policy:
 def load_policy(run_dir: str | os.PathLike) -> Policy:
     """The policy of a run directory's latest checkpoint."""
     return Policy(_native.load_policy(_path(run_dir)))
+
+
+def evaluate(
+    run_dir: str | os.PathLike,
+    scenario: str | None = None,
+    episodes: int = 50,
+    name: str | None = None,
+    **env_options,
+) -> dict:
+    """Flies a run's policy on the fixed test episodes of another scenario
+    (a name, a scenario .toml or a scene .json) or with other env options
+    over the run's own (``wind_mean=[2, 0, 0]``, ``gnss_sigma=0.5``, ...), as
+    ``uavnav eval RUN_DIR --scenario S --set env.KEY=VALUE`` does. The
+    results go to ``RUN_DIR/transfer/NAME/``, never over the run's own;
+    returns ``transfer.json`` with ``dir`` added."""
+    sets = [f"env.{k}={json.dumps(v)}" for k, v in env_options.items()]
+    out, result = _native.transfer(_path(run_dir), scenario, sets, name, episodes)
+    return {**json.loads(result), "dir": out}
 
 
 def studies() -> list[str]:

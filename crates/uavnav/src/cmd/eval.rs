@@ -1,11 +1,14 @@
-//! `uavnav eval RUN_DIR` (a trained policy) or `uavnav eval --policy P
-//! --scenario S` (a classical controller), on the fixed test set.
+//! `uavnav eval RUN_DIR` (a trained policy), `uavnav eval RUN_DIR
+//! --scenario S --set env.KEY=VALUE` (the policy flown elsewhere, results
+//! under `RUN_DIR/transfer/NAME/`) or `uavnav eval --policy P --scenario S`
+//! (a classical controller), on the fixed test set.
 
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use std::path::PathBuf;
 use uavnav_rl::evaluate::Greedy;
 use uavnav_rl::trainer::load_agent;
+use uavnav_rl::transfer::{self, Target};
 use uavnav_sim::heuristics;
 use uavnav_sim::rollout::{evaluate, Episode, Summary, TEST_SEED_BASE};
 use uavnav_sim::uav_env::UavEnv;
@@ -18,9 +21,19 @@ pub struct EvalArgs {
     /// Instead of a run: a built-in controller (straight, straight-high, apf).
     #[arg(long)]
     pub policy: Option<String>,
-    /// With --policy: a built-in scenario, a scenario .toml or a scene .json.
+    /// A built-in scenario, a scenario .toml or a scene .json: with --policy,
+    /// where it flies; with a run, where the run's policy flies instead of
+    /// its own scenario.
     #[arg(long)]
     pub scenario: Option<String>,
+    /// With a run: an env option over the run's own, e.g. --set
+    /// env.wind_mean=[2,0,0] (repeatable; env.KEY only).
+    #[arg(long = "set", value_name = "env.KEY=VALUE")]
+    pub set: Vec<String>,
+    /// With --scenario or --set: the name of the results' directory under
+    /// RUN_DIR/transfer/ (default: made from the scenario and settings).
+    #[arg(long)]
+    pub name: Option<String>,
     /// Test episodes (seeds 1000000, 1000001, ...).
     #[arg(long, default_value_t = 50)]
     pub episodes: usize,
@@ -50,9 +63,24 @@ pub fn run(a: EvalArgs) -> Result<()> {
     }
     let seeds = (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i);
     match (&a.run_dir, &a.policy) {
+        (Some(dir), None) if a.scenario.is_some() || !a.set.is_empty() => {
+            let target =
+                Target { scenario: a.scenario.clone(), set: a.set.clone(), name: a.name.clone(), episodes: a.episodes };
+            let (out, r) = transfer::run(dir, &target)?;
+            report(
+                &format!("{} (seed {}, trained on {})", r.method, r.seed, r.trained_on),
+                &r.scenario,
+                &r.summary,
+                a.json,
+            )?;
+            if !a.json {
+                println!("  written to          {}", out.display());
+            }
+            Ok(())
+        }
         (Some(dir), None) => {
-            if a.scenario.is_some() {
-                bail!("--scenario goes with --policy; a run is evaluated on its own scenario");
+            if a.name.is_some() {
+                bail!("--name goes with --scenario or --set (a run evaluated where it trained writes eval_episodes.jsonl)");
             }
             let (cfg, mut agent) = load_agent(dir)?;
             let mut env = uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
@@ -67,6 +95,9 @@ pub fn run(a: EvalArgs) -> Result<()> {
             )
         }
         (None, Some(policy)) => {
+            if !a.set.is_empty() || a.name.is_some() {
+                bail!("--set and --name go with a run directory");
+            }
             let Some(scen) = &a.scenario else { bail!("--policy needs --scenario") };
             let cfg = ScenarioConfig::resolve(scen).context("--scenario")?;
             let Some(mut p) = heuristics::by_name(policy, &cfg) else {
