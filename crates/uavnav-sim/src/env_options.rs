@@ -19,7 +19,18 @@ pub struct EnvOptions {
     #[serde(flatten)]
     pub variants: Variants,
     #[serde(flatten)]
+    pub maps: Maps,
+    #[serde(flatten)]
     pub imperfections: Imperfections,
+}
+
+/// Which maps the episodes fly in.
+#[derive(Clone, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+pub struct Maps {
+    /// A fresh map per episode, its seed drawn uniformly from `[first,
+    /// last]` (the scenario's generator): a training range, or a held-out one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub map_seeds: Option<[u64; 2]>,
 }
 
 /// The design choices the paper leaves open, each either way.
@@ -45,6 +56,8 @@ pub struct Variants {
 struct Checked {
     #[serde(flatten)]
     variants: Variants,
+    #[serde(flatten)]
+    maps: Maps,
     #[serde(flatten)]
     imperfections: Imperfections,
     #[serde(flatten)]
@@ -76,7 +89,7 @@ impl TryFrom<Checked> for EnvOptions {
     fn try_from(c: Checked) -> Result<Self, UnknownKey> {
         match c.unknown.into_keys().next() {
             Some(key) => Err(UnknownKey(key)),
-            None => Ok(EnvOptions { variants: c.variants, imperfections: c.imperfections }),
+            None => Ok(EnvOptions { variants: c.variants, maps: c.maps, imperfections: c.imperfections }),
         }
     }
 }
@@ -99,6 +112,10 @@ impl EnvOptions {
         task.success = v.success.unwrap_or(task.success);
         task.start_yaw = v.start_yaw.unwrap_or(task.start_yaw);
         cfg.camera.rows = v.camera_rows.unwrap_or(cfg.camera.rows);
+        if let Some(r) = self.maps.map_seeds {
+            cfg.map.randomize = true;
+            cfg.map.seeds = Some(r);
+        }
         cfg.imperfections = cfg.imperfections.overridden_by(&self.imperfections);
         cfg
     }
@@ -118,6 +135,7 @@ mod tests {
                 start_yaw: Some(StartYaw::Fixed),
                 camera_rows: Some(CameraRows::All),
             },
+            maps: Maps { map_seeds: Some([0, 9]) },
             imperfections: Imperfections {
                 tau_velocity: Some(1.0),
                 tau_yaw_rate: Some(1.0),

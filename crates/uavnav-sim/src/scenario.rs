@@ -48,6 +48,11 @@ pub struct MapConfig {
     /// Draw a fresh map from the episode seed at every reset (domain randomisation).
     #[serde(default)]
     pub randomize: bool,
+    /// With `randomize`: the map seeds drawn from, `[first, last]`
+    /// (uniformly); absent, any u64. Disjoint ranges make a training set of
+    /// maps and a held-out one.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub seeds: Option<[u64; 2]>,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -119,7 +124,13 @@ impl ScenarioConfig {
                     if PRESETS.iter().any(|(n, _)| *n == scene.name) { scene.name.as_str() } else { "simple-avoid" };
                 let mut cfg = Self::builtin(preset)?;
                 cfg.name = scene.name.clone();
-                cfg.map = MapConfig { generator: None, file: Some(path.to_path_buf()), seed: 0, randomize: false };
+                cfg.map = MapConfig {
+                    generator: None,
+                    file: Some(path.to_path_buf()),
+                    seed: 0,
+                    randomize: false,
+                    seeds: None,
+                };
                 Ok(cfg)
             }
             _ => Err(ScenarioError::Unknown {
@@ -156,6 +167,19 @@ impl ScenarioConfig {
                     "map.randomize",
                     "true".into(),
                     "false when the map is a file (only generators can draw new maps)",
+                ))
+            }
+            _ => {}
+        }
+        match self.map.seeds {
+            Some([a, b]) if a > b => {
+                return Err(bad("map.seeds", format!("[{a}, {b}]"), "[first, last] with first <= last"))
+            }
+            Some(r) if !self.map.randomize => {
+                return Err(bad(
+                    "map.seeds",
+                    format!("{r:?}"),
+                    "map.randomize = true with it (seeds to draw maps from)",
                 ))
             }
             _ => {}

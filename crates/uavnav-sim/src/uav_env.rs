@@ -269,7 +269,10 @@ impl Env for UavEnv {
             self.rng = Xoshiro256PlusPlus::seed_from_u64(s);
         }
         if self.cfg.map.randomize {
-            let map_seed: u64 = self.rng.random();
+            let map_seed: u64 = match self.cfg.map.seeds {
+                None => self.rng.random(),
+                Some([first, last]) => self.rng.random_range(first..=last),
+            };
             if let Some(g) = self.cfg.map.generator {
                 // Generated maps keep the start and goals clear by construction.
                 self.world = Arc::new(World::new(g.generate(map_seed)));
