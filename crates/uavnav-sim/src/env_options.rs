@@ -7,6 +7,7 @@
 
 use crate::imperfection::Imperfections;
 use crate::scenario::ScenarioConfig;
+use crate::scene::difficulty::Difficulty;
 use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use serde::de::IgnoredAny;
@@ -31,6 +32,9 @@ pub struct Maps {
     /// last]` (the scenario's generator): a training range, or a held-out one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub map_seeds: Option<[u64; 2]>,
+    /// `easy`, `medium` (the paper's maps) or `hard` (generated maps only).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub difficulty: Option<Difficulty>,
 }
 
 /// The design choices the paper leaves open, each either way.
@@ -70,6 +74,8 @@ const KEYS: &[&str] = &[
     "success",
     "start_yaw",
     "camera_rows",
+    "map_seeds",
+    "difficulty",
     "tau_velocity",
     "tau_yaw_rate",
     "accel_max_xy",
@@ -112,6 +118,7 @@ impl EnvOptions {
         task.success = v.success.unwrap_or(task.success);
         task.start_yaw = v.start_yaw.unwrap_or(task.start_yaw);
         cfg.camera.rows = v.camera_rows.unwrap_or(cfg.camera.rows);
+        cfg.map.difficulty = self.maps.difficulty.unwrap_or(cfg.map.difficulty);
         if let Some(r) = self.maps.map_seeds {
             cfg.map.randomize = true;
             cfg.map.seeds = Some(r);
@@ -135,7 +142,7 @@ mod tests {
                 start_yaw: Some(StartYaw::Fixed),
                 camera_rows: Some(CameraRows::All),
             },
-            maps: Maps { map_seeds: Some([0, 9]) },
+            maps: Maps { map_seeds: Some([0, 9]), difficulty: Some(Difficulty::Hard) },
             imperfections: Imperfections {
                 tau_velocity: Some(1.0),
                 tau_yaw_rate: Some(1.0),

@@ -4,6 +4,7 @@
 //! are the defaults the code runs.
 
 use crate::imperfection::Imperfections;
+use crate::scene::difficulty::Difficulty;
 use crate::scene::{file, nh_center, simple_avoid, Scene, SceneError};
 use crate::sensor::DepthCamera;
 use crate::task::TaskConfig;
@@ -53,6 +54,9 @@ pub struct MapConfig {
     /// maps and a held-out one.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub seeds: Option<[u64; 2]>,
+    /// The generator's level (`scene::difficulty`): `medium` is the paper's.
+    #[serde(default, skip_serializing_if = "Difficulty::is_medium")]
+    pub difficulty: Difficulty,
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -63,10 +67,10 @@ pub enum Generator {
 }
 
 impl Generator {
-    pub fn generate(self, seed: u64) -> Scene {
+    pub fn generate(self, seed: u64, difficulty: Difficulty) -> Scene {
         match self {
-            Generator::SimpleAvoid => simple_avoid::generate(seed),
-            Generator::NhCenter => nh_center::generate(seed),
+            Generator::SimpleAvoid => simple_avoid::generate(seed, difficulty),
+            Generator::NhCenter => nh_center::generate(seed, difficulty),
         }
     }
 }
@@ -130,6 +134,7 @@ impl ScenarioConfig {
                     seed: 0,
                     randomize: false,
                     seeds: None,
+                    difficulty: Difficulty::Medium,
                 };
                 Ok(cfg)
             }
@@ -171,6 +176,13 @@ impl ScenarioConfig {
             }
             _ => {}
         }
+        if self.map.file.is_some() && !self.map.difficulty.is_medium() {
+            return Err(bad(
+                "map.difficulty",
+                format!("{:?}", self.map.difficulty).to_lowercase(),
+                "medium when the map is a file (levels belong to the generators)",
+            ));
+        }
         match self.map.seeds {
             Some([a, b]) if a > b => {
                 return Err(bad("map.seeds", format!("[{a}, {b}]"), "[first, last] with first <= last"))
@@ -199,7 +211,7 @@ impl ScenarioConfig {
     /// The map of this scenario for a map seed (generator) or its file.
     pub fn scene(&self, seed: u64) -> Result<Scene, ScenarioError> {
         let scene = match (&self.map.generator, &self.map.file) {
-            (Some(g), _) => g.generate(seed),
+            (Some(g), _) => g.generate(seed, self.map.difficulty),
             (None, Some(path)) => file::load(path)?,
             (None, None) => unreachable!("validated: a map has a generator or a file"),
         };

@@ -143,7 +143,7 @@ impl UavEnv {
     pub fn restore(&mut self, s: &UavSnapshot) {
         if let (Some(seed), Some(g)) = (s.map_seed, self.cfg.map.generator) {
             if self.map_seed != Some(seed) {
-                self.world = Arc::new(World::new(g.generate(seed)));
+                self.world = Arc::new(World::new(g.generate(seed, self.cfg.map.difficulty)));
             }
         }
         self.rng = s.rng.clone();
@@ -275,7 +275,7 @@ impl Env for UavEnv {
             };
             if let Some(g) = self.cfg.map.generator {
                 // Generated maps keep the start and goals clear by construction.
-                self.world = Arc::new(World::new(g.generate(map_seed)));
+                self.world = Arc::new(World::new(g.generate(map_seed, self.cfg.map.difficulty)));
                 self.map_seed = Some(map_seed);
             }
         }

@@ -11,7 +11,7 @@ use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::ScenarioConfig;
 
 fn env_on(range: [u64; 2]) -> UavEnv {
-    let opts = EnvOptions { maps: Maps { map_seeds: Some(range) }, ..Default::default() };
+    let opts = EnvOptions { maps: Maps { map_seeds: Some(range), ..Default::default() }, ..Default::default() };
     UavEnv::new(&opts.apply(ScenarioConfig::builtin("simple-avoid").unwrap())).unwrap()
 }
 
@@ -24,7 +24,7 @@ fn maps_come_from_the_declared_range_only() {
     for episode in 0..60 {
         env.reset(Some(1_000_000 + episode));
         let seed = env.snapshot().map_seed.expect("a drawn map");
-        assert_eq!(env.world().scene, Generator::SimpleAvoid.generate(seed), "episode {episode}");
+        assert_eq!(env.world().scene, Generator::SimpleAvoid.generate(seed, Default::default()), "episode {episode}");
         seen.insert(seed);
     }
     assert_eq!(seen, BTreeSet::from([10, 11, 12]));
@@ -44,7 +44,44 @@ fn maps_come_from_the_declared_range_only() {
 
 #[test]
 fn a_bad_range_is_refused() {
-    let opts = EnvOptions { maps: Maps { map_seeds: Some([5, 2]) }, ..Default::default() };
+    let opts = EnvOptions { maps: Maps { map_seeds: Some([5, 2]), ..Default::default() }, ..Default::default() };
     let err = make_envs("simple-avoid", &opts, 1).err().unwrap().to_string();
     assert!(err.contains("map.seeds = [5, 2] is not allowed: expected [first, last] with first <= last"), "{err}");
+}
+
+/// The levels: simple-avoid places 15 and 30 obstacles, and hard more than
+/// medium; nh-center has more tall obstacles (tops above 18 m) and more
+/// built volume the harder the level, on every seed tried; at every level the
+/// start and goals stay clear (the env builds).
+#[test]
+fn difficulty_levels_grow_in_density_and_height() {
+    use uavnav_sim::geometry::Primitive;
+    use uavnav_sim::scene::difficulty::Difficulty::{self, Easy, Hard, Medium};
+    let top = |p: &Primitive| p.aabb().max.z;
+    for seed in 0..6 {
+        let sa = |d: Difficulty| Generator::SimpleAvoid.generate(seed, d).obstacles.len();
+        assert_eq!((sa(Easy), sa(Medium)), (15, 30), "seed {seed}");
+        assert!(sa(Hard) > 30, "seed {seed}: {}", sa(Hard));
+        let nh = |d: Difficulty| {
+            let s = Generator::NhCenter.generate(seed, d);
+            // Tall ones, and the volume of the bounding boxes below the 20 m ceiling.
+            let volume: f64 = s
+                .obstacles
+                .iter()
+                .map(|p| {
+                    let b = p.aabb();
+                    (b.max.x - b.min.x) * (b.max.y - b.min.y) * (b.max.z.min(20.0) - b.min.z).max(0.0)
+                })
+                .sum();
+            (s.obstacles.iter().filter(|p| top(p) > 18.0).count(), volume as u64)
+        };
+        let (e, m, h) = (nh(Easy), nh(Medium), nh(Hard));
+        assert!(e.0 < m.0 && m.0 < h.0 && e.1 < m.1 && m.1 < h.1, "seed {seed}: {e:?} {m:?} {h:?}");
+        for (name, d) in [("simple-avoid", Hard), ("nh-center", Hard), ("nh-center", Easy)] {
+            let mut cfg = ScenarioConfig::builtin(name).unwrap();
+            cfg.map.seed = seed;
+            cfg.map.difficulty = d;
+            UavEnv::new(&cfg).unwrap_or_else(|e| panic!("{name} {d:?} seed {seed}: {e}"));
+        }
+    }
 }

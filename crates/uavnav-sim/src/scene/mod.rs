@@ -2,6 +2,7 @@
 //! are drawn, and the obstacles. Generators for the paper's two scenarios
 //! live beside it; `file` reads and writes the documented JSON format.
 
+pub mod difficulty;
 pub mod file;
 pub mod nh_center;
 pub mod simple_avoid;

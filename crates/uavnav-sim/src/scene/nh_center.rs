@@ -6,6 +6,7 @@
 //! The middle of every street stays clear to fly along, and so does the band
 //! beyond ±120 m where the goals lie (on the boundary of the ±128 m square).
 
+use super::difficulty::Difficulty;
 use super::{GoalSpec, Scene, Workspace};
 use crate::geometry::{Cylinder, OrientedBox, Primitive, Sphere};
 use glam::{DVec2, DVec3};
@@ -18,12 +19,14 @@ pub const STREETS: i32 = 3;
 /// Half the street width, kerb to kerb including sidewalks.
 pub const STREET_HALF: f64 = 6.0;
 pub const GOAL_HALF: f64 = 128.0;
-/// Share of street trees that are tall poplars (tops 18–23 m).
-pub const TALL_TREE_SHARE: f64 = 0.22;
-/// Share of blocks built up with towers instead of houses.
-pub const TOWER_BLOCK_SHARE: f64 = 0.12;
+/// By difficulty (easy, medium, hard): the share of street trees that are
+/// tall poplars (tops 18–23 m), the share of blocks built up with towers
+/// instead of houses, and the chance of a street tree at each spot.
+pub const TALL_TREE_SHARE: [f64; 3] = [0.10, 0.22, 0.45];
+pub const TOWER_BLOCK_SHARE: [f64; 3] = [0.04, 0.12, 0.30];
+pub const STREET_TREE_CHANCE: [f64; 3] = [0.6, 0.8, 0.95];
 
-pub fn generate(seed: u64) -> Scene {
+pub fn generate(seed: u64, difficulty: Difficulty) -> Scene {
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x4E48_C3E7_0000_0002);
     let mut obstacles = Vec::new();
     let s = STREET_SPACING;
@@ -34,7 +37,7 @@ pub fn generate(seed: u64) -> Scene {
             let x0 = bx as f64 * s + STREET_HALF;
             let y0 = by as f64 * s + STREET_HALF;
             let side = s - 2.0 * STREET_HALF;
-            if rng.random_bool(TOWER_BLOCK_SHARE) {
+            if rng.random_bool(difficulty.pick(TOWER_BLOCK_SHARE)) {
                 towers(&mut rng, DVec2::new(x0, y0), side, &mut obstacles);
             } else {
                 let lot = side / 2.0;
@@ -55,7 +58,7 @@ pub fn generate(seed: u64) -> Scene {
                 continue;
             }
             for axis in [0, 1] {
-                furniture_row(&mut rng, c, side, axis, limit, &mut obstacles);
+                furniture_row(&mut rng, c, side, axis, limit, difficulty, &mut obstacles);
             }
         }
     }
@@ -135,7 +138,15 @@ fn poplar(rng: &mut Xoshiro256PlusPlus, at: DVec2, out: &mut Vec<Primitive>) {
 
 /// Trees (in the front yards, 7 m from the centre line) and lamps (on the
 /// sidewalk, 5.5 m) along one side of one street.
-fn furniture_row(rng: &mut Xoshiro256PlusPlus, c: f64, side: f64, axis: usize, limit: f64, out: &mut Vec<Primitive>) {
+fn furniture_row(
+    rng: &mut Xoshiro256PlusPlus,
+    c: f64,
+    side: f64,
+    axis: usize,
+    limit: f64,
+    difficulty: Difficulty,
+    out: &mut Vec<Primitive>,
+) {
     let place = |along: f64, offset: f64| -> DVec2 {
         if axis == 0 {
             DVec2::new(along, c + side * offset)
@@ -150,9 +161,9 @@ fn furniture_row(rng: &mut Xoshiro256PlusPlus, c: f64, side: f64, axis: usize, l
     };
     let mut along = -limit + STREET_HALF + 3.0;
     while along < limit - STREET_HALF - 3.0 {
-        if !in_crossing(along) && rng.random_bool(0.8) {
+        if !in_crossing(along) && rng.random_bool(difficulty.pick(STREET_TREE_CHANCE)) {
             let at = place(along + rng.random_range(-1.0..1.0), 7.5);
-            if rng.random_bool(TALL_TREE_SHARE) {
+            if rng.random_bool(difficulty.pick(TALL_TREE_SHARE)) {
                 poplar(rng, at, out);
             } else {
                 let (trunk, canopy) = (rng.random_range(3.0..5.0), rng.random_range(2.0..3.0));

@@ -3,6 +3,7 @@
 //! walls) scattered over the annulus between, so that every bearing has to be
 //! flown around something with good probability. Workspace ±60 m.
 
+use super::difficulty::Difficulty;
 use super::{GoalSpec, Scene, Workspace};
 use crate::geometry::{Cylinder, OrientedBox, Primitive};
 use glam::{DVec2, DVec3};
@@ -14,18 +15,20 @@ pub const GOAL_RADIUS: f64 = 50.0;
 /// Obstacles lie entirely within this annulus around the start.
 pub const INNER: f64 = 7.0;
 pub const OUTER: f64 = 44.0;
-/// How many obstacles a map has.
-pub const COUNT: usize = 30;
+/// How many obstacles a map has, by difficulty (easy, medium, hard): at
+/// most, since a crowded annulus may not fit them all with the gap kept.
+pub const COUNT: [usize; 3] = [15, 30, 45];
 /// Free space kept between the bounding circles of two obstacles: wide
 /// enough to fly through with the 1 m crash distance on both sides.
 pub const MIN_GAP: f64 = 4.0;
 
-pub fn generate(seed: u64) -> Scene {
+pub fn generate(seed: u64, difficulty: Difficulty) -> Scene {
+    let count = difficulty.pick(COUNT);
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(seed ^ 0x5151_A701_D000_0001);
     let mut placed: Vec<(DVec2, f64)> = Vec::new();
     let mut obstacles = Vec::new();
     let mut attempts = 0;
-    while obstacles.len() < COUNT && attempts < 20_000 {
+    while obstacles.len() < count && attempts < 20_000 {
         attempts += 1;
         let height = rng.random_range(10.0..20.0);
         let yaw = rng.random_range(0.0..PI);
