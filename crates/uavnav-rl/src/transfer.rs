@@ -8,7 +8,7 @@
 //!                       test_episodes.jsonl  the episodes, with trajectories
 //! ```
 
-use crate::config::{merge, parse_set, RunConfig};
+use crate::config::{env_options_with, RunConfig};
 use crate::evaluate;
 use crate::file_error::{err, FileError};
 use crate::jsonl;
@@ -68,21 +68,7 @@ impl Target {
     /// The scenario and env options this target flies in, from the run's.
     fn resolve(&self, cfg: &RunConfig) -> Result<(String, EnvOptions), TransferError> {
         let scenario = self.scenario.clone().unwrap_or_else(|| cfg.scenario.clone());
-        let mut table = toml::Table::try_from(&cfg.env).expect("env options serialise");
-        for kv in &self.set {
-            let one = parse_set(kv).map_err(|e| TransferError::Invalid(e.to_string()))?;
-            match one.get("env") {
-                Some(toml::Value::Table(env)) if one.len() == 1 => merge(&mut table, env),
-                _ => {
-                    return Err(TransferError::Invalid(format!(
-                        "--set {kv}: only env.KEY=VALUE settings change where a policy flies (the training settings are the run's)"
-                    )))
-                }
-            }
-        }
-        let env: EnvOptions = toml::Value::Table(table)
-            .try_into()
-            .map_err(|e: toml::de::Error| TransferError::Invalid(format!("[env]: {}", e.message())))?;
+        let env = env_options_with(&cfg.env, &self.set).map_err(|e| TransferError::Invalid(e.to_string()))?;
         Ok((scenario, env))
     }
 

@@ -88,6 +88,7 @@ const KEYS: &[&str] = &[
     "compass_sigma_deg",
     "compass_bias_walk_deg",
     "dt_jitter",
+    "sensor_model",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -156,6 +157,7 @@ mod tests {
                 compass_sigma_deg: Some(1.0),
                 compass_bias_walk_deg: Some(1.0),
                 dt_jitter: Some(0.1),
+                sensor_model: Some(crate::imperfection::SensorModel::Pixel),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

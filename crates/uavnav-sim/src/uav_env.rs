@@ -5,6 +5,7 @@
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
 use crate::imperfection::perturber::Perturber;
+use crate::imperfection::SensorModel;
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
@@ -44,6 +45,8 @@ pub struct UavEnv {
     map_seed: Option<u64>,
     /// The imperfections, when any is on (`imperfection`).
     perturber: Option<Perturber>,
+    /// The depth image, with the `pixel` sensor model (empty otherwise).
+    image: Vec<f64>,
 }
 
 /// Environment errors at construction.
@@ -100,6 +103,10 @@ impl UavEnv {
             obs: vec![0.0; obs_dim],
             map_seed: None,
             perturber: Perturber::new(&cfg.imperfections),
+            image: match cfg.imperfections.sensor_model {
+                Some(SensorModel::Pixel) => vec![0.0; cfg.camera.width * cfg.camera.height],
+                _ => Vec::new(),
+            },
         };
         env.reset(Some(0));
         Ok(env)
@@ -182,7 +189,12 @@ impl UavEnv {
     /// true geometry, which the reward and termination use.
     fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.pos, self.yaw, self.goal);
-        self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+        if self.image.is_empty() {
+            self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+        } else {
+            self.world.depth_image(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.image);
+            self.cfg.camera.band_risks_of_image(&self.image, &mut self.risks);
+        }
         let told = match (&mut self.perturber, dt) {
             (None, _) => rel,
             (Some(p), Some(dt)) => {

@@ -4,7 +4,7 @@
 use crate::geometry::index::Visited;
 use crate::geometry::{query, GridIndex, Primitive};
 use crate::scene::Scene;
-use crate::sensor::{DepthCamera, SensorScratch, Solid};
+use crate::sensor::{DepthCamera, PixelScratch, SensorScratch, Solid};
 use glam::{DVec2, DVec3};
 
 /// Grid cell side in metres: a few obstacles per cell in nh-center.
@@ -21,6 +21,7 @@ pub struct World {
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub sensor: SensorScratch,
+    pub pixel: PixelScratch,
     visited: Visited,
 }
 
@@ -63,6 +64,12 @@ impl World {
             }
         });
         top
+    }
+
+    /// The camera's per-pixel depth image from `pos` with heading `yaw`
+    /// (`sensor::pixel`), into `out` (width × height, row-major).
+    pub fn depth_image(&self, camera: &DepthCamera, pos: DVec3, yaw: f64, scratch: &mut Scratch, out: &mut [f64]) {
+        camera.depth_image(&self.solids, &self.scene.obstacles, &self.index, pos, yaw, &mut scratch.pixel, out);
     }
 
     /// Band risks seen from `pos` with heading `yaw`.

@@ -12,23 +12,19 @@ use uavnav_sim::sensor::{CameraRows, DepthCamera};
 use uavnav_sim::world::{Scratch, World};
 use uavnav_sim::ScenarioConfig;
 
-/// The reference: 5400 rays, each against everything.
-fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: f64) -> Vec<f64> {
+/// The reference: 5400 rays, each against everything; planar depth per
+/// pixel (row-major, capped at the range), and the rows the camera reads.
+fn reference_image(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: f64) -> Vec<f64> {
     let (s, c) = yaw.sin_cos();
     let fwd = DVec3::new(c, s, 0.0);
     let right = DVec3::new(s, -c, 0.0);
-    let mut band_min = vec![cam.range; cam.bands];
-    // Cropped: only the rows whose ray points above the horizon (v > 0).
-    let cropped = cam.rows == CameraRows::AboveHorizon;
+    let mut image = vec![cam.range; cam.width * cam.height];
     for col in 0..cam.width {
         for row in 0..cam.height {
             // Independent of the sensor's own helpers: the pinhole model written out.
             let u = (cam.hfov_deg.to_radians() / 2.0).tan() * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
             let v = (cam.hfov_deg.to_radians() / 2.0).tan() * cam.height as f64 / cam.width as f64
                 * (1.0 - (2 * row + 1) as f64 / cam.height as f64);
-            if cropped && v <= 0.0 {
-                continue;
-            }
             let dir = fwd + right * u + DVec3::Z * v; // forward component 1: t is planar depth
             let mut depth = ray_hit_ground(pos, dir).unwrap_or(f64::INFINITY);
             for o in obstacles {
@@ -36,8 +32,24 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
                     depth = depth.min(t);
                 }
             }
+            image[row * cam.width + col] = depth.min(cam.range);
+        }
+    }
+    image
+}
+
+fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: f64) -> Vec<f64> {
+    let image = reference_image(cam, obstacles, pos, yaw);
+    let mut band_min = vec![cam.range; cam.bands];
+    for row in 0..cam.height {
+        let v = (1.0 - (2 * row + 1) as f64 / cam.height as f64);
+        // Cropped: only the rows whose ray points above the horizon (v > 0).
+        if cam.rows == CameraRows::AboveHorizon && v <= 0.0 {
+            continue;
+        }
+        for col in 0..cam.width {
             let b = col * cam.bands / cam.width;
-            band_min[b] = band_min[b].min(depth);
+            band_min[b] = band_min[b].min(image[row * cam.width + col]);
         }
     }
     band_min.iter().map(|d| 1.0 - d.min(cam.range) / cam.range).collect()
@@ -101,6 +113,24 @@ fn random_primitive(rng: &mut Xoshiro256PlusPlus, near: DVec2) -> Primitive {
 fn assert_agree(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64, case: &str) {
     let fast = fast_risks(world, cam, pos, yaw);
     let slow = reference_risks(cam, &world.scene.obstacles, pos, yaw);
+    // The per-pixel caster (sensor::pixel) is exact pixel by pixel, and its
+    // band risks are the reference's.
+    let reference = reference_image(cam, &world.scene.obstacles, pos, yaw);
+    let mut image = vec![0.0; cam.width * cam.height];
+    world.depth_image(cam, pos, yaw, &mut Scratch::default(), &mut image);
+    for (i, (a, b)) in image.iter().zip(&reference).enumerate() {
+        assert!(
+            (a - b).abs() <= 1e-9,
+            "{case}: pixel {i} (row {}, column {}) caster {a} reference {b}",
+            i / cam.width,
+            i % cam.width
+        );
+    }
+    let mut of_image = vec![0.0; cam.bands];
+    cam.band_risks_of_image(&image, &mut of_image);
+    for (a, b) in of_image.iter().zip(&slow) {
+        assert!((a - b).abs() <= 1e-12, "{case}: band risk of the image {a}, reference {b}");
+    }
     for (i, (f, s)) in fast.iter().zip(&slow).enumerate() {
         assert!(
             (f - s).abs() <= 1e-4,
@@ -264,4 +294,42 @@ fn wall_ahead_by_hand() {
     for p in &risks {
         assert!((p - (1.0 - 6.0 / 15.0)).abs() < 1e-12, "{risks:?}");
     }
+}
+
+/// `sensor_model = "pixel"` (every pixel cast, then the band minima) sees
+/// what the closed-form band sensor sees along a whole flight, to the
+/// tolerance the two agree to pixel for pixel above.
+#[test]
+fn the_pixel_sensor_model_observes_what_the_band_model_does() {
+    use uavnav_sim::env::Env;
+    use uavnav_sim::imperfection::SensorModel;
+    use uavnav_sim::uav_env::UavEnv;
+    let band_cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    let mut pixel_cfg = band_cfg.clone();
+    pixel_cfg.imperfections.sensor_model = Some(SensorModel::Pixel);
+    let (mut band, mut pixel) = (UavEnv::new(&band_cfg).unwrap(), UavEnv::new(&pixel_cfg).unwrap());
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(3);
+    let mut steps = 0;
+    for episode in 0..4 {
+        band.reset(Some(episode));
+        pixel.reset(Some(episode));
+        loop {
+            let a = [rng.random_range(0.0..1.0f32), rng.random_range(-0.5..0.5f32), rng.random_range(-1.0..1.0f32)];
+            let (sb, sp) = (band.step(&a).unwrap(), pixel.step(&a).unwrap());
+            for (x, y) in band.observation().iter().zip(pixel.observation()) {
+                assert!(
+                    (x - y).abs() <= 1e-4,
+                    "episode {episode}: {:?} vs {:?}",
+                    band.observation(),
+                    pixel.observation()
+                );
+            }
+            assert_eq!(sb.outcome, sp.outcome);
+            steps += 1;
+            if sb.terminated || sb.truncated {
+                break;
+            }
+        }
+    }
+    assert!(steps > 100, "{steps} steps flown");
 }

@@ -116,3 +116,31 @@ pub fn parse_set(kv: &str) -> Result<toml::Table, ConfigError> {
     cur.insert(parts[parts.len() - 1].to_string(), parsed);
     Ok(upgraded(out))
 }
+
+/// Env options with `env.KEY=VALUE` settings over `base` (evaluating a
+/// policy elsewhere, benchmarks); any other key is refused.
+pub fn env_options_with(
+    base: &uavnav_sim::registry::EnvOptions,
+    sets: &[String],
+) -> Result<uavnav_sim::registry::EnvOptions, ConfigError> {
+    let mut table = toml::Table::try_from(base).expect("env options serialise");
+    for kv in sets {
+        let one = parse_set(kv)?;
+        match one.get("env") {
+            Some(toml::Value::Table(env)) if one.len() == 1 => merge(&mut table, env),
+            _ => {
+                let (key, value) = kv.split_once('=').unwrap_or((kv, ""));
+                return Err(ConfigError::Invalid {
+                    field: format!("--set {}", key.trim()),
+                    value: value.trim().to_string(),
+                    allowed:
+                        "env.KEY=VALUE settings only (where the policy flies; the training settings are the run's)"
+                            .into(),
+                });
+            }
+        }
+    }
+    toml::Value::Table(table)
+        .try_into()
+        .map_err(|e: toml::de::Error| ConfigError::Parse { origin: "[env]".into(), message: e.message().to_string() })
+}

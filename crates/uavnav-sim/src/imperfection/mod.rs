@@ -57,6 +57,20 @@ pub struct Imperfections {
     /// Each control period is Δt·(1 + u), u uniform on [−j, j]; j < 1.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub dt_jitter: Option<f64>,
+    /// How the depth camera is simulated: `band` (the closed-form band
+    /// minima, the default) or `pixel` (every pixel ray-cast, then the band
+    /// minima: the same risks to rounding, at a fraction of the speed; what
+    /// per-pixel depth imperfections act on).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub sensor_model: Option<SensorModel>,
+}
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum SensorModel {
+    #[default]
+    Band,
+    Pixel,
 }
 
 /// Gust correlation time when only `gust_sigma` is given, s.
@@ -88,6 +102,7 @@ impl Imperfections {
             compass_sigma_deg: pick(self.compass_sigma_deg, other.compass_sigma_deg),
             compass_bias_walk_deg: pick(self.compass_bias_walk_deg, other.compass_bias_walk_deg),
             dt_jitter: pick(self.dt_jitter, other.dt_jitter),
+            sensor_model: other.sensor_model.or(self.sensor_model),
         }
     }
 

@@ -53,7 +53,8 @@ fn streams(seed: u64) -> [Xoshiro256PlusPlus; STREAMS] {
 impl Perturber {
     /// `None` when every imperfection is off: the env then runs as without them.
     pub fn new(imp: &Imperfections) -> Option<Self> {
-        if !imp.any() {
+        // The sensor model is the env's choice, not a perturbation.
+        if !(Imperfections { sensor_model: None, ..imp.clone() }).any() {
             return None;
         }
         let wind = (imp.wind_mean.is_some() || imp.gust_sigma.is_some()).then(|| Wind {

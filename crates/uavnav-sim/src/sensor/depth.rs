@@ -96,13 +96,18 @@ pub struct SensorScratch {
 }
 
 /// The camera's pose in the world frame for one frame.
-struct Frame {
-    pos: DVec3,
-    fwd: DVec2,
-    right: DVec2,
+pub(super) struct Frame {
+    pub(super) pos: DVec3,
+    pub(super) fwd: DVec2,
+    pub(super) right: DVec2,
 }
 
 impl Frame {
+    pub(super) fn new(pos: DVec3, yaw: f64) -> Self {
+        let (s, c) = yaw.sin_cos();
+        Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c) }
+    }
+
     /// World xy point to (forward, right) camera coordinates.
     fn to_cam(&self, p: DVec2) -> (f64, f64) {
         let d = p - self.pos.truncate();
@@ -124,8 +129,7 @@ impl DepthCamera {
         out: &mut [f64],
     ) {
         let (w, range) = (self.width, self.range);
-        let (s, c) = yaw.sin_cos();
-        let frame = Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c) };
+        let frame = Frame::new(pos, yaw);
         let tu = self.tan_half_h();
         let v_top = self.row_v(0);
 
@@ -212,7 +216,7 @@ impl DepthCamera {
 
     /// The image columns a footprint can cover (conservative), or `None` if it
     /// is out of view or entirely farther than `reach` ahead.
-    fn columns_of_footprint(&self, frame: &Frame, fp: &Footprint, reach: f64) -> Option<(usize, usize)> {
+    pub(super) fn columns_of_footprint(&self, frame: &Frame, fp: &Footprint, reach: f64) -> Option<(usize, usize)> {
         let corners: [DVec2; 4] = match *fp {
             Footprint::Rect { center, ax, ay, hx, hy } => [
                 center + ax * hx + ay * hy,
@@ -347,7 +351,7 @@ impl DepthCamera {
 }
 
 /// Depth interval of a column's ground track over a footprint.
-fn footprint_interval(o: DVec2, h: DVec2, fp: &Footprint) -> Option<(f64, f64)> {
+pub(super) fn footprint_interval(o: DVec2, h: DVec2, fp: &Footprint) -> Option<(f64, f64)> {
     match *fp {
         Footprint::Rect { center, ax, ay, hx, hy } => {
             let rel = o - center;
@@ -372,7 +376,7 @@ fn slab_1d(o: f64, d: f64, h: f64) -> Option<(f64, f64)> {
 
 /// First depth in `[a, b]` at which a ray of slope `v` is within heights
 /// `[lo, hi]`, or infinity.
-fn extrusion_row_hit(v: f64, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
+pub(super) fn extrusion_row_hit(v: f64, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
     let (t0, t1) = if v > 0.0 {
         (a.max(lo / v), b.min(hi / v))
     } else if v < 0.0 {

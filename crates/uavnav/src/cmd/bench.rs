@@ -51,6 +51,9 @@ pub struct EnvBench {
     /// Steps to time (after a warm-up of a tenth as many).
     #[arg(long, default_value_t = 1_000_000)]
     pub steps: u64,
+    /// An env option, e.g. --set env.sensor_model="pixel" (repeatable; env.KEY only).
+    #[arg(long = "set", value_name = "env.KEY=VALUE")]
+    pub set: Vec<String>,
     /// Print `{"steps_per_sec": ...}`.
     #[arg(long)]
     pub json: bool,
@@ -71,7 +74,9 @@ fn unit(rng: &mut SplitMix64) -> f32 {
 }
 
 fn bench_env(b: EnvBench) -> Result<()> {
-    let cfg = ScenarioConfig::resolve(&b.scenario).context("--scenario")?;
+    let options = uavnav_rl::config::env_options_with(&Default::default(), &b.set)?;
+    let cfg = options.apply(ScenarioConfig::resolve(&b.scenario).context("--scenario")?);
+    cfg.validate("--set")?;
     let mut env = UavEnv::new(&cfg)?;
     let k = env.spec().act_dim;
     let mut rng = SplitMix64::seed_from_u64(7);

@@ -1,0 +1,116 @@
+//! The per-pixel depth image: every pixel's planar depth, exact, capped at
+//! the camera's range (row-major, row 0 at the top, column 0 at the left).
+//! The band sensor (`depth.rs`) never forms this image; imperfections that
+//! act per pixel (noise, dropout, quantisation) and images served to other
+//! programs need it. The per-column work is shared with `depth.rs`: an
+//! obstacle's footprint meets a column's ground track over depths [a, b],
+//! and each row's ray then enters the solid's height slab in closed form.
+
+use super::camera::DepthCamera;
+use super::depth::{extrusion_row_hit, footprint_interval, Frame, Solid};
+use crate::geometry::index::Visited;
+use crate::geometry::{query, GridIndex, Primitive};
+use glam::{DVec2, DVec3};
+
+/// Candidate marks reused from frame to frame.
+#[derive(Clone, Debug, Default)]
+pub struct PixelScratch {
+    candidates: Vec<u32>,
+    visited: Visited,
+}
+
+impl DepthCamera {
+    /// Planar depth of every pixel seen from `pos` with heading `yaw` into
+    /// `out` (`width × height`), the ground `z = 0` included.
+    #[allow(clippy::too_many_arguments)]
+    pub fn depth_image(
+        &self,
+        solids: &[Solid],
+        obstacles: &[Primitive],
+        index: &GridIndex,
+        pos: DVec3,
+        yaw: f64,
+        scratch: &mut PixelScratch,
+        out: &mut [f64],
+    ) {
+        let (w, h, range) = (self.width, self.height, self.range);
+        assert_eq!(out.len(), w * h, "a depth image has width × height pixels");
+        let frame = Frame::new(pos, yaw);
+        for r in 0..h {
+            let v = self.row_v(r);
+            let ground = if pos.z <= 0.0 {
+                0.0
+            } else if v < 0.0 {
+                pos.z / -v
+            } else {
+                f64::INFINITY
+            };
+            out[r * w..(r + 1) * w].fill(ground.min(range));
+        }
+        // Everything whose footprint box meets the view wedge out to the range.
+        let o = pos.truncate();
+        let tu = self.tan_half_h();
+        let far_l = o + frame.fwd * range - frame.right * (range * tu);
+        let far_r = o + frame.fwd * range + frame.right * (range * tu);
+        let (lo, hi) = (o.min(far_l).min(far_r), o.max(far_l).max(far_r));
+        let mut candidates = std::mem::take(&mut scratch.candidates);
+        candidates.clear();
+        index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
+        for &k in &candidates {
+            match &solids[k as usize] {
+                Solid::Extrusion(e) => {
+                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, range) else { continue };
+                    let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
+                    for col in c0..=c1 {
+                        let track: DVec2 = frame.fwd + frame.right * self.column_u(col);
+                        let Some((t_in, t_out)) = footprint_interval(o, track, &e.footprint) else { continue };
+                        let (a, b) = (t_in.max(0.0), t_out.min(range));
+                        if b < a {
+                            continue;
+                        }
+                        for r in 0..h {
+                            let t = extrusion_row_hit(self.row_v(r), a, b, zlo, zhi);
+                            let px = &mut out[r * w + col];
+                            if t < *px {
+                                *px = t;
+                            }
+                        }
+                    }
+                }
+                Solid::Ball { center, radius } => {
+                    let fp = super::depth::Footprint::Disc { center: center.truncate(), radius: *radius };
+                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &fp, range) else { continue };
+                    let ball = &obstacles[k as usize];
+                    for col in c0..=c1 {
+                        let track = frame.fwd + frame.right * self.column_u(col);
+                        for r in 0..h {
+                            let dir = track.extend(self.row_v(r));
+                            if let Some(t) = query::ray_hit(pos, dir, ball) {
+                                let px = &mut out[r * w + col];
+                                if t < *px {
+                                    *px = t;
+                                }
+                            }
+                        }
+                    }
+                }
+            }
+        }
+        scratch.candidates = candidates;
+    }
+
+    /// The band risks of a depth image (Eq. 7), over the rows the camera
+    /// reads (`CameraRows`): `p_i = 1 − min(d_min,i, range)/range`.
+    pub fn band_risks_of_image(&self, image: &[f64], out: &mut [f64]) {
+        out.fill(self.range);
+        for r in 0..self.rows_read() {
+            for (col, &d) in image[r * self.width..(r + 1) * self.width].iter().enumerate() {
+                let b = self.band_of(col);
+                out[b] = out[b].min(d);
+            }
+        }
+        for p in out.iter_mut() {
+            *p = 1.0 - p.min(self.range) / self.range;
+        }
+    }
+}
