@@ -42,7 +42,7 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
     let image = reference_image(cam, obstacles, pos, yaw);
     let mut band_min = vec![cam.range; cam.bands];
     for row in 0..cam.height {
-        let v = (1.0 - (2 * row + 1) as f64 / cam.height as f64);
+        let v = 1.0 - (2 * row + 1) as f64 / cam.height as f64;
         // Cropped: only the rows whose ray points above the horizon (v > 0).
         if cam.rows == CameraRows::AboveHorizon && v <= 0.0 {
             continue;
