@@ -89,6 +89,11 @@ const KEYS: &[&str] = &[
     "compass_bias_walk_deg",
     "dt_jitter",
     "sensor_model",
+    "depth_noise_a",
+    "depth_noise_b",
+    "depth_dropout",
+    "depth_uint8",
+    "obs_latency",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -158,6 +163,11 @@ mod tests {
                 compass_bias_walk_deg: Some(1.0),
                 dt_jitter: Some(0.1),
                 sensor_model: Some(crate::imperfection::SensorModel::Pixel),
+                depth_noise_a: Some(0.1),
+                depth_noise_b: Some(0.01),
+                depth_dropout: Some(0.01),
+                depth_uint8: Some(true),
+                obs_latency: Some(2),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

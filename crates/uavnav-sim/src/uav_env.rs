@@ -189,24 +189,38 @@ impl UavEnv {
     /// true geometry, which the reward and termination use.
     fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.pos, self.yaw, self.goal);
+        let cam = &self.cfg.camera;
+        // The true risks (the reward's and the telemetry's).
         if self.image.is_empty() {
-            self.world.band_risks(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+            self.world.band_risks(cam, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
         } else {
-            self.world.depth_image(&self.cfg.camera, self.pos, self.yaw, &mut self.scratch, &mut self.image);
-            self.cfg.camera.band_risks_of_image(&self.image, &mut self.risks);
+            self.world.depth_image(cam, self.pos, self.yaw, &mut self.scratch, &mut self.image);
+            cam.band_risks_of_image(&self.image, &mut self.risks);
         }
-        let told = match (&mut self.perturber, dt) {
-            (None, _) => rel,
-            (Some(p), Some(dt)) => {
+        let Some(p) = &mut self.perturber else {
+            write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+            return rel;
+        };
+        // What the policy is told: the camera's errors, its latency, the estimate.
+        let (told, risks) = match dt {
+            Some(dt) => {
                 let (pos, yaw) = p.estimate(self.pos, self.yaw, dt);
-                Relative::new(pos, yaw, self.goal)
+                let risks = if p.acts_per_pixel() {
+                    p.corrupt(&mut self.image, cam.range);
+                    let mut noisy = vec![0.0; cam.bands];
+                    cam.band_risks_of_image(&self.image, &mut noisy);
+                    p.delay(&noisy)
+                } else {
+                    p.delay(&self.risks)
+                };
+                (Relative::new(pos, yaw, self.goal), risks)
             }
-            (Some(p), None) => {
+            None => {
                 let (pos, yaw) = p.told();
-                Relative::new(pos, yaw, self.goal)
+                (Relative::new(pos, yaw, self.goal), p.told_risks())
             }
         };
-        write_state(&self.cfg.task, &self.risks, &told, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+        write_state(&self.cfg.task, risks, &told, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
         rel
     }
 }

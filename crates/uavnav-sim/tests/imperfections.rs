@@ -166,6 +166,12 @@ fn a_restored_env_continues_exactly() {
         gnss_bias_walk: Some(0.1),
         compass_bias_walk_deg: Some(1.0),
         dt_jitter: Some(0.1),
+        sensor_model: Some(uavnav_sim::imperfection::SensorModel::Pixel),
+        depth_noise_a: Some(0.05),
+        depth_noise_b: Some(0.02),
+        depth_dropout: Some(0.02),
+        depth_uint8: Some(true),
+        obs_latency: Some(2),
         ..Default::default()
     };
     let mut a = env_with(imp.clone());
@@ -199,4 +205,68 @@ fn options_switch_them_and_refuse_bad_values() {
     assert!(err.contains("imperfections.tau_velocity = -1") && err.contains("> 0"), "{err}");
     let err = make_envs("pendulum", &opts, 1).err().unwrap().to_string();
     assert!(err.contains("pendulum"), "{err}");
+}
+
+fn risks_of(env: &UavEnv) -> Vec<f32> {
+    env.observation()[..5].to_vec()
+}
+
+/// With a latency of k steps the policy sees at step t the risks seen at
+/// t − k (the first frame before that); the flight is unchanged.
+#[test]
+fn latency_delays_the_band_risks_by_k_steps() {
+    use uavnav_sim::geometry::{OrientedBox, Primitive};
+    // A wall ahead, so the risks change as the UAV closes in.
+    let wall =
+        Primitive::Box(OrientedBox::upright(glam::DVec2::new(12.0, 0.0), glam::DVec2::new(0.2, 6.0), 0.0, 15.0, 0.0));
+    let make = |imp: Imperfections| {
+        let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+        cfg.imperfections = imp;
+        // No ground in view: the wall alone sets the risks, closer every step.
+        cfg.camera.rows = uavnav_sim::sensor::CameraRows::AboveHorizon;
+        UavEnv::with_world(&cfg, Arc::new(World::new(open_scene(DVec3::new(45.0, 0.0, 5.0), vec![wall])))).unwrap()
+    };
+    let (mut now, mut late) =
+        (make(Imperfections::default()), make(Imperfections { obs_latency: Some(3), ..Default::default() }));
+    now.reset(Some(1));
+    late.reset(Some(1));
+    let mut seen = vec![risks_of(&now)];
+    assert_eq!(risks_of(&late), seen[0]);
+    for t in 1..15usize {
+        now.step(&[0.2, 0.0, 0.0]).unwrap();
+        late.step(&[0.2, 0.0, 0.0]).unwrap();
+        seen.push(risks_of(&now));
+        assert_eq!(risks_of(&late), seen[t.saturating_sub(3)], "step {t}");
+        assert_eq!(position(&now), position(&late));
+    }
+    assert!(seen.windows(2).all(|w| w[0] != w[1]), "the wall comes closer every step");
+}
+
+/// Per-pixel depth errors change what the policy sees, not the reward,
+/// which follows the true risks.
+#[test]
+fn depth_errors_change_the_seen_risks_not_the_reward() {
+    use uavnav_sim::imperfection::SensorModel::Pixel;
+    let clean = Imperfections { sensor_model: Some(Pixel), ..Default::default() };
+    let noisy = Imperfections { depth_noise_a: Some(0.3), depth_noise_b: Some(0.05), ..clean.clone() };
+    let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    cfg.imperfections = clean;
+    let mut a = UavEnv::new(&cfg).unwrap();
+    cfg.imperfections = noisy;
+    let mut b = UavEnv::new(&cfg).unwrap();
+    a.reset(Some(2));
+    b.reset(Some(2));
+    let mut differ = 0;
+    for _ in 0..30 {
+        let (sa, sb) = (a.step(&[0.3, 0.0, 0.1]).unwrap(), b.step(&[0.3, 0.0, 0.1]).unwrap());
+        assert_eq!(sa.terms, sb.terms);
+        differ += (risks_of(&a) != risks_of(&b)) as usize;
+        if sa.terminated {
+            break;
+        }
+    }
+    assert!(differ > 0);
+    let bad: EnvOptions = toml::from_str("depth_noise_a = 0.1").unwrap();
+    let err = make_envs("nh-center", &bad, 1).err().unwrap().to_string();
+    assert!(err.contains("imperfections.sensor_model = band is not allowed: expected \"pixel\""), "{err}");
 }

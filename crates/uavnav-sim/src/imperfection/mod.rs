@@ -9,6 +9,7 @@
 //! a build without them.
 
 pub mod actuation;
+pub mod depth;
 pub mod estimate;
 pub mod perturber;
 pub mod wind;
@@ -63,6 +64,22 @@ pub struct Imperfections {
     /// per-pixel depth imperfections act on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensor_model: Option<SensorModel>,
+    /// Depth noise σ = a + b·d per pixel: a in m (`sensor_model = "pixel"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth_noise_a: Option<f64>,
+    /// b, per metre of depth (`sensor_model = "pixel"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth_noise_b: Option<f64>,
+    /// The share of pixels that read invalid, reported as the maximum range
+    /// (`sensor_model = "pixel"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth_dropout: Option<f64>,
+    /// Depth quantised to 8 bits over [0, range] (`sensor_model = "pixel"`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub depth_uint8: Option<bool>,
+    /// The band risks the policy sees are this many steps old.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub obs_latency: Option<u32>,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -103,6 +120,11 @@ impl Imperfections {
             compass_bias_walk_deg: pick(self.compass_bias_walk_deg, other.compass_bias_walk_deg),
             dt_jitter: pick(self.dt_jitter, other.dt_jitter),
             sensor_model: other.sensor_model.or(self.sensor_model),
+            depth_noise_a: pick(self.depth_noise_a, other.depth_noise_a),
+            depth_noise_b: pick(self.depth_noise_b, other.depth_noise_b),
+            depth_dropout: pick(self.depth_dropout, other.depth_dropout),
+            depth_uint8: other.depth_uint8.or(self.depth_uint8),
+            obs_latency: other.obs_latency.or(self.obs_latency),
         }
     }
 
@@ -126,6 +148,8 @@ impl Imperfections {
             ("gnss_bias_walk", self.gnss_bias_walk),
             ("compass_sigma_deg", self.compass_sigma_deg),
             ("compass_bias_walk_deg", self.compass_bias_walk_deg),
+            ("depth_noise_a", self.depth_noise_a),
+            ("depth_noise_b", self.depth_noise_b),
         ];
         for (k, v) in non_negative {
             if let Some(v) = v.filter(|v| !(v.is_finite() && *v >= 0.0)) {
@@ -134,6 +158,21 @@ impl Imperfections {
         }
         if let Some(j) = self.dt_jitter.filter(|j| !(j.is_finite() && (0.0..1.0).contains(j))) {
             return Some(("dt_jitter".into(), j.to_string(), "a number in [0, 1)"));
+        }
+        if let Some(q) = self.depth_dropout.filter(|q| !(0.0..=1.0).contains(q)) {
+            return Some(("depth_dropout".into(), q.to_string(), "a fraction in [0, 1]"));
+        }
+        let per_pixel = self.depth_noise_a.is_some()
+            || self.depth_noise_b.is_some()
+            || self.depth_dropout.is_some()
+            || self.depth_uint8 == Some(true);
+        if per_pixel && self.sensor_model != Some(SensorModel::Pixel) {
+            let m = format!("{:?}", self.sensor_model.unwrap_or_default()).to_lowercase();
+            return Some((
+                "sensor_model".into(),
+                m,
+                "\"pixel\" with depth_noise_a, depth_noise_b, depth_dropout or depth_uint8 (they act per pixel)",
+            ));
         }
         if let Some(w) = self.wind_mean.filter(|w| !w.iter().all(|x| x.is_finite())) {
             return Some(("wind_mean".into(), format!("{w:?}"), "three finite numbers, m/s"));

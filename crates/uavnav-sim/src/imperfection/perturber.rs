@@ -4,6 +4,7 @@
 //! flown, the wind, and the estimated pose the observation is made from.
 
 use super::actuation::Actuation;
+use super::depth::DepthNoise;
 use super::estimate::{Bias, Estimate};
 use super::wind::Wind;
 use super::{Imperfections, DEFAULT_GUST_TAU};
@@ -12,14 +13,16 @@ use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
+use std::collections::VecDeque;
 
 /// One stream per perturbation: the episode seed's generator advanced by
 /// 2^128 draws (`jump`) once per stream, so none overlaps another or the
 /// env's own stream, and switching one on leaves the others' draws as they were.
-const STREAMS: usize = 4;
-/// In order: gust, GNSS, compass, jitter (the estimate takes 1 and 2 by position).
+const STREAMS: usize = 5;
+/// In order: gust, GNSS, compass, jitter, depth (the estimate takes 1 and 2 by position).
 const GUST: usize = 0;
 const JITTER: usize = 3;
+const DEPTH: usize = 4;
 
 /// What changes while an episode runs (checkpoints keep it).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -31,6 +34,9 @@ pub struct PerturbState {
     bias_heading: f64,
     /// The pose last told to the policy (x, y, z, ψ).
     told: [f64; 4],
+    /// The band risks last told, and those waiting out the latency (oldest first).
+    told_risks: Vec<f64>,
+    delayed: VecDeque<Vec<f64>>,
 }
 
 #[derive(Clone, Debug)]
@@ -39,6 +45,8 @@ pub struct Perturber {
     wind: Option<Wind>,
     estimate: Option<Estimate>,
     jitter: Option<f64>,
+    depth: Option<DepthNoise>,
+    latency: usize,
     state: PerturbState,
 }
 
@@ -82,12 +90,25 @@ impl Perturber {
             wind,
             estimate,
             jitter: imp.dt_jitter,
+            depth: (imp.depth_noise_a.is_some()
+                || imp.depth_noise_b.is_some()
+                || imp.depth_dropout.is_some()
+                || imp.depth_uint8 == Some(true))
+            .then(|| DepthNoise {
+                a: imp.depth_noise_a.unwrap_or(0.0),
+                b: imp.depth_noise_b.unwrap_or(0.0),
+                dropout: imp.depth_dropout.unwrap_or(0.0),
+                uint8: imp.depth_uint8 == Some(true),
+            }),
+            latency: imp.obs_latency.unwrap_or(0) as usize,
             state: PerturbState {
                 streams: streams(0),
                 gust: [0.0; 2],
                 bias_position: [0.0; 3],
                 bias_heading: 0.0,
                 told: [0.0; 4],
+                told_risks: Vec::new(),
+                delayed: VecDeque::new(),
             },
         })
     }
@@ -104,6 +125,37 @@ impl Perturber {
         };
         self.state.bias_position = [0.0; 3];
         self.state.bias_heading = 0.0;
+        self.state.delayed.clear();
+    }
+
+    /// Whether the image must be formed per pixel for these imperfections.
+    pub fn acts_per_pixel(&self) -> bool {
+        self.depth.is_some()
+    }
+
+    /// The camera's errors on this frame's depth image.
+    pub fn corrupt(&mut self, image: &mut [f64], range: f64) {
+        if let Some(d) = &self.depth {
+            d.corrupt(image, range, &mut self.state.streams[DEPTH]);
+        }
+    }
+
+    /// The band risks the policy is told this step: `seen` after the
+    /// latency (at an episode's start, the first frame stands in for the
+    /// older ones).
+    pub fn delay(&mut self, seen: &[f64]) -> &[f64] {
+        let q = &mut self.state.delayed;
+        if q.is_empty() {
+            q.extend(std::iter::repeat_n(seen.to_vec(), self.latency));
+        }
+        q.push_back(seen.to_vec());
+        self.state.told_risks = q.pop_front().expect("one was pushed");
+        &self.state.told_risks
+    }
+
+    /// The band risks last told, without sensing (a restored env).
+    pub fn told_risks(&self) -> &[f64] {
+        &self.state.told_risks
     }
 
     /// This step's control period: Δt·(1 + u), u ~ U[−j, j].
@@ -135,7 +187,7 @@ impl Perturber {
         let (p, y) = match &self.estimate {
             None => (pos, yaw),
             Some(e) => {
-                let [_, s_gnss, s_compass, _] = &mut self.state.streams;
+                let [_, s_gnss, s_compass, _, _] = &mut self.state.streams;
                 let b =
                     Bias { position: DVec3::from_array(self.state.bias_position), heading: self.state.bias_heading };
                 let b = e.drift(b, dt, s_gnss, s_compass);
