@@ -8,6 +8,7 @@
 #![deny(clippy::unwrap_used)]
 
 pub mod compare;
+pub mod conditions;
 pub mod error;
 pub mod factor_figure;
 pub mod figures;
@@ -24,6 +25,7 @@ pub mod stats;
 pub mod study;
 pub mod summary;
 pub mod tables;
+pub mod test_condition;
 
 pub use error::StudyError;
 pub use study::{Job, Study};

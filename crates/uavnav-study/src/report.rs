@@ -40,6 +40,8 @@ pub fn build(dir: &Path) -> Result<StudySummary> {
     let summary = StudySummary::compute(&study, &results);
     let mut md = markdown(dir, &study, &summary);
     crate::grid_report::write(dir, &study, &summary, &mut md)?;
+    let tested = crate::conditions::read(dir, &study)?;
+    crate::conditions::write(&study, &results, &tested, &study.metrics().0, &mut md);
     draw_figures(dir, &study, &results, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
     let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");

@@ -48,6 +48,7 @@ impl Progress for Increments<'_> {
 pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn StudyProgress) -> Result<Done> {
     if Trainer::is_finished(&job.dir) {
         progress.advance(study.steps);
+        crate::conditions::fly(study, &job.dir)?;
         return Ok(Done::Skipped);
     }
     let mut trainer = if uavnav_rl::checkpoint::find(&job.dir).is_some() {
@@ -63,7 +64,10 @@ pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn Study
     // Progress is reported every 1 000 steps; add what the last report missed.
     progress.advance(trainer.step().saturating_sub(inc.last));
     Ok(match outcome {
-        RunOutcome::Finished(_) => Done::Finished,
+        RunOutcome::Finished(_) => {
+            crate::conditions::fly(study, &job.dir)?;
+            Done::Finished
+        }
         RunOutcome::Interrupted { .. } => Done::Interrupted,
     })
 }

@@ -7,6 +7,7 @@
 use crate::error::{io, Result, StudyError};
 use crate::grid::{Arm, Grid};
 use crate::metric::{self, Metric};
+use crate::test_condition::TestCondition;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
@@ -65,6 +66,9 @@ pub struct Study {
     /// on the study's seeds beside the methods' own runs.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub grid: Option<Grid>,
+    /// Conditions every finished run is also tested under (`conditions.rs`).
+    #[serde(default, rename = "test", skip_serializing_if = "Vec::is_empty")]
+    pub tests: Vec<TestCondition>,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
 }
@@ -140,6 +144,9 @@ impl Study {
             ));
         }
         if let Some(why) = s.grid.as_ref().and_then(|g| g.invalid_reason(&s.methods)) {
+            return invalid(why);
+        }
+        if let Some(why) = TestCondition::invalid_reason(&s.tests) {
             return invalid(why);
         }
         for (field, key) in
@@ -307,13 +314,14 @@ impl Study {
         let mut _rewriting = None;
         if record.exists() {
             let old = Study::read(out)?;
-            // What the runs do must match; the analysis (reference and
-            // metrics) is the new file's and does not touch a run.
+            // What the runs do must match; the analysis (reference, metrics
+            // and test conditions) is the new file's and does not touch a run.
             let same_but_seeds = Study {
                 seeds: self.seeds,
                 reference: self.reference.clone(),
                 primary: self.primary.clone(),
                 secondary: self.secondary.clone(),
+                tests: self.tests.clone(),
                 ..old.clone()
             } == *self;
             if !same_but_seeds || self.seeds < old.seeds {

@@ -1,0 +1,117 @@
+//! A study's test conditions (`[[test]]`): after a run has trained and
+//! passed its own test, its policy is flown on the same test episodes under
+//! each declared condition — another scenario or scene, other env options
+//! (an imperfection, a held-out map range, a difficulty level) — with
+//! `uavnav_rl::transfer`, into `RUN/transfer/NAME/`. The report then sets
+//! each condition beside the nominal test, run by run: the change is a
+//! paired difference (the same policy, the same episode seeds), so its
+//! interval is the interval of a mean of per-seed differences.
+
+use crate::error::{Result, StudyError};
+use crate::metric::{Metric, RunResult};
+use crate::results::Results;
+use crate::study::Study;
+use std::fmt::Write as _;
+use std::path::Path;
+use uavnav_rl::run_dir::RunDir;
+use uavnav_rl::transfer::{self, TransferResult};
+
+/// Flies a finished run under every condition it has not been flown under
+/// yet, on as many test episodes as its own test had.
+pub fn fly(study: &Study, run: &Path) -> Result<()> {
+    let Some(test) = RunDir::new(run).read_test()? else { return Ok(()) };
+    let episodes = (test.seeds[1] - test.seeds[0] + 1) as usize;
+    for c in &study.tests {
+        if run.join(transfer::DIR).join(&c.name).join(transfer::RESULT).exists() {
+            continue;
+        }
+        transfer::run(run, &c.target(episodes))
+            .map_err(|e| StudyError::Invalid(format!("{}: test {}: {e}", run.display(), c.name)))?;
+    }
+    Ok(())
+}
+
+/// Every condition's results, `[condition][arm][seed]`.
+pub fn read(dir: &Path, study: &Study) -> Result<Vec<Vec<Vec<Option<RunResult>>>>> {
+    let arms = study.arms();
+    study
+        .tests
+        .iter()
+        .map(|c| {
+            arms.iter()
+                .map(|arm| {
+                    (0..study.seeds)
+                        .map(|s| {
+                            let path = study
+                                .run_dir(dir, &arm.label, s)
+                                .join(transfer::DIR)
+                                .join(&c.name)
+                                .join(transfer::RESULT);
+                            if !path.exists() {
+                                return Ok(None);
+                            }
+                            let r = TransferResult::read(&path)?;
+                            Ok(Some(RunResult { test: r.summary, late_success: None }))
+                        })
+                        .collect::<Result<Vec<_>>>()
+                })
+                .collect::<Result<Vec<_>>>()
+        })
+        .collect()
+}
+
+/// The report's section: for each condition, each method's nominal and
+/// conditioned mean of the primary metric with intervals, and the paired
+/// change with its interval.
+pub fn write(
+    study: &Study,
+    results: &Results,
+    tested: &[Vec<Vec<Option<RunResult>>>],
+    primary: &Metric,
+    md: &mut String,
+) {
+    if study.tests.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "## Tested elsewhere ({}, primary)\n", primary.title);
+    let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
+    let summary_of = |r: &RunResult| (primary.read)(r);
+    for (ci, c) in study.tests.iter().enumerate() {
+        let what = c
+            .scenario
+            .iter()
+            .map(|s| format!("scenario {s}"))
+            .chain(c.set.iter().map(|s| format!("`{s}`")))
+            .collect::<Vec<_>>();
+        let _ = writeln!(md, "### `{}` ({})\n", c.name, what.join(", "));
+        let _ = writeln!(
+            md,
+            "| method | nominal [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
+            c.name
+        );
+        for (ai, method) in study.methods.iter().enumerate() {
+            let nominal = results.per_seed(ai, primary);
+            let there: Vec<Option<f64>> = tested[ci][ai].iter().map(|r| r.as_ref().and_then(summary_of)).collect();
+            let pairs: Vec<(f64, f64)> = nominal.iter().zip(&there).filter_map(|(a, b)| Some(((*a)?, (*b)?))).collect();
+            if pairs.is_empty() {
+                let _ = writeln!(md, "| `{method}` | | not flown yet | | 0 |");
+                continue;
+            }
+            let (a, b): (Vec<f64>, Vec<f64>) = pairs.iter().copied().unzip();
+            let d: Vec<f64> = pairs.iter().map(|(x, y)| y - x).collect();
+            let cell = |v: &[f64], i: crate::interval::Interval| {
+                format!("{} [{}, {}]", primary.fmt(crate::stats::mean(v)), primary.fmt(i.lo), primary.fmt(i.hi))
+            };
+            let change = crate::interval::mean_interval(&d);
+            let _ = writeln!(
+                md,
+                "| `{method}` | {} | {} | {} | {} |",
+                cell(&a, primary.interval(&a)),
+                cell(&b, primary.interval(&b)),
+                cell(&d, change),
+                pairs.len()
+            );
+        }
+        let _ = writeln!(md);
+    }
+}
