@@ -94,6 +94,7 @@ const KEYS: &[&str] = &[
     "depth_dropout",
     "depth_uint8",
     "obs_latency",
+    "randomize",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -168,6 +169,9 @@ mod tests {
                 depth_dropout: Some(0.01),
                 depth_uint8: Some(true),
                 obs_latency: Some(2),
+                randomize: Some(crate::imperfection::randomize::Ranges(
+                    [("gust_sigma".to_string(), [0.0, 2.0])].into_iter().collect(),
+                )),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

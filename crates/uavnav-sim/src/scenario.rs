@@ -202,8 +202,8 @@ impl ScenarioConfig {
         if let Some(why) = self.camera.invalid_reason() {
             return Err(bad("camera", format!("{:?}", self.camera), &why));
         }
-        if let Some((key, value, allowed)) = self.imperfections.invalid_field() {
-            return Err(bad(&format!("imperfections.{key}"), value, allowed));
+        if let Some((key, value, allowed)) = self.imperfections.invalid_setting() {
+            return Err(bad(&format!("imperfections.{key}"), value, &allowed));
         }
         Ok(())
     }

@@ -2,6 +2,7 @@
 //! data, one type per kind of env, and the enum the `Env` trait passes.
 
 use crate::imperfection::perturber::PerturbState;
+use crate::imperfection::Imperfections;
 use crate::task::termination::Outcome;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
@@ -52,6 +53,16 @@ pub struct UavSnapshot {
     /// Absent when no imperfection is on (and in checkpoints made before them).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub perturbations: Option<Box<PerturbState>>,
+    /// With `randomize`: this episode's drawn settings and the draws' stream.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub randomized: Option<Box<Randomized>>,
+}
+
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Randomized {
+    pub rng: Xoshiro256PlusPlus,
+    pub imperfections: Imperfections,
 }
 
 /// The pendulum's whole changing state (its checkpoint snapshot).

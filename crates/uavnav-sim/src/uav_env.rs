@@ -4,12 +4,12 @@
 
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
-use crate::imperfection::perturber::Perturber;
-use crate::imperfection::SensorModel;
+use crate::imperfection::perturber::{self, Perturber};
+use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::scene::{GoalSpec, SceneError};
-use crate::snapshot::{EnvSnapshot, SnapshotError, UavSnapshot};
+use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
 use crate::task::reward::{code_base_terms, shaped_terms, CodeBaseInputs};
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::termination::judge;
@@ -47,6 +47,8 @@ pub struct UavEnv {
     perturber: Option<Perturber>,
     /// The depth image, with the `pixel` sensor model (empty otherwise).
     image: Vec<f64>,
+    /// With `randomize`: the draws' stream and this episode's settings.
+    randomized: Option<Randomized>,
 }
 
 /// Environment errors at construction.
@@ -103,6 +105,10 @@ impl UavEnv {
             obs: vec![0.0; obs_dim],
             map_seed: None,
             perturber: Perturber::new(&cfg.imperfections),
+            randomized: cfg.imperfections.randomize.as_ref().map(|_| Randomized {
+                rng: perturber::stream(0, perturber::RANDOMIZE_STREAM),
+                imperfections: Imperfections::default(),
+            }),
             image: match cfg.imperfections.sensor_model {
                 Some(SensorModel::Pixel) => vec![0.0; cfg.camera.width * cfg.camera.height],
                 _ => Vec::new(),
@@ -143,6 +149,7 @@ impl UavEnv {
             steps: self.steps,
             outcome: self.outcome,
             perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
+            randomized: self.randomized.clone().map(Box::new),
         }
     }
 
@@ -163,6 +170,10 @@ impl UavEnv {
         self.d_prev = s.d_prev;
         self.steps = s.steps;
         self.outcome = s.outcome;
+        if let Some(r) = &s.randomized {
+            self.perturber = Perturber::new(&r.imperfections);
+            self.randomized = Some((**r).clone());
+        }
         if let (Some(p), Some(state)) = (&mut self.perturber, &s.perturbations) {
             p.restore(state);
         }
@@ -317,8 +328,25 @@ impl Env for UavEnv {
         self.d_prev = self.d0;
         self.steps = 0;
         self.outcome = Outcome::Running;
-        if let Some(p) = &mut self.perturber {
-            p.reset(seed);
+        match (&mut self.randomized, &self.cfg.imperfections.randomize) {
+            (Some(r), Some(ranges)) => {
+                // This episode's settings, and its perturbations' streams,
+                // from the randomisation stream (the episode seed's, or on).
+                if let Some(s) = seed {
+                    r.rng = perturber::stream(s, perturber::RANDOMIZE_STREAM);
+                }
+                r.imperfections = ranges.draw(&self.cfg.imperfections, &mut r.rng);
+                let streams: u64 = r.rng.random();
+                self.perturber = Perturber::new(&r.imperfections);
+                if let Some(p) = &mut self.perturber {
+                    p.reset(Some(streams));
+                }
+            }
+            _ => {
+                if let Some(p) = &mut self.perturber {
+                    p.reset(seed);
+                }
+            }
         }
         self.observe(Some(0.0));
         &self.obs

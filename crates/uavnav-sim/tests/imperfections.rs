@@ -270,3 +270,43 @@ fn depth_errors_change_the_seen_risks_not_the_reward() {
     let err = make_envs("nh-center", &bad, 1).err().unwrap().to_string();
     assert!(err.contains("imperfections.sensor_model = band is not allowed: expected \"pixel\""), "{err}");
 }
+
+/// Domain randomisation: each episode draws τ_v from its range (read back
+/// from the first step's lagged speed, u₁ = v(1 − e^(−Δt/τ))), the same
+/// episode seed draws the same τ, and a restored env continues exactly.
+#[test]
+fn randomised_settings_are_drawn_per_episode_from_their_ranges() {
+    use uavnav_sim::imperfection::randomize::Ranges;
+    let ranges = Ranges([("tau_velocity".to_string(), [0.2, 0.8])].into_iter().collect());
+    let imp = Imperfections { randomize: Some(ranges), gnss_sigma: Some(0.1), ..Default::default() };
+    let mut env = env_with(imp.clone());
+    let tau_of = |env: &mut UavEnv, seed: u64| {
+        env.reset(Some(seed));
+        env.step(&[1.0, 0.0, 0.0]).unwrap();
+        let u1 = env.observation()[5 + 3] as f64 * 5.0;
+        -0.1 / (1.0 - u1 / 5.0).ln()
+    };
+    let taus: Vec<f64> = (0..40).map(|s| tau_of(&mut env, s)).collect();
+    assert!(taus.iter().all(|t| (0.2 - 1e-3..0.8 + 1e-3).contains(t)), "{taus:?}");
+    let spread =
+        taus.iter().cloned().fold(f64::NEG_INFINITY, f64::max) - taus.iter().cloned().fold(f64::INFINITY, f64::min);
+    assert!(spread > 0.4, "{taus:?}");
+    assert!((tau_of(&mut env, 7) - taus[7]).abs() < 1e-9);
+    // Exact continuation from a snapshot mid-episode.
+    env.reset(Some(3));
+    for _ in 0..5 {
+        env.step(&[0.7, 0.0, 0.1]).unwrap();
+    }
+    let snap = Env::snapshot(&env);
+    let mut other = env_with(imp);
+    Env::restore(&mut other, &snap).unwrap();
+    for _ in 0..10 {
+        let (a, b) = (env.step(&[0.4, 0.1, -0.1]).unwrap(), other.step(&[0.4, 0.1, -0.1]).unwrap());
+        assert_eq!(a.terms, b.terms);
+        assert_eq!(env.observation(), other.observation());
+    }
+    // A range whose end the setting refuses is refused.
+    let bad: EnvOptions = toml::from_str("randomize = { tau_velocity = [0.0, 0.5] }").unwrap();
+    let err = make_envs("nh-center", &bad, 1).err().unwrap().to_string();
+    assert!(err.contains("imperfections.randomize.tau_velocity = 0 is not allowed"), "{err}");
+}

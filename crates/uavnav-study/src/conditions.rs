@@ -60,7 +60,8 @@ pub fn read(dir: &Path, study: &Study) -> Result<Vec<Vec<Vec<Option<RunResult>>>
         .collect()
 }
 
-/// The report's section: for each condition, each method's nominal and
+/// The report's section: for each condition, each arm's (each method at
+/// its defaults, then the grid's points) nominal and
 /// conditioned mean of the primary metric with intervals, and the paired
 /// change with its interval.
 pub fn write(
@@ -86,10 +87,11 @@ pub fn write(
         let _ = writeln!(md, "### `{}` ({})\n", c.name, what.join(", "));
         let _ = writeln!(
             md,
-            "| method | nominal [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
+            "| arm | nominal [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
             c.name
         );
-        for (ai, method) in study.methods.iter().enumerate() {
+        for (ai, arm) in study.arms().iter().enumerate() {
+            let method = &arm.label;
             let nominal = results.per_seed(ai, primary);
             let there: Vec<Option<f64>> = tested[ci][ai].iter().map(|r| r.as_ref().and_then(summary_of)).collect();
             let pairs: Vec<(f64, f64)> = nominal.iter().zip(&there).filter_map(|(a, b)| Some(((*a)?, (*b)?))).collect();

@@ -55,11 +55,23 @@ pub struct Factor {
     /// The methods this factor applies to; left out, all of the study's.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub methods: Option<Vec<String>>,
+    /// Names for the levels in labels and tables, one per level (for levels
+    /// such as tables of ranges, whose text would not make a name).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub labels: Option<Vec<String>>,
 }
 
 impl Factor {
     pub fn applies_to(&self, method: &str) -> bool {
         self.methods.as_ref().is_none_or(|m| m.iter().any(|x| x == method))
+    }
+
+    /// A level's name: its label, or its text (strings without quotes).
+    pub fn level_label(&self, v: &toml::Value) -> String {
+        match (&self.labels, self.levels.iter().position(|l| l == v)) {
+            (Some(labels), Some(i)) => labels[i].clone(),
+            _ => level_text(v),
+        }
     }
 
     /// The `--set` pair for one level.
@@ -99,8 +111,10 @@ impl Arm {
     }
 
     fn with(method: &str, grid: &Grid, levels: Vec<(usize, toml::Value)>) -> Self {
-        let parts: Vec<String> =
-            levels.iter().map(|(f, v)| format!("{}={}", grid.factors[*f].name, level_text(v))).collect();
+        let parts: Vec<String> = levels
+            .iter()
+            .map(|(f, v)| format!("{}={}", grid.factors[*f].name, grid.factors[*f].level_label(v)))
+            .collect();
         let set = levels.iter().map(|(f, v)| grid.factors[*f].set(v)).collect();
         Arm { label: format!("{method}@{}", parts.join(",")), method: method.to_string(), levels, set }
     }
@@ -131,6 +145,17 @@ impl Grid {
                     "grid factor {}: default = {} is not allowed: expected one of its levels",
                     f.name, f.default
                 ));
+            }
+            if let Some(labels) = &f.labels {
+                let ok =
+                    |l: &String| !l.is_empty() && l.chars().all(|c| c.is_ascii_alphanumeric() || "_-.".contains(c));
+                if labels.len() != f.levels.len() || !labels.iter().all(ok) {
+                    return Some(format!(
+                        "grid factor {}: labels = {labels:?} is not allowed: expected one name per level ({}), of letters, digits, `_`, `-` or `.`",
+                        f.name,
+                        f.levels.len()
+                    ));
+                }
             }
             if let Some(m) = f.methods.iter().flatten().find(|m| !methods.contains(m)) {
                 return Some(format!(

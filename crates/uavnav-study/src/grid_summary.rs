@@ -8,7 +8,7 @@
 //! a best-of-grid setting needs fresh seeds before it is claimed.
 
 use crate::compare::{compare, Comparison};
-use crate::grid::{level_text, Arm, Grid};
+use crate::grid::{Arm, Grid};
 use crate::interval::Interval;
 use crate::metric::Metric;
 use crate::results::Results;
@@ -80,7 +80,7 @@ pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric) -> Ve
                         let ai = arm_index(study, &arms, grid, m, f, level)?;
                         let v = results.values(ai, metric);
                         Some(LevelStats {
-                            level: level_text(level),
+                            level: factor.level_label(level),
                             arm: arms[ai].label.clone(),
                             n: v.len(),
                             mean: (!v.is_empty()).then(|| mean(&v)),
@@ -108,14 +108,14 @@ pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric) -> Ve
                         (Some(d), Some(d0)) if d != 0.0 && d0 != 0.0 => Some((d > 0.0) == (d0 > 0.0)),
                         _ => None,
                     };
-                    contrasts.push(LevelContrast { level: level_text(level), result, same_order });
+                    contrasts.push(LevelContrast { level: factor.level_label(level), result, same_order });
                 }
             }
         }
         out.push(FactorSummary {
             name: factor.name.clone(),
             key: factor.key.clone(),
-            default: level_text(&factor.default),
+            default: factor.level_label(&factor.default),
             curves,
             contrasts,
         });

@@ -19,6 +19,8 @@ const STUDIES: &[(&str, &str)] = &[
     ("ablation-3d", include_str!("../../../configs/experiments/ablation-3d.toml")),
     ("sensitivity-3d", include_str!("../../../configs/experiments/sensitivity-3d.toml")),
     ("variants-3d", include_str!("../../../configs/experiments/variants-3d.toml")),
+    ("robustness-3d", include_str!("../../../configs/experiments/robustness-3d.toml")),
+    ("generalization-3d", include_str!("../../../configs/experiments/generalization-3d.toml")),
 ];
 
 /// The file a study directory keeps its study in.

@@ -9,7 +9,17 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     // sensitivity-3d: 2 defaults + arf_scale 2 + kappa 2 + beta0 1 + width 2
     // (dpca-arf-per-sac only) + lr 2 × 2 + batch 1 × 2 methods = 15.
     // variants-3d: 2 defaults + 4 variants × 1 other level × 2 methods = 10.
-    let want = [("ablation-2d", 5), ("main-3d", 5), ("ablation-3d", 9), ("sensitivity-3d", 15), ("variants-3d", 10)];
+    // robustness-3d: 3 methods × {nominal, randomized} = 6.
+    // generalization-3d: 3 methods × 2 map sets × 3 difficulties (factorial) = 18.
+    let want = [
+        ("ablation-2d", 5),
+        ("main-3d", 5),
+        ("ablation-3d", 9),
+        ("sensitivity-3d", 15),
+        ("variants-3d", 10),
+        ("robustness-3d", 6),
+        ("generalization-3d", 18),
+    ];
     assert_eq!(builtin_names(), want.map(|(n, _)| n));
     for (name, arms) in want {
         let study = Study::resolve(name).unwrap();
@@ -24,4 +34,10 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
         labels.contains(&"sac@lr=0.001".to_string()) && labels.contains(&"dpca-arf-per-sac@dpca_width=10".to_string())
     );
     assert!(!labels.iter().any(|l| l.starts_with("sac@kappa")), "kappa is the proposed method's only");
+    // Labelled levels name the arms; the test conditions are declared.
+    let r = Study::resolve("robustness-3d").unwrap();
+    assert!(r.arms().iter().any(|a| a.label == "td3@training=randomized"));
+    assert_eq!(r.tests.len(), 11);
+    let g = Study::resolve("generalization-3d").unwrap();
+    assert!(g.arms().iter().any(|a| a.label == "sac@maps=random,difficulty=hard"));
 }

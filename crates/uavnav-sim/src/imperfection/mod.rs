@@ -12,8 +12,10 @@ pub mod actuation;
 pub mod depth;
 pub mod estimate;
 pub mod perturber;
+pub mod randomize;
 pub mod wind;
 
+use randomize::Ranges;
 use serde::{Deserialize, Serialize};
 
 /// The imperfections in force; `None` is off.
@@ -80,6 +82,10 @@ pub struct Imperfections {
     /// The band risks the policy sees are this many steps old.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub obs_latency: Option<u32>,
+    /// Ranges the scalar settings are drawn from at each episode's start
+    /// (`randomize.rs`): `randomize = { tau_velocity = [0.1, 0.5] }`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub randomize: Option<Ranges>,
 }
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -125,6 +131,7 @@ impl Imperfections {
             depth_dropout: pick(self.depth_dropout, other.depth_dropout),
             depth_uint8: other.depth_uint8.or(self.depth_uint8),
             obs_latency: other.obs_latency.or(self.obs_latency),
+            randomize: other.randomize.clone().or_else(|| self.randomize.clone()),
         }
     }
 
@@ -178,5 +185,13 @@ impl Imperfections {
             return Some(("wind_mean".into(), format!("{w:?}"), "three finite numbers, m/s"));
         }
         None
+    }
+
+    /// As `invalid_field`, the ranges included (their ends checked as settings).
+    pub fn invalid_setting(&self) -> Option<(String, String, String)> {
+        if let Some((k, v, a)) = self.invalid_field() {
+            return Some((k, v, a.to_string()));
+        }
+        self.randomize.as_ref().and_then(|r| r.invalid_field(self))
     }
 }

@@ -50,6 +50,17 @@ pub struct Perturber {
     state: PerturbState,
 }
 
+/// Stream `k` of an episode seed: its generator advanced by k jumps. The
+/// perturbations take streams 1 to STREAMS; randomisation the next.
+pub fn stream(seed: u64, k: usize) -> Xoshiro256PlusPlus {
+    let mut g = Xoshiro256PlusPlus::seed_from_u64(seed);
+    (0..k).for_each(|_| g.jump());
+    g
+}
+
+/// The stream the randomised settings are drawn from.
+pub const RANDOMIZE_STREAM: usize = STREAMS + 1;
+
 fn streams(seed: u64) -> [Xoshiro256PlusPlus; STREAMS] {
     let mut g = Xoshiro256PlusPlus::seed_from_u64(seed);
     std::array::from_fn(|_| {
