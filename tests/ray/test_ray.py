@@ -114,7 +114,9 @@ def test_a_driver_stopped_and_started_again_resumes(tmp_path, cluster, local, wh
     deadline = time.time() + 120
     while time.time() < deadline and not list(out.glob("*/seed*/checkpoint/COMPLETE")):
         time.sleep(0.05)
-    first.send_signal(signal.SIGINT)
+    # SIGTERM, as a scheduler preempts: handled as Ctrl-C is (SIGINT itself
+    # may be ignored in a process started in the background).
+    first.send_signal(signal.SIGTERM)
     _, err = first.communicate(timeout=120)
     assert first.returncode == 130, err
     assert "run the same command again" in err

@@ -35,7 +35,7 @@ from pathlib import Path
 
 import ray
 
-from uavnav import _native
+from uavnav import _native, _stops_on_termination
 
 
 def _study_spec(study: str):
@@ -155,28 +155,34 @@ def run(
         bar.set_postfix(running=running, queued=len(refs) - running, failed=len(tally["failed"]), refresh=refresh)
 
     show()
-    try:
-        while refs:
-            ready, _ = ray.wait(list(refs), num_returns=1)
-            for ref in ready:
-                job = refs.pop(ref)
-                try:
-                    result = ray.get(ref)
-                except ray.exceptions.RayError as e:
-                    tally["failed"].append((job["arm"], job["seed"], str(e).splitlines()[-1] if str(e) else repr(e)))
-                else:
-                    status = result if shared_fs else result[0]
-                    if not shared_fs and status == "finished":
-                        _write_run(Path(job["dir"]), result[1])
-                    tally[status if status in ("finished", "skipped", "interrupted") else "failed"] += 1
-                show(refresh=False)
-                bar.update(1)
-    except KeyboardInterrupt:
-        for ref in refs:
-            ray.cancel(ref)
-        raise
-    finally:
-        bar.close()
+    # SIGTERM (a scheduler preempting the driver) and SIGHUP stop it as
+    # Ctrl-C does; set after ray.init, whose own SIGTERM handler would end
+    # the process at once.
+    with _stops_on_termination():
+        try:
+            while refs:
+                # A timeout hands control back to Python each second, so that
+                # Ctrl-C is handled at once rather than when a job next ends.
+                ready, _ = ray.wait(list(refs), num_returns=1, timeout=1.0)
+                for ref in ready:
+                    job = refs.pop(ref)
+                    try:
+                        result = ray.get(ref)
+                    except ray.exceptions.RayError as e:
+                        tally["failed"].append((job["arm"], job["seed"], str(e).splitlines()[-1] if str(e) else repr(e)))
+                    else:
+                        status = result if shared_fs else result[0]
+                        if not shared_fs and status == "finished":
+                            _write_run(Path(job["dir"]), result[1])
+                        tally[status if status in ("finished", "skipped", "interrupted") else "failed"] += 1
+                    show(refresh=False)
+                    bar.update(1)
+        except KeyboardInterrupt:
+            for ref in refs:
+                ray.cancel(ref)
+            raise
+        finally:
+            bar.close()
     report = None
     if tally["interrupted"] == 0 and not tally["failed"]:
         report = str(_native.report(out))

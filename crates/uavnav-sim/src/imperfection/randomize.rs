@@ -73,7 +73,7 @@ impl Ranges {
             if !RANGED.contains(&key.as_str()) {
                 return Some((k, "[..]".into(), format!("one of {}", RANGED.join(", "))));
             }
-            if !(lo <= hi) {
+            if lo.is_nan() || hi.is_nan() || lo > hi {
                 return Some((k, format!("[{lo}, {hi}]"), "[lo, hi] with lo <= hi".into()));
             }
             for end in [*lo, *hi] {
