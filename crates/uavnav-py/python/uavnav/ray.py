@@ -130,7 +130,11 @@ def run(
     env = _runtime_env(wheel)
     if not ray.is_initialized():
         ray.init(address=address, log_to_driver=False)
-    done = [j for j in jobs if (Path(j["dir"]) / "test.json").exists()]
+    # With a shared file system every job is handed out: a finished one is
+    # skipped at once by its task, after flying any test condition
+    # (`[[test]]`) it has not been flown under. Without one, a task would
+    # train a finished run again from step 0, so those stay here.
+    done = [] if shared_fs else [j for j in jobs if (Path(j["dir"]) / "test.json").exists()]
     todo = [j for j in jobs if j not in done]
     if not shared_fs:
         # The driver's study directory holds the record; the runs arrive whole.
