@@ -19,6 +19,7 @@ pub mod scenario;
 pub mod scene;
 pub mod sensor;
 pub mod snapshot;
+pub mod start_goal;
 pub mod task;
 pub mod uav_env;
 pub mod vec_env;

@@ -8,8 +8,8 @@ use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
-use crate::scene::{GoalSpec, SceneError};
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
+use crate::start_goal::{check_world, clear_goals, goal_is_clear};
 use crate::task::reward::{code_base_terms, shaped_terms, CodeBaseInputs};
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::termination::judge;
@@ -244,56 +244,6 @@ fn cross_track(start: DVec3, goal: DVec3, pos: DVec3) -> f64 {
         return (pos.truncate() - a).length();
     }
     d.perp_dot(pos.truncate() - a).abs() / len
-}
-
-fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
-    // `clearance` is exact below its radius, which is all this test needs.
-    let need = cfg.task.crash_distance;
-    world.scene.workspace.contains(g, cfg.task.mode == Mode::ThreeD) && world.clearance(g, 2.0 * need, scratch) > need
-}
-
-/// Goals on a 0.1° grid of bearings that are clear of every obstacle.
-fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scratch) -> Vec<DVec3> {
-    let scene = &world.scene;
-    (0..3600)
-        .filter_map(|i| {
-            let b = (i as f64 / 10.0).to_radians();
-            let (s, c) = b.sin_cos();
-            let g = match scene.goal {
-                GoalSpec::Ring { radius, altitude } => {
-                    DVec3::new(scene.start.x + radius * c, scene.start.y + radius * s, altitude)
-                }
-                GoalSpec::SquareBoundary { half, altitude } => {
-                    let k = half / c.abs().max(s.abs());
-                    DVec3::new(scene.start.x + k * c, scene.start.y + k * s, altitude)
-                }
-                GoalSpec::Fixed { position } => position,
-            };
-            goal_is_clear(world, cfg, g, scratch).then_some(g)
-        })
-        .collect()
-}
-
-/// The checks that need both the scene and the task: start and goals clear.
-fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), EnvError> {
-    let scene = &world.scene;
-    let invalid = |what: String| EnvError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
-    let c = world.clearance_exact(scene.start);
-    if c <= cfg.task.crash_distance {
-        return Err(invalid(format!(
-            "start {:?} is {:.3} m from the nearest surface; it must be more than the crash distance {} m",
-            scene.start.to_array(),
-            c.max(0.0),
-            cfg.task.crash_distance
-        )));
-    }
-    if clear_goals(world, cfg, &mut Scratch::default()).is_empty() {
-        return Err(invalid(format!(
-            "no goal of {:?} is clear: every goal point is outside the workspace or within {} m of an obstacle",
-            scene.goal, cfg.task.crash_distance
-        )));
-    }
-    Ok(())
 }
 
 impl Env for UavEnv {
