@@ -35,6 +35,10 @@ pub struct Maps {
     /// `easy`, `medium` (the paper's maps) or `hard` (generated maps only).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub difficulty: Option<Difficulty>,
+    /// Moving obstacles on a generated map (`scene::traffic`; the
+    /// `-dynamic` scenarios have 20, the paper's none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub movers: Option<usize>,
 }
 
 /// The design choices the paper leaves open, each either way.
@@ -76,6 +80,7 @@ const KEYS: &[&str] = &[
     "camera_rows",
     "map_seeds",
     "difficulty",
+    "movers",
     "tau_velocity",
     "tau_yaw_rate",
     "accel_max_xy",
@@ -126,6 +131,7 @@ impl EnvOptions {
         task.start_yaw = v.start_yaw.unwrap_or(task.start_yaw);
         cfg.camera.rows = v.camera_rows.unwrap_or(cfg.camera.rows);
         cfg.map.difficulty = self.maps.difficulty.unwrap_or(cfg.map.difficulty);
+        cfg.map.movers = self.maps.movers.unwrap_or(cfg.map.movers);
         if let Some(r) = self.maps.map_seeds {
             cfg.map.randomize = true;
             cfg.map.seeds = Some(r);
@@ -149,7 +155,7 @@ mod tests {
                 start_yaw: Some(StartYaw::Fixed),
                 camera_rows: Some(CameraRows::All),
             },
-            maps: Maps { map_seeds: Some([0, 9]), difficulty: Some(Difficulty::Hard) },
+            maps: Maps { map_seeds: Some([0, 9]), difficulty: Some(Difficulty::Hard), movers: Some(20) },
             imperfections: Imperfections {
                 tau_velocity: Some(1.0),
                 tau_yaw_rate: Some(1.0),

@@ -19,6 +19,8 @@ pub const GROUND: [u8; 3] = [236, 234, 222];
 pub const BLOCKING: [u8; 3] = [64, 68, 88];
 pub const GOAL: [u8; 3] = [40, 160, 60];
 pub const VEHICLE: [u8; 3] = [210, 40, 40];
+/// A moving obstacle, where it is at the picture's instant.
+pub const MOVER: [u8; 3] = [230, 140, 30];
 
 impl Image {
     pub fn new(width: usize, height: usize, fill: [u8; 3]) -> Self {
@@ -106,10 +108,13 @@ pub fn shade(top: f64, altitude: f64) -> [u8; 3] {
     }
 }
 
-/// The top view of `world` with the vehicle at `pos` heading `yaw` and the
-/// goal at `goal` (drawn with radius `goal_radius` metres).
+/// The top view of `world` at episode time `t` (movers drawn where they
+/// are then) with the vehicle at `pos` heading `yaw` and the goal at `goal`
+/// (drawn with radius `goal_radius` metres).
+#[allow(clippy::too_many_arguments)]
 pub fn top_view(
     world: &World,
+    t: f64,
     pos: DVec3,
     yaw: f64,
     goal: DVec3,
@@ -129,6 +134,12 @@ pub fn top_view(
             }
             img.put(col as i64, row as i64, shade(world.top_height(p, &mut scratch), pos.z));
         }
+    }
+    for m in &world.scene.movers {
+        let b = m.at(t).aabb();
+        let c = frame.to_pixel(((b.min + b.max) * 0.5).truncate());
+        let r = 0.5 * (b.max - b.min).truncate().max_element() * frame.scale;
+        img.disc(c, r.max(1.5), MOVER);
     }
     let g = frame.to_pixel(goal.truncate());
     img.disc(g, (goal_radius * frame.scale).max(3.0), GOAL);
@@ -169,9 +180,10 @@ mod tests {
             start_yaw: 0.0,
             goal: GoalSpec::Fixed { position: DVec3::new(-30.0, 30.0, 5.0) },
             obstacles: vec![tall, low],
+            movers: Vec::new(),
         };
         let world = World::new(scene);
-        let img = top_view(&world, DVec3::new(0.0, 0.0, 5.0), 0.0, DVec3::new(-30.0, 30.0, 5.0), 1.0, 100, 100);
+        let img = top_view(&world, 0.0, DVec3::new(0.0, 0.0, 5.0), 0.0, DVec3::new(-30.0, 30.0, 5.0), 1.0, 100, 100);
         assert_eq!(img.pixel(70, 30), BLOCKING); // the cylinder's centre, (20, 20)
         assert_eq!(img.pixel(70, 33), BLOCKING); // (20.5, 16.5): 3.5 m from its axis
         assert_eq!(img.pixel(70, 36), GROUND); // (20.5, 13.5): 6.5 m from its axis

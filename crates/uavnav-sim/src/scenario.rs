@@ -5,7 +5,7 @@
 
 use crate::imperfection::Imperfections;
 use crate::scene::difficulty::Difficulty;
-use crate::scene::{file, nh_center, simple_avoid, Scene, SceneError};
+use crate::scene::{file, nh_center, simple_avoid, traffic, Scene, SceneError};
 use crate::sensor::DepthCamera;
 use crate::task::TaskConfig;
 use serde::{Deserialize, Serialize};
@@ -14,6 +14,8 @@ use std::path::{Path, PathBuf};
 const PRESETS: &[(&str, &str)] = &[
     ("simple-avoid", include_str!("../../../configs/scenarios/simple-avoid.toml")),
     ("nh-center", include_str!("../../../configs/scenarios/nh-center.toml")),
+    ("simple-avoid-dynamic", include_str!("../../../configs/scenarios/simple-avoid-dynamic.toml")),
+    ("nh-center-dynamic", include_str!("../../../configs/scenarios/nh-center-dynamic.toml")),
 ];
 
 /// Names of the built-in scenarios.
@@ -57,6 +59,32 @@ pub struct MapConfig {
     /// The generator's level (`scene::difficulty`): `medium` is the paper's.
     #[serde(default, skip_serializing_if = "Difficulty::is_medium")]
     pub difficulty: Difficulty,
+    /// Moving obstacles the generator adds (`scene::traffic`): 0 in the
+    /// paper's scenarios, 20 in the `-dynamic` ones.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub movers: usize,
+}
+
+fn is_zero(n: &usize) -> bool {
+    *n == 0
+}
+
+/// The most moving obstacles a generated map may have.
+pub const MAX_MOVERS: usize = 1000;
+
+impl MapConfig {
+    /// The generated map of `seed` with its movers (`None` for a file map).
+    pub fn generate(&self, seed: u64) -> Option<Scene> {
+        let g = self.generator?;
+        let mut scene = g.generate(seed, self.difficulty);
+        if self.movers > 0 {
+            match g {
+                Generator::SimpleAvoid => traffic::simple_avoid(&mut scene, seed, self.movers),
+                Generator::NhCenter => traffic::nh_center(&mut scene, seed, self.movers),
+            }
+        }
+        Some(scene)
+    }
 }
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
@@ -135,6 +163,7 @@ impl ScenarioConfig {
                     randomize: false,
                     seeds: None,
                     difficulty: Difficulty::Medium,
+                    movers: 0,
                 };
                 Ok(cfg)
             }
@@ -176,6 +205,16 @@ impl ScenarioConfig {
             }
             _ => {}
         }
+        if self.map.movers > 0 && self.map.file.is_some() {
+            return Err(bad(
+                "map.movers",
+                self.map.movers.to_string(),
+                "0 when the map is a file (a scene file lists its own movers)",
+            ));
+        }
+        if self.map.movers > MAX_MOVERS {
+            return Err(bad("map.movers", self.map.movers.to_string(), &format!("at most {MAX_MOVERS}")));
+        }
         if self.map.file.is_some() && !self.map.difficulty.is_medium() {
             return Err(bad(
                 "map.difficulty",
@@ -210,8 +249,8 @@ impl ScenarioConfig {
 
     /// The map of this scenario for a map seed (generator) or its file.
     pub fn scene(&self, seed: u64) -> Result<Scene, ScenarioError> {
-        let scene = match (&self.map.generator, &self.map.file) {
-            (Some(g), _) => g.generate(seed, self.map.difficulty),
+        let scene = match (self.map.generate(seed), &self.map.file) {
+            (Some(scene), _) => scene,
             (None, Some(path)) => file::load(path)?,
             (None, None) => unreachable!("validated: a map has a generator or a file"),
         };

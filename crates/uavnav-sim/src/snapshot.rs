@@ -49,6 +49,10 @@ pub struct UavSnapshot {
     pub d0: f64,
     pub d_prev: f64,
     pub steps: usize,
+    /// Episode time, s (it places moving obstacles); 0 in checkpoints made
+    /// before they existed, whose scenes have none.
+    #[serde(default)]
+    pub time: f64,
     pub outcome: Outcome,
     /// Absent when no imperfection is on (and in checkpoints made before them).
     #[serde(default, skip_serializing_if = "Option::is_none")]

@@ -40,7 +40,7 @@ pub(crate) fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scr
 pub(crate) fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), ScenarioError> {
     let scene = &world.scene;
     let invalid = |what: String| ScenarioError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
-    let c = world.clearance_exact(scene.start);
+    let c = world.clearance_exact(scene.start, 0.0);
     if c <= cfg.task.crash_distance {
         return Err(invalid(format!(
             "start {:?} is {:.3} m from the nearest surface; it must be more than the crash distance {} m",

@@ -4,6 +4,7 @@
 
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
+use crate::geometry::sweep::Flight;
 use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::{self, Image};
@@ -15,7 +16,7 @@ use crate::task::state::{state_names, write_state, Relative};
 use crate::task::termination::judge;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use crate::task::Mode;
-use crate::world::{Scratch, World};
+use crate::world::{Scratch, View, World};
 use crate::RewardTerms;
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
@@ -38,6 +39,8 @@ pub struct UavEnv {
     d0: f64,
     d_prev: f64,
     steps: usize,
+    /// Episode time, s: the sum of the control periods flown.
+    time: f64,
     outcome: Outcome,
     risks: Vec<f64>,
     obs: Vec<f32>,
@@ -100,6 +103,7 @@ impl UavEnv {
             d0: 1.0,
             d_prev: 1.0,
             steps: 0,
+            time: 0.0,
             outcome: Outcome::Running,
             risks: vec![0.0; bands],
             obs: vec![0.0; obs_dim],
@@ -136,6 +140,10 @@ impl UavEnv {
     pub fn steps(&self) -> usize {
         self.steps
     }
+    /// Episode time, s (moving obstacles are where they are at this time).
+    pub fn time(&self) -> f64 {
+        self.time
+    }
     pub fn snapshot(&self) -> UavSnapshot {
         UavSnapshot {
             rng: self.rng.clone(),
@@ -147,6 +155,7 @@ impl UavEnv {
             d0: self.d0,
             d_prev: self.d_prev,
             steps: self.steps,
+            time: self.time,
             outcome: self.outcome,
             perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
             randomized: self.randomized.clone().map(Box::new),
@@ -155,9 +164,11 @@ impl UavEnv {
 
     /// Continues from a snapshot taken on an env of the same scenario.
     pub fn restore(&mut self, s: &UavSnapshot) {
-        if let (Some(seed), Some(g)) = (s.map_seed, self.cfg.map.generator) {
+        if let Some(seed) = s.map_seed {
             if self.map_seed != Some(seed) {
-                self.world = Arc::new(World::new(g.generate(seed, self.cfg.map.difficulty)));
+                if let Some(scene) = self.cfg.map.generate(seed) {
+                    self.world = Arc::new(World::new(scene));
+                }
             }
         }
         self.rng = s.rng.clone();
@@ -169,6 +180,7 @@ impl UavEnv {
         self.d0 = s.d0;
         self.d_prev = s.d_prev;
         self.steps = s.steps;
+        self.time = s.time;
         self.outcome = s.outcome;
         if let Some(r) = &s.randomized {
             self.perturber = Perturber::new(&r.imperfections);
@@ -201,11 +213,12 @@ impl UavEnv {
     fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.pos, self.yaw, self.goal);
         let cam = &self.cfg.camera;
+        let view = View { pos: self.pos, yaw: self.yaw, t: self.time };
         // The true risks (the reward's and the telemetry's).
         if self.image.is_empty() {
-            self.world.band_risks(cam, self.pos, self.yaw, &mut self.scratch, &mut self.risks);
+            self.world.band_risks(cam, view, &mut self.scratch, &mut self.risks);
         } else {
-            self.world.depth_image(cam, self.pos, self.yaw, &mut self.scratch, &mut self.image);
+            self.world.depth_image(cam, view, &mut self.scratch, &mut self.image);
             cam.band_risks_of_image(&self.image, &mut self.risks);
         }
         let Some(p) = &mut self.perturber else {
@@ -260,9 +273,9 @@ impl Env for UavEnv {
                 None => self.rng.random(),
                 Some([first, last]) => self.rng.random_range(first..=last),
             };
-            if let Some(g) = self.cfg.map.generator {
+            if let Some(scene) = self.cfg.map.generate(map_seed) {
                 // Generated maps keep the start and goals clear by construction.
-                self.world = Arc::new(World::new(g.generate(map_seed, self.cfg.map.difficulty)));
+                self.world = Arc::new(World::new(scene));
                 self.map_seed = Some(map_seed);
             }
         }
@@ -277,6 +290,7 @@ impl Env for UavEnv {
         self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
         self.d_prev = self.d0;
         self.steps = 0;
+        self.time = 0.0;
         self.outcome = Outcome::Running;
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {
             (Some(r), Some(ranges)) => {
@@ -337,9 +351,11 @@ impl Env for UavEnv {
         if let Some(p) = &mut self.perturber {
             pos += p.wind(dt) * dt;
         }
+        let flight = Flight { p0: self.pos, p1: pos, t0: self.time, dt };
         self.pos = pos;
         self.yaw = yaw;
         self.steps += 1;
+        self.time += dt;
 
         let rel = self.observe(Some(dt));
         let task = &self.cfg.task;
@@ -356,7 +372,7 @@ impl Env for UavEnv {
                 code_base_terms(task, self.d0, self.d_prev, &rel, &inputs)
             }
         };
-        let clearance = self.world.clearance(self.pos, task.crash_distance, &mut self.scratch);
+        let clearance = self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch);
         let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
         let d_goal = match task.success {
             SuccessDistance::Horizontal => rel.d_xy,
@@ -399,6 +415,15 @@ impl Env for UavEnv {
     }
 
     fn render(&self, width: usize, height: usize) -> Image {
-        render::top_view(&self.world, self.pos, self.yaw, self.goal, self.cfg.task.accept_radius, width, height)
+        render::top_view(
+            &self.world,
+            self.time,
+            self.pos,
+            self.yaw,
+            self.goal,
+            self.cfg.task.accept_radius,
+            width,
+            height,
+        )
     }
 }

@@ -1,10 +1,12 @@
 //! The runtime form of a scene: obstacles behind a grid index, prepared for
-//! the camera, with the scene-level queries the task needs.
+//! the camera, with the scene-level queries the task needs. Queries that
+//! see moving obstacles take the episode time `t` at which to place them.
 
 use crate::geometry::index::Visited;
+use crate::geometry::sweep::{self, Flight};
 use crate::geometry::{query, GridIndex, Primitive};
 use crate::scene::Scene;
-use crate::sensor::{DepthCamera, PixelScratch, SensorScratch, Solid};
+use crate::sensor::{DepthCamera, PixelScratch, SensorScratch, Solid, Solids};
 use glam::{DVec2, DVec3};
 
 /// Grid cell side in metres: a few obstacles per cell in nh-center.
@@ -17,12 +19,25 @@ pub struct World {
     index: GridIndex,
 }
 
+/// Where the camera is and when: its position, heading (yaw, rad) and the
+/// episode time `t` (s) at which moving obstacles are placed.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct View {
+    pub pos: DVec3,
+    pub yaw: f64,
+    pub t: f64,
+}
+
 /// Scratch space for world queries, one per environment.
 #[derive(Clone, Debug, Default)]
 pub struct Scratch {
     pub sensor: SensorScratch,
     pub pixel: PixelScratch,
     visited: Visited,
+    /// The movers placed at the instant of the current query.
+    moving: Vec<Solid>,
+    /// A shuttle's turns within a period (`sweep`).
+    turns: Vec<f64>,
 }
 
 impl World {
@@ -45,10 +60,25 @@ impl World {
         best
     }
 
-    /// Exact distance to the nearest obstacle surface or ground, by checking
-    /// every obstacle (for validation and tests, not the hot path).
-    pub fn clearance_exact(&self, p: DVec3) -> f64 {
-        self.scene.obstacles.iter().map(|o| query::signed_distance(p, o)).fold(query::ground_distance(p), f64::min)
+    /// The crash test's distance over one control period: from the UAV at
+    /// the flight's end to the nearest fixed obstacle or the ground (as
+    /// [`World::clearance`]), and to every mover over the whole period
+    /// (`geometry::sweep`), exact when below `radius`.
+    pub fn clearance_during(&self, flight: &Flight, radius: f64, scratch: &mut Scratch) -> f64 {
+        let mut best = self.clearance(flight.p1, radius, scratch);
+        for m in &self.scene.movers {
+            best = best.min(sweep::closest_approach(m, flight, radius, &mut scratch.turns));
+        }
+        best
+    }
+
+    /// Exact distance to the nearest obstacle surface or ground at episode
+    /// time `t` (movers placed at `t`), by checking every obstacle (for
+    /// validation and tests, not the hot path).
+    pub fn clearance_exact(&self, p: DVec3, t: f64) -> f64 {
+        let fixed = self.scene.obstacles.iter().map(|o| query::signed_distance(p, o));
+        let moving = self.scene.movers.iter().map(|m| query::signed_distance(p, &m.at(t)));
+        fixed.chain(moving).fold(query::ground_distance(p), f64::min)
     }
 
     /// The height of the tallest obstacle top over the ground point `xy`
@@ -66,14 +96,26 @@ impl World {
         top
     }
 
-    /// The camera's per-pixel depth image from `pos` with heading `yaw`
-    /// (`sensor::pixel`), into `out` (width × height, row-major).
-    pub fn depth_image(&self, camera: &DepthCamera, pos: DVec3, yaw: f64, scratch: &mut Scratch, out: &mut [f64]) {
-        camera.depth_image(&self.solids, &self.scene.obstacles, &self.index, pos, yaw, &mut scratch.pixel, out);
+    /// The camera's per-pixel depth image from `pos` with heading `yaw` at
+    /// episode time `t` (`sensor::pixel`), into `out` (width × height,
+    /// row-major).
+    pub fn depth_image(&self, camera: &DepthCamera, view: View, scratch: &mut Scratch, out: &mut [f64]) {
+        let moving = self.movers_at(view.t, &mut scratch.moving);
+        let solids = Solids { fixed: &self.solids, index: &self.index, moving };
+        camera.depth_image(solids, view.pos, view.yaw, &mut scratch.pixel, out);
     }
 
-    /// Band risks seen from `pos` with heading `yaw`.
-    pub fn band_risks(&self, camera: &DepthCamera, pos: DVec3, yaw: f64, scratch: &mut Scratch, out: &mut [f64]) {
-        camera.band_risks(&self.solids, &self.index, pos, yaw, &mut scratch.sensor, out);
+    /// Band risks seen from `pos` with heading `yaw` at episode time `t`.
+    pub fn band_risks(&self, camera: &DepthCamera, view: View, scratch: &mut Scratch, out: &mut [f64]) {
+        let moving = self.movers_at(view.t, &mut scratch.moving);
+        let solids = Solids { fixed: &self.solids, index: &self.index, moving };
+        camera.band_risks(solids, view.pos, view.yaw, &mut scratch.sensor, out);
+    }
+
+    /// The movers as the camera sees them at time `t`, placed in `buf`.
+    fn movers_at<'a>(&self, t: f64, buf: &'a mut Vec<Solid>) -> &'a [Solid] {
+        buf.clear();
+        buf.extend(self.scene.movers.iter().map(|m| Solid::from(&m.at(t))));
+        buf
     }
 }

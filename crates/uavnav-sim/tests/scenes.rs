@@ -28,7 +28,7 @@ fn starts_and_goals_are_clear_on_many_maps() {
         for seed in 0..40 {
             let world = World::new(cfg.scene(seed).unwrap());
             let s = world.scene.start;
-            assert!(world.clearance_exact(s) > 3.0, "{name} seed {seed}: start too close to an obstacle");
+            assert!(world.clearance_exact(s, 0.0) > 3.0, "{name} seed {seed}: start too close to an obstacle");
             for i in 0..720 {
                 let b = (i as f64 / 2.0).to_radians();
                 let (sn, c) = b.sin_cos();
@@ -40,7 +40,7 @@ fn starts_and_goals_are_clear_on_many_maps() {
                     }
                     GoalSpec::Fixed { position } => position,
                 };
-                assert!(world.clearance_exact(g) > 3.0, "{name} seed {seed}: goal {g:?} too close");
+                assert!(world.clearance_exact(g, 0.0) > 3.0, "{name} seed {seed}: goal {g:?} too close");
             }
         }
     }

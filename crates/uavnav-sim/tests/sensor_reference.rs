@@ -9,7 +9,7 @@ use uavnav_sim::geometry::query::{ray_hit, ray_hit_ground};
 use uavnav_sim::geometry::{Cylinder, OrientedBox, Primitive, Sphere};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
 use uavnav_sim::sensor::{CameraRows, DepthCamera};
-use uavnav_sim::world::{Scratch, World};
+use uavnav_sim::world::{Scratch, View, World};
 use uavnav_sim::ScenarioConfig;
 
 /// The reference: 5400 rays, each against everything; planar depth per
@@ -56,8 +56,12 @@ fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: 
 }
 
 fn fast_risks(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64) -> Vec<f64> {
+    fast_risks_at(world, cam, View { pos, yaw, t: 0.0 })
+}
+
+fn fast_risks_at(world: &World, cam: &DepthCamera, view: View) -> Vec<f64> {
     let mut out = vec![0.0; cam.bands];
-    world.band_risks(cam, pos, yaw, &mut Scratch::default(), &mut out);
+    world.band_risks(cam, view, &mut Scratch::default(), &mut out);
     out
 }
 
@@ -69,6 +73,7 @@ fn scene_of(obstacles: Vec<Primitive>) -> Scene {
         start_yaw: 0.0,
         goal: GoalSpec::Fixed { position: DVec3::new(30.0, 0.0, 5.0) },
         obstacles,
+        movers: Vec::new(),
     }
 }
 
@@ -111,13 +116,22 @@ fn random_primitive(rng: &mut Xoshiro256PlusPlus, near: DVec2) -> Primitive {
 }
 
 fn assert_agree(world: &World, cam: &DepthCamera, pos: DVec3, yaw: f64, case: &str) {
-    let fast = fast_risks(world, cam, pos, yaw);
-    let slow = reference_risks(cam, &world.scene.obstacles, pos, yaw);
+    assert_agree_at(world, cam, View { pos, yaw, t: 0.0 }, case)
+}
+
+/// At episode time `t`: the reference sees the fixed obstacles and every
+/// mover placed where its path has it at `t`, all as plain solids.
+fn assert_agree_at(world: &World, cam: &DepthCamera, view: View, case: &str) {
+    let View { pos, yaw, t } = view;
+    let mut solids = world.scene.obstacles.clone();
+    solids.extend(world.scene.movers.iter().map(|m| m.at(t)));
+    let fast = fast_risks_at(world, cam, view);
+    let slow = reference_risks(cam, &solids, pos, yaw);
     // The per-pixel caster (sensor::pixel) is exact pixel by pixel, and its
     // band risks are the reference's.
-    let reference = reference_image(cam, &world.scene.obstacles, pos, yaw);
+    let reference = reference_image(cam, &solids, pos, yaw);
     let mut image = vec![0.0; cam.width * cam.height];
-    world.depth_image(cam, pos, yaw, &mut Scratch::default(), &mut image);
+    world.depth_image(cam, view, &mut Scratch::default(), &mut image);
     for (i, (a, b)) in image.iter().zip(&reference).enumerate() {
         assert!(
             (a - b).abs() <= 1e-9,
@@ -215,11 +229,40 @@ fn agrees_with_ray_caster_on_the_built_in_maps_at_every_yaw() {
                 rng.random_range(0.3..20.0),
             );
             // Free space only: the sensor is never asked from inside a wall.
-            if world.clearance_exact(pos) < 0.05 {
+            if world.clearance_exact(pos, 0.0) < 0.05 {
                 continue;
             }
             let yaw = (checked as f64 / 150.0) * std::f64::consts::TAU - std::f64::consts::PI;
             assert_agree(&world, &cam, pos, yaw, &format!("{name} pose {checked}"));
+            checked += 1;
+        }
+    }
+}
+
+/// Moving scenes: the dynamic maps at random instants, the camera a few
+/// metres from a mover and looking roughly at it, so that the movers are
+/// in view; the reference sees every mover placed at that instant.
+#[test]
+fn agrees_with_ray_caster_on_moving_scenes() {
+    let cam = DepthCamera::default();
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(8);
+    for name in ["simple-avoid-dynamic", "nh-center-dynamic"] {
+        let cfg = ScenarioConfig::builtin(name).unwrap();
+        let world = World::new(cfg.scene(cfg.map.seed).unwrap());
+        let mut checked = 0;
+        while checked < 150 {
+            let t = rng.random_range(0.0..120.0);
+            let m = &world.scene.movers[rng.random_range(0..world.scene.movers.len())];
+            let a = m.at(t).aabb();
+            let target = (a.min + a.max) * 0.5;
+            let bearing = rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
+            let back = DVec2::from_angle(bearing) * rng.random_range(2.0..12.0);
+            let pos = (target.truncate() - back).extend(rng.random_range(0.5..(target.z + 3.0).max(1.0)));
+            if world.clearance_exact(pos, t) < 0.05 {
+                continue;
+            }
+            let yaw = bearing + rng.random_range(-0.6..0.6);
+            assert_agree_at(&world, &cam, View { pos, yaw, t }, &format!("{name} view {checked} at t = {t}"));
             checked += 1;
         }
     }

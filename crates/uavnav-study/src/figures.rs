@@ -103,6 +103,27 @@ where
         chart.draw_series(std::iter::once(Polygon::new(outline(o), c.filled()))).map_err(e)?;
     }
 
+    // Movers: where each is at time 0, and the path its centre follows.
+    let mover = RGBColor(230, 140, 30);
+    for m in &scene.movers {
+        let a = m.shape.aabb();
+        let c = (a.min + a.max) * 0.5;
+        let pts: Vec<(f64, f64)> = match m.path {
+            uavnav_sim::geometry::Path::Shuttle { displacement: d, .. } => vec![(c.x, c.y), (c.x + d.x, c.y + d.y)],
+            uavnav_sim::geometry::Path::Orbit { center, .. } => {
+                let r = c.truncate() - center;
+                (0..=72)
+                    .map(|i| {
+                        let p = center + glam::DVec2::from_angle(i as f64 / 72.0 * std::f64::consts::TAU).rotate(r);
+                        (p.x, p.y)
+                    })
+                    .collect()
+            }
+        };
+        chart.draw_series(std::iter::once(PathElement::new(pts, mover.stroke_width(1)))).map_err(e)?;
+        chart.draw_series(std::iter::once(Polygon::new(outline(&m.at(0.0)), mover.filled()))).map_err(e)?;
+    }
+
     // The goal region: where goals are drawn, with the accept radius around it.
     let s = scene.start;
     let goal_style = ShapeStyle { color: RGBColor(30, 140, 60).to_rgba(), filled: false, stroke_width: 2 };

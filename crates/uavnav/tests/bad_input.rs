@@ -51,6 +51,12 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     // Found by the scene fuzzer: a workspace this large once overflowed the obstacle grid.
     let vast = broken("vast.json", &|s| s["workspace"]["y"] = serde_json::json!([-20.0, 2.0e33]));
     let extra_key = broken("extra_key.json", &|s| s["colour"] = serde_json::json!("red"));
+    let fast_mover = broken("fast_mover.json", &|s| {
+        s["movers"] = serde_json::json!([{
+            "shape": { "type": "sphere", "center": [20.0, 0.0, 5.0], "radius": 0.4 },
+            "path": { "type": "orbit", "center": [10.0, 0.0], "speed": 120.0 }
+        }])
+    });
     let huge = d.join("huge.json");
     std::fs::write(&huge, std::fs::read_to_string(&base).unwrap().replacen("60.0", "1e999", 1)).unwrap();
     let out = p("run");
@@ -89,7 +95,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
                 "--out".into(),
                 out.clone(),
             ],
-            "unknown scenario `nowhere`: allowed are simple-avoid, nh-center, pendulum",
+            "unknown scenario `nowhere`: allowed are simple-avoid, nh-center, simple-avoid-dynamic, nh-center-dynamic, pendulum",
         ),
         (train(&["--steps", "0"]), "train.steps = 0 is not allowed: expected a whole number > 0"),
         (set("train.lr=-1"), "train.lr = -1 is not allowed: expected a finite number > 0"),
@@ -119,6 +125,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (set("td3.action_noise=-0.1"), "td3.action_noise = -0.1"),
         (set("dpca.hidden=0"), "dpca.hidden = 0 is not allowed"),
         (set("env.wind=3"), "unknown field `wind`"),
+        (set("env.movers=5000"), "map.movers = 5000 is not allowed: expected at most 1000"),
         (set("arf.k.goal=0.5"), "k_g < 0"),
         (set("arf.k.obstacle=-1"), "k_o"),
         (train(&["--config", &p("lr0.toml")]), "train.lr = 0 is not allowed"),
@@ -158,6 +165,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (on_scene(&zero_ws), "workspace"),
         (on_scene(&extra_key), "unknown field `colour`"),
         (on_scene(&vast), "at most 10000 m apart"),
+        (on_scene(&fast_mover), "movers[0]: path speed must be finite with |speed| <= 50 m/s, got 120"),
         (on_scene(huge.to_str().unwrap()), "huge.json"),
         (set("train.gradient_steps=0"), "train.gradient_steps = 0"),
         (set("train.buffer_size=-1"), "train.buffer_size"),

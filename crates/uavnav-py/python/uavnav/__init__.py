@@ -50,6 +50,8 @@ METHODS: list[str] = list(_native.METHODS)
 ENV_IDS = {
     "uavnav/SimpleAvoid-v0": "simple-avoid",
     "uavnav/NHCenter-v0": "nh-center",
+    "uavnav/SimpleAvoidDynamic-v0": "simple-avoid-dynamic",
+    "uavnav/NHCenterDynamic-v0": "nh-center-dynamic",
     "uavnav/Pendulum-v1": "pendulum",
 }
 

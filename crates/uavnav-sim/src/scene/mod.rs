@@ -6,8 +6,9 @@ pub mod difficulty;
 pub mod file;
 pub mod nh_center;
 pub mod simple_avoid;
+pub mod traffic;
 
-use crate::geometry::Primitive;
+use crate::geometry::{Mover, Primitive};
 use glam::{DVec2, DVec3};
 use rand::RngExt;
 use serde::{Deserialize, Serialize};
@@ -80,6 +81,9 @@ pub struct Scene {
     pub start_yaw: f64,
     pub goal: GoalSpec,
     pub obstacles: Vec<Primitive>,
+    /// Moving obstacles (`geometry::motion`); none in the paper's scenes.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub movers: Vec<Mover>,
 }
 
 /// The longest side a workspace may have, in metres: a small UAV's task
@@ -130,6 +134,11 @@ impl Scene {
         for (i, o) in self.obstacles.iter().enumerate() {
             if let Some(why) = o.invalid_reason() {
                 return Err(self.invalid(format!("obstacles[{i}]: {why}")));
+            }
+        }
+        for (i, m) in self.movers.iter().enumerate() {
+            if let Some(why) = m.invalid_reason() {
+                return Err(self.invalid(format!("movers[{i}]: {why}")));
             }
         }
         let goal_ok = match self.goal {

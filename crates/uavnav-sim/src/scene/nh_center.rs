@@ -69,6 +69,7 @@ pub fn generate(seed: u64, difficulty: Difficulty) -> Scene {
         start_yaw: 0.0,
         goal: GoalSpec::SquareBoundary { half: GOAL_HALF, altitude: 5.0 },
         obstacles,
+        movers: Vec::new(),
     }
 }
 

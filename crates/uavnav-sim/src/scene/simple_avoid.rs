@@ -61,6 +61,7 @@ pub fn generate(seed: u64, difficulty: Difficulty) -> Scene {
         start_yaw: 0.0,
         goal: GoalSpec::Ring { radius: GOAL_RADIUS, altitude: 5.0 },
         obstacles,
+        movers: Vec::new(),
     }
 }
 

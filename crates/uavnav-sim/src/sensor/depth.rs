@@ -87,6 +87,16 @@ impl From<&Primitive> for Solid {
     }
 }
 
+/// The obstacles as the camera sees them at one instant: the fixed ones
+/// behind their grid index, and the moving ones placed at that instant (few,
+/// so not indexed).
+#[derive(Clone, Copy, Debug)]
+pub struct Solids<'a> {
+    pub fixed: &'a [Solid],
+    pub index: &'a GridIndex,
+    pub moving: &'a [Solid],
+}
+
 /// Per-column minima and index marks, reused from step to step.
 #[derive(Clone, Debug, Default)]
 pub struct SensorScratch {
@@ -117,17 +127,9 @@ impl Frame {
 
 impl DepthCamera {
     /// The band risks `p_1..p_bands` seen from `pos` with heading `yaw`.
-    /// `solids` and `index` are the world's obstacles; the ground `z = 0` is
-    /// seen like any obstacle.
-    pub fn band_risks(
-        &self,
-        solids: &[Solid],
-        index: &GridIndex,
-        pos: DVec3,
-        yaw: f64,
-        scratch: &mut SensorScratch,
-        out: &mut [f64],
-    ) {
+    /// `solids` are the world's obstacles at this instant; the ground
+    /// `z = 0` is seen like any obstacle.
+    pub fn band_risks(&self, solids: Solids, pos: DVec3, yaw: f64, scratch: &mut SensorScratch, out: &mut [f64]) {
         let (w, range) = (self.width, self.range);
         let frame = Frame::new(pos, yaw);
         let tu = self.tan_half_h();
@@ -154,53 +156,15 @@ impl DepthCamera {
         let hi = o.max(far_l).max(far_r);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
-        index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
+        solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
 
         let reach = v_top * reach_f; // highest |z| offset that can still matter
+        let column_min = &mut scratch.column_min;
         for &k in &candidates {
-            match &solids[k as usize] {
-                Solid::Extrusion(e) => {
-                    let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
-                    if zlo > reach || zhi < -reach {
-                        continue;
-                    }
-                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, reach_f) else {
-                        continue;
-                    };
-                    for col in c0..=c1 {
-                        let h = frame.fwd + frame.right * self.column_u(col);
-                        let Some((t_in, t_out)) = footprint_interval(o, h, &e.footprint) else {
-                            continue;
-                        };
-                        let a = t_in.max(0.0);
-                        let b = t_out.min(range);
-                        if a >= scratch.column_min[col] || b < a {
-                            continue;
-                        }
-                        let d = self.extrusion_column_min(a, b, zlo, zhi);
-                        if d < scratch.column_min[col] {
-                            scratch.column_min[col] = d;
-                        }
-                    }
-                }
-                Solid::Ball { center, radius } => {
-                    let rel = *center - pos;
-                    if rel.z - radius > reach || rel.z + radius < -reach {
-                        continue;
-                    }
-                    let fp = Footprint::Disc { center: center.truncate(), radius: *radius };
-                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &fp, reach_f) else {
-                        continue;
-                    };
-                    let (cf, cl) = frame.to_cam(center.truncate());
-                    for col in c0..=c1 {
-                        let d = self.ball_column_min(self.column_u(col), cf, cl, rel.z, *radius);
-                        if d < scratch.column_min[col] {
-                            scratch.column_min[col] = d;
-                        }
-                    }
-                }
-            }
+            self.lower_column_minima(&solids.fixed[k as usize], &frame, reach_f, reach, column_min);
+        }
+        for solid in solids.moving {
+            self.lower_column_minima(solid, &frame, reach_f, reach, column_min);
         }
         scratch.candidates = candidates;
 
@@ -211,6 +175,56 @@ impl DepthCamera {
         }
         for p in out.iter_mut() {
             *p = 1.0 - p.min(range) / range;
+        }
+    }
+
+    /// Lowers each image column's minimum depth by what `solid` covers of
+    /// it (in closed form, see the module's doc). `reach_f` is how far ahead
+    /// anything can still matter and `reach` the highest |z| offset.
+    fn lower_column_minima(&self, solid: &Solid, frame: &Frame, reach_f: f64, reach: f64, column_min: &mut [f64]) {
+        let (pos, o, range) = (frame.pos, frame.pos.truncate(), self.range);
+        match solid {
+            Solid::Extrusion(e) => {
+                let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
+                if zlo > reach || zhi < -reach {
+                    return;
+                }
+                let Some((c0, c1)) = self.columns_of_footprint(frame, &e.footprint, reach_f) else {
+                    return;
+                };
+                for (col, best) in column_min.iter_mut().enumerate().take(c1 + 1).skip(c0) {
+                    let h = frame.fwd + frame.right * self.column_u(col);
+                    let Some((t_in, t_out)) = footprint_interval(o, h, &e.footprint) else {
+                        continue;
+                    };
+                    let a = t_in.max(0.0);
+                    let b = t_out.min(range);
+                    if a >= *best || b < a {
+                        continue;
+                    }
+                    let d = self.extrusion_column_min(a, b, zlo, zhi);
+                    if d < *best {
+                        *best = d;
+                    }
+                }
+            }
+            Solid::Ball { center, radius } => {
+                let rel = *center - pos;
+                if rel.z - radius > reach || rel.z + radius < -reach {
+                    return;
+                }
+                let fp = Footprint::Disc { center: center.truncate(), radius: *radius };
+                let Some((c0, c1)) = self.columns_of_footprint(frame, &fp, reach_f) else {
+                    return;
+                };
+                let (cf, cl) = frame.to_cam(center.truncate());
+                for (col, best) in column_min.iter_mut().enumerate().take(c1 + 1).skip(c0) {
+                    let d = self.ball_column_min(self.column_u(col), cf, cl, rel.z, *radius);
+                    if d < *best {
+                        *best = d;
+                    }
+                }
+            }
         }
     }
 

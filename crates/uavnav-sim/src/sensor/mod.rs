@@ -3,5 +3,5 @@ pub mod camera;
 pub mod depth;
 pub mod pixel;
 pub use camera::{CameraRows, DepthCamera};
-pub use depth::{SensorScratch, Solid};
+pub use depth::{SensorScratch, Solid, Solids};
 pub use pixel::PixelScratch;

@@ -7,9 +7,9 @@
 //! and each row's ray then enters the solid's height slab in closed form.
 
 use super::camera::DepthCamera;
-use super::depth::{extrusion_row_hit, footprint_interval, Frame, Solid};
+use super::depth::{extrusion_row_hit, footprint_interval, Frame, Solid, Solids};
 use crate::geometry::index::Visited;
-use crate::geometry::{query, GridIndex, Primitive};
+use crate::geometry::{query, Primitive, Sphere};
 use glam::{DVec2, DVec3};
 
 /// Candidate marks reused from frame to frame.
@@ -22,17 +22,7 @@ pub struct PixelScratch {
 impl DepthCamera {
     /// Planar depth of every pixel seen from `pos` with heading `yaw` into
     /// `out` (`width × height`), the ground `z = 0` included.
-    #[allow(clippy::too_many_arguments)]
-    pub fn depth_image(
-        &self,
-        solids: &[Solid],
-        obstacles: &[Primitive],
-        index: &GridIndex,
-        pos: DVec3,
-        yaw: f64,
-        scratch: &mut PixelScratch,
-        out: &mut [f64],
-    ) {
+    pub fn depth_image(&self, solids: Solids, pos: DVec3, yaw: f64, scratch: &mut PixelScratch, out: &mut [f64]) {
         let (w, h, range) = (self.width, self.height, self.range);
         assert_eq!(out.len(), w * h, "a depth image has width × height pixels");
         let frame = Frame::new(pos, yaw);
@@ -55,21 +45,49 @@ impl DepthCamera {
         let (lo, hi) = (o.min(far_l).min(far_r), o.max(far_l).max(far_r));
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
-        index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
+        solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
         for &k in &candidates {
-            match &solids[k as usize] {
-                Solid::Extrusion(e) => {
-                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &e.footprint, range) else { continue };
-                    let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
-                    for col in c0..=c1 {
-                        let track: DVec2 = frame.fwd + frame.right * self.column_u(col);
-                        let Some((t_in, t_out)) = footprint_interval(o, track, &e.footprint) else { continue };
-                        let (a, b) = (t_in.max(0.0), t_out.min(range));
-                        if b < a {
-                            continue;
+            self.draw_solid(&solids.fixed[k as usize], &frame, out);
+        }
+        for solid in solids.moving {
+            self.draw_solid(solid, &frame, out);
+        }
+        scratch.candidates = candidates;
+    }
+
+    /// Lowers every pixel's depth to where its ray enters `solid`.
+    fn draw_solid(&self, solid: &Solid, frame: &Frame, out: &mut [f64]) {
+        let (w, h, range) = (self.width, self.height, self.range);
+        let (pos, o) = (frame.pos, frame.pos.truncate());
+        match solid {
+            Solid::Extrusion(e) => {
+                let Some((c0, c1)) = self.columns_of_footprint(frame, &e.footprint, range) else { return };
+                let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
+                for col in c0..=c1 {
+                    let track: DVec2 = frame.fwd + frame.right * self.column_u(col);
+                    let Some((t_in, t_out)) = footprint_interval(o, track, &e.footprint) else { continue };
+                    let (a, b) = (t_in.max(0.0), t_out.min(range));
+                    if b < a {
+                        continue;
+                    }
+                    for r in 0..h {
+                        let t = extrusion_row_hit(self.row_v(r), a, b, zlo, zhi);
+                        let px = &mut out[r * w + col];
+                        if t < *px {
+                            *px = t;
                         }
-                        for r in 0..h {
-                            let t = extrusion_row_hit(self.row_v(r), a, b, zlo, zhi);
+                    }
+                }
+            }
+            Solid::Ball { center, radius } => {
+                let fp = super::depth::Footprint::Disc { center: center.truncate(), radius: *radius };
+                let Some((c0, c1)) = self.columns_of_footprint(frame, &fp, range) else { return };
+                let ball = Primitive::Sphere(Sphere { center: *center, radius: *radius });
+                for col in c0..=c1 {
+                    let track = frame.fwd + frame.right * self.column_u(col);
+                    for r in 0..h {
+                        let dir = track.extend(self.row_v(r));
+                        if let Some(t) = query::ray_hit(pos, dir, &ball) {
                             let px = &mut out[r * w + col];
                             if t < *px {
                                 *px = t;
@@ -77,26 +95,8 @@ impl DepthCamera {
                         }
                     }
                 }
-                Solid::Ball { center, radius } => {
-                    let fp = super::depth::Footprint::Disc { center: center.truncate(), radius: *radius };
-                    let Some((c0, c1)) = self.columns_of_footprint(&frame, &fp, range) else { continue };
-                    let ball = &obstacles[k as usize];
-                    for col in c0..=c1 {
-                        let track = frame.fwd + frame.right * self.column_u(col);
-                        for r in 0..h {
-                            let dir = track.extend(self.row_v(r));
-                            if let Some(t) = query::ray_hit(pos, dir, ball) {
-                                let px = &mut out[r * w + col];
-                                if t < *px {
-                                    *px = t;
-                                }
-                            }
-                        }
-                    }
-                }
             }
         }
-        scratch.candidates = candidates;
     }
 
     /// The band risks of a depth image (Eq. 7), over the rows the camera

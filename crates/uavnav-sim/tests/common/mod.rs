@@ -15,5 +15,6 @@ pub fn open_scene(goal: DVec3, extra: Vec<Primitive>) -> Scene {
         start_yaw: 0.0,
         goal: GoalSpec::Fixed { position: goal },
         obstacles,
+        movers: Vec::new(),
     }
 }

@@ -45,8 +45,8 @@ pub fn run(c: SceneCmd) -> Result<()> {
             let seed = a.seed.unwrap_or(cfg.map.seed);
             let scene = cfg.scene(seed)?;
             let title = match cfg.map.generator {
-                Some(_) => format!("{} (map seed {seed}, {} obstacles)", cfg.name, scene.obstacles.len()),
-                None => format!("{} ({} obstacles)", cfg.name, scene.obstacles.len()),
+                Some(_) => format!("{} (map seed {seed}, {})", cfg.name, counts(&scene)),
+                None => format!("{} ({})", cfg.name, counts(&scene)),
             };
             figures::top_view(&scene, &[], &title, &a.out)?;
             println!("wrote {}", a.out.display());
@@ -59,5 +59,13 @@ pub fn run(c: SceneCmd) -> Result<()> {
             println!("wrote {}", a.out.display());
             Ok(())
         }
+    }
+}
+
+/// "1483 obstacles", or "1483 obstacles, 20 moving" with movers.
+fn counts(scene: &uavnav_sim::scene::Scene) -> String {
+    match scene.movers.len() {
+        0 => format!("{} obstacles", scene.obstacles.len()),
+        m => format!("{} obstacles, {m} moving", scene.obstacles.len()),
     }
 }
