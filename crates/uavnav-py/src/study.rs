@@ -97,7 +97,8 @@ pub fn list_jobs(
     Ok(serde_json::to_string(&study.listing(&out)).expect("listings serialise"))
 }
 
-/// Makes `out` the study's directory (its record), as every job does first.
+/// Makes `out` the study's directory (its record), as every job does first,
+/// and flies the declared classical controllers there.
 #[pyfunction]
 #[pyo3(signature = (study, out, seeds=None, steps=None, set=Vec::new()))]
 pub fn prepare_study(
@@ -108,7 +109,9 @@ pub fn prepare_study(
     set: Vec<String>,
 ) -> PyResult<()> {
     let study = Study::resolve(study).and_then(|s| s.with(seeds, steps, &set)).map_err(to_py)?;
-    study.prepare(&out).map_err(to_py)
+    study.prepare(&out).map_err(to_py)?;
+    // The declared classical controllers fly where the study is kept.
+    uavnav_study::controllers::fly(&study, &out).map_err(to_py)
 }
 
 /// Runs job `index` of a study alone (as `--job I`), with the GIL released:

@@ -17,8 +17,9 @@ use crate::trainer::{load_agent, TrainError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use uavnav_sim::registry::{env_spec, make_envs, EnvOptions};
-use uavnav_sim::rollout::{Episode, Summary, TEST_SEED_BASE};
+use uavnav_sim::rollout::{self, Episode, Summary, TEST_SEED_BASE};
 use uavnav_sim::scene::file::write_atomic;
+use uavnav_sim::{heuristics, ScenarioConfig};
 
 pub const DIR: &str = "transfer";
 pub const RESULT: &str = "transfer.json";
@@ -135,6 +136,47 @@ pub fn run(dir: &Path, target: &Target) -> Result<(PathBuf, TransferResult), Tra
     let out = dir.join(DIR).join(&name);
     write(&out, &result, &run.episodes)?;
     Ok((out, result))
+}
+
+/// A classical controller (`uavnav_sim::heuristics`) flown as [`run`] flies
+/// a policy: on the target's scenario (`scenario` when it names none) with
+/// its settings over `env`, written into `out` (`transfer.json`, `method`
+/// the controller's name, seed 0, `trained_on` "-": nothing was trained).
+pub fn run_controller(
+    controller: &str,
+    scenario: &str,
+    env: &EnvOptions,
+    target: &Target,
+    out: &Path,
+) -> Result<TransferResult, TransferError> {
+    if target.episodes == 0 {
+        return Err(TransferError::Invalid("--episodes = 0 is not allowed: expected a whole number >= 1".into()));
+    }
+    let scenario = target.scenario.clone().unwrap_or_else(|| scenario.to_string());
+    let env_options = env_options_with(env, &target.set).map_err(|e| TransferError::Invalid(e.to_string()))?;
+    let cfg = env_options.apply(ScenarioConfig::resolve(&scenario).map_err(TrainError::from)?);
+    let Some(mut policy) = heuristics::by_name(controller, &cfg) else {
+        return Err(TransferError::Invalid(format!(
+            "controller {controller:?} is unknown: allowed are {}",
+            heuristics::NAMES.join(", ")
+        )));
+    };
+    let mut env = make_envs(&scenario, &env_options, 1).map_err(TrainError::from)?.remove(0);
+    let seeds = (0..target.episodes as u64).map(|i| TEST_SEED_BASE + i);
+    let episodes = rollout::evaluate(env.as_mut(), policy.as_mut(), seeds, true)
+        .map_err(|e| TransferError::Invalid(format!("{controller} on {scenario}: {e}")))?;
+    let result = TransferResult {
+        format_version: FORMAT_VERSION,
+        method: controller.to_string(),
+        seed: 0,
+        trained_on: "-".into(),
+        scenario,
+        env: env_options,
+        seeds: [TEST_SEED_BASE, TEST_SEED_BASE + target.episodes as u64 - 1],
+        summary: Summary::of(&episodes),
+    };
+    write(out, &result, &episodes)?;
+    Ok(result)
 }
 
 /// The episodes first and the result last, each atomically: a

@@ -234,6 +234,10 @@ impl UavEnv {
                     let mut noisy = vec![0.0; cam.bands];
                     cam.band_risks_of_image(&self.image, &mut noisy);
                     p.delay(&noisy)
+                } else if p.acts_on_bands() {
+                    let mut noisy = self.risks.clone();
+                    p.corrupt_bands(&mut noisy, cam);
+                    p.delay(&noisy)
                 } else {
                     p.delay(&self.risks)
                 };

@@ -266,9 +266,62 @@ fn depth_errors_change_the_seen_risks_not_the_reward() {
         }
     }
     assert!(differ > 0);
-    let bad: EnvOptions = toml::from_str("depth_noise_a = 0.1").unwrap();
-    let err = make_envs("nh-center", &bad, 1).err().unwrap().to_string();
-    assert!(err.contains("imperfections.sensor_model = band is not allowed: expected \"pixel\""), "{err}");
+    // With the band sensor the same keys act in their band form, and still
+    // only on what is seen.
+    let band: EnvOptions = toml::from_str("depth_noise_a = 0.3\ndepth_noise_b = 0.05").unwrap();
+    let mut c = make_envs("nh-center", &band, 1).unwrap().remove(0);
+    let mut d = make_envs("nh-center", &EnvOptions::default(), 1).unwrap().remove(0);
+    c.reset(Some(2));
+    d.reset(Some(2));
+    let mut differ = 0;
+    for _ in 0..30 {
+        let (sc, sd) = (c.step(&[0.3, 0.0, 0.1]).unwrap(), d.step(&[0.3, 0.0, 0.1]).unwrap());
+        assert_eq!(sc.terms, sd.terms);
+        differ += (c.observation() != d.observation()) as usize;
+        if sc.terminated {
+            break;
+        }
+    }
+    assert!(differ > 0);
+}
+
+/// The band form of the depth noise against the pixel model: the change
+/// the noise makes to a band risk, over 1 000 free views of each built-in
+/// map, has nearly the same law under both (Kolmogorov–Smirnov distance at
+/// most 0.15; means within 0.006 and spreads within 20 % of each other;
+/// `examples/fit_band_noise.rs` measured 0.04–0.11 at σ = 0.05 + 0.02·d).
+/// Quantisation alone is exact in the band form.
+#[test]
+fn band_form_agrees_with_the_pixel_model() {
+    use uavnav_sim::imperfection::band_fit::{free_views, ks_distance, risk_changes};
+    use uavnav_sim::imperfection::depth::{DepthNoise, BAND_TIES};
+    use uavnav_sim::sensor::DepthCamera;
+    let cam = DepthCamera::default();
+    let mean_sd = |x: &[f64]| {
+        let m = x.iter().sum::<f64>() / x.len() as f64;
+        (m, (x.iter().map(|v| (v - m).powi(2)).sum::<f64>() / x.len() as f64).sqrt())
+    };
+    for name in ["simple-avoid", "nh-center"] {
+        let cfg = ScenarioConfig::builtin(name).unwrap();
+        let world = World::new(cfg.scene(cfg.map.seed).unwrap());
+        let views = free_views(&world, 1000, 11);
+        let noise = DepthNoise { a: 0.05, b: 0.02, ..Default::default() };
+        let pixel = risk_changes(&world, &cam, &noise, &views, None, 12);
+        let band = risk_changes(&world, &cam, &noise, &views, Some(BAND_TIES), 13);
+        let ((pm, ps), (bm, bs)) = (mean_sd(&pixel), mean_sd(&band));
+        let ks = ks_distance(&pixel, &band);
+        assert!(ks <= 0.15, "{name}: KS {ks}");
+        assert!((pm - bm).abs() <= 0.006, "{name}: mean change pixel {pm} band {bm}");
+        assert!((bs / ps - 1.0).abs() <= 0.2, "{name}: sd pixel {ps} band {bs}");
+        let uint8 = DepthNoise { uint8: true, ..Default::default() };
+        let (p8, b8) = (
+            risk_changes(&world, &cam, &uint8, &views, None, 1),
+            risk_changes(&world, &cam, &uint8, &views, Some(BAND_TIES), 1),
+        );
+        for (p, b) in p8.iter().zip(&b8) {
+            assert!((p - b).abs() < 1e-12, "{name}: quantised pixel {p} band {b}");
+        }
+    }
 }
 
 /// Domain randomisation: each episode draws τ_v from its range (read back

@@ -41,6 +41,20 @@ impl Interval {
     }
 }
 
+/// The 95 % Wilson score interval of a rate of `k` successes in `n`
+/// trials (a deterministic controller's success over test episodes).
+pub fn wilson_interval(k: usize, n: usize) -> Interval {
+    if n == 0 {
+        return Interval { lo: 0.0, hi: 1.0 };
+    }
+    const Z: f64 = 1.959_963_984_540_054;
+    let (n, p) = (n as f64, k as f64 / n as f64);
+    let denom = 1.0 + Z * Z / n;
+    let centre = (p + Z * Z / (2.0 * n)) / denom;
+    let half = Z / denom * (p * (1.0 - p) / n + Z * Z / (4.0 * n * n)).sqrt();
+    Interval { lo: (centre - half).max(0.0), hi: (centre + half).min(1.0) }
+}
+
 /// Resamples drawn when there are too many to enumerate.
 pub const MONTE_CARLO_RESAMPLES: usize = 4000;
 /// Up to this many values every one of the nⁿ resamples is enumerated
@@ -184,5 +198,21 @@ mod tests {
         let (a, b) = (mean_interval(&x), mean_interval(&shifted));
         assert!(a.contains(mean(&x)));
         assert!((b.lo - a.lo - 2.0).abs() < 1e-9 && (b.hi - a.hi - 2.0).abs() < 1e-9);
+    }
+}
+
+#[cfg(test)]
+mod wilson_tests {
+    use super::wilson_interval;
+
+    #[test]
+    fn wilson_by_hand() {
+        // 5 of 50: centre (0.1 + z²/100)/(1 + z²/50) = 0.12854, half-width
+        // z/(1 + z²/50)·sqrt(0.0018 + z²/10000) = 0.08506.
+        let i = wilson_interval(5, 50);
+        assert!((i.lo - 0.043_48).abs() < 1e-4 && (i.hi - 0.213_60).abs() < 1e-4, "{i:?}");
+        // 0 of 50: [0, z²/(n + z²)] = [0, 0.0714].
+        let i = wilson_interval(0, 50);
+        assert!(i.lo == 0.0 && (i.hi - 0.071_35).abs() < 1e-4, "{i:?}");
     }
 }

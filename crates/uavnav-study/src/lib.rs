@@ -9,6 +9,7 @@
 
 pub mod compare;
 pub mod conditions;
+pub mod controllers;
 pub mod error;
 pub mod factor_figure;
 pub mod figures;

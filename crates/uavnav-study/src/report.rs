@@ -42,6 +42,7 @@ pub fn build(dir: &Path) -> Result<StudySummary> {
     crate::grid_report::write(dir, &study, &summary, &mut md)?;
     let tested = crate::conditions::read(dir, &study)?;
     crate::conditions::write(&study, &results, &tested, &study.metrics().0, &mut md);
+    crate::controllers::write(&study, dir, &mut md)?;
     draw_figures(dir, &study, &results, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
     let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");

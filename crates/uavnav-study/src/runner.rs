@@ -135,6 +135,8 @@ pub fn run_study(
     study.prepare(out)?;
     // Held shared while the jobs run: nothing rewrites the study under them.
     let _held = DirLock::shared(out)?;
+    // The floor first: the controllers fly in seconds, whatever the runs do.
+    crate::controllers::fly(study, out)?;
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()

@@ -21,6 +21,7 @@ const STUDIES: &[(&str, &str)] = &[
     ("variants-3d", include_str!("../../../configs/experiments/variants-3d.toml")),
     ("robustness-3d", include_str!("../../../configs/experiments/robustness-3d.toml")),
     ("generalization-3d", include_str!("../../../configs/experiments/generalization-3d.toml")),
+    ("dynamic-3d", include_str!("../../../configs/experiments/dynamic-3d.toml")),
 ];
 
 /// The file a study directory keeps its study in.
@@ -71,6 +72,10 @@ pub struct Study {
     /// Conditions every finished run is also tested under (`conditions.rs`).
     #[serde(default, rename = "test", skip_serializing_if = "Vec::is_empty")]
     pub tests: Vec<TestCondition>,
+    /// Classical controllers (`straight`, `apf`, ...) flown on every arm's
+    /// test set and conditions, as the floor (`controllers.rs`).
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub controllers: Vec<String>,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
 }
@@ -150,6 +155,14 @@ impl Study {
         }
         if let Some(why) = TestCondition::invalid_reason(&s.tests) {
             return invalid(why);
+        }
+        for c in &s.controllers {
+            if !uavnav_sim::heuristics::NAMES.contains(&c.as_str()) {
+                return invalid(format!(
+                    "controllers = {c:?} is not allowed: expected names from {}",
+                    uavnav_sim::heuristics::NAMES.join(", ")
+                ));
+            }
         }
         for (field, key) in
             std::iter::once(("primary", &s.primary)).chain(s.secondary.iter().flatten().map(|k| ("secondary", k)))
@@ -324,6 +337,7 @@ impl Study {
                 primary: self.primary.clone(),
                 secondary: self.secondary.clone(),
                 tests: self.tests.clone(),
+                controllers: self.controllers.clone(),
                 ..old.clone()
             } == *self;
             if !same_but_seeds || self.seeds < old.seeds {

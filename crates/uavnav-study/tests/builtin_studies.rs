@@ -11,6 +11,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     // variants-3d: 2 defaults + 4 variants × 1 other level × 2 methods = 10.
     // robustness-3d: 3 methods × {nominal, randomized} = 6.
     // generalization-3d: 3 methods × 2 map sets × 3 difficulties (factorial) = 18.
+    // dynamic-3d: 3 methods.
     let want = [
         ("ablation-2d", 5),
         ("main-3d", 5),
@@ -19,6 +20,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
         ("variants-3d", 10),
         ("robustness-3d", 6),
         ("generalization-3d", 18),
+        ("dynamic-3d", 3),
     ];
     assert_eq!(builtin_names(), want.map(|(n, _)| n));
     for (name, arms) in want {
@@ -37,7 +39,8 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     // Labelled levels name the arms; the test conditions are declared.
     let r = Study::resolve("robustness-3d").unwrap();
     assert!(r.arms().iter().any(|a| a.label == "td3@training=randomized"));
-    assert_eq!(r.tests.len(), 11);
+    assert_eq!(r.tests.len(), 12);
+    assert_eq!(r.controllers, ["straight", "apf"]);
     let g = Study::resolve("generalization-3d").unwrap();
     assert!(g.arms().iter().any(|a| a.label == "sac@maps=random,difficulty=hard"));
 }

@@ -64,13 +64,36 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
     }
     // A condition added later is flown on the finished runs, not retrained.
     let model = std::fs::read(out.join("sac/seed0/model.safetensors")).unwrap();
-    let more = format!("{STUDY}\n[[test]]\nname = \"hard\"\nset = [\"env.difficulty=\\\"hard\\\"\"]\n");
+    // With it, the classical controllers (declared later too: analysis, not runs).
+    let with_controllers = STUDY.replacen("\n[[test]]", "controllers = [\"straight\", \"apf\"]\n\n[[test]]", 1);
+    let more = format!("{with_controllers}\n[[test]]\nname = \"hard\"\nset = [\"env.difficulty=\\\"hard\\\"\"]\n");
     std::fs::write(&study, more).unwrap();
     let again = uavnav(&["experiment", s, "--out", o, "--jobs", "2"]);
     assert!(again.status.success(), "{}", String::from_utf8_lossy(&again.stderr));
     assert_eq!(std::fs::read(out.join("sac/seed0/model.safetensors")).unwrap(), model);
     assert!(out.join("per-sac/seed1/transfer/hard/transfer.json").exists());
-    assert!(std::fs::read_to_string(out.join("report.md")).unwrap().contains("### `hard`"));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    assert!(report.contains("### `hard`"));
+    // The floor: each controller flown on the runs' test episodes, its own
+    // test equal to `uavnav eval --policy`, and under both conditions.
+    assert!(report.contains("## Classical controllers (the floor)"), "{report}");
+    for c in ["straight", "apf"] {
+        let own = json(&out.join("controllers").join(c).join("transfer.json"));
+        let eval = uavnav(&["eval", "--policy", c, "--scenario", "simple-avoid", "--episodes", "6", "--json"]);
+        let direct: serde_json::Value = serde_json::from_slice(&eval.stdout).unwrap();
+        assert_eq!(own["summary"], direct, "{c}");
+        assert_eq!(own["seeds"], json(&out.join("sac/seed0/test.json"))["seeds"]);
+        let windy = json(&out.join("controllers").join(c).join("transfer/windy/transfer.json"));
+        assert_eq!(windy["env"]["wind_mean"], serde_json::json!([2.0, 0.0, 0.0]));
+        assert!(out.join("controllers").join(c).join("transfer/hard/transfer.json").exists());
+        // Its row: the success rate with a 95 % Wilson interval over 6 episodes.
+        let p = direct["success_rate"].as_f64().unwrap();
+        let z = 1.959_963_984_540_054f64;
+        let (n, d) = (6.0, 1.0 + z * z / 6.0);
+        let lo = ((p + z * z / (2.0 * n)) / d - z / d * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt()).max(0.0);
+        let row = report.lines().find(|l| l.starts_with(&format!("| `{c}` | "))).unwrap();
+        assert!(row.contains(&format!("| {p:.3} [{lo:.3}, ")), "{row}");
+    }
     // A bad condition is refused before anything runs.
     std::fs::write(&study, format!("{STUDY}\n[[test]]\nname = \"lr\"\nset = [\"train.lr=1e-3\"]\n")).unwrap();
     let bad = uavnav(&["experiment", s, "--out", tmp.path().join("other").to_str().unwrap()]);

@@ -9,6 +9,7 @@
 //! a build without them.
 
 pub mod actuation;
+pub mod band_fit;
 pub mod depth;
 pub mod estimate;
 pub mod perturber;
@@ -66,17 +67,19 @@ pub struct Imperfections {
     /// per-pixel depth imperfections act on).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub sensor_model: Option<SensorModel>,
-    /// Depth noise σ = a + b·d per pixel: a in m (`sensor_model = "pixel"`).
+    /// Depth noise σ = a + b·d per pixel: a in m (with the `band` sensor,
+    /// its fitted band form, `depth.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth_noise_a: Option<f64>,
-    /// b, per metre of depth (`sensor_model = "pixel"`).
+    /// b, per metre of depth.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth_noise_b: Option<f64>,
     /// The share of pixels that read invalid, reported as the maximum range
-    /// (`sensor_model = "pixel"`).
+    /// (`sensor_model = "pixel"`; the band form leaves a band's minimum as
+    /// it is, `depth.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth_dropout: Option<f64>,
-    /// Depth quantised to 8 bits over [0, range] (`sensor_model = "pixel"`).
+    /// Depth quantised to 8 bits over [0, range] (exact in the band form too).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub depth_uint8: Option<bool>,
     /// The band risks the policy sees are this many steps old.
@@ -168,18 +171,6 @@ impl Imperfections {
         }
         if let Some(q) = self.depth_dropout.filter(|q| !(0.0..=1.0).contains(q)) {
             return Some(("depth_dropout".into(), q.to_string(), "a fraction in [0, 1]"));
-        }
-        let per_pixel = self.depth_noise_a.is_some()
-            || self.depth_noise_b.is_some()
-            || self.depth_dropout.is_some()
-            || self.depth_uint8 == Some(true);
-        if per_pixel && self.sensor_model != Some(SensorModel::Pixel) {
-            let m = format!("{:?}", self.sensor_model.unwrap_or_default()).to_lowercase();
-            return Some((
-                "sensor_model".into(),
-                m,
-                "\"pixel\" with depth_noise_a, depth_noise_b, depth_dropout or depth_uint8 (they act per pixel)",
-            ));
         }
         if let Some(w) = self.wind_mean.filter(|w| !w.iter().all(|x| x.is_finite())) {
             return Some(("wind_mean".into(), format!("{w:?}"), "three finite numbers, m/s"));

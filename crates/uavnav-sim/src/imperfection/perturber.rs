@@ -7,8 +7,9 @@ use super::actuation::Actuation;
 use super::depth::DepthNoise;
 use super::estimate::{Bias, Estimate};
 use super::wind::Wind;
-use super::{Imperfections, DEFAULT_GUST_TAU};
+use super::{Imperfections, SensorModel, DEFAULT_GUST_TAU};
 use crate::dynamics::Command;
+use crate::sensor::DepthCamera;
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -46,6 +47,9 @@ pub struct Perturber {
     estimate: Option<Estimate>,
     jitter: Option<f64>,
     depth: Option<DepthNoise>,
+    /// Whether the depth errors act on a per-pixel image (`pixel`) or in
+    /// their band form on the band minima (`band`).
+    per_pixel: bool,
     latency: usize,
     state: PerturbState,
 }
@@ -111,6 +115,7 @@ impl Perturber {
                 dropout: imp.depth_dropout.unwrap_or(0.0),
                 uint8: imp.depth_uint8 == Some(true),
             }),
+            per_pixel: imp.sensor_model == Some(SensorModel::Pixel),
             latency: imp.obs_latency.unwrap_or(0) as usize,
             state: PerturbState {
                 streams: streams(0),
@@ -141,7 +146,23 @@ impl Perturber {
 
     /// Whether the image must be formed per pixel for these imperfections.
     pub fn acts_per_pixel(&self) -> bool {
-        self.depth.is_some()
+        self.depth.is_some() && self.per_pixel
+    }
+
+    /// Whether the depth errors act in their band form (`band` sensor).
+    pub fn acts_on_bands(&self) -> bool {
+        self.depth.is_some() && !self.per_pixel
+    }
+
+    /// The camera's errors in their band form on this frame's band risks
+    /// (`DepthNoise::corrupt_minima`).
+    pub fn corrupt_bands(&mut self, risks: &mut [f64], cam: &DepthCamera) {
+        if let Some(d) = &self.depth {
+            let range = cam.range;
+            risks.iter_mut().for_each(|p| *p = range * (1.0 - *p));
+            d.corrupt_minima(risks, cam, &mut self.state.streams[DEPTH]);
+            risks.iter_mut().for_each(|d| *d = 1.0 - d.min(range) / range);
+        }
     }
 
     /// The camera's errors on this frame's depth image.

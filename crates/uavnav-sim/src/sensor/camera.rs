@@ -77,6 +77,11 @@ impl DepthCamera {
         c * self.bands / self.width
     }
 
+    /// How many pixels band `b` reads (its columns × the rows read).
+    pub fn band_pixels(&self, b: usize) -> usize {
+        (0..self.width).filter(|&c| self.band_of(c) == b).count() * self.rows_read()
+    }
+
     /// What is wrong with these parameters, if anything.
     pub fn invalid_reason(&self) -> Option<String> {
         if self.width == 0 || self.height == 0 || self.bands == 0 {

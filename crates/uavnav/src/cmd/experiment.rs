@@ -15,7 +15,8 @@ use uavnav_study::Study;
 
 #[derive(Args)]
 pub struct ExperimentArgs {
-    /// ablation-2d, main-3d, or a study .toml (see configs/experiments/).
+    /// A built-in study (configs/experiments/: ablation-2d, main-3d, ablation-3d,
+    /// robustness-3d, dynamic-3d, ...) or a study .toml.
     pub study: String,
     /// Seeds per method (default: the study's, 5).
     #[arg(long)]

@@ -1,0 +1,149 @@
+//! The classical controllers a study declares (`controllers = ["straight",
+//! "apf"]`): the floor a learned policy must beat. Each is flown, once per
+//! distinct arm environment, on the arm's own test episodes and under every
+//! declared condition, exactly as the runs' policies are
+//! (`uavnav_rl::transfer::run_controller`):
+//!
+//! ```text
+//! STUDY/controllers/apf@training=randomized/transfer.json            own test set
+//!                                          /test_episodes.jsonl
+//!                                          /transfer/NAME/transfer.json  under condition NAME
+//! ```
+//!
+//! The stand-in's name is the arm's label with the method replaced by the
+//! controller; arms of several methods with one environment share it. A
+//! controller is deterministic, so its interval is a binomial one over the
+//! test episodes (Wilson), not one over seeds.
+
+use crate::error::{Result, StudyError};
+use crate::study::Study;
+use std::collections::BTreeSet;
+use std::fmt::Write as _;
+use std::path::{Path, PathBuf};
+use uavnav_rl::transfer::{self, Target, TransferResult};
+
+pub const DIR: &str = "controllers";
+
+/// One controller stand-in: its name and the environment it flies.
+struct StandIn {
+    name: String,
+    controller: String,
+    scenario: String,
+    env: uavnav_sim::registry::EnvOptions,
+    episodes: usize,
+}
+
+/// The stand-ins of a study, one per controller and distinct arm suffix.
+fn stand_ins(study: &Study) -> Result<Vec<StandIn>> {
+    let mut seen = BTreeSet::new();
+    let mut out = Vec::new();
+    for arm in study.arms() {
+        let suffix = arm.label[arm.method.len()..].to_string();
+        let cfg =
+            study.request(&arm, 0).resolve().map_err(|e| StudyError::Invalid(format!("arm {}: {e}", arm.label)))?;
+        for c in &study.controllers {
+            let name = format!("{c}{suffix}");
+            if seen.insert(name.clone()) {
+                out.push(StandIn {
+                    name,
+                    controller: c.clone(),
+                    scenario: cfg.scenario.clone(),
+                    env: cfg.env.clone(),
+                    episodes: cfg.eval.test_episodes,
+                });
+            }
+        }
+    }
+    Ok(out)
+}
+
+fn dir_of(out: &Path, name: &str) -> PathBuf {
+    out.join(DIR).join(name)
+}
+
+/// Flies every stand-in on its own test set and under each condition that
+/// has no result yet.
+pub fn fly(study: &Study, out: &Path) -> Result<()> {
+    for s in stand_ins(study)? {
+        let root = dir_of(out, &s.name);
+        let fail = |what: &str, e: transfer::TransferError| StudyError::Invalid(format!("{} ({what}): {e}", s.name));
+        if !root.join(transfer::RESULT).exists() {
+            let own = Target { episodes: s.episodes, ..Default::default() };
+            transfer::run_controller(&s.controller, &s.scenario, &s.env, &own, &root).map_err(|e| fail("test", e))?;
+        }
+        for c in &study.tests {
+            let there = root.join(transfer::DIR).join(&c.name);
+            if !there.join(transfer::RESULT).exists() {
+                transfer::run_controller(&s.controller, &s.scenario, &s.env, &c.target(s.episodes), &there)
+                    .map_err(|e| fail(&c.name, e))?;
+            }
+        }
+    }
+    Ok(())
+}
+
+/// A stand-in's results: its own test, then each condition's (`None`: not flown).
+struct Row {
+    name: String,
+    own: Option<TransferResult>,
+    tested: Vec<Option<TransferResult>>,
+}
+
+fn read(study: &Study, out: &Path) -> Result<Vec<Row>> {
+    let load = |path: PathBuf| -> Result<Option<TransferResult>> {
+        if path.exists() {
+            Ok(Some(TransferResult::read(&path)?))
+        } else {
+            Ok(None)
+        }
+    };
+    stand_ins(study)?
+        .into_iter()
+        .map(|s| {
+            let root = dir_of(out, &s.name);
+            Ok(Row {
+                own: load(root.join(transfer::RESULT))?,
+                tested: study
+                    .tests
+                    .iter()
+                    .map(|c| load(root.join(transfer::DIR).join(&c.name).join(transfer::RESULT)))
+                    .collect::<Result<_>>()?,
+                name: s.name,
+            })
+        })
+        .collect()
+}
+
+/// The report's section: each stand-in's success rate with a 95 % Wilson
+/// interval over its test episodes, on its own test set and under each
+/// condition.
+pub fn write(study: &Study, out: &Path, md: &mut String) -> Result<()> {
+    if study.controllers.is_empty() {
+        return Ok(());
+    }
+    let rows = read(study, out)?;
+    let _ = writeln!(md, "## Classical controllers (the floor)\n");
+    let _ = writeln!(md, "Success rate of each declared controller (`crates/uavnav-sim/src/heuristics.rs`) on the same test episodes as the arm whose name it shares (method replaced by the controller), on its own test set and under each condition (`controllers/NAME/`). A controller is deterministic: the interval is a 95 % Wilson interval over the episodes, not one over seeds.\n");
+    let mut head = String::from("| controller | own test |");
+    let mut rule = String::from("|---|---|");
+    for c in &study.tests {
+        let _ = write!(head, " `{}` |", c.name);
+        rule.push_str("---|");
+    }
+    let _ = writeln!(md, "{head}\n{rule}");
+    let cell = |r: &Option<TransferResult>| match r {
+        None => "not flown yet".to_string(),
+        Some(r) => {
+            let n = r.summary.episodes;
+            let k = (r.summary.success_rate * n as f64).round() as usize;
+            let i = crate::interval::wilson_interval(k, n);
+            format!("{:.3} [{:.3}, {:.3}]", r.summary.success_rate, i.lo, i.hi)
+        }
+    };
+    for r in rows {
+        let cells: Vec<String> = std::iter::once(&r.own).chain(&r.tested).map(cell).collect();
+        let _ = writeln!(md, "| `{}` | {} |", r.name, cells.join(" | "));
+    }
+    let _ = writeln!(md);
+    Ok(())
+}
