@@ -117,3 +117,73 @@ pub fn write(
         let _ = writeln!(md);
     }
 }
+
+/// The figure of the conditions (`figures/conditions.{svg,png}`): the
+/// primary metric of every arm (mean over seeds with its interval) on its
+/// own test and under each condition in the declared order, and, when the
+/// primary metric is the success rate, each classical controller's with
+/// its Wilson interval. Appends its link to `md`.
+pub fn figure(
+    dir: &Path,
+    study: &Study,
+    results: &Results,
+    tested: &[Vec<Vec<Option<RunResult>>>],
+    primary: &Metric,
+    md: &mut String,
+) -> Result<()> {
+    use crate::grid_summary::{FactorCurve, FactorSummary, LevelStats};
+    if study.tests.is_empty() {
+        return Ok(());
+    }
+    const OWN: &str = "own test";
+    let levels: Vec<String> =
+        std::iter::once(OWN.to_string()).chain(study.tests.iter().map(|c| c.name.clone())).collect();
+    let stats = |level: &str, arm: &str, v: Vec<f64>, ci: Option<crate::interval::Interval>| LevelStats {
+        level: level.to_string(),
+        arm: arm.to_string(),
+        n: v.len(),
+        mean: (!v.is_empty()).then(|| crate::stats::mean(&v)),
+        ci: if v.is_empty() { None } else { ci },
+    };
+    let mut curves = Vec::new();
+    for (ai, arm) in study.arms().iter().enumerate() {
+        let columns = std::iter::once(results.per_seed(ai, primary))
+            .chain(tested.iter().map(|c| c[ai].iter().map(|r| r.as_ref().and_then(primary.read)).collect()));
+        let points = levels
+            .iter()
+            .zip(columns)
+            .map(|(level, column)| {
+                let v: Vec<f64> = column.into_iter().flatten().collect();
+                let ci = (!v.is_empty()).then(|| primary.interval(&v));
+                stats(level, &arm.label, v, ci)
+            })
+            .collect();
+        curves.push(FactorCurve { method: arm.label.clone(), points });
+    }
+    if primary.key == "success_rate" {
+        for (name, cells) in crate::controllers::success(study, dir)? {
+            let points = levels
+                .iter()
+                .zip(cells)
+                .map(|(level, cell)| match cell {
+                    Some((p, ci)) => stats(level, &name, vec![p], Some(ci)),
+                    None => stats(level, &name, Vec::new(), None),
+                })
+                .collect();
+            curves.push(FactorCurve { method: name, points });
+        }
+    }
+    let names: Vec<String> = curves.iter().map(|c| c.method.clone()).collect();
+    let panel = FactorSummary {
+        name: "test condition".into(),
+        key: "[[test]]".into(),
+        default: OWN.into(),
+        curves,
+        contrasts: Vec::new(),
+    };
+    let stem = dir.join("figures").join("conditions");
+    let title = format!("{}: {} by test condition", study.name, primary.title);
+    crate::factor_figure::factor_panels(std::slice::from_ref(&panel), &names, &title, &stem)?;
+    let _ = writeln!(md, "![conditions](figures/conditions.svg)\n");
+    Ok(())
+}

@@ -16,6 +16,7 @@
 //! test episodes (Wilson), not one over seeds.
 
 use crate::error::{Result, StudyError};
+use crate::interval::Interval;
 use crate::study::Study;
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
@@ -114,6 +115,28 @@ fn read(study: &Study, out: &Path) -> Result<Vec<Row>> {
         .collect()
 }
 
+/// A stand-in's name and its success rate with its Wilson interval, on its
+/// own test set and then under each condition (`None`: not flown yet).
+pub type SuccessRow = (String, Vec<Option<(f64, Interval)>>);
+
+/// Every stand-in's [`SuccessRow`].
+pub fn success(study: &Study, out: &Path) -> Result<Vec<SuccessRow>> {
+    Ok(read(study, out)?
+        .into_iter()
+        .map(|r| {
+            let cells = std::iter::once(&r.own).chain(&r.tested).map(|t| t.as_ref().map(rate)).collect();
+            (r.name, cells)
+        })
+        .collect())
+}
+
+/// A success rate and its 95 % Wilson interval over the test episodes.
+fn rate(r: &TransferResult) -> (f64, Interval) {
+    let n = r.summary.episodes;
+    let k = (r.summary.success_rate * n as f64).round() as usize;
+    (r.summary.success_rate, crate::interval::wilson_interval(k, n))
+}
+
 /// The report's section: each stand-in's success rate with a 95 % Wilson
 /// interval over its test episodes, on its own test set and under each
 /// condition.
@@ -121,7 +144,7 @@ pub fn write(study: &Study, out: &Path, md: &mut String) -> Result<()> {
     if study.controllers.is_empty() {
         return Ok(());
     }
-    let rows = read(study, out)?;
+    let rows = success(study, out)?;
     let _ = writeln!(md, "## Classical controllers (the floor)\n");
     let _ = writeln!(md, "Success rate of each declared controller (`crates/uavnav-sim/src/heuristics.rs`) on the same test episodes as the arm whose name it shares (method replaced by the controller), on its own test set and under each condition (`controllers/NAME/`). A controller is deterministic: the interval is a 95 % Wilson interval over the episodes, not one over seeds.\n");
     let mut head = String::from("| controller | own test |");
@@ -131,18 +154,13 @@ pub fn write(study: &Study, out: &Path, md: &mut String) -> Result<()> {
         rule.push_str("---|");
     }
     let _ = writeln!(md, "{head}\n{rule}");
-    let cell = |r: &Option<TransferResult>| match r {
+    let cell = |r: &Option<(f64, Interval)>| match r {
         None => "not flown yet".to_string(),
-        Some(r) => {
-            let n = r.summary.episodes;
-            let k = (r.summary.success_rate * n as f64).round() as usize;
-            let i = crate::interval::wilson_interval(k, n);
-            format!("{:.3} [{:.3}, {:.3}]", r.summary.success_rate, i.lo, i.hi)
-        }
+        Some((p, i)) => format!("{p:.3} [{:.3}, {:.3}]", i.lo, i.hi),
     };
-    for r in rows {
-        let cells: Vec<String> = std::iter::once(&r.own).chain(&r.tested).map(cell).collect();
-        let _ = writeln!(md, "| `{}` | {} |", r.name, cells.join(" | "));
+    for (name, cells) in rows {
+        let cells: Vec<String> = cells.iter().map(cell).collect();
+        let _ = writeln!(md, "| `{name}` | {} |", cells.join(" | "));
     }
     let _ = writeln!(md);
     Ok(())

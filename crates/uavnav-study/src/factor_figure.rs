@@ -9,6 +9,15 @@ use plotters::coord::Shift;
 use plotters::prelude::*;
 use std::path::Path;
 
+/// Panels side by side: two, or one across the whole width.
+fn columns(factors: usize) -> usize {
+    if factors == 1 {
+        1
+    } else {
+        2
+    }
+}
+
 /// Draws `stem.svg` and `stem.png` for the factors of one metric.
 pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str, stem: &Path) -> Result<()> {
     fn draw<DB: DrawingBackend>(
@@ -23,8 +32,9 @@ pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str,
         let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
         root.fill(&WHITE).map_err(e)?;
         let root = root.titled(title, ("sans-serif", 22)).map_err(e)?;
-        let rows = factors.len().div_ceil(2);
-        for (area, f) in root.split_evenly((rows, 2)).iter().zip(factors) {
+        let cols = columns(factors.len());
+        let rows = factors.len().div_ceil(cols);
+        for (area, f) in root.split_evenly((rows, cols)).iter().zip(factors) {
             let levels: Vec<String> =
                 f.curves.first().map(|c| c.points.iter().map(|p| p.level.clone()).collect()).unwrap_or_default();
             let (mut lo, mut hi) = (f64::INFINITY, f64::NEG_INFINITY);
@@ -91,6 +101,6 @@ pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str,
         }
         Ok(())
     }
-    let height = 120 + 380 * factors.len().div_ceil(2) as u32;
+    let height = 120 + 380 * factors.len().div_ceil(columns(factors.len())) as u32;
     svg_and_png(stem, (1300, height), &|r| draw(r, factors, methods, title), &|r| draw(r, factors, methods, title))
 }

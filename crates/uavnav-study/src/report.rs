@@ -44,6 +44,7 @@ pub fn build(dir: &Path) -> Result<StudySummary> {
     crate::conditions::write(&study, &results, &tested, &study.metrics().0, &mut md);
     crate::controllers::write(&study, dir, &mut md)?;
     draw_figures(dir, &study, &results, &mut md)?;
+    crate::conditions::figure(dir, &study, &results, &tested, &study.metrics().0, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
     let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");
     write(&dir.join("report.json"), json.as_bytes())?;
