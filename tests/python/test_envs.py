@@ -162,3 +162,27 @@ def test_imperfections_are_keyword_arguments_too():
         assert np.allclose(still.position(), p0, atol=1e-12)
     with pytest.raises(ValueError, match="imperfections.tau_velocity = 0 is not allowed"):
         gym.make("uavnav/NHCenter-v0", tau_velocity=0.0)
+
+
+def test_moving_obstacles_are_a_scenario_and_a_keyword():
+    # nh-center-dynamic is nh-center with 20 movers: the same episodes as
+    # nh-center with movers=20, and nh-center's own with movers=0.
+    rng = np.random.default_rng(4)
+    actions = rng.uniform(-1, 1, size=(120, 3)).astype(np.float32)
+
+    def episode(env_id, **kw):
+        env = gym.make(env_id, **kw)
+        obs, _ = env.reset(seed=9)
+        seen = [obs]
+        for a in actions:
+            obs, _, term, trunc, _ = env.step(a)
+            seen.append(obs)
+            if term or trunc:
+                break
+        return np.array(seen)
+
+    dynamic = episode("uavnav/NHCenterDynamic-v0")
+    assert np.array_equal(dynamic, episode("uavnav/NHCenter-v0", movers=20))
+    assert np.array_equal(episode("uavnav/NHCenterDynamic-v0", movers=0), episode("uavnav/NHCenter-v0"))
+    with pytest.raises(ValueError, match="map.movers = 5000 is not allowed: expected at most 1000"):
+        gym.make("uavnav/NHCenter-v0", movers=5000)
