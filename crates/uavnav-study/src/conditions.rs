@@ -8,9 +8,12 @@
 //! interval is the interval of a mean of per-seed differences.
 
 use crate::error::{Result, StudyError};
+use crate::interval::Interval;
 use crate::metric::{Metric, RunResult};
 use crate::results::Results;
+use crate::stats::mean;
 use crate::study::Study;
+use serde::Serialize;
 use std::fmt::Write as _;
 use std::path::Path;
 use uavnav_rl::run_dir::RunDir;
@@ -60,24 +63,90 @@ pub fn read(dir: &Path, study: &Study) -> Result<Vec<Vec<Vec<Option<RunResult>>>
         .collect()
 }
 
-/// The report's section: for each condition, each arm's (each method at
-/// its defaults, then the grid's points) nominal and
-/// conditioned mean of the primary metric with intervals, and the paired
-/// change with its interval.
-pub fn write(
+/// A mean over seeds with its 95 % interval.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct MeanCi {
+    pub mean: f64,
+    pub ci: Interval,
+}
+
+/// One arm under one condition, over the seeds with both results.
+#[derive(Clone, Debug, Serialize)]
+pub struct ArmUnder {
+    pub arm: String,
+    pub seeds: usize,
+    /// `None` until some seed has both results.
+    pub nominal: Option<MeanCi>,
+    pub under: Option<MeanCi>,
+    /// The paired change (under − nominal), its interval that of the mean
+    /// of the per-seed changes.
+    pub change: Option<MeanCi>,
+}
+
+/// One declared condition on the primary metric (`report.json`'s `conditions`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ConditionSummary {
+    pub name: String,
+    pub scenario: Option<String>,
+    pub set: Vec<String>,
+    pub metric: &'static str,
+    pub arms: Vec<ArmUnder>,
+}
+
+/// Every condition's numbers on `primary`: each arm's nominal and
+/// conditioned mean with intervals, and the paired change.
+pub fn summarize(
     study: &Study,
     results: &Results,
     tested: &[Vec<Vec<Option<RunResult>>>],
     primary: &Metric,
-    md: &mut String,
-) {
-    if study.tests.is_empty() {
+) -> Vec<ConditionSummary> {
+    study
+        .tests
+        .iter()
+        .enumerate()
+        .map(|(ci, c)| ConditionSummary {
+            name: c.name.clone(),
+            scenario: c.scenario.clone(),
+            set: c.set.clone(),
+            metric: primary.key,
+            arms: study
+                .arms()
+                .iter()
+                .enumerate()
+                .map(|(ai, arm)| {
+                    let nominal = results.per_seed(ai, primary);
+                    let there = tested[ci][ai].iter().map(|r| r.as_ref().and_then(primary.read));
+                    let pairs: Vec<(f64, f64)> =
+                        nominal.iter().zip(there).filter_map(|(a, b)| Some(((*a)?, b?))).collect();
+                    let (a, b): (Vec<f64>, Vec<f64>) = pairs.iter().copied().unzip();
+                    let d: Vec<f64> = pairs.iter().map(|(x, y)| y - x).collect();
+                    let stat = |v: &[f64], ci: Interval| (!v.is_empty()).then(|| MeanCi { mean: mean(v), ci });
+                    let some = !pairs.is_empty();
+                    ArmUnder {
+                        arm: arm.label.clone(),
+                        seeds: pairs.len(),
+                        nominal: if some { stat(&a, primary.interval(&a)) } else { None },
+                        under: if some { stat(&b, primary.interval(&b)) } else { None },
+                        change: if some { stat(&d, crate::interval::mean_interval(&d)) } else { None },
+                    }
+                })
+                .collect(),
+        })
+        .collect()
+}
+
+/// The report's section: for each condition, each arm's (each method at
+/// its defaults, then the grid's points) nominal and conditioned mean of
+/// the primary metric with intervals, and the paired change with its
+/// interval.
+pub fn write(conditions: &[ConditionSummary], primary: &Metric, md: &mut String) {
+    if conditions.is_empty() {
         return;
     }
     let _ = writeln!(md, "## Tested elsewhere ({}, primary)\n", primary.title);
     let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
-    let summary_of = |r: &RunResult| (primary.read)(r);
-    for (ci, c) in study.tests.iter().enumerate() {
+    for c in conditions {
         let what = c
             .scenario
             .iter()
@@ -90,28 +159,23 @@ pub fn write(
             "| arm | nominal [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
             c.name
         );
-        for (ai, arm) in study.arms().iter().enumerate() {
-            let method = &arm.label;
-            let nominal = results.per_seed(ai, primary);
-            let there: Vec<Option<f64>> = tested[ci][ai].iter().map(|r| r.as_ref().and_then(summary_of)).collect();
-            let pairs: Vec<(f64, f64)> = nominal.iter().zip(&there).filter_map(|(a, b)| Some(((*a)?, (*b)?))).collect();
-            if pairs.is_empty() {
-                let _ = writeln!(md, "| `{method}` | | not flown yet | | 0 |");
+        let cell = |m: &Option<MeanCi>| match m {
+            Some(m) => format!("{} [{}, {}]", primary.fmt(m.mean), primary.fmt(m.ci.lo), primary.fmt(m.ci.hi)),
+            None => String::new(),
+        };
+        for a in &c.arms {
+            if a.seeds == 0 {
+                let _ = writeln!(md, "| `{}` | | not flown yet | | 0 |", a.arm);
                 continue;
             }
-            let (a, b): (Vec<f64>, Vec<f64>) = pairs.iter().copied().unzip();
-            let d: Vec<f64> = pairs.iter().map(|(x, y)| y - x).collect();
-            let cell = |v: &[f64], i: crate::interval::Interval| {
-                format!("{} [{}, {}]", primary.fmt(crate::stats::mean(v)), primary.fmt(i.lo), primary.fmt(i.hi))
-            };
-            let change = crate::interval::mean_interval(&d);
             let _ = writeln!(
                 md,
-                "| `{method}` | {} | {} | {} | {} |",
-                cell(&a, primary.interval(&a)),
-                cell(&b, primary.interval(&b)),
-                cell(&d, change),
-                pairs.len()
+                "| `{}` | {} | {} | {} | {} |",
+                a.arm,
+                cell(&a.nominal),
+                cell(&a.under),
+                cell(&a.change),
+                a.seeds
             );
         }
         let _ = writeln!(md);
@@ -128,6 +192,7 @@ pub fn figure(
     study: &Study,
     results: &Results,
     tested: &[Vec<Vec<Option<RunResult>>>],
+    controllers: &[crate::controllers::ControllerSummary],
     primary: &Metric,
     md: &mut String,
 ) -> Result<()> {
@@ -135,7 +200,7 @@ pub fn figure(
     if study.tests.is_empty() {
         return Ok(());
     }
-    const OWN: &str = "own test";
+    const OWN: &str = crate::controllers::OWN_TEST;
     let levels: Vec<String> =
         std::iter::once(OWN.to_string()).chain(study.tests.iter().map(|c| c.name.clone())).collect();
     let stats = |level: &str, arm: &str, v: Vec<f64>, ci: Option<crate::interval::Interval>| LevelStats {
@@ -161,16 +226,16 @@ pub fn figure(
         curves.push(FactorCurve { method: arm.label.clone(), points });
     }
     if primary.key == "success_rate" {
-        for (name, cells) in crate::controllers::success(study, dir)? {
-            let points = levels
+        for c in controllers {
+            let points = c
+                .results
                 .iter()
-                .zip(cells)
-                .map(|(level, cell)| match cell {
-                    Some((p, ci)) => stats(level, &name, vec![p], Some(ci)),
-                    None => stats(level, &name, Vec::new(), None),
+                .map(|cell| match cell.success_rate {
+                    Some(p) => stats(&cell.condition, &c.name, vec![p], cell.ci),
+                    None => stats(&cell.condition, &c.name, Vec::new(), None),
                 })
                 .collect();
-            curves.push(FactorCurve { method: name, points });
+            curves.push(FactorCurve { method: c.name.clone(), points });
         }
     }
     let names: Vec<String> = curves.iter().map(|c| c.method.clone()).collect();

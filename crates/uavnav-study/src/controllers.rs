@@ -18,6 +18,7 @@
 use crate::error::{Result, StudyError};
 use crate::interval::Interval;
 use crate::study::Study;
+use serde::Serialize;
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
@@ -115,17 +116,41 @@ fn read(study: &Study, out: &Path) -> Result<Vec<Row>> {
         .collect()
 }
 
-/// A stand-in's name and its success rate with its Wilson interval, on its
-/// own test set and then under each condition (`None`: not flown yet).
-pub type SuccessRow = (String, Vec<Option<(f64, Interval)>>);
+/// One stand-in's success on its own test (`condition` "own test") and
+/// under each condition (`report.json`'s `controllers`).
+#[derive(Clone, Debug, Serialize)]
+pub struct ControllerSummary {
+    pub name: String,
+    pub results: Vec<ControllerCell>,
+}
 
-/// Every stand-in's [`SuccessRow`].
-pub fn success(study: &Study, out: &Path) -> Result<Vec<SuccessRow>> {
+/// A success rate with its 95 % Wilson interval (`None`: not flown yet).
+#[derive(Clone, Debug, Serialize)]
+pub struct ControllerCell {
+    pub condition: String,
+    pub success_rate: Option<f64>,
+    pub ci: Option<Interval>,
+}
+
+/// The label of a stand-in's own test set.
+pub const OWN_TEST: &str = "own test";
+
+/// Every stand-in's results.
+pub fn summarize(study: &Study, out: &Path) -> Result<Vec<ControllerSummary>> {
+    let labels: Vec<String> =
+        std::iter::once(OWN_TEST.to_string()).chain(study.tests.iter().map(|c| c.name.clone())).collect();
     Ok(read(study, out)?
         .into_iter()
-        .map(|r| {
-            let cells = std::iter::once(&r.own).chain(&r.tested).map(|t| t.as_ref().map(rate)).collect();
-            (r.name, cells)
+        .map(|r| ControllerSummary {
+            results: std::iter::once(&r.own)
+                .chain(&r.tested)
+                .zip(&labels)
+                .map(|(t, label)| {
+                    let rate = t.as_ref().map(rate);
+                    ControllerCell { condition: label.clone(), success_rate: rate.map(|r| r.0), ci: rate.map(|r| r.1) }
+                })
+                .collect(),
+            name: r.name,
         })
         .collect())
 }
@@ -140,11 +165,10 @@ fn rate(r: &TransferResult) -> (f64, Interval) {
 /// The report's section: each stand-in's success rate with a 95 % Wilson
 /// interval over its test episodes, on its own test set and under each
 /// condition.
-pub fn write(study: &Study, out: &Path, md: &mut String) -> Result<()> {
-    if study.controllers.is_empty() {
-        return Ok(());
+pub fn write(study: &Study, rows: &[ControllerSummary], md: &mut String) {
+    if rows.is_empty() {
+        return;
     }
-    let rows = success(study, out)?;
     let _ = writeln!(md, "## Classical controllers (the floor)\n");
     let _ = writeln!(md, "Success rate of each declared controller (`crates/uavnav-sim/src/heuristics.rs`) on the same test episodes as the arm whose name it shares (method replaced by the controller), on its own test set and under each condition (`controllers/NAME/`). A controller is deterministic: the interval is a 95 % Wilson interval over the episodes, not one over seeds.\n");
     let mut head = String::from("| controller | own test |");
@@ -154,14 +178,13 @@ pub fn write(study: &Study, out: &Path, md: &mut String) -> Result<()> {
         rule.push_str("---|");
     }
     let _ = writeln!(md, "{head}\n{rule}");
-    let cell = |r: &Option<(f64, Interval)>| match r {
-        None => "not flown yet".to_string(),
-        Some((p, i)) => format!("{p:.3} [{:.3}, {:.3}]", i.lo, i.hi),
+    let cell = |c: &ControllerCell| match (c.success_rate, c.ci) {
+        (Some(p), Some(i)) => format!("{p:.3} [{:.3}, {:.3}]", i.lo, i.hi),
+        _ => "not flown yet".to_string(),
     };
-    for (name, cells) in rows {
-        let cells: Vec<String> = cells.iter().map(cell).collect();
-        let _ = writeln!(md, "| `{name}` | {} |", cells.join(" | "));
+    for r in rows {
+        let cells: Vec<String> = r.results.iter().map(cell).collect();
+        let _ = writeln!(md, "| `{}` | {} |", r.name, cells.join(" | "));
     }
     let _ = writeln!(md);
-    Ok(())
 }

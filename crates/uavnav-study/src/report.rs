@@ -37,14 +37,17 @@ fn write(path: &Path, bytes: &[u8]) -> Result<()> {
 pub fn build(dir: &Path) -> Result<StudySummary> {
     let study = Study::read(dir)?;
     let results = Results::read(dir, &study)?;
-    let summary = StudySummary::compute(&study, &results);
+    let primary = study.metrics().0;
+    let tested = crate::conditions::read(dir, &study)?;
+    let conditions = crate::conditions::summarize(&study, &results, &tested, &primary);
+    let controllers = crate::controllers::summarize(&study, dir)?;
+    let summary = StudySummary::compute(&study, &results, conditions, controllers);
     let mut md = markdown(dir, &study, &summary);
     crate::grid_report::write(dir, &study, &summary, &mut md)?;
-    let tested = crate::conditions::read(dir, &study)?;
-    crate::conditions::write(&study, &results, &tested, &study.metrics().0, &mut md);
-    crate::controllers::write(&study, dir, &mut md)?;
+    crate::conditions::write(&summary.conditions, &primary, &mut md);
+    crate::controllers::write(&study, &summary.controllers, &mut md);
     draw_figures(dir, &study, &results, &mut md)?;
-    crate::conditions::figure(dir, &study, &results, &tested, &study.metrics().0, &mut md)?;
+    crate::conditions::figure(dir, &study, &results, &tested, &summary.controllers, &primary, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
     let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");
     write(&dir.join("report.json"), json.as_bytes())?;

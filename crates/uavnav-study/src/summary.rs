@@ -14,8 +14,9 @@ use crate::study::Study;
 use serde::Serialize;
 
 /// The version of `report.json`'s layout (2: per-metric `grid`, and the
-/// metrics `success_length`, `spl`, `late_success`).
-pub const FORMAT_VERSION: u32 = 2;
+/// metrics `success_length`, `spl`, `late_success`; 3: `conditions` and
+/// `controllers`).
+pub const FORMAT_VERSION: u32 = 3;
 
 /// One comparison of a study on one metric: the two methods and the result
 /// (`None` when either has no finished run).
@@ -88,10 +89,22 @@ pub struct StudySummary {
     pub reference: Option<String>,
     pub missing: Vec<String>,
     pub metrics: Vec<MetricSummary>,
+    /// The declared test conditions on the primary metric (`conditions.rs`).
+    pub conditions: Vec<crate::conditions::ConditionSummary>,
+    /// The declared classical controllers (`controllers.rs`).
+    pub controllers: Vec<crate::controllers::ControllerSummary>,
 }
 
 impl StudySummary {
-    pub fn compute(study: &Study, results: &Results) -> Self {
+    /// The summary of a study's results, with its conditions' and
+    /// controllers' (computed from their own files, `conditions.rs` and
+    /// `controllers.rs`).
+    pub fn compute(
+        study: &Study,
+        results: &Results,
+        conditions: Vec<crate::conditions::ConditionSummary>,
+        controllers: Vec<crate::controllers::ControllerSummary>,
+    ) -> Self {
         let (primary, secondary) = study.metrics();
         let metrics = std::iter::once((primary, true))
             .chain(secondary.into_iter().map(|m| (m, false)))
@@ -120,6 +133,8 @@ impl StudySummary {
             reference: study.reference.clone(),
             missing: results.missing.clone(),
             metrics,
+            conditions,
+            controllers,
         }
     }
 }

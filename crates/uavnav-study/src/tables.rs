@@ -73,6 +73,12 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
     if s.metrics.iter().any(|m| !m.grid.is_empty()) {
         tables.push(("grid.csv", grid_rows(s)));
     }
+    if !s.conditions.is_empty() {
+        tables.push(("conditions.csv", condition_rows(s)));
+    }
+    if !s.controllers.is_empty() {
+        tables.push(("controllers.csv", controller_rows(s)));
+    }
     for (name, rows) in tables {
         let path = dir.join(name);
         let mut w = csv::Writer::from_writer(Vec::new());
@@ -142,6 +148,53 @@ fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
 }
 
 /// A value as a CSV cell: empty where there is none.
+/// One row per condition and arm: nominal, under the condition, and the
+/// paired change, each a mean with its interval.
+fn condition_rows(s: &StudySummary) -> Vec<Vec<String>> {
+    let mut rows = vec![csv_row(&[
+        "condition",
+        "metric",
+        "arm",
+        "seeds",
+        "nominal",
+        "nominal_ci_lo",
+        "nominal_ci_hi",
+        "under",
+        "under_ci_lo",
+        "under_ci_hi",
+        "change",
+        "change_ci_lo",
+        "change_ci_hi",
+    ])];
+    for c in &s.conditions {
+        for a in &c.arms {
+            let mut row = csv_row(&[&c.name, c.metric, &a.arm, &a.seeds.to_string()]);
+            for m in [&a.nominal, &a.under, &a.change] {
+                row.extend([cell(m.map(|m| m.mean)), cell(m.map(|m| m.ci.lo)), cell(m.map(|m| m.ci.hi))]);
+            }
+            rows.push(row);
+        }
+    }
+    rows
+}
+
+/// One row per controller stand-in and condition ("own test" first).
+fn controller_rows(s: &StudySummary) -> Vec<Vec<String>> {
+    let mut rows = vec![csv_row(&["controller", "condition", "success_rate", "ci_lo", "ci_hi"])];
+    for c in &s.controllers {
+        for r in &c.results {
+            rows.push(vec![
+                c.name.clone(),
+                r.condition.clone(),
+                cell(r.success_rate),
+                cell(r.ci.map(|i| i.lo)),
+                cell(r.ci.map(|i| i.hi)),
+            ]);
+        }
+    }
+    rows
+}
+
 fn cell<T: ToString>(x: Option<T>) -> String {
     x.map_or(String::new(), |v| v.to_string())
 }

@@ -52,6 +52,17 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
         }
         let mean = |v: &[f64]| (v[0] + v[1]) / 2.0;
         let change = (windy[0] - nominal[0] + windy[1] - nominal[1]) / 2.0;
+        // report.json and tables/conditions.csv carry the same numbers.
+        let js = json(&out.join("report.json"));
+        assert_eq!(js["format_version"], 3);
+        let c = js["conditions"].as_array().unwrap().iter().find(|c| c["name"] == "windy").unwrap();
+        let a = c["arms"].as_array().unwrap().iter().find(|a| a["arm"] == m).unwrap();
+        assert!((a["under"]["mean"].as_f64().unwrap() - mean(&windy)).abs() < 1e-12);
+        assert!((a["change"]["mean"].as_f64().unwrap() - change).abs() < 1e-12);
+        let csv = std::fs::read_to_string(out.join("tables/conditions.csv")).unwrap();
+        let line = csv.lines().find(|l| l.starts_with(&format!("windy,success_rate,{m},2,"))).unwrap();
+        let under: f64 = line.split(',').nth(7).unwrap().parse().unwrap();
+        assert!((under - mean(&windy)).abs() < 1e-12, "{line}");
         let row = report.lines().find(|l| l.starts_with(&format!("| `{m}` | ")) && l.ends_with("| 2 |")).unwrap();
         let cells: Vec<&str> = row.split(" | ").collect();
         assert!(cells[1].starts_with(&format!("{:.3} [", mean(&nominal))), "{row}");
@@ -94,6 +105,13 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
         let lo = ((p + z * z / (2.0 * n)) / d - z / d * (p * (1.0 - p) / n + z * z / (4.0 * n * n)).sqrt()).max(0.0);
         let row = report.lines().find(|l| l.starts_with(&format!("| `{c}` | "))).unwrap();
         assert!(row.contains(&format!("| {p:.3} [{lo:.3}, ")), "{row}");
+        let js = json(&out.join("report.json"));
+        let entry = js["controllers"].as_array().unwrap().iter().find(|e| e["name"] == c).unwrap();
+        assert_eq!(entry["results"][0]["condition"], "own test");
+        assert_eq!(entry["results"][0]["success_rate"].as_f64().unwrap(), p);
+        assert!((entry["results"][0]["ci"]["lo"].as_f64().unwrap() - lo).abs() < 1e-12);
+        let csv = std::fs::read_to_string(out.join("tables/controllers.csv")).unwrap();
+        assert!(csv.lines().any(|l| l.starts_with(&format!("{c},own test,{p},"))), "{csv}");
     }
     // A bad condition is refused before anything runs.
     std::fs::write(&study, format!("{STUDY}\n[[test]]\nname = \"lr\"\nset = [\"train.lr=1e-3\"]\n")).unwrap();
