@@ -15,7 +15,7 @@ mod run_config;
 mod validate;
 
 pub use error::ConfigError;
-pub use request::{env_options_with, merge, parse_set, RunRequest};
+pub use request::{apply_set, env_options_with, merge, parse_set, RunRequest};
 pub use run_config::{
     ArfConfig, DpcaSection, EvalSection, PerSection, ReplayKind, RewardKind, RunConfig, SacSection, Td3Section,
     TrainConfig,

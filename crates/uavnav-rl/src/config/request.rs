@@ -62,7 +62,7 @@ impl RunRequest {
             merge(&mut table, &over);
         }
         for kv in &self.set {
-            merge(&mut table, &parse_set(kv)?);
+            apply_set(&mut table, kv)?;
         }
         let cfg = RunConfig::from_table(table, "configuration")?;
         uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)
@@ -85,6 +85,29 @@ pub fn merge(base: &mut toml::Table, over: &toml::Table) {
                 base.insert(k.clone(), v.clone());
             }
         }
+    }
+}
+
+/// A `--set a.b.c=VALUE` over `table`: the sections `a` and `a.b` merge,
+/// and the value at `a.b.c` is replaced whole, even when it is a table
+/// (`env.randomize={}` clears the ranges; merging would keep them).
+pub fn apply_set(table: &mut toml::Table, kv: &str) -> Result<(), ConfigError> {
+    let depth = kv.split_once('=').map_or(1, |(k, _)| k.trim().split('.').count());
+    assign(table, &parse_set(kv)?, depth);
+    Ok(())
+}
+
+/// `over`, a chain of one-entry tables `depth` deep, into `base`: tables
+/// above the last level merge, the last level's value replaces.
+fn assign(base: &mut toml::Table, over: &toml::Table, depth: usize) {
+    for (k, v) in over {
+        if depth > 1 {
+            if let (Some(toml::Value::Table(b)), toml::Value::Table(o)) = (base.get_mut(k), v) {
+                assign(b, o, depth - 1);
+                continue;
+            }
+        }
+        base.insert(k.clone(), v.clone());
     }
 }
 
@@ -127,7 +150,10 @@ pub fn env_options_with(
     for kv in sets {
         let one = parse_set(kv)?;
         match one.get("env") {
-            Some(toml::Value::Table(env)) if one.len() == 1 => merge(&mut table, env),
+            Some(toml::Value::Table(env)) if one.len() == 1 => {
+                let depth = kv.split_once('=').map_or(1, |(k, _)| k.trim().split('.').count());
+                assign(&mut table, env, depth - 1)
+            }
             _ => {
                 let (key, value) = kv.split_once('=').unwrap_or((kv, ""));
                 return Err(ConfigError::Invalid {
@@ -143,4 +169,27 @@ pub fn env_options_with(
     toml::Value::Table(table)
         .try_into()
         .map_err(|e: toml::de::Error| ConfigError::Parse { origin: "[env]".into(), message: e.message().to_string() })
+}
+
+#[cfg(test)]
+mod set_tests {
+    use super::*;
+
+    #[test]
+    fn a_set_replaces_the_value_at_its_key_and_merges_the_sections_above() {
+        let base: uavnav_sim::registry::EnvOptions =
+            toml::from_str("randomize = { tau_velocity = [0.1, 0.5], gust_sigma = [0.0, 1.0] }\ngust_sigma = 0.3")
+                .unwrap();
+        // An empty table clears the ranges; another table replaces them.
+        let cleared = env_options_with(&base, &["env.randomize={}".into()]).unwrap();
+        assert_eq!(toml::to_string(&cleared).unwrap().trim(), "gust_sigma = 0.3\n\n[randomize]");
+        let other = env_options_with(&base, &["env.randomize={ dt_jitter = [0.0, 0.1] }".into()]).unwrap();
+        let t: toml::Table = toml::from_str(&toml::to_string(&other).unwrap()).unwrap();
+        assert_eq!(t["randomize"].as_table().unwrap().keys().collect::<Vec<_>>(), ["dt_jitter"]);
+        // Sections above the key still merge: one training key leaves the others.
+        let mut table: toml::Table = toml::from_str("[train]\nlr = 0.001\nbatch_size = 64").unwrap();
+        apply_set(&mut table, "train.lr=0.0003").unwrap();
+        assert_eq!(table["train"]["batch_size"].as_integer(), Some(64));
+        assert_eq!(table["train"]["lr"].as_float(), Some(0.0003));
+    }
 }
