@@ -30,7 +30,8 @@ pub struct TrainArgs {
     /// A TOML file with settings in the layout of a run's config.toml ([train], [sac], [per], ...).
     #[arg(long)]
     pub config: Option<PathBuf>,
-    /// Override one setting, e.g. --set train.lr=1e-3 (repeatable).
+    /// Override one setting, e.g. --set train.lr=1e-3 (repeatable); the value
+    /// at KEY is replaced whole, a table too (--set env.randomize={} clears it).
     #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     /// Replace an existing run directory.
