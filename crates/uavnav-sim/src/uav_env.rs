@@ -1,6 +1,10 @@
 //! `UavEnv`, the paper's navigation task (Section 3): the kinematics of
 //! Eq. 17 on a world, the state of Eq. 9/13, the reward terms of
-//! Eq. 19–24 and the termination rules.
+//! Eq. 19–24 and the termination rules. Each of those, and the sensing,
+//! the imperfections and the start and goal checks, lives in its own
+//! module; this file is the one place that wires them into an episode's
+//! reset and step (and its snapshot), which is why it runs a little over
+//! 400 lines.
 
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};

@@ -2,6 +2,8 @@
 pub mod camera;
 pub mod depth;
 pub mod pixel;
+pub mod solid;
 pub use camera::{CameraRows, DepthCamera};
-pub use depth::{SensorScratch, Solid, Solids};
+pub use depth::SensorScratch;
 pub use pixel::PixelScratch;
+pub use solid::{Solid, Solids};

@@ -7,7 +7,8 @@
 //! and each row's ray then enters the solid's height slab in closed form.
 
 use super::camera::DepthCamera;
-use super::depth::{extrusion_row_hit, footprint_interval, Frame, Solid, Solids};
+use super::depth::{extrusion_row_hit, footprint_interval, Frame};
+use super::solid::{Footprint, Solid, Solids};
 use crate::geometry::index::Visited;
 use crate::geometry::{query, Primitive, Sphere};
 use glam::{DVec2, DVec3};
@@ -80,7 +81,7 @@ impl DepthCamera {
                 }
             }
             Solid::Ball { center, radius } => {
-                let fp = super::depth::Footprint::Disc { center: center.truncate(), radius: *radius };
+                let fp = Footprint::Disc { center: center.truncate(), radius: *radius };
                 let Some((c0, c1)) = self.columns_of_footprint(frame, &fp, range) else { return };
                 let ball = Primitive::Sphere(Sphere { center: *center, radius: *radius });
                 for col in c0..=c1 {
