@@ -94,6 +94,22 @@ impl NativeEnv {
         self.env().telemetry().map(|t| t.position)
     }
 
+    /// `(position, yaw, start, goal, command)` of the vehicle (metres,
+    /// radians; the command in force as v_xy, v_z in m/s and ω in rad/s);
+    /// `None` without a vehicle.
+    #[allow(clippy::type_complexity)]
+    fn telemetry(&mut self) -> Option<([f64; 3], f64, [f64; 3], [f64; 3], [f64; 3])> {
+        self.env().telemetry().map(|t| (t.position, t.yaw, t.start, t.goal, t.command))
+    }
+
+    /// The camera's exact per-pixel planar depth now, `height × width`
+    /// float64 in metres (row 0 at the top); `None` without a vehicle.
+    fn depth_image<'py>(&mut self, py: Python<'py>) -> PyResult<Option<Bound<'py, PyAny>>> {
+        let Some(img) = self.env().depth_image() else { return Ok(None) };
+        let a = PyArray1::from_vec(py, img.depth).reshape([img.height, img.width])?;
+        Ok(Some(a.into_any()))
+    }
+
     /// The reference return `R_goal + c_g·d_0` that normalises returns
     /// (docs/architecture.md, "Metrics"); `None` for tasks without one.
     fn return_scale(&mut self) -> Option<f64> {

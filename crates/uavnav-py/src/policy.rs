@@ -23,10 +23,11 @@ pub struct NativePolicy {
     scenario: String,
 }
 
-/// Loads the latest complete checkpoint of a run directory.
+/// Loads a run's trained networks: its newest complete checkpoint, or
+/// `model.safetensors` where it keeps none (published runs).
 #[pyfunction]
 pub fn load_policy(run_dir: PathBuf) -> PyResult<NativePolicy> {
-    let (cfg, agent) = uavnav_rl::trainer::load_agent(&run_dir).map_err(crate::train::to_py)?;
+    let (cfg, agent, _) = uavnav_rl::trainer::load_policy(&run_dir).map_err(crate::train::to_py)?;
     let spec = uavnav_sim::registry::env_spec(&cfg.scenario).map_err(value_error)?;
     let (obs_dim, act_dim) = (spec.obs_dim, agent.act_dim());
     Ok(NativePolicy {

@@ -17,6 +17,7 @@ pub mod jsonl;
 pub mod lock;
 pub mod method;
 pub mod nn;
+pub mod onnx;
 pub mod policy;
 pub mod provenance;
 pub mod records;

@@ -13,7 +13,7 @@ use crate::evaluate;
 use crate::file_error::{err, FileError};
 use crate::jsonl;
 use crate::records::canonical_pretty;
-use crate::trainer::{load_agent, TrainError};
+use crate::trainer::{load_policy, TrainError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 use uavnav_sim::registry::{env_spec, make_envs, EnvOptions};
@@ -102,7 +102,7 @@ pub fn run(dir: &Path, target: &Target) -> Result<(PathBuf, TransferResult), Tra
     if target.episodes == 0 {
         return Err(TransferError::Invalid("--episodes = 0 is not allowed: expected a whole number >= 1".into()));
     }
-    let (cfg, mut agent) = load_agent(dir)?;
+    let (cfg, mut agent, _) = load_policy(dir)?;
     let (scenario, env_options) = target.resolve(&cfg)?;
     let (own, there) =
         (env_spec(&cfg.scenario).map_err(TrainError::from)?, env_spec(&scenario).map_err(TrainError::from)?);

@@ -70,6 +70,18 @@ pub struct Telemetry {
     /// The episode's start and goal, x, y, z in metres.
     pub start: [f64; 3],
     pub goal: [f64; 3],
+    /// The velocity command in force: v_xy, v_z (m/s), ω (rad/s), as the
+    /// state of Eq. 9/13 reads it.
+    pub command: [f64; 3],
+}
+
+/// The camera's true per-pixel planar depth (metres, capped at the range),
+/// row-major, row 0 at the top (`sensor::pixel`).
+#[derive(Clone, Debug, PartialEq)]
+pub struct DepthImage {
+    pub width: usize,
+    pub height: usize,
+    pub depth: Vec<f64>,
 }
 
 /// A reinforcement-learning environment with reward terms kept apart.
@@ -85,6 +97,10 @@ pub trait Env: Send {
     fn observation(&self) -> &[f32];
     /// The vehicle's pose and sensor reading, where the env has a vehicle.
     fn telemetry(&self) -> Option<Telemetry> {
+        None
+    }
+    /// What the vehicle's camera sees now, exact, where the env has one.
+    fn depth_image(&self) -> Option<DepthImage> {
         None
     }
     fn snapshot(&self) -> EnvSnapshot;
@@ -110,6 +126,9 @@ impl<E: Env + ?Sized> Env for Box<E> {
     }
     fn telemetry(&self) -> Option<Telemetry> {
         (**self).telemetry()
+    }
+    fn depth_image(&self) -> Option<DepthImage> {
+        (**self).depth_image()
     }
     fn snapshot(&self) -> EnvSnapshot {
         (**self).snapshot()

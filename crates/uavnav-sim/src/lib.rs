@@ -25,7 +25,7 @@ pub mod uav_env;
 pub mod vec_env;
 pub mod world;
 
-pub use env::{ActionError, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
+pub use env::{ActionError, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
 pub use scenario::{ScenarioConfig, ScenarioError};
 pub use task::reward::{RewardTerms, RewardWeights};
 pub use world::World;

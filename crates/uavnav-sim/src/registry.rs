@@ -31,8 +31,7 @@ pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<d
         }
         return Ok((0..n).map(|_| Box::new(Pendulum::new()) as Box<dyn Env>).collect());
     }
-    let cfg = options.apply(ScenarioConfig::resolve(name)?);
-    cfg.validate("[env] options")?;
+    let cfg = scenario_config(name, options)?;
     let first = UavEnv::new(&cfg)?;
     let world = first.world().clone();
     let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];
@@ -40,6 +39,14 @@ pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<d
         out.push(Box::new(UavEnv::with_world(&cfg, world.clone())?));
     }
     Ok(out)
+}
+
+/// A UAV scenario with the env options applied, validated: what its envs
+/// are built from (the pendulum is not a scenario: use `make_envs`).
+pub fn scenario_config(name: &str, options: &EnvOptions) -> Result<ScenarioConfig, EnvError> {
+    let cfg = options.apply(ScenarioConfig::resolve(name)?);
+    cfg.validate("[env] options")?;
+    Ok(cfg)
 }
 
 /// The spec of a scenario's env without building its world (sizes for the

@@ -7,7 +7,7 @@
 //! 400 lines.
 
 use crate::dynamics::{self, Command};
-use crate::env::{ActionError, Env, EnvSpec, Outcome, Step, Telemetry};
+use crate::env::{ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
 use crate::geometry::sweep::Flight;
 use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
@@ -407,7 +407,16 @@ impl Env for UavEnv {
             risks: self.risks.clone(),
             start: self.world.scene.start.to_array(),
             goal: self.goal.to_array(),
+            command: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
         })
+    }
+
+    fn depth_image(&self) -> Option<DepthImage> {
+        let cam = &self.cfg.camera;
+        let mut depth = vec![0.0; cam.width * cam.height];
+        let view = View { pos: self.pos, yaw: self.yaw, t: self.time };
+        self.world.depth_image(cam, view, &mut Scratch::default(), &mut depth);
+        Some(DepthImage { width: cam.width, height: cam.height, depth })
     }
 
     fn snapshot(&self) -> EnvSnapshot {

@@ -28,6 +28,8 @@ enum Command {
     Eval(cmd::eval::EvalArgs),
     /// Run a whole study: every (method, seed) pair, J at a time, then its report.
     Experiment(cmd::experiment::ExperimentArgs),
+    /// Write a trained policy for other programs (ONNX).
+    Export(cmd::export::ExportArgs),
     /// Build the statistical report of an experiment directory.
     Report(cmd::report::ReportArgs),
     /// Measure speed.
@@ -51,6 +53,7 @@ fn main() -> ExitCode {
         Command::Resume(a) => cmd::train::resume(a),
         Command::Eval(a) => cmd::eval::run(a),
         Command::Experiment(a) => cmd::experiment::run(a),
+        Command::Export(a) => cmd::export::run(a),
         Command::Report(a) => cmd::report::run(a),
         Command::Bench(c) => cmd::bench::run(c),
     };

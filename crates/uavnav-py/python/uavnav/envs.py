@@ -87,6 +87,19 @@ class UavNavEnv(gym.Env):
         """Where the vehicle is (x, y, z in metres)."""
         return tuple(self._native.position())
 
+    def telemetry(self) -> dict:
+        """The vehicle's ``position``, ``yaw``, ``start``, ``goal`` (metres,
+        radians) and the velocity ``command`` in force (v_xy, v_z in m/s,
+        omega in rad/s): what a flight stack's state estimate gives an
+        exported policy's front end (docs/export.md)."""
+        position, yaw, start, goal, command = self._native.telemetry()
+        return {"position": position, "yaw": yaw, "start": start, "goal": goal, "command": command}
+
+    def depth_image(self) -> np.ndarray:
+        """The camera's exact planar depth now, ``(height, width)`` float64 in
+        metres, capped at the range (row 0 at the top)."""
+        return self._native.depth_image()
+
     def return_scale(self) -> float:
         """The reference return R_goal + c_g·d_0 that normalises returns."""
         return self._native.return_scale()

@@ -157,11 +157,55 @@ pub enum SaveError {
 pub fn load_agent(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PathBuf), LoadError> {
     let ck = find(run).ok_or_else(|| err(&run.join("checkpoint"), "no complete checkpoint in this run directory"))?;
     verify(&ck)?;
+    let agent = fill(cfg, &Loaded::open(&ck.join(AGENT))?, Agent::visit_state)?;
+    Ok((agent, ck))
+}
+
+/// Where a policy was read from (`load_policy`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum PolicySource {
+    /// The newest complete checkpoint (the learner as training left it).
+    Checkpoint(PathBuf),
+    /// `model.safetensors` (the final networks; published runs keep only it).
+    Model(PathBuf),
+}
+
+impl std::fmt::Display for PolicySource {
+    fn fmt(&self, f: &mut std::fmt::Formatter<'_>) -> std::fmt::Result {
+        match self {
+            PolicySource::Checkpoint(p) => write!(f, "checkpoint {}", p.display()),
+            PolicySource::Model(p) => write!(f, "model {}", p.display()),
+        }
+    }
+}
+
+/// The trained networks of `run`: from its newest complete checkpoint, or,
+/// when it has none (published runs), from `model.safetensors`. Only the
+/// networks are meant to be used (acting, exporting): a policy from the
+/// model file has no optimizer state and cannot continue training.
+pub fn load_policy(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PolicySource), LoadError> {
+    if find(run).is_some() {
+        let (agent, ck) = load_agent(run, cfg)?;
+        return Ok((agent, PolicySource::Checkpoint(ck)));
+    }
+    let path = run.join(crate::run_dir::MODEL);
+    if !path.exists() {
+        return Err(err(run, "no complete checkpoint and no model.safetensors in this run directory").into());
+    }
+    let agent = fill(cfg, &Loaded::open(&path)?, Agent::visit_model)?;
+    Ok((agent, PolicySource::Model(path)))
+}
+
+/// The learner of `cfg` with every tensor that `visit` names read from `file`.
+fn fill(
+    cfg: &RunConfig,
+    file: &Loaded,
+    visit: fn(&mut Agent<f32>, &mut dyn FnMut(&str, &mut Vec<f32>)),
+) -> Result<Agent<f32>, LoadError> {
     let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
     let mut agent = Agent::new(cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
-    let file = Loaded::open(&ck.join(AGENT))?;
     let mut failure = None;
-    agent.visit_state(&mut |n, v| {
+    visit(&mut agent, &mut |n, v| {
         if failure.is_none() {
             match file.get::<f32>(n, v.len()) {
                 Ok(x) => *v = x,
@@ -169,10 +213,10 @@ pub fn load_agent(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PathBuf), 
             }
         }
     });
-    if let Some(e) = failure {
-        return Err(e.into());
+    match failure {
+        Some(e) => Err(e.into()),
+        None => Ok(agent),
     }
-    Ok((agent, ck))
 }
 
 /// Everything a run continues from: its learner (counters set), replay and state.

@@ -52,7 +52,12 @@ impl<T: Scalar> Mlp<T> {
         &self.layers
     }
 
-    fn activated(&self, i: usize) -> bool {
+    pub fn activation(&self) -> Activation {
+        self.activation
+    }
+
+    /// Whether layer `i`'s output goes through the activation.
+    pub fn activated(&self, i: usize) -> bool {
         i + 1 < self.layers.len() || self.activate_last
     }
 

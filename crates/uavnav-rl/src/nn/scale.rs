@@ -39,6 +39,11 @@ impl<T: Scalar> Scale<T> {
         Scale { w: vec![T::zero(); dim], gw: vec![T::zero(); dim], id: NetId::new() }
     }
 
+    /// The logits w.
+    pub fn logits(&self) -> &[T] {
+        &self.w
+    }
+
     /// f̃ = σ(w) ⊙ f for `batch` rows of `f`.
     pub fn forward<'t>(&self, tape: &'t mut ScaleTape<T>, batch: usize, f: &[T]) -> &'t [T] {
         let ScaleTape { f: tf, gate, out, .. } = tape;

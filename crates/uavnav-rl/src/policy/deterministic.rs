@@ -64,6 +64,12 @@ impl<T: Scalar> DeterministicActor<T> {
         &self.body
     }
 
+    /// The MLP after the body, and whether a tanh follows its last layer
+    /// (otherwise the MLP's own last activation is the tanh).
+    pub fn net(&self) -> (&Mlp<T>, bool) {
+        (&self.net, self.out_layer_tanh)
+    }
+
     /// A tape for this actor's passes.
     pub fn tape(&self) -> DeterministicTape<T> {
         DeterministicTape { body: self.body.tape(), ..Default::default() }

@@ -285,3 +285,12 @@ pub fn load_agent(dir: &Path) -> Result<(RunConfig, Agent<f32>), TrainError> {
     let (agent, _) = checkpoint::load_agent(dir, &cfg)?;
     Ok((cfg, agent))
 }
+
+/// A run's config and trained networks, for acting and exporting: from its
+/// newest complete checkpoint, or from `model.safetensors` where the run
+/// keeps no checkpoint (published runs); the source says which.
+pub fn load_policy(dir: &Path) -> Result<(RunConfig, Agent<f32>, checkpoint::PolicySource), TrainError> {
+    let cfg = RunDir::new(dir).read_config()?;
+    let (agent, source) = checkpoint::load_policy(dir, &cfg)?;
+    Ok((cfg, agent, source))
+}

@@ -7,7 +7,7 @@ use anyhow::{bail, Context, Result};
 use clap::Args;
 use std::path::PathBuf;
 use uavnav_rl::evaluate::Greedy;
-use uavnav_rl::trainer::load_agent;
+use uavnav_rl::trainer::load_policy;
 use uavnav_rl::transfer::{self, Target};
 use uavnav_sim::heuristics;
 use uavnav_sim::rollout::{evaluate, Episode, Summary, TEST_SEED_BASE};
@@ -16,7 +16,8 @@ use uavnav_sim::ScenarioConfig;
 
 #[derive(Args)]
 pub struct EvalArgs {
-    /// A run directory to evaluate (its newest checkpoint).
+    /// A run directory to evaluate (its newest checkpoint, or its
+    /// model.safetensors where it keeps none, as published runs).
     pub run_dir: Option<PathBuf>,
     /// Instead of a run: a built-in controller (straight, straight-high, apf).
     #[arg(long)]
@@ -82,7 +83,10 @@ pub fn run(a: EvalArgs) -> Result<()> {
             if a.name.is_some() {
                 bail!("--name goes with --scenario or --set (a run evaluated where it trained writes eval_episodes.jsonl)");
             }
-            let (cfg, mut agent) = load_agent(dir)?;
+            let (cfg, mut agent, source) = load_policy(dir)?;
+            if !a.json {
+                println!("policy from {source}");
+            }
             let mut env = uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
             let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true)
                 .with_context(|| format!("{}", dir.display()))?;

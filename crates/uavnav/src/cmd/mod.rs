@@ -2,6 +2,7 @@
 pub mod bench;
 pub mod eval;
 pub mod experiment;
+pub mod export;
 pub mod report;
 pub mod scene;
 pub mod train;
