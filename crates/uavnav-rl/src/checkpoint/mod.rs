@@ -196,12 +196,11 @@ pub fn load_policy(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PolicySou
     Ok((agent, PolicySource::Model(path)))
 }
 
+/// `Agent::visit_state` or `Agent::visit_model`: which tensors a file holds.
+type Visit = fn(&mut Agent<f32>, &mut dyn FnMut(&str, &mut Vec<f32>));
+
 /// The learner of `cfg` with every tensor that `visit` names read from `file`.
-fn fill(
-    cfg: &RunConfig,
-    file: &Loaded,
-    visit: fn(&mut Agent<f32>, &mut dyn FnMut(&str, &mut Vec<f32>)),
-) -> Result<Agent<f32>, LoadError> {
+fn fill(cfg: &RunConfig, file: &Loaded, visit: Visit) -> Result<Agent<f32>, LoadError> {
     let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
     let mut agent = Agent::new(cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
     let mut failure = None;
