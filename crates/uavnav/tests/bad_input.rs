@@ -173,6 +173,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (set("sac.initial_alpha=-inf"), "sac.initial_alpha = -inf is not allowed"),
         (vec!["eval".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
+        (vec!["export".into(), p("no-such-run"), "--out".into(), p("x.onnx")], "no-such-run/config.toml: cannot read"),
         (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),
         (vec!["bench".into(), "train".into(), "--method".into(), "nope".into()], "unknown method `nope`"),
         (
@@ -234,5 +235,6 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         assert_eq!(err.trim_end().lines().count(), 1, "{args:?}: not one line: {err}");
         assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
         assert!(!d.join("run").join("config.toml").exists(), "{args:?} left a run behind");
+        assert!(!d.join("x.onnx").exists(), "{args:?} wrote a model");
     }
 }
