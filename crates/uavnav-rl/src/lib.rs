@@ -26,5 +26,6 @@ pub mod resources;
 pub mod run_dir;
 pub mod schedule;
 pub mod tensor_file;
+pub mod tensorboard;
 pub mod trainer;
 pub mod transfer;

@@ -4,6 +4,7 @@
 
 use super::{TrainError, Trainer};
 use crate::agent::random_action;
+use crate::algo::UpdateStats;
 use crate::records::EpisodeRecord;
 use uavnav_sim::RewardWeights;
 
@@ -41,6 +42,7 @@ impl Trainer {
                 normalized_return: self.env.spec().normalize(self.st.ep_reference),
             };
             self.dir.append_episode(&record)?;
+            self.tb.scalars(record.step, &super::board::episode(&record))?;
             self.st.ep_return = 0.0;
             self.st.ep_reference = 0.0;
             self.st.ep_len = 0;
@@ -53,14 +55,14 @@ impl Trainer {
 
     /// One gradient step on a batch drawn at progress ρ (PER's β(ρ)), then
     /// PER's priority update; any non-finite loss, α or weight stops the run.
-    pub(super) fn update(&mut self, rho: f64) -> Result<(), TrainError> {
+    pub(super) fn update(&mut self, rho: f64) -> Result<UpdateStats, TrainError> {
         let batch = self.replay.sample(self.cfg.train.batch_size, rho, &mut self.st.replay_rng);
         let stats = self.agent.update(&batch, self.replay.is_prioritized(), &mut self.st.replay_rng);
         let checks = [
             ("the critic loss".to_string(), Some(stats.critic_loss)),
             ("the actor loss".to_string(), stats.actor_loss),
             ("alpha".to_string(), stats.alpha),
-            stats.non_finite.map(|(t, v)| (format!("weight tensor {t}"), Some(v))).unwrap_or_default(),
+            stats.non_finite.as_ref().map(|(t, v)| (format!("weight tensor {t}"), Some(*v))).unwrap_or_default(),
         ];
         for (quantity, v) in checks {
             if let Some(value) = v.filter(|v| !v.is_finite()) {
@@ -68,6 +70,7 @@ impl Trainer {
             }
         }
         self.replay.update_priorities(&batch, &stats.td_error);
+
         let a = &mut self.st.acc;
         a.updates += 1;
         a.critic_loss += stats.critic_loss;
@@ -76,6 +79,6 @@ impl Trainer {
             a.actor_loss += l;
         }
         a.alpha += stats.alpha.unwrap_or(0.0);
-        Ok(())
+        Ok(stats)
     }
 }

@@ -47,6 +47,8 @@ impl Trainer {
         self.st.steps_at_last_eval = self.st.step;
         self.st.wall_at_last_eval = wall;
         self.dir.append_eval(&record)?;
+        let names = &self.env.spec().obs_names;
+        self.tb.scalars(record.step, &super::board::evaluation(&record, names))?;
         progress_cb.eval(self.st.step, &s);
         Ok(())
     }

@@ -10,6 +10,7 @@
 //! What the loop writes, and where, is `run_dir`'s; what a checkpoint
 //! holds is `checkpoint`'s.
 
+mod board;
 mod collect;
 mod evaluation;
 
@@ -22,6 +23,7 @@ use crate::replay::Replay;
 use crate::run_dir::{RunDir, RunDirError};
 use crate::schedule::arf::progress;
 use crate::schedule::RewardSchedule;
+use crate::tensorboard::EventFile;
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::path::Path;
@@ -94,6 +96,8 @@ pub struct Trainer {
     replay: Replay,
     schedule: RewardSchedule,
     st: TrainState,
+    /// This session's TensorBoard file (`tb/`).
+    tb: EventFile,
     /// When this process took over the run (wall time adds up across resumes).
     started: Instant,
     /// The run directory, held alone while this trainer lives.
@@ -148,8 +152,13 @@ impl Trainer {
         };
         dir.empty_logs()?;
         dir.record_session(0)?;
+        let tb_dir = dir.file(TB_DIR);
+        if tb_dir.exists() {
+            std::fs::remove_dir_all(&tb_dir).map_err(|e| err(&tb_dir, format!("cannot remove: {e}")))?;
+        }
+        let tb = EventFile::create(&tb_dir, 0)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now(), _lock: lock })
+        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, tb, started: Instant::now(), _lock: lock })
     }
 
     /// Re-opens a run from its newest complete checkpoint.
@@ -175,8 +184,11 @@ impl Trainer {
         // The logs continue from exactly where the checkpoint left them.
         dir.truncate_logs(st.log_bytes)?;
         dir.record_session(st.step)?;
+        // A new TensorBoard file, whose restart marker retracts what the
+        // earlier ones logged past the checkpoint (from its next step on).
+        let tb = EventFile::create(&dir.file(TB_DIR), st.step + 1)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, started: Instant::now(), _lock: lock })
+        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, tb, started: Instant::now(), _lock: lock })
     }
 
     pub fn config(&self) -> &RunConfig {
@@ -229,8 +241,11 @@ impl Trainer {
         self.collect(rho)?;
         let t = &self.cfg.train;
         if self.st.step > t.learning_starts && self.st.step.is_multiple_of(t.train_freq) {
-            for _ in 0..t.gradient_steps {
-                self.update(rho)?;
+            for i in 0..t.gradient_steps {
+                let stats = self.update(rho)?;
+                if i == 0 && self.st.step.is_multiple_of(board::LOSS_EVERY) {
+                    self.tb.scalars(self.st.step, &board::update(&stats))?;
+                }
             }
         }
         Ok(())
@@ -268,6 +283,10 @@ impl Trainer {
 }
 
 type BoxedEnv = Box<dyn Env>;
+
+/// The run's TensorBoard folder: `tensorboard --logdir` on a run or a study
+/// shows each run's `tb/` as one run.
+pub const TB_DIR: &str = "tb";
 
 /// The training env and the evaluation env of a run.
 fn env_pair(cfg: &RunConfig) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
