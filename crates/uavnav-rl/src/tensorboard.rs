@@ -128,8 +128,8 @@ mod tests {
     fn masked_crc_of_known_values() {
         // CRC-32C("123456789") = 0xE3069283 (the standard check value).
         assert_eq!(crc32c::crc32c(b"123456789"), 0xE306_9283);
-        let c: u32 = 0xE306_9283;
-        assert_eq!(masked_crc(b"123456789"), ((c >> 15) | (c << 17)).wrapping_add(0xa282_ead8));
+        // Rotated right by 15 and offset, worked out by hand: 0xC78AB0E5.
+        assert_eq!(masked_crc(b"123456789"), 0xC78A_B0E5);
     }
 
     #[test]
