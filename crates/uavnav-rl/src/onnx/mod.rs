@@ -20,8 +20,6 @@ use onnx_protobuf::{Message, ModelProto, OperatorSetIdProto, StringStringEntryPr
 use std::path::Path;
 use uavnav_sim::ScenarioConfig;
 
-pub use front_end::inputs as front_end_inputs;
-
 /// The ONNX IR version written (that of opset 17).
 const IR_VERSION: i64 = 8;
 
