@@ -37,7 +37,8 @@ from pathlib import Path
 
 import numpy as np
 
-from sb3_compare import ENV_ID, sb3_name, sb3_sac
+from sb3_compare import ENV_ID, sb3_sac
+from uavnav.sb3 import sb3_name  # the one name map (uavnav.export_sb3 uses it)
 
 
 def main() -> None:

@@ -23,7 +23,8 @@ import json
 import multiprocessing as mp
 from pathlib import Path
 
-from sb3_compare import ENV_ID, sb3_name, sb3_sac  # the same SB3 SAC and names, in one place
+from sb3_compare import ENV_ID, sb3_sac  # the same SB3 SAC in one place
+from uavnav.sb3 import sb3_name  # the one name map (uavnav.export_sb3 uses it)
 SAMPLES = 4096
 
 

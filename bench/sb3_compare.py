@@ -28,7 +28,6 @@ import json
 import multiprocessing as mp
 import os
 import platform
-import re
 import statistics
 import time
 from pathlib import Path
@@ -76,13 +75,6 @@ def sb3_sac(env, seed=None):
         device="cpu",
         verbose=0,
     )
-
-
-def sb3_name(ours: str) -> str:
-    """Our tensor name for SB3's: our Linear indices (0, 1, 2) are SB3's
-    Sequential indices (0, 2, 4), which count the Tanh modules too."""
-    ours = re.sub(r"latent_pi\.(\d+)\.", lambda m: f"latent_pi.{2 * int(m.group(1))}.", ours)
-    return re.sub(r"qf(\d)\.(\d+)\.", lambda m: f"qf{m.group(1)}.{2 * int(m.group(2))}.", ours)
 
 
 def run_sb3(seed: int, steps: int, out: str) -> dict:

@@ -143,3 +143,22 @@ def test_a_run_with_only_its_model_evaluates_and_exports(runs, uavnav_bin, tmp_p
     (run / "model.safetensors").unlink()
     res = subprocess.run([uavnav_bin, "eval", str(run)], capture_output=True, text=True)
     assert res.returncode == 2 and "no complete checkpoint and no model.safetensors" in res.stderr
+
+
+def test_the_sb3_name_map():
+    """Our Linear layer i is SB3's nn.Sequential module 2i (the activations
+    count); names without a layer number are the same. The export itself is
+    tested with SB3 in tests/interop (scripts/test-interop)."""
+    from uavnav.sb3 import sb3_name
+
+    assert sb3_name("actor.latent_pi.1.weight") == "actor.latent_pi.2.weight"
+    assert sb3_name("actor.mu.weight") == "actor.mu.weight"
+    assert sb3_name("actor.mu.3.bias") == "actor.mu.6.bias"
+    assert sb3_name("critic_target.qf1.2.weight") == "critic_target.qf1.4.weight"
+    assert sb3_name("log_ent_coef") == "log_ent_coef"
+
+
+def test_sb3_export_refuses_a_dpca_actor_before_anything(runs, tmp_path):
+    with pytest.raises(ValueError, match=r"'dpca-sac' has a 'dpca' actor body.*--format onnx"):
+        uavnav.export_sb3(runs / "dpca-sac", tmp_path / "model.zip")
+    assert not (tmp_path / "model.zip").exists()

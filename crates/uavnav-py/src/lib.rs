@@ -10,6 +10,7 @@ mod policy;
 mod study;
 mod train;
 mod vec_env;
+mod weights;
 
 use pyo3::prelude::*;
 
@@ -42,6 +43,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::list_jobs, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_job, m)?)?;
     m.add_function(wrap_pyfunction!(study::prepare_study, m)?)?;
+    m.add_function(wrap_pyfunction!(weights::run_tensors, m)?)?;
     m.add("OUTCOMES", OUTCOMES.iter().map(|o| o.as_str()).collect::<Vec<_>>())?;
     m.add("REWARD_TERMS", env::TERM_NAMES.to_vec())?;
     m.add("METHODS", uavnav_rl::method::names())?;

@@ -10,6 +10,7 @@ the Rust trainer of every method.
     policy = uavnav.load_policy(metrics["run_dir"])
     result = uavnav.run_study("ablation-2d", seeds=5, jobs=2)   # a whole study, then its report
     runs = uavnav.load_results(result["dir"])                   # one record per run (a DataFrame with pandas)
+    uavnav.export_sb3(metrics["run_dir"], "model.zip")          # a Stable-Baselines3 model (needs SB3)
 """
 
 from __future__ import annotations
@@ -26,6 +27,7 @@ import numpy as np
 from . import _native
 from .envs import UavNavEnv, UavNavVectorEnv
 from .results import load_report, load_results
+from .sb3 import export_sb3
 
 __all__ = [
     "UavNavEnv",
@@ -35,6 +37,7 @@ __all__ = [
     "train",
     "resume",
     "load_policy",
+    "export_sb3",
     "studies",
     "run_study",
     "report",

@@ -16,6 +16,8 @@ pub enum Format {
 pub struct ExportArgs {
     /// The run directory (its newest checkpoint, or its model.safetensors).
     pub run_dir: PathBuf,
+    /// The file format (for Stable-Baselines3, `uavnav.export_sb3` in Python:
+    /// SB3 writes its own files; docs/export.md).
     #[arg(long, value_enum, default_value = "onnx")]
     pub format: Format,
     /// Where to write the model.
