@@ -103,6 +103,11 @@ pub trait Env: Send {
     fn depth_image(&self) -> Option<DepthImage> {
         None
     }
+    /// The map of the current episode (a fresh one per episode with
+    /// `map.randomize`), where the env has one: what a replay draws.
+    fn scene(&self) -> Option<&crate::scene::Scene> {
+        None
+    }
     fn snapshot(&self) -> EnvSnapshot;
     /// Continues from a [`Env::snapshot`] of an env built the same way.
     fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError>;
@@ -129,6 +134,9 @@ impl<E: Env + ?Sized> Env for Box<E> {
     }
     fn depth_image(&self) -> Option<DepthImage> {
         (**self).depth_image()
+    }
+    fn scene(&self) -> Option<&crate::scene::Scene> {
+        (**self).scene()
     }
     fn snapshot(&self) -> EnvSnapshot {
         (**self).snapshot()

@@ -419,6 +419,10 @@ impl Env for UavEnv {
         Some(DepthImage { width: cam.width, height: cam.height, depth })
     }
 
+    fn scene(&self) -> Option<&crate::scene::Scene> {
+        Some(&self.world.scene)
+    }
+
     fn snapshot(&self) -> EnvSnapshot {
         EnvSnapshot::Uav(UavEnv::snapshot(self))
     }

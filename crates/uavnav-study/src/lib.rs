@@ -19,6 +19,8 @@ pub mod grid_summary;
 pub mod interval;
 pub mod metric;
 pub mod power;
+pub mod replay;
+pub mod replay_page;
 pub mod report;
 pub mod results;
 pub mod runner;

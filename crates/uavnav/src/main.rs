@@ -30,6 +30,8 @@ enum Command {
     Experiment(cmd::experiment::ExperimentArgs),
     /// Write a trained policy for other programs (ONNX).
     Export(cmd::export::ExportArgs),
+    /// Replay test episodes in 3D: one HTML file to open in a browser.
+    View(cmd::view::ViewArgs),
     /// Build the statistical report of an experiment directory.
     Report(cmd::report::ReportArgs),
     /// Measure speed.
@@ -54,6 +56,7 @@ fn main() -> ExitCode {
         Command::Eval(a) => cmd::eval::run(a),
         Command::Experiment(a) => cmd::experiment::run(a),
         Command::Export(a) => cmd::export::run(a),
+        Command::View(a) => cmd::view::run(a),
         Command::Report(a) => cmd::report::run(a),
         Command::Bench(c) => cmd::bench::run(c),
     };

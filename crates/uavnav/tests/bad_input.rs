@@ -9,6 +9,9 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     let tmp_dir = tempfile::tempdir().unwrap();
     let d = tmp_dir.path().to_path_buf();
     let p = |n: &str| d.join(n).to_str().unwrap().to_string();
+    // A published study (in the repository) and one of its runs, read only.
+    let study_dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/results/main-3d").to_string();
+    let published = format!("{study_dir}/sac/seed0");
     std::fs::write(d.join("lr0.toml"), "[train]\nlr = 0.0\n").unwrap();
     std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
     std::fs::write(d.join("trunc.json"), "{\"version\":1").unwrap();
@@ -174,6 +177,23 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (vec!["eval".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["export".into(), p("no-such-run"), "--out".into(), p("x.onnx")], "no-such-run/config.toml: cannot read"),
+        (vec!["view".into(), p("no-such-run"), "--out".into(), p("x.html")], "no-such-run/config.toml: cannot read"),
+        (
+            vec!["view".into(), published.clone(), "--episodes".into(), "3,50".into(), "--out".into(), p("x.html")],
+            "--episodes 50: ",
+        ),
+        (
+            vec!["view".into(), published.clone(), "--episodes".into(), "1,x".into(), "--out".into(), p("x.html")],
+            "--episodes 1,x: expected test episode indices such as 1,5,9, or `all`",
+        ),
+        (
+            vec!["view".into(), published.clone(), "--seeds".into(), "1".into(), "--out".into(), p("x.html")],
+            "--methods and --seeds choose within a study directory",
+        ),
+        (
+            vec!["view".into(), study_dir.clone(), "--methods".into(), "sac,foo".into(), "--out".into(), p("x.html")],
+            "--methods foo: the study has no such method; it has ddpg, td3, sac, am-sac, dpca-arf-per-sac",
+        ),
         (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),
         (vec!["bench".into(), "train".into(), "--method".into(), "nope".into()], "unknown method `nope`"),
         (
@@ -236,5 +256,6 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         assert!(!err.contains("panicked") && !err.contains("RUST_BACKTRACE"), "{err}");
         assert!(!d.join("run").join("config.toml").exists(), "{args:?} left a run behind");
         assert!(!d.join("x.onnx").exists(), "{args:?} wrote a model");
+        assert!(!d.join("x.html").exists(), "{args:?} wrote a page");
     }
 }

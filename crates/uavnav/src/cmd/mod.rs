@@ -6,6 +6,7 @@ pub mod export;
 pub mod report;
 pub mod scene;
 pub mod train;
+pub mod view;
 
 /// An error and its causes on one line: `what: because: because`.
 pub fn one_line(e: &anyhow::Error) -> String {

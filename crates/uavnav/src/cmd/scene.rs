@@ -10,7 +10,7 @@ use uavnav_study::figures;
 
 #[derive(Subcommand)]
 pub enum SceneCmd {
-    /// Draw the top view of a map: obstacles shaded by height, start, goal region.
+    /// Draw a map: the top view (obstacles shaded by height, start, goal region), or in 3D (--3d).
     Show(ShowArgs),
     /// Write a map as a scene file (JSON, docs/scene-format.md).
     Save(SaveArgs),
@@ -24,8 +24,11 @@ pub struct ShowArgs {
     #[arg(long)]
     pub seed: Option<u64>,
     /// Output figure: .svg or .png.
-    #[arg(long)]
-    pub out: PathBuf,
+    #[arg(long, required_unless_present = "three_d")]
+    pub out: Option<PathBuf>,
+    /// Also (or instead) write the map in 3D as one HTML page to open in a browser.
+    #[arg(long = "3d", value_name = "HTML")]
+    pub three_d: Option<PathBuf>,
 }
 
 #[derive(Args)]
@@ -48,8 +51,15 @@ pub fn run(c: SceneCmd) -> Result<()> {
                 Some(_) => format!("{} (map seed {seed}, {})", cfg.name, counts(&scene)),
                 None => format!("{} ({})", cfg.name, counts(&scene)),
             };
-            figures::top_view(&scene, &[], &title, &a.out)?;
-            println!("wrote {}", a.out.display());
+            if let Some(html) = &a.three_d {
+                let replay = uavnav_study::replay::Replay::of_scene(title.clone(), scene.clone(), &cfg);
+                super::view::write(&replay, html)?;
+                println!("wrote {}", html.display());
+            }
+            if let Some(out) = &a.out {
+                figures::top_view(&scene, &[], &title, out)?;
+                println!("wrote {}", out.display());
+            }
             Ok(())
         }
         SceneCmd::Save(a) => {

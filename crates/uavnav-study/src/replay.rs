@@ -1,0 +1,252 @@
+//! What a 3D replay page shows (`uavnav view`, `replay_page`): the scenes,
+//! and for each run the chosen test episodes with their per-step records.
+//! One type, serialised as the page's JSON (format `FORMAT`, read by
+//! `viewer/src/`).
+//!
+//! Each episode's scene, start and goal are rebuilt from the run's own
+//! config by resetting its env with the episode's seed, as the test did;
+//! the trajectory and the per-step records are the run's
+//! `test_episodes.jsonl`, unchanged but for rounding (millimetres; 1e-4 for
+//! angles, risks, actions and reward terms), which keeps a page with many
+//! episodes a few megabytes.
+
+use crate::error::{io, Result, StudyError};
+use crate::study::Study;
+use serde::Serialize;
+use std::path::Path;
+use uavnav_rl::run_dir::RunDir;
+use uavnav_sim::rollout::{Episode, StepLog, TEST_SEED_BASE};
+use uavnav_sim::scene::Scene;
+use uavnav_sim::sensor::DepthCamera;
+use uavnav_sim::{registry, Outcome};
+
+/// The page data's format version: the viewer refuses another.
+pub const FORMAT: u32 = 1;
+
+/// The test episodes shown when none are named: the first ten.
+pub const DEFAULT_EPISODES: usize = 10;
+
+/// Which test episodes (by index in the test set: episode `i` has seed
+/// `TEST_SEED_BASE + i`).
+#[derive(Clone, Debug, PartialEq)]
+pub enum Episodes {
+    First(usize),
+    List(Vec<usize>),
+    All,
+}
+
+#[derive(Clone, Debug, Serialize)]
+pub struct Replay {
+    format: u32,
+    title: String,
+    scenes: Vec<SceneView>,
+    runs: Vec<RunView>,
+}
+
+/// A map with what drawing it needs beyond the scene file: the camera (for
+/// the frustum), the goal's acceptance radius, and whether altitude counts.
+#[derive(Clone, Debug, PartialEq, Serialize)]
+struct SceneView {
+    scene: Scene,
+    camera: DepthCamera,
+    accept_radius: f64,
+    three_d: bool,
+    dt: f64,
+}
+
+#[derive(Clone, Debug, Serialize)]
+struct RunView {
+    label: String,
+    method: String,
+    seed: u64,
+    dir: String,
+    episodes: Vec<EpisodeView>,
+}
+
+#[derive(Clone, Debug, Serialize)]
+struct EpisodeView {
+    index: u64,
+    seed: u64,
+    outcome: Outcome,
+    length: usize,
+    normalized_return: f64,
+    /// Into `Replay::scenes`.
+    scene: usize,
+    start: [f64; 3],
+    goal: [f64; 3],
+    trajectory: Vec<[f64; 3]>,
+    /// Absent for runs recorded before the per-step log existed.
+    steps: Option<StepLog>,
+    /// Each mover's displacement from its scene position at every step's
+    /// time `k·Δt` (`[step][mover]`); empty without movers.
+    movers: Vec<Vec<[f64; 3]>>,
+}
+
+impl Replay {
+    /// The page's JSON.
+    pub fn to_json(&self) -> String {
+        serde_json::to_string(self).expect("plain data serialises")
+    }
+
+    pub fn title(&self) -> &str {
+        &self.title
+    }
+
+    pub fn runs(&self) -> usize {
+        self.runs.len()
+    }
+
+    pub fn episodes(&self) -> usize {
+        self.runs.iter().map(|r| r.episodes.len()).sum()
+    }
+
+    /// A scene with no run: `uavnav scene show --3d`.
+    pub fn of_scene(title: String, scene: Scene, scenario: &uavnav_sim::ScenarioConfig) -> Self {
+        let view = scene_view(scene, scenario);
+        Replay { format: FORMAT, title, scenes: vec![view], runs: Vec::new() }
+    }
+
+    /// One run directory's chosen test episodes.
+    pub fn of_run(dir: &Path, episodes: &Episodes) -> Result<Self> {
+        let mut r = Replay { format: FORMAT, title: dir.display().to_string(), scenes: Vec::new(), runs: Vec::new() };
+        r.add_run(dir, None, episodes)?;
+        Ok(r)
+    }
+
+    /// A study directory: the chosen episodes of the chosen seeds of each
+    /// chosen method (all methods when `methods` is empty). Runs that have
+    /// not finished are left out; at least one must have.
+    pub fn of_study(dir: &Path, methods: &[String], seeds: &[u64], episodes: &Episodes) -> Result<Self> {
+        let study = Study::read(dir)?;
+        if let Some(m) = methods.iter().find(|m| !study.methods.contains(m)) {
+            return Err(StudyError::Invalid(format!(
+                "--methods {m}: the study has no such method; it has {}",
+                study.methods.join(", ")
+            )));
+        }
+        let chosen: Vec<&String> = study.methods.iter().filter(|m| methods.is_empty() || methods.contains(m)).collect();
+        let mut r = Replay { format: FORMAT, title: study.name.clone(), scenes: Vec::new(), runs: Vec::new() };
+        for m in chosen {
+            for &seed in seeds {
+                let run = study.run_dir(dir, m, seed);
+                if run.join(uavnav_rl::run_dir::TEST_EPISODES).exists() {
+                    r.add_run(&run, Some(format!("{m} seed {seed}")), episodes)?;
+                }
+            }
+        }
+        if r.runs.is_empty() {
+            return Err(StudyError::Invalid(format!(
+                "{}: no finished run of the chosen methods at seeds {seeds:?}",
+                dir.display()
+            )));
+        }
+        Ok(r)
+    }
+
+    fn add_run(&mut self, dir: &Path, label: Option<String>, which: &Episodes) -> Result<()> {
+        let run = RunDir::new(dir);
+        let cfg = run.read_config()?;
+        let recorded = run.read_test_episodes()?;
+        let chosen = choose(&recorded, which, dir)?;
+        let scenario = registry::scenario_config(&cfg.scenario, &cfg.env).map_err(|e| io(dir, e.to_string()))?;
+        let mut envs = registry::make_envs(&cfg.scenario, &cfg.env, 1).map_err(|e| io(dir, e.to_string()))?;
+        let env = &mut envs[0];
+        let mut episodes = Vec::with_capacity(chosen.len());
+        for e in chosen {
+            env.reset(Some(e.seed));
+            let (Some(t), Some(scene)) = (env.telemetry(), env.scene()) else {
+                return Err(io(dir, format!("scenario {} has no vehicle to replay", cfg.scenario)));
+            };
+            let movers = mover_offsets(scene, scenario.task.dt, e.length);
+            let view = scene_view(scene.clone(), &scenario);
+            let scene = match self.scenes.iter().position(|s| *s == view) {
+                Some(i) => i,
+                None => {
+                    self.scenes.push(view);
+                    self.scenes.len() - 1
+                }
+            };
+            episodes.push(EpisodeView {
+                index: e.seed.wrapping_sub(TEST_SEED_BASE),
+                seed: e.seed,
+                outcome: e.outcome,
+                length: e.length,
+                normalized_return: e.normalized_return,
+                scene,
+                start: t.start,
+                goal: t.goal,
+                trajectory: e.trajectory.iter().map(|p| p.map(mm)).collect(),
+                steps: e.steps.as_ref().map(rounded),
+                movers,
+            });
+        }
+        self.runs.push(RunView {
+            label: label.unwrap_or_else(|| format!("{} seed {}", cfg.method, cfg.seed)),
+            method: cfg.method,
+            seed: cfg.seed,
+            dir: dir.display().to_string(),
+            episodes,
+        });
+        Ok(())
+    }
+}
+
+fn scene_view(scene: Scene, scenario: &uavnav_sim::ScenarioConfig) -> SceneView {
+    SceneView {
+        scene,
+        camera: scenario.camera,
+        accept_radius: scenario.task.accept_radius,
+        three_d: scenario.task.mode == uavnav_sim::task::Mode::ThreeD,
+        dt: scenario.task.dt,
+    }
+}
+
+/// The recorded episodes `which` names, in the order named.
+fn choose<'a>(recorded: &'a [Episode], which: &Episodes, dir: &Path) -> Result<Vec<&'a Episode>> {
+    let n = recorded.len();
+    let out: Vec<&Episode> = match which {
+        Episodes::All => recorded.iter().collect(),
+        Episodes::First(k) => recorded.iter().take(*k).collect(),
+        Episodes::List(list) => {
+            if let Some(&i) = list.iter().find(|&&i| i >= n) {
+                return Err(StudyError::Invalid(format!(
+                    "--episodes {i}: {} has {n} test episodes (0 to {})",
+                    dir.display(),
+                    n.saturating_sub(1)
+                )));
+            }
+            list.iter().map(|&i| &recorded[i]).collect()
+        }
+    };
+    if let Some(e) = out.iter().find(|e| e.trajectory.is_empty()) {
+        return Err(io(dir, format!("test episode with seed {} has no recorded trajectory", e.seed)));
+    }
+    Ok(out)
+}
+
+fn mover_offsets(scene: &Scene, dt: f64, length: usize) -> Vec<Vec<[f64; 3]>> {
+    if scene.movers.is_empty() {
+        return Vec::new();
+    }
+    (0..=length)
+        .map(|k| scene.movers.iter().map(|m| m.displacement(k as f64 * dt).to_array().map(mm)).collect())
+        .collect()
+}
+
+fn mm(x: f64) -> f64 {
+    (x * 1e3).round() / 1e3
+}
+
+fn r4(x: f64) -> f64 {
+    (x * 1e4).round() / 1e4
+}
+
+fn rounded(s: &StepLog) -> StepLog {
+    let r4f = |x: &f32| ((*x as f64 * 1e4).round() / 1e4) as f32;
+    StepLog {
+        yaw: s.yaw.iter().map(|&y| r4(y)).collect(),
+        risks: s.risks.iter().map(|v| v.iter().map(r4f).collect()).collect(),
+        action: s.action.iter().map(|v| v.iter().map(r4f).collect()).collect(),
+        terms: s.terms.iter().map(|t| t.map(r4)).collect(),
+    }
+}
