@@ -157,3 +157,13 @@ def test_the_render_is_not_empty(uavnav_bin, run, tmp_path):
     background = (canvas == canvas[0, 0]).all(axis=2).mean()
     assert colours > 500, f"{colours} colours: nothing rendered"
     assert background < 0.5, f"{background:.0%} of the view is one colour"
+
+
+def test_the_python_package_writes_the_same_page(uavnav_bin, run, tmp_path):
+    view(uavnav_bin, "view", run, "--episodes", "1,3", "--out", tmp_path / "cli.html")
+    got = uavnav.view(run, tmp_path / "py.html", episodes=[1, 3])
+    assert got["runs"] == 1 and got["episodes"] == 2
+    assert (tmp_path / "py.html").read_bytes() == (tmp_path / "cli.html").read_bytes()
+    with pytest.raises(ValueError, match="--episodes 9: "):
+        uavnav.view(run, tmp_path / "bad.html", episodes=[9])
+    assert not (tmp_path / "bad.html").exists()

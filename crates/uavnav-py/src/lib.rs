@@ -39,6 +39,7 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(study::studies, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_study, m)?)?;
     m.add_function(wrap_pyfunction!(study::report, m)?)?;
+    m.add_function(wrap_pyfunction!(study::view, m)?)?;
     m.add_function(wrap_pyfunction!(policy::transfer, m)?)?;
     m.add_function(wrap_pyfunction!(study::list_jobs, m)?)?;
     m.add_function(wrap_pyfunction!(study::run_job, m)?)?;

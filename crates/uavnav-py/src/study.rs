@@ -147,3 +147,24 @@ pub fn report(py: Python<'_>, dir: PathBuf) -> PyResult<PathBuf> {
     py.detach(|| uavnav_study::report::build(&dir)).map_err(to_py)?;
     Ok(dir.join("report.md"))
 }
+
+/// Writes the 3D replay page of a run or study directory (`uavnav view`);
+/// returns the numbers of runs and episodes on it.
+#[pyfunction]
+#[pyo3(signature = (dir, out, episodes=None, methods=Vec::new(), seeds=vec![0]))]
+pub fn view(
+    py: Python<'_>,
+    dir: PathBuf,
+    out: PathBuf,
+    episodes: Option<String>,
+    methods: Vec<String>,
+    seeds: Vec<u64>,
+) -> PyResult<(usize, usize)> {
+    use uavnav_study::replay::{Episodes, Replay};
+    py.detach(|| {
+        let replay = Replay::of_dir(&dir, &methods, &seeds, &Episodes::parse(episodes.as_deref())?)?;
+        uavnav_study::replay_page::write(&replay, &out)?;
+        Ok((replay.runs(), replay.episodes()))
+    })
+    .map_err(to_py)
+}

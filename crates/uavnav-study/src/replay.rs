@@ -35,6 +35,22 @@ pub enum Episodes {
     All,
 }
 
+impl Episodes {
+    /// `--episodes`: indices such as `1,5,9`, or `all`; absent, the first ten.
+    pub fn parse(s: Option<&str>) -> Result<Self> {
+        let Some(s) = s else { return Ok(Episodes::First(DEFAULT_EPISODES)) };
+        if s == "all" {
+            return Ok(Episodes::All);
+        }
+        match s.split(',').map(|x| x.trim().parse::<usize>()).collect::<Result<Vec<_>, _>>() {
+            Ok(l) if !l.is_empty() => Ok(Episodes::List(l)),
+            _ => Err(StudyError::Invalid(format!(
+                "--episodes {s}: expected test episode indices such as 1,5,9, or `all`"
+            ))),
+        }
+    }
+}
+
 #[derive(Clone, Debug, Serialize)]
 pub struct Replay {
     format: u32,
@@ -111,6 +127,21 @@ impl Replay {
         let mut r = Replay { format: FORMAT, title: dir.display().to_string(), scenes: Vec::new(), runs: Vec::new() };
         r.add_run(dir, None, episodes)?;
         Ok(r)
+    }
+
+    /// A run or a study directory (told apart by the study's record), as
+    /// `uavnav view` takes either; `methods` and `seeds` choose within a study.
+    pub fn of_dir(dir: &Path, methods: &[String], seeds: &[u64], episodes: &Episodes) -> Result<Self> {
+        if dir.join(crate::study::RECORD).exists() {
+            return Self::of_study(dir, methods, seeds, episodes);
+        }
+        if !methods.is_empty() || seeds != [0] {
+            return Err(StudyError::Invalid(format!(
+                "--methods and --seeds choose within a study directory; {} is a run directory",
+                dir.display()
+            )));
+        }
+        Self::of_run(dir, episodes)
     }
 
     /// A study directory: the chosen episodes of the chosen seeds of each

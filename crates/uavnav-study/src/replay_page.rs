@@ -4,7 +4,9 @@
 //! and our code as one classic script; a file URL cannot load ES modules)
 //! and committed, so that building the binary needs no node.
 
+use crate::error::{io, Result};
 use crate::replay::Replay;
+use std::path::Path;
 
 const TEMPLATE: &str = include_str!("../assets/replay.html");
 const SCRIPT: &str = include_str!("../assets/viewer.js");
@@ -29,6 +31,13 @@ pub fn html(replay: &Replay) -> String {
     out.push_str("</script>");
     out.push_str(tail);
     out
+}
+
+/// Writes the page for `replay` to `out` atomically (a failed write leaves
+/// no half file).
+pub fn write(replay: &Replay, out: &Path) -> Result<()> {
+    uavnav_sim::scene::file::write_atomic(out, html(replay).as_bytes())
+        .map_err(|e| io(out, format!("cannot write: {e}")))
 }
 
 fn replay_title(r: &Replay) -> String {

@@ -11,6 +11,7 @@ the Rust trainer of every method.
     result = uavnav.run_study("ablation-2d", seeds=5, jobs=2)   # a whole study, then its report
     runs = uavnav.load_results(result["dir"])                   # one record per run (a DataFrame with pandas)
     uavnav.export_sb3(metrics["run_dir"], "model.zip")          # a Stable-Baselines3 model (needs SB3)
+    uavnav.view(result["dir"], "replay.html")                   # a 3D replay page to open in a browser
 """
 
 from __future__ import annotations
@@ -41,6 +42,7 @@ __all__ = [
     "studies",
     "run_study",
     "report",
+    "view",
     "load_results",
     "load_report",
     "METHODS",
@@ -194,3 +196,22 @@ def report(study_dir: str | os.PathLike) -> str:
     """Rebuild a study directory's ``report.md``, ``report.json``, CSV tables
     and figures; returns the report's path."""
     return str(_native.report(_path(study_dir)))
+
+
+def view(
+    dir: str | os.PathLike,
+    out: str | os.PathLike,
+    episodes: list[int] | str | None = None,
+    methods: list[str] | tuple[str, ...] = (),
+    seeds: list[int] | tuple[int, ...] = (0,),
+) -> dict:
+    """Writes the 3D replay page of a run or study directory, as ``uavnav
+    view`` does (docs/viewer.md): one HTML file to open in a browser.
+    ``episodes``: test episode indices, or ``"all"``; by default the first
+    ten. ``methods`` and ``seeds`` choose within a study (all methods, seed
+    0 by default). Returns the page's path and its numbers of runs and
+    episodes."""
+    if episodes is not None and not isinstance(episodes, str):
+        episodes = ",".join(str(int(i)) for i in episodes)
+    runs, shown = _native.view(_path(dir), _path(out), episodes, list(methods), [int(s) for s in seeds])
+    return {"path": os.fspath(out), "runs": runs, "episodes": shown}

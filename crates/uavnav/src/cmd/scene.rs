@@ -53,7 +53,7 @@ pub fn run(c: SceneCmd) -> Result<()> {
             };
             if let Some(html) = &a.three_d {
                 let replay = uavnav_study::replay::Replay::of_scene(title.clone(), scene.clone(), &cfg);
-                super::view::write(&replay, html)?;
+                uavnav_study::replay_page::write(&replay, html)?;
                 println!("wrote {}", html.display());
             }
             if let Some(out) = &a.out {
