@@ -145,17 +145,19 @@ impl Replay {
     }
 
     /// A study directory: the chosen episodes of the chosen seeds of each
-    /// chosen method (all methods when `methods` is empty). Runs that have
-    /// not finished are left out; at least one must have.
+    /// chosen arm — by default the methods at their defaults; `methods` may
+    /// name any arm, grid points included (`td3@maps=random`). Runs that
+    /// have not finished are left out; at least one must have.
     pub fn of_study(dir: &Path, methods: &[String], seeds: &[u64], episodes: &Episodes) -> Result<Self> {
         let study = Study::read(dir)?;
-        if let Some(m) = methods.iter().find(|m| !study.methods.contains(m)) {
+        let labels: Vec<String> = study.arms().into_iter().map(|a| a.label).collect();
+        if let Some(m) = methods.iter().find(|m| !labels.contains(m)) {
             return Err(StudyError::Invalid(format!(
-                "--methods {m}: the study has no such method; it has {}",
-                study.methods.join(", ")
+                "--methods {m}: the study has no such method or arm; it has {}",
+                labels.join(", ")
             )));
         }
-        let chosen: Vec<&String> = study.methods.iter().filter(|m| methods.is_empty() || methods.contains(m)).collect();
+        let chosen: &[String] = if methods.is_empty() { &study.methods } else { methods };
         let mut r = Replay { format: FORMAT, title: study.name.clone(), scenes: Vec::new(), runs: Vec::new() };
         for m in chosen {
             for &seed in seeds {

@@ -192,7 +192,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         ),
         (
             vec!["view".into(), study_dir.clone(), "--methods".into(), "sac,foo".into(), "--out".into(), p("x.html")],
-            "--methods foo: the study has no such method; it has ddpg, td3, sac, am-sac, dpca-arf-per-sac",
+            "--methods foo: the study has no such method or arm; it has ddpg, td3, sac, am-sac, dpca-arf-per-sac",
         ),
         (vec!["eval".into(), "--policy".into(), "apf".into()], "--policy needs --scenario"),
         (vec!["bench".into(), "train".into(), "--method".into(), "nope".into()], "unknown method `nope`"),

@@ -15,7 +15,8 @@ pub struct ViewArgs {
     /// seed 1000000 + i): a list such as 1,5,9, or `all`. Default: the first ten.
     #[arg(long)]
     pub episodes: Option<String>,
-    /// For a study: the methods to show (default: all of them).
+    /// For a study: the methods to show (default: all of them at their
+    /// defaults), or any of its arms (`td3@maps=random`).
     #[arg(long, value_delimiter = ',')]
     pub methods: Vec<String>,
     /// For a study: the seeds to show (default: 0).
