@@ -32,6 +32,8 @@ enum Command {
     Export(cmd::export::ExportArgs),
     /// Replay test episodes in 3D: one HTML file to open in a browser.
     View(cmd::view::ViewArgs),
+    /// Serve AirSim's RPC protocol over our simulator (port 41451).
+    AirsimServer(cmd::airsim_server::AirSimArgs),
     /// Build the statistical report of an experiment directory.
     Report(cmd::report::ReportArgs),
     /// Measure speed.
@@ -57,6 +59,7 @@ fn main() -> ExitCode {
         Command::Experiment(a) => cmd::experiment::run(a),
         Command::Export(a) => cmd::export::run(a),
         Command::View(a) => cmd::view::run(a),
+        Command::AirsimServer(a) => cmd::airsim_server::run(a),
         Command::Report(a) => cmd::report::run(a),
         Command::Bench(c) => cmd::bench::run(c),
     };

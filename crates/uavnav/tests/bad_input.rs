@@ -178,6 +178,8 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (vec!["resume".into(), p("no-such-run")], "no-such-run/config.toml: cannot read"),
         (vec!["export".into(), p("no-such-run"), "--out".into(), p("x.onnx")], "no-such-run/config.toml: cannot read"),
         (vec!["view".into(), p("no-such-run"), "--out".into(), p("x.html")], "no-such-run/config.toml: cannot read"),
+        (vec!["airsim-server".into(), "--scenario".into(), "nope".into()], "unknown scenario `nope`: allowed are"),
+        (vec!["airsim-server".into(), "--bind".into(), "no.such.host.invalid".into()], "cannot listen on no.such.host.invalid:41451"),
         (
             vec!["view".into(), published.clone(), "--episodes".into(), "3,50".into(), "--out".into(), p("x.html")],
             "--episodes 50: ",

@@ -1,4 +1,5 @@
 //! One file per subcommand.
+pub mod airsim_server;
 pub mod bench;
 pub mod eval;
 pub mod experiment;
