@@ -15,7 +15,7 @@ use crate::vehicle::{nanos, Heading, Motion, Vehicle, TAKEOFF_ALTITUDE, TAKEOFF_
 use glam::{DVec2, DVec3};
 use rmpv::Value;
 use serde::de::DeserializeOwned;
-use std::io::{BufReader, BufWriter, Write};
+use std::io::{BufReader, BufWriter};
 use std::net::{TcpListener, TcpStream};
 use std::sync::{Arc, Mutex};
 use uavnav_sim::sensor::DepthCamera;
@@ -383,9 +383,7 @@ fn serve(sim: &Mutex<Sim>, stream: TcpStream) -> Result<(), rpc::RpcError> {
         s.flush();
         drop(s);
         if let Some((msgid, outcome)) = reply {
-            let mut w = out.lock().unwrap_or_else(|e| e.into_inner());
-            rpc::respond(&mut *w, msgid, outcome)?;
-            w.flush()?;
+            rpc::respond(&mut *out.lock().unwrap_or_else(|e| e.into_inner()), msgid, outcome)?;
         }
     }
 }

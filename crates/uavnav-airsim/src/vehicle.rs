@@ -182,7 +182,7 @@ impl Vehicle {
         id <= self.finished
     }
 
-    /// The time command `id` ends if nothing interrupts it.
+    /// When the running command ends if nothing interrupts it (`None` hovering).
     pub fn ends_at(&self) -> Option<f64> {
         match self.motion {
             Motion::Hover => None,
@@ -275,11 +275,7 @@ impl Vehicle {
     /// Distance from the vehicle to the nearest obstacle (fixed or moving,
     /// at the current time), not counting the ground.
     pub fn obstacle_clearance(&mut self) -> f64 {
-        let r = 2.0 * self.crash_distance;
-        let fixed = self.world.clearance(self.pos, r, &mut self.scratch);
-        let ground = query::ground_distance(self.pos);
-        // `clearance` counts the ground too; an obstacle at least as close wins.
-        let fixed = if fixed < ground { fixed } else { f64::INFINITY };
+        let fixed = self.world.obstacle_clearance(self.pos, 2.0 * self.crash_distance, &mut self.scratch);
         self.world.scene.movers.iter().map(|m| query::signed_distance(self.pos, &m.at(self.t))).fold(fixed, f64::min)
     }
 

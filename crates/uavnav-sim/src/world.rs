@@ -51,7 +51,14 @@ impl World {
     /// Distance from `p` to the nearest obstacle surface or the ground,
     /// exact when it is below `radius`; otherwise some value `>= radius`.
     pub fn clearance(&self, p: DVec3, radius: f64, scratch: &mut Scratch) -> f64 {
-        let mut best = query::ground_distance(p);
+        query::ground_distance(p).min(self.obstacle_clearance(p, radius, scratch))
+    }
+
+    /// Distance from `p` to the nearest fixed obstacle's surface, the ground
+    /// not counted (a vehicle that may land: `uavnav-airsim`), exact when
+    /// it is below `radius`; otherwise some value `>= radius`.
+    pub fn obstacle_clearance(&self, p: DVec3, radius: f64, scratch: &mut Scratch) -> f64 {
+        let mut best = f64::INFINITY;
         let r = DVec2::splat(radius);
         let obstacles = &self.scene.obstacles;
         self.index.for_each_in_rect(p.truncate() - r, p.truncate() + r, &mut scratch.visited, |k| {
