@@ -3,6 +3,7 @@
 //! that code written against AirSim runs headless against our scenes.
 //!
 //! - `rpc`: the msgpack-RPC messages on a stream (`rmpv` values).
+//! - `args`: a call's arguments as typed values, and answer records.
 //! - `types`: AirSim's records (`Vector3r`, `Pose`, `CollisionInfo`, ...)
 //!   with AirSim's own field names.
 //! - `frames`: AirSim's NED frame and quaternions against ours.
@@ -12,6 +13,7 @@
 
 #![deny(clippy::unwrap_used)]
 
+pub mod args;
 pub mod frames;
 pub mod rpc;
 pub mod server;

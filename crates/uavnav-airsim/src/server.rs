@@ -8,13 +8,13 @@
 //! through `simContinueForTime`; a `move*` call is accepted and answers when
 //! the continued time has run it out (or a newer command replaced it).
 
+use crate::args::{arg, arg_or, duration, finite, positive, record};
 use crate::frames::{from_ned, to_ned, yaw_of, yaw_quaternion};
 use crate::rpc::{self, Incoming};
 use crate::types::*;
 use crate::vehicle::{nanos, Heading, Motion, Vehicle, TAKEOFF_ALTITUDE, TAKEOFF_SPEED};
 use glam::{DVec2, DVec3};
 use rmpv::Value;
-use serde::de::DeserializeOwned;
 use std::io::{BufReader, BufWriter};
 use std::net::{TcpListener, TcpStream};
 use std::sync::{Arc, Mutex};
@@ -314,46 +314,8 @@ fn camera_name(name: &str) -> Result<(), String> {
     }
 }
 
-/// A record as AirSim sends it: a msgpack map keyed by field name.
 fn value<T: serde::Serialize>(x: &T) -> Result<Answer, String> {
-    let bytes = rmp_serde::to_vec_named(x).map_err(|e| e.to_string())?;
-    rmpv::decode::read_value(&mut bytes.as_slice()).map(Answer::Now).map_err(|e| e.to_string())
-}
-
-fn arg<T: DeserializeOwned>(p: &[Value], i: usize) -> Result<T, String> {
-    let v = p.get(i).ok_or_else(|| format!("argument {i} is missing"))?;
-    rmpv::ext::from_value(v.clone()).map_err(|e| format!("argument {i} ({v}): {e}"))
-}
-
-fn arg_or<T: DeserializeOwned>(p: &[Value], i: usize, default: T) -> Result<T, String> {
-    match p.get(i) {
-        None | Some(Value::Nil) => Ok(default),
-        Some(_) => arg(p, i),
-    }
-}
-
-fn finite(what: &str, x: f64) -> Result<f64, String> {
-    if x.is_finite() && x >= 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("{what} = {x} is not allowed: expected a finite number >= 0"))
-    }
-}
-
-fn duration(x: f64) -> Result<f64, String> {
-    if x >= 0.0 && !x.is_nan() {
-        Ok(x.min(3600.0))
-    } else {
-        Err(format!("duration = {x} is not allowed: expected a number >= 0 (seconds)"))
-    }
-}
-
-fn positive(what: &str, x: f64) -> Result<f64, String> {
-    if x.is_finite() && x > 0.0 {
-        Ok(x)
-    } else {
-        Err(format!("{what} = {x} is not allowed: expected a finite number > 0"))
-    }
+    record(x).map(Answer::Now)
 }
 
 /// Serves one connection until it closes.

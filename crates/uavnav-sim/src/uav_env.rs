@@ -3,8 +3,8 @@
 //! Eq. 19–24 and the termination rules. Each of those, and the sensing,
 //! the imperfections and the start and goal checks, lives in its own
 //! module; this file is the one place that wires them into an episode's
-//! reset and step (and its snapshot), which is why it runs a little over
-//! 400 lines.
+//! reset and step (and its snapshot, and what it shows: telemetry, the
+//! depth image, the scene), which is why it runs to about 450 lines.
 
 use crate::dynamics::{self, Command};
 use crate::env::{ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
