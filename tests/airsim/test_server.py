@@ -172,3 +172,34 @@ def test_images_and_the_band_risks_of_eq_7(server):
     np.testing.assert_array_equal(img[:, :, 0], np.round(255 * np.clip(planar / 15.0, 0, 1)).astype(np.uint8))
     with pytest.raises(msgpackrpc.error.RPCError, match="camera name `nose`"):
         c.simGetImages([airsim.ImageRequest("nose", airsim.ImageType.DepthPlanar, True, False)])
+
+
+def test_scene_images_and_png_compression(server):
+    """The Scene image: three channels (B, G, R uncompressed, as AirSim), the
+    sky exactly where nothing is within the range, the ground and obstacles
+    elsewhere; compressed images are PNG files that decode (Pillow) to the
+    uncompressed ones."""
+    import io
+
+    from PIL import Image
+
+    c = client(server)
+    c.simSetVehiclePose(airsim.Pose(airsim.Vector3r(0, 0, -5), airsim.to_quaternion(0, 0, 0.3)), True)
+    planar, _ = depth(c, airsim.ImageType.DepthPlanar)
+    scene, scene_png, vis, vis_png = c.simGetImages([
+        airsim.ImageRequest("0", airsim.ImageType.Scene, False, False),
+        airsim.ImageRequest("0", airsim.ImageType.Scene, False, True),
+        airsim.ImageRequest("0", airsim.ImageType.DepthVis, False, False),
+        airsim.ImageRequest("0", airsim.ImageType.DepthVis, False, True),
+    ])
+    bgr = np.frombuffer(scene.image_data_uint8, dtype=np.uint8).reshape(60, 90, 3)
+    sky = planar >= 15.0
+    assert 0 < sky.sum() < sky.size  # this pose sees both
+    assert (bgr[sky] == [235, 200, 170]).all()  # the sky colour, B G R
+    near = planar < 0.9 * 15.0  # farther points fade into the sky colour
+    assert near.any() and not (bgr[near] == [235, 200, 170]).all(axis=1).any()
+    rgb = np.asarray(Image.open(io.BytesIO(bytes(scene_png.image_data_uint8))))
+    assert scene_png.image_data_uint8[:8] == b"\x89PNG\r\n\x1a\n"
+    np.testing.assert_array_equal(rgb, bgr[:, :, ::-1])
+    vis_img = np.asarray(Image.open(io.BytesIO(bytes(vis_png.image_data_uint8))))
+    np.testing.assert_array_equal(vis_img, np.frombuffer(vis.image_data_uint8, dtype=np.uint8).reshape(60, 90, 3))

@@ -9,13 +9,20 @@
 //! - `frames`: AirSim's NED frame and quaternions against ours.
 //! - `vehicle`: one multirotor under AirSim's command semantics over a
 //!   `World`, on a simulated clock.
+//! - `scene_image`: the shaded `Scene` image and PNG encoding.
 //! - `server`: the calls, and the TCP server.
+//! - `client`: our msgpack-RPC client of an AirSim server.
+//! - `airsim_env`: the paper's task flown in a running AirSim (the `airsim`
+//!   env backend of a scenario with an `[airsim]` table).
 
 #![deny(clippy::unwrap_used)]
 
+pub mod airsim_env;
 pub mod args;
+pub mod client;
 pub mod frames;
 pub mod rpc;
+pub mod scene_image;
 pub mod server;
 pub mod types;
 pub mod vehicle;

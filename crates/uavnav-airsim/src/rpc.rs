@@ -1,4 +1,4 @@
-//! msgpack-RPC on a byte stream: a request is `[0, msgid, method, params]`,
+//! msgpack-RPC on a byte stream, both sides (the server's and our client's): a request is `[0, msgid, method, params]`,
 //! a notification `[2, method, params]`, a response `[1, msgid, error,
 //! result]` with `error` nil on success. AirSim's server (rpclib) reports a
 //! failed or unknown call as an error string; the Python client raises it
@@ -10,8 +10,20 @@ use std::io::{Read, Write};
 /// One incoming message.
 #[derive(Clone, Debug, PartialEq)]
 pub enum Incoming {
-    Request { msgid: u32, method: String, params: Vec<Value> },
-    Notification { method: String, params: Vec<Value> },
+    Request {
+        msgid: u32,
+        method: String,
+        params: Vec<Value>,
+    },
+    Notification {
+        method: String,
+        params: Vec<Value>,
+    },
+    /// The answer to request `msgid` (what a client reads).
+    Response {
+        msgid: u32,
+        outcome: Result<Value, Value>,
+    },
 }
 
 #[derive(Debug, thiserror::Error)]
@@ -19,6 +31,9 @@ pub enum RpcError {
     /// The peer closed the stream between messages.
     #[error("the connection closed")]
     Closed,
+    /// No message within the stream's read timeout.
+    #[error("no answer within the timeout")]
+    Timeout,
     #[error("cannot read a msgpack message: {0}")]
     Decode(String),
     #[error("not a msgpack-RPC message: {0}")]
@@ -33,6 +48,11 @@ pub fn read(r: &mut impl Read) -> Result<Incoming, RpcError> {
         Ok(v) => v,
         Err(rmpv::decode::Error::InvalidMarkerRead(e)) if e.kind() == std::io::ErrorKind::UnexpectedEof => {
             return Err(RpcError::Closed)
+        }
+        Err(rmpv::decode::Error::InvalidMarkerRead(e) | rmpv::decode::Error::InvalidDataRead(e))
+            if matches!(e.kind(), std::io::ErrorKind::WouldBlock | std::io::ErrorKind::TimedOut) =>
+        {
+            return Err(RpcError::Timeout)
         }
         Err(e) => return Err(RpcError::Decode(e.to_string())),
     };
@@ -51,11 +71,31 @@ pub fn read(r: &mut impl Read) -> Result<Incoming, RpcError> {
             method: name(method)?,
             params: params(p)?,
         }),
+        [kind, id, error, result] if kind.as_u64() == Some(1) => Ok(Incoming::Response {
+            msgid: id
+                .as_u64()
+                .and_then(|x| u32::try_from(x).ok())
+                .ok_or_else(|| RpcError::Malformed(format!("msgid {id}")))?,
+            outcome: if error.is_nil() { Ok(result.clone()) } else { Err(error.clone()) },
+        }),
         [kind, method, p] if kind.as_u64() == Some(2) => {
             Ok(Incoming::Notification { method: name(method)?, params: params(p)? })
         }
         _ => Err(RpcError::Malformed(format!("{v}"))),
     }
+}
+
+/// Writes request `msgid`, a call of `method` with `params`.
+pub fn request(w: &mut impl Write, msgid: u32, method: &str, params: Vec<Value>) -> Result<(), RpcError> {
+    write(w, &Value::Array(vec![Value::from(0), Value::from(msgid), Value::from(method), Value::Array(params)]))
+}
+
+fn write(w: &mut impl Write, msg: &Value) -> Result<(), RpcError> {
+    let mut buf = Vec::new();
+    rmpv::encode::write_value(&mut buf, msg).map_err(|e| RpcError::Io(std::io::Error::other(e)))?;
+    w.write_all(&buf)?;
+    w.flush()?;
+    Ok(())
 }
 
 /// Writes the response to request `msgid`: `Ok(result)` or `Err(message)`.
@@ -64,12 +104,7 @@ pub fn respond(w: &mut impl Write, msgid: u32, outcome: Result<Value, String>) -
         Ok(v) => (Value::Nil, v),
         Err(e) => (Value::from(e), Value::Nil),
     };
-    let msg = Value::Array(vec![Value::from(1), Value::from(msgid), error, result]);
-    let mut buf = Vec::new();
-    rmpv::encode::write_value(&mut buf, &msg).map_err(|e| RpcError::Io(std::io::Error::other(e)))?;
-    w.write_all(&buf)?;
-    w.flush()?;
-    Ok(())
+    write(w, &Value::Array(vec![Value::from(1), Value::from(msgid), error, result]))
 }
 
 #[cfg(test)]
@@ -92,5 +127,13 @@ mod tests {
         let mut out = Vec::new();
         respond(&mut out, 8, Err("no".into())).unwrap();
         assert_eq!(out, [0x94, 0x01, 0x08, 0xa2, b'n', b'o', 0xc0]);
+        // And a client reads them back as responses.
+        assert_eq!(
+            read(&mut out.as_slice()).unwrap(),
+            Incoming::Response { msgid: 8, outcome: Err(Value::from("no")) }
+        );
+        let mut req = Vec::new();
+        request(&mut req, 9, "ping", vec![]).unwrap();
+        assert_eq!(req, [0x94, 0x00, 0x09, 0xa4, b'p', b'i', b'n', b'g', 0x90]);
     }
 }

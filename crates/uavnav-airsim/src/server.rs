@@ -11,6 +11,7 @@
 use crate::args::{arg, arg_or, duration, finite, positive, record};
 use crate::frames::{from_ned, to_ned, yaw_of, yaw_quaternion};
 use crate::rpc::{self, Incoming};
+use crate::scene_image::{png_rgb, scene_rgb, swap_rb};
 use crate::types::*;
 use crate::vehicle::{nanos, Heading, Motion, Vehicle, TAKEOFF_ALTITUDE, TAKEOFF_SPEED};
 use glam::{DVec2, DVec3};
@@ -19,6 +20,7 @@ use std::io::{BufReader, BufWriter};
 use std::net::{TcpListener, TcpStream};
 use std::sync::{Arc, Mutex};
 use uavnav_sim::sensor::DepthCamera;
+use uavnav_sim::{ScenarioConfig, ScenarioError};
 
 /// The AirSim API version the server reports (`getServerVersion`) and
 /// requires of clients: 1, as AirSim 1.8.1's.
@@ -55,6 +57,15 @@ enum Answer {
 impl Sim {
     pub fn new(vehicle: Vehicle, camera: DepthCamera) -> Self {
         Sim { vehicle, camera, paused: false, api_control: false, armed: false, pending: Vec::new(), depth: Vec::new() }
+    }
+
+    /// The vehicle at the start of a scenario's map (of `seed`, or its own).
+    pub fn of_scenario(cfg: &ScenarioConfig, seed: Option<u64>) -> Result<Self, ScenarioError> {
+        let scene = cfg.scene(seed.unwrap_or(cfg.map.seed))?;
+        let (start, yaw) = (scene.start, scene.start_yaw);
+        let world = uavnav_sim::World::new(scene);
+        let vehicle = Vehicle::new(world, start, yaw, cfg.task.crash_distance, cfg.task.yaw_rate_max_deg.to_radians());
+        Ok(Sim::new(vehicle, cfg.camera))
     }
 
     /// One call by name with its msgpack arguments.
@@ -248,16 +259,21 @@ impl Sim {
             (image_type::DEPTH_PERSPECTIVE, true) => {
                 resp.image_data_float = (0..w * h).map(|i| perspective(i) as f32).collect()
             }
-            (image_type::DEPTH_VIS, false) if !r.compress => {
+            (image_type::DEPTH_VIS, false) => {
                 // Near black, far (the range) white, three channels, as AirSim's DepthVis.
-                resp.image_data_uint8 =
+                let px: Vec<u8> =
                     planar.iter().flat_map(|&d| [(255.0 * (d / cam.range).clamp(0.0, 1.0)).round() as u8; 3]).collect();
+                resp.image_data_uint8 = if r.compress { png_rgb(&px, w, h)? } else { px };
+            }
+            (image_type::SCENE, false) => {
+                let rgb = scene_rgb(&cam, self.vehicle.pos, self.vehicle.yaw, planar);
+                // Uncompressed, AirSim's channels are B, G, R; its PNG is RGB.
+                resp.image_data_uint8 = if r.compress { png_rgb(&rgb, w, h)? } else { swap_rb(rgb) };
             }
             (t, f) => {
                 return Err(format!(
-                    "simGetImages: image_type {t} with pixels_as_float={f}, compress={} is not served: \
-                     DepthPlanar and DepthPerspective as floats, DepthVis as uncompressed bytes",
-                    r.compress
+                    "simGetImages: image_type {t} with pixels_as_float={f} is not served: \
+                     DepthPlanar and DepthPerspective as floats, DepthVis and Scene as bytes (compress for PNG)"
                 ))
             }
         }
@@ -327,6 +343,8 @@ fn serve(sim: &Mutex<Sim>, stream: TcpStream) -> Result<(), rpc::RpcError> {
         let (msgid, method, params) = match rpc::read(&mut input)? {
             Incoming::Request { msgid, method, params } => (Some(msgid), method, params),
             Incoming::Notification { method, params } => (None, method, params),
+            // A client does not answer the server; nothing to do with it.
+            Incoming::Response { .. } => continue,
         };
         let mut s = sim.lock().unwrap_or_else(|e| e.into_inner());
         let answer = s.call(&method, &params);

@@ -52,7 +52,7 @@ impl NativeVecEnv {
             return Err(value_error("num_envs = 0: a vector env needs at least 1 env"));
         }
         let options = crate::env::env_options(options)?;
-        let envs = uavnav_sim::registry::make_envs(scenario, &options, num_envs).map_err(value_error)?;
+        let envs = uavnav_rl::envs::make_envs(scenario, &options, num_envs).map_err(value_error)?;
         let (obs_dim, act_dim) = (envs[0].spec().obs_dim, envs[0].spec().act_dim);
         Ok(NativeVecEnv { v: Mutex::new(VecEnv::new(envs, seed)), obs_dim, act_dim })
     }

@@ -11,6 +11,7 @@ pub mod agent;
 pub mod algo;
 pub mod checkpoint;
 pub mod config;
+pub mod envs;
 pub mod evaluate;
 pub mod file_error;
 pub mod jsonl;

@@ -9,6 +9,7 @@
 //! ```
 
 use crate::config::{env_options_with, RunConfig};
+use crate::envs::make_envs;
 use crate::evaluate;
 use crate::file_error::{err, FileError};
 use crate::jsonl;
@@ -16,7 +17,7 @@ use crate::records::canonical_pretty;
 use crate::trainer::{load_policy, TrainError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use uavnav_sim::registry::{env_spec, make_envs, EnvOptions};
+use uavnav_sim::registry::{env_spec, EnvOptions};
 use uavnav_sim::rollout::{self, Episode, Summary, TEST_SEED_BASE};
 use uavnav_sim::scene::file::write_atomic;
 use uavnav_sim::{heuristics, ScenarioConfig};

@@ -55,6 +55,24 @@ pub enum ActionError {
     NotFinite { index: usize, value: f32 },
     #[error("the episode has ended ({0}); call reset before stepping again")]
     EpisodeOver(&'static str),
+    /// A remote simulator (AirSim) failed or went away.
+    #[error("the simulator failed: {0}")]
+    Simulator(String),
+}
+
+/// An action of `n` components (at most 3) checked and clipped to [−1, 1].
+pub fn clip_action(action: &[f32], n: usize) -> Result<[f64; 3], ActionError> {
+    if action.len() != n {
+        return Err(ActionError::WrongLength { got: action.len(), expected: n });
+    }
+    let mut a = [0.0f64; 3];
+    for (i, &x) in action.iter().enumerate() {
+        if !x.is_finite() {
+            return Err(ActionError::NotFinite { index: i, value: x });
+        }
+        a[i] = (x as f64).clamp(-1.0, 1.0);
+    }
+    Ok(a)
 }
 
 /// Where a vehicle is and what its sensor sees, for replays and trajectories.

@@ -13,6 +13,7 @@ pub mod heuristics;
 pub mod imperfection;
 pub mod pendulum;
 pub mod registry;
+pub mod remote;
 pub mod render;
 pub mod rollout;
 pub mod scenario;

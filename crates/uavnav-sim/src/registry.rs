@@ -32,6 +32,14 @@ pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<d
         return Ok((0..n).map(|_| Box::new(Pendulum::new()) as Box<dyn Env>).collect());
     }
     let cfg = scenario_config(name, options)?;
+    if cfg.airsim.is_some() {
+        return Err(ScenarioError::Invalid {
+            origin: name.into(),
+            field: "airsim".into(),
+            value: "a server".into(),
+            allowed: "no [airsim] table here: envs flown in AirSim are built by uavnav_rl::envs".into(),
+        });
+    }
     let first = UavEnv::new(&cfg)?;
     let world = first.world().clone();
     let mut out: Vec<Box<dyn Env>> = vec![Box::new(first)];

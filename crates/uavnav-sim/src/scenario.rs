@@ -4,6 +4,7 @@
 //! are the defaults the code runs.
 
 use crate::imperfection::Imperfections;
+use crate::remote::AirSimServer;
 use crate::scene::difficulty::Difficulty;
 use crate::scene::{file, nh_center, simple_avoid, traffic, Scene, SceneError};
 use crate::sensor::DepthCamera;
@@ -33,6 +34,9 @@ pub struct ScenarioConfig {
     /// Off (empty) in the paper's scenarios.
     #[serde(default, skip_serializing_if = "Imperfections::is_off")]
     pub imperfections: Imperfections,
+    /// Flown in a running AirSim instead of our simulator (`remote`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airsim: Option<AirSimServer>,
 }
 
 /// Where the map comes from: a generator and its seed, or a scene file.
@@ -243,6 +247,25 @@ impl ScenarioConfig {
         }
         if let Some((key, value, allowed)) = self.imperfections.invalid_setting() {
             return Err(bad(&format!("imperfections.{key}"), value, &allowed));
+        }
+        if let Some(server) = &self.airsim {
+            if let Some((field, value, allowed)) = server.invalid_field() {
+                return Err(bad(field, value, allowed));
+            }
+            if !self.imperfections.is_off() {
+                return Err(bad(
+                    "imperfections",
+                    "set".into(),
+                    "none with [airsim] (a remote simulator has its own sensor and vehicle)",
+                ));
+            }
+            if self.map.randomize || self.map.movers > 0 {
+                return Err(bad(
+                    if self.map.randomize { "map.randomize" } else { "map.movers" },
+                    if self.map.randomize { "true".into() } else { self.map.movers.to_string() },
+                    "off with [airsim] (the map is the server's)",
+                ));
+            }
         }
         Ok(())
     }

@@ -7,6 +7,26 @@ use crate::scene::{GoalSpec, SceneError};
 use crate::task::Mode;
 use crate::world::{Scratch, World};
 use glam::DVec3;
+use rand::RngExt;
+
+/// Draws to try before falling back to a clear bearing found on a grid.
+const GOAL_TRIES: usize = 100;
+
+/// An episode's goal: drawn from the scene's goal region until one is clear
+/// of every obstacle; on a crowded user map, one of the clear bearings of a
+/// fine grid.
+pub fn draw_goal(world: &World, cfg: &ScenarioConfig, rng: &mut impl RngExt, scratch: &mut Scratch) -> DVec3 {
+    let start = world.scene.start;
+    let spec = world.scene.goal;
+    for _ in 0..GOAL_TRIES {
+        let g = spec.sample(start, rng);
+        if goal_is_clear(world, cfg, g, scratch) {
+            return g;
+        }
+    }
+    let clear = clear_goals(world, cfg, scratch);
+    clear[rng.random_range(0..clear.len())]
+}
 
 pub(crate) fn goal_is_clear(world: &World, cfg: &ScenarioConfig, g: DVec3, scratch: &mut Scratch) -> bool {
     // `clearance` is exact below its radius, which is all this test needs.
@@ -37,7 +57,7 @@ pub(crate) fn clear_goals(world: &World, cfg: &ScenarioConfig, scratch: &mut Scr
 }
 
 /// The checks that need both the scene and the task: start and goals clear.
-pub(crate) fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), ScenarioError> {
+pub fn check_world(cfg: &ScenarioConfig, world: &World) -> Result<(), ScenarioError> {
     let scene = &world.scene;
     let invalid = |what: String| ScenarioError::Scene(SceneError::Invalid { scene: scene.name.clone(), what });
     let c = world.clearance_exact(scene.start, 0.0);

@@ -7,21 +7,19 @@
 //! depth image, the scene), which is why it runs to about 450 lines.
 
 use crate::dynamics::{self, Command};
-use crate::env::{ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
+use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
 use crate::geometry::sweep::Flight;
 use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
-use crate::start_goal::{check_world, clear_goals, goal_is_clear};
-use crate::task::reward::{code_base_terms, shaped_terms, CodeBaseInputs};
+use crate::start_goal::{check_world, draw_goal};
+use crate::task::score::{cross_track, score, Measured};
 use crate::task::state::{state_names, write_state, Relative};
-use crate::task::termination::judge;
-use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
+use crate::task::variant::StartYaw;
 use crate::task::Mode;
 use crate::world::{Scratch, View, World};
-use crate::RewardTerms;
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -79,9 +77,6 @@ pub fn uav_spec(cfg: &ScenarioConfig) -> EnvSpec {
         return_scale: Some(cfg.task.reward.r_goal + cfg.task.reward.c_g_total),
     }
 }
-
-/// Draws to try before falling back to a clear bearing found on a grid.
-const GOAL_TRIES: usize = 100;
 
 impl UavEnv {
     pub fn new(cfg: &ScenarioConfig) -> Result<Self, EnvError> {
@@ -196,20 +191,6 @@ impl UavEnv {
         self.observe(None);
     }
 
-    fn draw_goal(&mut self) -> DVec3 {
-        let start = self.world.scene.start;
-        let spec = self.world.scene.goal;
-        for _ in 0..GOAL_TRIES {
-            let g = spec.sample(start, &mut self.rng);
-            if goal_is_clear(&self.world, &self.cfg, g, &mut self.scratch) {
-                return g;
-            }
-        }
-        // A crowded user map: choose among the clear bearings of a fine grid.
-        let clear = clear_goals(&self.world, &self.cfg, &mut self.scratch);
-        clear[self.rng.random_range(0..clear.len())]
-    }
-
     /// Senses at the true pose and writes the observation from the pose
     /// the policy is told (the estimate, after `dt` more seconds of bias
     /// drift; `None`: the one last told, as after a restore). Returns the
@@ -257,16 +238,6 @@ impl UavEnv {
     }
 }
 
-/// Horizontal distance from `pos` to the line through `start` and `goal`.
-fn cross_track(start: DVec3, goal: DVec3, pos: DVec3) -> f64 {
-    let (a, d) = (start.truncate(), (goal - start).truncate());
-    let len = d.length();
-    if len < 1e-12 {
-        return (pos.truncate() - a).length();
-    }
-    d.perp_dot(pos.truncate() - a).abs() / len
-}
-
 impl Env for UavEnv {
     fn spec(&self) -> &EnvSpec {
         &self.spec
@@ -291,7 +262,7 @@ impl Env for UavEnv {
         self.pos = scene.start;
         self.yaw = scene.start_yaw;
         self.cmd = Command::default();
-        self.goal = self.draw_goal();
+        self.goal = draw_goal(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
         if self.cfg.task.start_yaw == StartYaw::Uniform {
             self.yaw = self.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
         }
@@ -329,16 +300,7 @@ impl Env for UavEnv {
             return Err(ActionError::EpisodeOver(self.outcome.as_str()));
         }
         let n = self.spec.act_dim;
-        if action.len() != n {
-            return Err(ActionError::WrongLength { got: action.len(), expected: n });
-        }
-        let mut a = [0.0f64; 3];
-        for (i, &x) in action.iter().enumerate() {
-            if !x.is_finite() {
-                return Err(ActionError::NotFinite { index: i, value: x });
-            }
-            a[i] = (x as f64).clamp(-1.0, 1.0);
-        }
+        let a = clip_action(action, n)?;
         let task = &self.cfg.task;
         let command = dynamics::command(task, &a[..n]);
         // `cmd` holds the rates flown: the command itself, or, with the
@@ -367,30 +329,16 @@ impl Env for UavEnv {
 
         let rel = self.observe(Some(dt));
         let task = &self.cfg.task;
-        let max_risk = self.risks.iter().copied().fold(0.0, f64::max);
-        let mut terms = match task.reward_form {
-            RewardForm::Paper => shaped_terms(&task.reward, task.mode, self.d0, self.d_prev, &rel, max_risk),
-            RewardForm::CodeBase => {
-                let inputs = CodeBaseInputs {
-                    min_depth: self.cfg.camera.range * (1.0 - max_risk),
-                    cross_track: cross_track(self.world.scene.start, self.goal, self.pos),
-                    v_z: self.cmd.v_z,
-                    omega: self.cmd.omega,
-                };
-                code_base_terms(task, self.d0, self.d_prev, &rel, &inputs)
-            }
+        let measured = Measured {
+            rel,
+            max_risk: self.risks.iter().copied().fold(0.0, f64::max),
+            cross_track: cross_track(self.world.scene.start, self.goal, self.pos),
+            v_z: self.cmd.v_z,
+            omega: self.cmd.omega,
+            clearance: self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch),
+            inside: self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD),
         };
-        let clearance = self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch);
-        let inside = self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD);
-        let d_goal = match task.success {
-            SuccessDistance::Horizontal => rel.d_xy,
-            SuccessDistance::ThreeD => rel.d_xy.hypot(rel.dz),
-        };
-        let (outcome, r_term) = judge(task, clearance, inside, d_goal, self.steps);
-        if task.reward_form == RewardForm::CodeBase && outcome.terminated() {
-            terms = RewardTerms::default();
-        }
-        terms.terminal = r_term;
+        let (terms, outcome) = score(task, self.cfg.camera.range, self.d0, self.d_prev, &measured, self.steps);
         self.d_prev = rel.d_xy;
         self.outcome = outcome;
         Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })

@@ -18,7 +18,8 @@ use uavnav_rl::run_dir::RunDir;
 use uavnav_sim::rollout::{Episode, StepLog, TEST_SEED_BASE};
 use uavnav_sim::scene::Scene;
 use uavnav_sim::sensor::DepthCamera;
-use uavnav_sim::{registry, Outcome};
+use uavnav_sim::uav_env::UavEnv;
+use uavnav_sim::{registry, Env, Outcome, ScenarioConfig};
 
 /// The page data's format version: the viewer refuses another.
 pub const FORMAT: u32 = 1;
@@ -182,8 +183,10 @@ impl Replay {
         let recorded = run.read_test_episodes()?;
         let chosen = choose(&recorded, which, dir)?;
         let scenario = registry::scenario_config(&cfg.scenario, &cfg.env).map_err(|e| io(dir, e.to_string()))?;
-        let mut envs = registry::make_envs(&cfg.scenario, &cfg.env, 1).map_err(|e| io(dir, e.to_string()))?;
-        let env = &mut envs[0];
+        // The episodes' maps, starts and goals from our simulator: for a run
+        // flown in AirSim, its declared map, without connecting to the server.
+        let local = ScenarioConfig { airsim: None, ..scenario.clone() };
+        let env = &mut UavEnv::new(&local).map_err(|e| io(dir, e.to_string()))?;
         let mut episodes = Vec::with_capacity(chosen.len());
         for e in chosen {
             env.reset(Some(e.seed));

@@ -65,8 +65,7 @@ impl RunRequest {
             apply_set(&mut table, kv)?;
         }
         let cfg = RunConfig::from_table(table, "configuration")?;
-        uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)
-            .map_err(|e| ConfigError::Scenario(e.to_string()))?;
+        crate::envs::make_envs(&cfg.scenario, &cfg.env, 1).map_err(|e| ConfigError::Scenario(e.to_string()))?;
         Ok(cfg)
     }
 }

@@ -17,6 +17,7 @@ mod evaluation;
 use crate::agent::Agent;
 use crate::checkpoint::{self, LoadError, SaveError, TrainState, UpdateSums, FORMAT_VERSION};
 use crate::config::RunConfig;
+use crate::envs::make_envs;
 use crate::file_error::{err, FileError};
 use crate::lock::DirLock;
 use crate::replay::Replay;
@@ -29,7 +30,6 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use std::path::Path;
 use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
-use uavnav_sim::registry::make_envs;
 use uavnav_sim::rollout::Summary;
 use uavnav_sim::{Env, RewardWeights};
 

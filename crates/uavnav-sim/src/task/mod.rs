@@ -3,6 +3,7 @@
 //! (`termination`). The environment in `env` puts them together.
 
 pub mod reward;
+pub mod score;
 pub mod state;
 pub mod termination;
 pub mod variant;

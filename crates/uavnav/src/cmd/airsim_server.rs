@@ -4,7 +4,6 @@
 use anyhow::{Context, Result};
 use clap::Args;
 use uavnav_airsim::server::{run as serve, Sim};
-use uavnav_airsim::vehicle::Vehicle;
 use uavnav_sim::ScenarioConfig;
 
 #[derive(Args)]
@@ -25,10 +24,7 @@ pub struct AirSimArgs {
 
 pub fn run(a: AirSimArgs) -> Result<()> {
     let cfg = ScenarioConfig::resolve(&a.scenario)?;
-    let scene = cfg.scene(a.seed.unwrap_or(cfg.map.seed))?;
-    let (start, yaw) = (scene.start, scene.start_yaw);
-    let world = uavnav_sim::World::new(scene);
-    let vehicle = Vehicle::new(world, start, yaw, cfg.task.crash_distance, cfg.task.yaw_rate_max_deg.to_radians());
+    let sim = Sim::of_scenario(&cfg, a.seed)?;
     let listener = std::net::TcpListener::bind((a.bind.as_str(), a.port))
         .with_context(|| format!("cannot listen on {}:{}", a.bind, a.port))?;
     eprintln!(
@@ -38,6 +34,6 @@ pub fn run(a: AirSimArgs) -> Result<()> {
         a.port,
         uavnav_airsim::server::API_VERSION
     );
-    serve(listener, Sim::new(vehicle, cfg.camera)).context("the server stopped")?;
+    serve(listener, sim).context("the server stopped")?;
     Ok(())
 }

@@ -87,7 +87,7 @@ pub fn run(a: EvalArgs) -> Result<()> {
             if !a.json {
                 println!("policy from {source}");
             }
-            let mut env = uavnav_sim::registry::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
+            let mut env = uavnav_rl::envs::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
             let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true)
                 .with_context(|| format!("{}", dir.display()))?;
             write_episodes(dir, &episodes)?;
