@@ -56,6 +56,13 @@ def client_loop(c, steps, kind, as_float):
     return steps / (time.perf_counter() - t0)
 
 
+def image_loop(c, steps, kind, as_float):
+    t0 = time.perf_counter()
+    for _ in range(steps):
+        c.simGetImages([airsim.ImageRequest("0", kind, as_float, False)])
+    return steps / (time.perf_counter() - t0)
+
+
 def env_loop(env, steps):
     rng = np.random.default_rng(0)
     env.reset(seed=0)
@@ -85,6 +92,7 @@ def main():
         loops = {
             "airsim client 1.8.1, DepthPlanar floats": lambda: client_loop(c, a.steps, airsim.ImageType.DepthPlanar, True),
             "airsim client 1.8.1, DepthVis bytes": lambda: client_loop(c, a.steps, airsim.ImageType.DepthVis, False),
+            "airsim client 1.8.1, simGetImages DepthVis alone": lambda: image_loop(c, a.steps, airsim.ImageType.DepthVis, False),
             "UavNavEnv on [airsim] (our Rust client)": lambda: env_loop(backend, a.steps),
             "UavNavEnv native (no RPC)": lambda: env_loop(native, a.steps),
         }
@@ -97,7 +105,8 @@ def main():
     print(f"| loop ({a.steps} steps × {a.rounds} rounds) | steps/s, median [min, max] |")
     print("|---|---|")
     for k, v in rows.items():
-        print(f"| {k} | {statistics.median(v):,.0f} [{min(v):,.0f}, {max(v):,.0f}] |".replace(",", " "))
+        med, lo, hi = (f"{x:,.0f}".replace(",", " ") for x in (statistics.median(v), min(v), max(v)))
+        print(f"| {k} | {med} [{lo}, {hi}] |")
 
 
 if __name__ == "__main__":
