@@ -203,3 +203,15 @@ def test_scene_images_and_png_compression(server):
     np.testing.assert_array_equal(rgb, bgr[:, :, ::-1])
     vis_img = np.asarray(Image.open(io.BytesIO(bytes(vis_png.image_data_uint8))))
     np.testing.assert_array_equal(vis_img, np.frombuffer(vis.image_data_uint8, dtype=np.uint8).reshape(60, 90, 3))
+    # Every depth kind as floats and as 8-bit PNG: metres (DepthVis: 0 to 1
+    # at the range), and bytes of 255 at the range.
+    persp, _ = depth(c, airsim.ImageType.DepthPerspective)
+    for kind, metres in [(airsim.ImageType.DepthPlanar, planar), (airsim.ImageType.DepthPerspective, persp),
+                         (airsim.ImageType.DepthVis, planar)]:
+        as_float, as_png = c.simGetImages([airsim.ImageRequest("0", kind, True, False),
+                                           airsim.ImageRequest("0", kind, False, True)])
+        want = metres / 15.0 if kind == airsim.ImageType.DepthVis else metres
+        np.testing.assert_allclose(np.array(as_float.image_data_float).reshape(60, 90),
+                                   np.minimum(want, 1.0) if kind == airsim.ImageType.DepthVis else want, rtol=1e-6)
+        img = np.asarray(Image.open(io.BytesIO(bytes(as_png.image_data_uint8))))[:, :, 0]
+        np.testing.assert_array_equal(img, np.round(255 * np.clip(metres / 15.0, 0, 1)).astype(np.uint8))

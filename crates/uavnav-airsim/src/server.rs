@@ -254,27 +254,34 @@ impl Sim {
             height: h as i64,
             image_type: r.image_type,
         };
-        match (r.image_type, r.pixels_as_float) {
-            (image_type::DEPTH_PLANAR, true) => resp.image_data_float = planar.iter().map(|&d| d as f32).collect(),
-            (image_type::DEPTH_PERSPECTIVE, true) => {
-                resp.image_data_float = (0..w * h).map(|i| perspective(i) as f32).collect()
+        if r.image_type == image_type::SCENE {
+            if r.pixels_as_float {
+                return Err("simGetImages: a Scene image is bytes: pixels_as_float must be False".into());
             }
-            (image_type::DEPTH_VIS, false) => {
-                // Near black, far (the range) white, three channels, as AirSim's DepthVis.
-                let px: Vec<u8> =
-                    planar.iter().flat_map(|&d| [(255.0 * (d / cam.range).clamp(0.0, 1.0)).round() as u8; 3]).collect();
-                resp.image_data_uint8 = if r.compress { png_rgb(&px, w, h)? } else { px };
-            }
-            (image_type::SCENE, false) => {
-                let rgb = scene_rgb(&cam, self.vehicle.pos, self.vehicle.yaw, planar);
-                // Uncompressed, AirSim's channels are B, G, R; its PNG is RGB.
-                resp.image_data_uint8 = if r.compress { png_rgb(&rgb, w, h)? } else { swap_rb(rgb) };
-            }
-            (t, f) => {
+            let rgb = scene_rgb(&cam, self.vehicle.pos, self.vehicle.yaw, planar);
+            // Uncompressed, AirSim's channels are B, G, R; its PNG is RGB.
+            resp.image_data_uint8 = if r.compress { png_rgb(&rgb, w, h)? } else { swap_rb(rgb) };
+            return Ok(resp);
+        }
+        // The depth kinds, in metres: DepthVis shows the planar depth.
+        let metres: Vec<f64> = match r.image_type {
+            image_type::DEPTH_PLANAR | image_type::DEPTH_VIS => planar.clone(),
+            image_type::DEPTH_PERSPECTIVE => (0..w * h).map(perspective).collect(),
+            t => {
                 return Err(format!(
-                    "simGetImages: image_type {t} with pixels_as_float={f} is not served: \
-                     DepthPlanar and DepthPerspective as floats, DepthVis and Scene as bytes (compress for PNG)"
+                    "simGetImages: image_type {t} is not served: Scene (0), DepthPlanar (1), DepthPerspective (2), DepthVis (3)"
                 ))
+            }
+        };
+        let unit = |d: f64| (d / cam.range).clamp(0.0, 1.0);
+        match (r.pixels_as_float, r.image_type == image_type::DEPTH_VIS) {
+            // Floats: metres, or DepthVis's 0 (near) to 1 (the range).
+            (true, false) => resp.image_data_float = metres.iter().map(|&d| d as f32).collect(),
+            (true, true) => resp.image_data_float = metres.iter().map(|&d| unit(d) as f32).collect(),
+            (false, _) => {
+                // Bytes: near black, the range white, three equal channels.
+                let px: Vec<u8> = metres.iter().flat_map(|&d| [(255.0 * unit(d)).round() as u8; 3]).collect();
+                resp.image_data_uint8 = if r.compress { png_rgb(&px, w, h)? } else { px };
             }
         }
         Ok(resp)
