@@ -16,22 +16,22 @@ use crate::client::{Client, ClientError};
 use crate::frames::{from_ned, to_ned, yaw_of, yaw_quaternion};
 use crate::types::{image_type, CollisionInfo, ImageRequest, Pose, YawMode};
 use glam::DVec3;
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use rmpv::Value;
 use std::sync::{Arc, Mutex};
 use std::time::Duration;
 use uavnav_sim::dynamics::{self, Command};
 use uavnav_sim::env::{clip_action, ActionError, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
+use uavnav_sim::episode::Episode;
 use uavnav_sim::geometry::query::ground_distance;
 use uavnav_sim::remote::{AirSimServer, DepthEncoding, RemoteMotion};
 use uavnav_sim::render::{self, Image};
 use uavnav_sim::scenario::{ScenarioConfig, ScenarioError};
-use uavnav_sim::snapshot::{SnapshotError, UavSnapshot};
-use uavnav_sim::start_goal::{check_world, draw_goal};
+use uavnav_sim::snapshot::SnapshotError;
+use uavnav_sim::start_goal::check_world;
 use uavnav_sim::task::score::{cross_track, score, Measured};
 use uavnav_sim::task::state::{write_state, Relative};
-use uavnav_sim::task::variant::StartYaw;
 use uavnav_sim::task::Mode;
 use uavnav_sim::uav_env::uav_spec;
 use uavnav_sim::world::{Scratch, World};
@@ -55,15 +55,7 @@ pub struct AirSimEnv {
     id: usize,
     rng: Xoshiro256PlusPlus,
     scratch: Scratch,
-    pos: DVec3,
-    yaw: f64,
-    cmd: Command,
-    goal: DVec3,
-    d0: f64,
-    d_prev: f64,
-    steps: usize,
-    time: f64,
-    outcome: Outcome,
+    ep: Episode,
     risks: Vec<f64>,
     obs: Vec<f32>,
     /// The last depth image, planar metres, row-major.
@@ -108,15 +100,7 @@ pub fn make_envs(cfg: &ScenarioConfig, n: usize) -> Result<Vec<AirSimEnv>, Scena
             id,
             rng: Xoshiro256PlusPlus::seed_from_u64(0),
             scratch: Scratch::default(),
-            pos: DVec3::ZERO,
-            yaw: 0.0,
-            cmd: Command::default(),
-            goal: DVec3::ZERO,
-            d0: 1.0,
-            d_prev: 1.0,
-            steps: 0,
-            time: 0.0,
-            outcome: Outcome::Running,
+            ep: Episode::default(),
             risks: vec![0.0; cfg.camera.bands],
             image: vec![0.0; w * h],
             stale: None,
@@ -160,7 +144,7 @@ impl AirSimEnv {
     fn take_vehicle(&mut self, link: &mut Link) -> Result<(), ClientError> {
         if link.holder != Some(self.id) {
             if self.server.motion == RemoteMotion::Velocity {
-                self.teleport(link, self.pos, self.yaw, true)?;
+                self.teleport(link, self.ep.pos, self.ep.yaw, true)?;
             }
             self.stale = Some(self.collision(link)?);
             link.holder = Some(self.id);
@@ -171,12 +155,12 @@ impl AirSimEnv {
     /// Reads the vehicle's pose and depth image; writes risks and state.
     fn sense(&mut self, link: &mut Link) -> Result<Relative, ClientError> {
         let pose: Pose = link.client.call("simGetVehiclePose", vec![self.vehicle()])?;
-        self.pos = from_ned(pose.position);
-        self.yaw = yaw_of(pose.orientation);
+        self.ep.pos = from_ned(pose.position);
+        self.ep.yaw = yaw_of(pose.orientation);
         self.read_image(link)?;
         self.cfg.camera.band_risks_of_image(&self.image, &mut self.risks);
-        let rel = Relative::new(self.pos, self.yaw, self.goal);
-        write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+        let rel = Relative::new(self.ep.pos, self.ep.yaw, self.ep.goal);
+        write_state(&self.cfg.task, &self.risks, &rel, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
         Ok(rel)
     }
 
@@ -236,7 +220,7 @@ impl AirSimEnv {
         }
         call(link, "enableApiControl", vec![true.into(), self.vehicle()])?;
         call(link, "armDisarm", vec![true.into(), self.vehicle()])?;
-        self.teleport(link, self.pos, self.yaw, true)?;
+        self.teleport(link, self.ep.pos, self.ep.yaw, true)?;
         self.stale = Some(self.collision(link)?);
         link.holder = Some(self.id);
         self.sense(link)?;
@@ -249,10 +233,10 @@ impl AirSimEnv {
         self.take_vehicle(link)?;
         let task = &self.cfg.task;
         let dt = task.dt;
-        self.cmd = command;
+        self.ep.cmd = command;
         match self.server.motion {
             RemoteMotion::Teleport => {
-                let (pos, yaw) = dynamics::integrate(self.pos, self.yaw, command, dt);
+                let (pos, yaw) = dynamics::integrate(self.ep.pos, self.ep.yaw, command, dt);
                 self.teleport(link, pos, yaw, false)?;
             }
             RemoteMotion::Velocity => {
@@ -278,8 +262,8 @@ impl AirSimEnv {
                 }
             }
         }
-        self.steps += 1;
-        self.time += dt;
+        self.ep.steps += 1;
+        self.ep.time += dt;
         let info = self.collision(link)?;
         let collided = info.has_collided && self.stale.as_ref() != Some(&info);
         let rel = self.sense(link)?;
@@ -287,16 +271,16 @@ impl AirSimEnv {
         let measured = Measured {
             rel,
             max_risk: self.risks.iter().copied().fold(0.0, f64::max),
-            cross_track: cross_track(self.world.scene.start, self.goal, self.pos),
-            v_z: self.cmd.v_z,
-            omega: self.cmd.omega,
+            cross_track: cross_track(self.world.scene.start, self.ep.goal, self.ep.pos),
+            v_z: self.ep.cmd.v_z,
+            omega: self.ep.cmd.omega,
             // The server's collisions; the ground is our declared plane z = 0.
-            clearance: if collided { 0.0 } else { ground_distance(self.pos) },
-            inside: self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD),
+            clearance: if collided { 0.0 } else { ground_distance(self.ep.pos) },
+            inside: self.world.scene.workspace.contains(self.ep.pos, task.mode == Mode::ThreeD),
         };
-        let (terms, outcome) = score(task, self.cfg.camera.range, self.d0, self.d_prev, &measured, self.steps);
-        self.d_prev = rel.d_xy;
-        self.outcome = outcome;
+        let (terms, outcome) = score(task, self.cfg.camera.range, self.ep.d0, self.ep.d_prev, &measured, self.ep.steps);
+        self.ep.d_prev = rel.d_xy;
+        self.ep.outcome = outcome;
         Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })
     }
 }
@@ -321,19 +305,7 @@ impl Env for AirSimEnv {
         if let Some(s) = seed {
             self.rng = Xoshiro256PlusPlus::seed_from_u64(s);
         }
-        let scene = &self.world.scene;
-        self.pos = scene.start;
-        self.yaw = scene.start_yaw;
-        self.cmd = Command::default();
-        self.goal = draw_goal(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
-        if self.cfg.task.start_yaw == StartYaw::Uniform {
-            self.yaw = self.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        }
-        self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
-        self.d_prev = self.d0;
-        self.steps = 0;
-        self.time = 0.0;
-        self.outcome = Outcome::Running;
+        self.ep = Episode::begin(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
         self.failure = self.try_reset().err().map(|e| e.to_string());
         &self.obs
     }
@@ -342,8 +314,8 @@ impl Env for AirSimEnv {
         if let Some(e) = self.failure.take() {
             return Err(ActionError::Simulator(e));
         }
-        if self.outcome != Outcome::Running {
-            return Err(ActionError::EpisodeOver(self.outcome.as_str()));
+        if self.ep.outcome != Outcome::Running {
+            return Err(ActionError::EpisodeOver(self.ep.outcome.as_str()));
         }
         let n = self.spec.act_dim;
         let a = clip_action(action, n)?;
@@ -356,14 +328,7 @@ impl Env for AirSimEnv {
     }
 
     fn telemetry(&self) -> Option<Telemetry> {
-        Some(Telemetry {
-            position: self.pos.to_array(),
-            yaw: self.yaw,
-            risks: self.risks.clone(),
-            start: self.world.scene.start.to_array(),
-            goal: self.goal.to_array(),
-            command: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
-        })
+        Some(self.ep.telemetry(&self.risks, self.world.scene.start))
     }
 
     fn depth_image(&self) -> Option<DepthImage> {
@@ -376,21 +341,7 @@ impl Env for AirSimEnv {
     }
 
     fn snapshot(&self) -> EnvSnapshot {
-        EnvSnapshot::Uav(UavSnapshot {
-            rng: self.rng.clone(),
-            map_seed: None,
-            pos: self.pos.to_array(),
-            yaw: self.yaw,
-            cmd: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
-            goal: self.goal.to_array(),
-            d0: self.d0,
-            d_prev: self.d_prev,
-            steps: self.steps,
-            time: self.time,
-            outcome: self.outcome,
-            perturbations: None,
-            randomized: None,
-        })
+        EnvSnapshot::Uav(self.ep.snapshot(self.rng.clone()))
     }
 
     fn restore(&mut self, state: &EnvSnapshot) -> Result<(), SnapshotError> {
@@ -398,20 +349,12 @@ impl Env for AirSimEnv {
             return Err(SnapshotError { saved: state.kind(), env: "UAV" });
         };
         self.rng = s.rng.clone();
-        self.pos = DVec3::from_array(s.pos);
-        self.yaw = s.yaw;
-        self.cmd = Command { v_xy: s.cmd[0], v_z: s.cmd[1], omega: s.cmd[2] };
-        self.goal = DVec3::from_array(s.goal);
-        self.d0 = s.d0;
-        self.d_prev = s.d_prev;
-        self.steps = s.steps;
-        self.time = s.time;
-        self.outcome = s.outcome;
+        self.ep = Episode::of_snapshot(s);
         let shared = self.link.clone();
         let link = &mut *shared.lock().unwrap_or_else(|e| e.into_inner());
         link.holder = None;
         let put_back = self.take_vehicle(link).and_then(|()| {
-            self.teleport(link, self.pos, self.yaw, true)?;
+            self.teleport(link, self.ep.pos, self.ep.yaw, true)?;
             self.stale = Some(self.collision(link)?);
             self.sense(link).map(|_| ())
         });
@@ -422,10 +365,10 @@ impl Env for AirSimEnv {
     fn render(&self, width: usize, height: usize) -> Image {
         render::top_view(
             &self.world,
-            self.time,
-            self.pos,
-            self.yaw,
-            self.goal,
+            self.ep.time,
+            self.ep.pos,
+            self.ep.yaw,
+            self.ep.goal,
             self.cfg.task.accept_radius,
             width,
             height,

@@ -182,8 +182,9 @@ impl Sim {
             }
             "simGetImages" => {
                 let requests: Vec<ImageRequest> = arg(p, 0)?;
-                let responses: Result<Vec<ImageResponse>, String> = requests.iter().map(|r| self.image(r)).collect();
-                value(&responses?)
+                let responses: Result<Vec<Value>, String> =
+                    requests.iter().map(|r| self.image(r).and_then(ImageResponse::into_value)).collect();
+                now(Value::Array(responses?))
             }
             "simGetCameraInfo" => {
                 camera_name(&arg::<String>(p, 0)?)?;

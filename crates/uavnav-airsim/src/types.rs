@@ -135,11 +135,13 @@ pub struct ImageRequest {
     pub compress: bool,
 }
 
-/// What `simGetImages` answers per request (the server only writes these).
+/// What `simGetImages` answers per request (the server only writes these,
+/// with [`ImageResponse::into_value`]).
 #[derive(Clone, Debug, PartialEq, Serialize)]
 pub struct ImageResponse {
-    #[serde(serialize_with = "as_bin")]
+    #[serde(skip)]
     pub image_data_uint8: Vec<u8>,
+    #[serde(skip)]
     pub image_data_float: Vec<f32>,
     pub camera_position: Vector3r,
     pub camera_orientation: Quaternionr,
@@ -152,9 +154,20 @@ pub struct ImageResponse {
     pub image_type: i64,
 }
 
-/// Bytes as msgpack `bin` (the client reads them with `np.frombuffer`).
-fn as_bin<S: serde::Serializer>(v: &[u8], s: S) -> Result<S::Ok, S::Error> {
-    s.serialize_bytes(v)
+impl ImageResponse {
+    /// The record as AirSim sends it, its pixels put into the map as values
+    /// directly: a 90×60 float image through serde's bytes and back cost
+    /// about as much as casting it. Bytes go as msgpack `bin` (the client
+    /// reads them with `np.frombuffer`), floats as float32.
+    pub fn into_value(self) -> Result<rmpv::Value, String> {
+        use rmpv::Value;
+        let mut v = crate::args::record(&self)?;
+        let Value::Map(fields) = &mut v else { return Err("an image record is not a map".into()) };
+        let floats = self.image_data_float.into_iter().map(Value::F32).collect();
+        fields.insert(0, ("image_data_float".into(), Value::Array(floats)));
+        fields.insert(0, ("image_data_uint8".into(), Value::Binary(self.image_data_uint8)));
+        Ok(v)
+    }
 }
 
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]

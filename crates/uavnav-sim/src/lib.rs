@@ -8,6 +8,7 @@
 pub mod dynamics;
 pub mod env;
 pub mod env_options;
+pub mod episode;
 pub mod geometry;
 pub mod heuristics;
 pub mod imperfection;

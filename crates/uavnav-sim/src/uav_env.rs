@@ -2,22 +2,22 @@
 //! Eq. 17 on a world, the state of Eq. 9/13, the reward terms of
 //! Eq. 19–24 and the termination rules. Each of those, and the sensing,
 //! the imperfections and the start and goal checks, lives in its own
-//! module; this file is the one place that wires them into an episode's
-//! reset and step (and its snapshot, and what it shows: telemetry, the
-//! depth image, the scene), which is why it runs to about 450 lines.
+//! module (the episode's own state in `episode`); this file is the one
+//! place that wires them into an episode's reset and step (and its
+//! snapshot, and what it shows: telemetry, the depth image, the scene).
 
-use crate::dynamics::{self, Command};
+use crate::dynamics;
 use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
+use crate::episode::Episode;
 use crate::geometry::sweep::Flight;
 use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::{self, Image};
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
-use crate::start_goal::{check_world, draw_goal};
+use crate::start_goal::check_world;
 use crate::task::score::{cross_track, score, Measured};
 use crate::task::state::{state_names, write_state, Relative};
-use crate::task::variant::StartYaw;
 use crate::task::Mode;
 use crate::world::{Scratch, View, World};
 use glam::DVec3;
@@ -33,17 +33,7 @@ pub struct UavEnv {
     world: Arc<World>,
     rng: Xoshiro256PlusPlus,
     scratch: Scratch,
-    // Episode state.
-    pos: DVec3,
-    yaw: f64,
-    cmd: Command,
-    goal: DVec3,
-    d0: f64,
-    d_prev: f64,
-    steps: usize,
-    /// Episode time, s: the sum of the control periods flown.
-    time: f64,
-    outcome: Outcome,
+    ep: Episode,
     risks: Vec<f64>,
     obs: Vec<f32>,
     /// The seed of the current map when maps are randomised.
@@ -95,15 +85,7 @@ impl UavEnv {
             world,
             rng: Xoshiro256PlusPlus::seed_from_u64(0),
             scratch: Scratch::default(),
-            pos: DVec3::ZERO,
-            yaw: 0.0,
-            cmd: Command::default(),
-            goal: DVec3::ZERO,
-            d0: 1.0,
-            d_prev: 1.0,
-            steps: 0,
-            time: 0.0,
-            outcome: Outcome::Running,
+            ep: Episode::default(),
             risks: vec![0.0; bands],
             obs: vec![0.0; obs_dim],
             map_seed: None,
@@ -128,36 +110,27 @@ impl UavEnv {
         &self.world
     }
     pub fn pose(&self) -> (DVec3, f64) {
-        (self.pos, self.yaw)
+        (self.ep.pos, self.ep.yaw)
     }
     pub fn goal(&self) -> DVec3 {
-        self.goal
+        self.ep.goal
     }
     pub fn outcome(&self) -> Outcome {
-        self.outcome
+        self.ep.outcome
     }
     pub fn steps(&self) -> usize {
-        self.steps
+        self.ep.steps
     }
     /// Episode time, s (moving obstacles are where they are at this time).
     pub fn time(&self) -> f64 {
-        self.time
+        self.ep.time
     }
     pub fn snapshot(&self) -> UavSnapshot {
         UavSnapshot {
-            rng: self.rng.clone(),
             map_seed: self.map_seed,
-            pos: self.pos.to_array(),
-            yaw: self.yaw,
-            cmd: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
-            goal: self.goal.to_array(),
-            d0: self.d0,
-            d_prev: self.d_prev,
-            steps: self.steps,
-            time: self.time,
-            outcome: self.outcome,
             perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
             randomized: self.randomized.clone().map(Box::new),
+            ..self.ep.snapshot(self.rng.clone())
         }
     }
 
@@ -172,15 +145,7 @@ impl UavEnv {
         }
         self.rng = s.rng.clone();
         self.map_seed = s.map_seed;
-        self.pos = DVec3::from_array(s.pos);
-        self.yaw = s.yaw;
-        self.cmd = Command { v_xy: s.cmd[0], v_z: s.cmd[1], omega: s.cmd[2] };
-        self.goal = DVec3::from_array(s.goal);
-        self.d0 = s.d0;
-        self.d_prev = s.d_prev;
-        self.steps = s.steps;
-        self.time = s.time;
-        self.outcome = s.outcome;
+        self.ep = Episode::of_snapshot(s);
         if let Some(r) = &s.randomized {
             self.perturber = Perturber::new(&r.imperfections);
             self.randomized = Some((**r).clone());
@@ -196,9 +161,9 @@ impl UavEnv {
     /// drift; `None`: the one last told, as after a restore). Returns the
     /// true geometry, which the reward and termination use.
     fn observe(&mut self, dt: Option<f64>) -> Relative {
-        let rel = Relative::new(self.pos, self.yaw, self.goal);
+        let rel = Relative::new(self.ep.pos, self.ep.yaw, self.ep.goal);
         let cam = &self.cfg.camera;
-        let view = View { pos: self.pos, yaw: self.yaw, t: self.time };
+        let view = View { pos: self.ep.pos, yaw: self.ep.yaw, t: self.ep.time };
         // The true risks (the reward's and the telemetry's).
         if self.image.is_empty() {
             self.world.band_risks(cam, view, &mut self.scratch, &mut self.risks);
@@ -207,13 +172,21 @@ impl UavEnv {
             cam.band_risks_of_image(&self.image, &mut self.risks);
         }
         let Some(p) = &mut self.perturber else {
-            write_state(&self.cfg.task, &self.risks, &rel, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+            write_state(
+                &self.cfg.task,
+                &self.risks,
+                &rel,
+                self.ep.d0,
+                self.ep.cmd.v_xy,
+                self.ep.cmd.v_z,
+                &mut self.obs,
+            );
             return rel;
         };
         // What the policy is told: the camera's errors, its latency, the estimate.
         let (told, risks) = match dt {
             Some(dt) => {
-                let (pos, yaw) = p.estimate(self.pos, self.yaw, dt);
+                let (pos, yaw) = p.estimate(self.ep.pos, self.ep.yaw, dt);
                 let risks = if p.acts_per_pixel() {
                     p.corrupt(&mut self.image, cam.range);
                     let mut noisy = vec![0.0; cam.bands];
@@ -226,14 +199,14 @@ impl UavEnv {
                 } else {
                     p.delay(&self.risks)
                 };
-                (Relative::new(pos, yaw, self.goal), risks)
+                (Relative::new(pos, yaw, self.ep.goal), risks)
             }
             None => {
                 let (pos, yaw) = p.told();
-                (Relative::new(pos, yaw, self.goal), p.told_risks())
+                (Relative::new(pos, yaw, self.ep.goal), p.told_risks())
             }
         };
-        write_state(&self.cfg.task, risks, &told, self.d0, self.cmd.v_xy, self.cmd.v_z, &mut self.obs);
+        write_state(&self.cfg.task, risks, &told, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
         rel
     }
 }
@@ -258,19 +231,7 @@ impl Env for UavEnv {
                 self.map_seed = Some(map_seed);
             }
         }
-        let scene = &self.world.scene;
-        self.pos = scene.start;
-        self.yaw = scene.start_yaw;
-        self.cmd = Command::default();
-        self.goal = draw_goal(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
-        if self.cfg.task.start_yaw == StartYaw::Uniform {
-            self.yaw = self.rng.random_range(-std::f64::consts::PI..std::f64::consts::PI);
-        }
-        self.d0 = (self.goal - self.pos).truncate().length().max(1e-9);
-        self.d_prev = self.d0;
-        self.steps = 0;
-        self.time = 0.0;
-        self.outcome = Outcome::Running;
+        self.ep = Episode::begin(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {
             (Some(r), Some(ranges)) => {
                 // This episode's settings, and its perturbations' streams,
@@ -296,8 +257,8 @@ impl Env for UavEnv {
     }
 
     fn step(&mut self, action: &[f32]) -> Result<Step, ActionError> {
-        if self.outcome != Outcome::Running {
-            return Err(ActionError::EpisodeOver(self.outcome.as_str()));
+        if self.ep.outcome != Outcome::Running {
+            return Err(ActionError::EpisodeOver(self.ep.outcome.as_str()));
         }
         let n = self.spec.act_dim;
         let a = clip_action(action, n)?;
@@ -308,39 +269,39 @@ impl Env for UavEnv {
         // jittered period, drifted by the wind.
         let dt = match &mut self.perturber {
             None => {
-                self.cmd = command;
+                self.ep.cmd = command;
                 task.dt
             }
             Some(p) => {
                 let dt = p.period(task.dt);
-                self.cmd = p.fly(self.cmd, command, dt);
+                self.ep.cmd = p.fly(self.ep.cmd, command, dt);
                 dt
             }
         };
-        let (mut pos, yaw) = dynamics::integrate(self.pos, self.yaw, self.cmd, dt);
+        let (mut pos, yaw) = dynamics::integrate(self.ep.pos, self.ep.yaw, self.ep.cmd, dt);
         if let Some(p) = &mut self.perturber {
             pos += p.wind(dt) * dt;
         }
-        let flight = Flight { p0: self.pos, p1: pos, t0: self.time, dt };
-        self.pos = pos;
-        self.yaw = yaw;
-        self.steps += 1;
-        self.time += dt;
+        let flight = Flight { p0: self.ep.pos, p1: pos, t0: self.ep.time, dt };
+        self.ep.pos = pos;
+        self.ep.yaw = yaw;
+        self.ep.steps += 1;
+        self.ep.time += dt;
 
         let rel = self.observe(Some(dt));
         let task = &self.cfg.task;
         let measured = Measured {
             rel,
             max_risk: self.risks.iter().copied().fold(0.0, f64::max),
-            cross_track: cross_track(self.world.scene.start, self.goal, self.pos),
-            v_z: self.cmd.v_z,
-            omega: self.cmd.omega,
+            cross_track: cross_track(self.world.scene.start, self.ep.goal, self.ep.pos),
+            v_z: self.ep.cmd.v_z,
+            omega: self.ep.cmd.omega,
             clearance: self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch),
-            inside: self.world.scene.workspace.contains(self.pos, task.mode == Mode::ThreeD),
+            inside: self.world.scene.workspace.contains(self.ep.pos, task.mode == Mode::ThreeD),
         };
-        let (terms, outcome) = score(task, self.cfg.camera.range, self.d0, self.d_prev, &measured, self.steps);
-        self.d_prev = rel.d_xy;
-        self.outcome = outcome;
+        let (terms, outcome) = score(task, self.cfg.camera.range, self.ep.d0, self.ep.d_prev, &measured, self.ep.steps);
+        self.ep.d_prev = rel.d_xy;
+        self.ep.outcome = outcome;
         Ok(Step { terms, terminated: outcome.terminated(), truncated: outcome.truncated(), outcome })
     }
 
@@ -349,20 +310,13 @@ impl Env for UavEnv {
     }
 
     fn telemetry(&self) -> Option<Telemetry> {
-        Some(Telemetry {
-            position: self.pos.to_array(),
-            yaw: self.yaw,
-            risks: self.risks.clone(),
-            start: self.world.scene.start.to_array(),
-            goal: self.goal.to_array(),
-            command: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
-        })
+        Some(self.ep.telemetry(&self.risks, self.world.scene.start))
     }
 
     fn depth_image(&self) -> Option<DepthImage> {
         let cam = &self.cfg.camera;
         let mut depth = vec![0.0; cam.width * cam.height];
-        let view = View { pos: self.pos, yaw: self.yaw, t: self.time };
+        let view = View { pos: self.ep.pos, yaw: self.ep.yaw, t: self.ep.time };
         self.world.depth_image(cam, view, &mut Scratch::default(), &mut depth);
         Some(DepthImage { width: cam.width, height: cam.height, depth })
     }
@@ -386,10 +340,10 @@ impl Env for UavEnv {
     fn render(&self, width: usize, height: usize) -> Image {
         render::top_view(
             &self.world,
-            self.time,
-            self.pos,
-            self.yaw,
-            self.goal,
+            self.ep.time,
+            self.ep.pos,
+            self.ep.yaw,
+            self.ep.goal,
             self.cfg.task.accept_radius,
             width,
             height,

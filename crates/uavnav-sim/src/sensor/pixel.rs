@@ -13,11 +13,21 @@ use crate::geometry::index::Visited;
 use crate::geometry::{query, Primitive, Sphere};
 use glam::{DVec2, DVec3};
 
-/// Candidate marks reused from frame to frame.
+/// Candidate marks and the pixels' ray slopes, reused from frame to frame.
 #[derive(Clone, Debug, Default)]
 pub struct PixelScratch {
     candidates: Vec<u32>,
     visited: Visited,
+    /// `column_u` of every column and `row_v` of every row (a `tan` each:
+    /// computed once per image, not once per pixel and solid).
+    us: Vec<f64>,
+    vs: Vec<f64>,
+}
+
+/// The pixels' ray slopes: `u` per column, `v` per row.
+struct Slopes<'a> {
+    us: &'a [f64],
+    vs: &'a [f64],
 }
 
 impl DepthCamera {
@@ -27,8 +37,12 @@ impl DepthCamera {
         let (w, h, range) = (self.width, self.height, self.range);
         assert_eq!(out.len(), w * h, "a depth image has width × height pixels");
         let frame = Frame::new(pos, yaw);
-        for r in 0..h {
-            let v = self.row_v(r);
+        let (mut us, mut vs) = (std::mem::take(&mut scratch.us), std::mem::take(&mut scratch.vs));
+        us.clear();
+        us.extend((0..w).map(|c| self.column_u(c)));
+        vs.clear();
+        vs.extend((0..h).map(|r| self.row_v(r)));
+        for (r, &v) in vs.iter().enumerate() {
             let ground = if pos.z <= 0.0 {
                 0.0
             } else if v < 0.0 {
@@ -47,17 +61,19 @@ impl DepthCamera {
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
         solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
+        let slopes = Slopes { us: &us, vs: &vs };
         for &k in &candidates {
-            self.draw_solid(&solids.fixed[k as usize], &frame, out);
+            self.draw_solid(&solids.fixed[k as usize], &frame, &slopes, out);
         }
         for solid in solids.moving {
-            self.draw_solid(solid, &frame, out);
+            self.draw_solid(solid, &frame, &slopes, out);
         }
         scratch.candidates = candidates;
+        (scratch.us, scratch.vs) = (us, vs);
     }
 
     /// Lowers every pixel's depth to where its ray enters `solid`.
-    fn draw_solid(&self, solid: &Solid, frame: &Frame, out: &mut [f64]) {
+    fn draw_solid(&self, solid: &Solid, frame: &Frame, slopes: &Slopes, out: &mut [f64]) {
         let (w, h, range) = (self.width, self.height, self.range);
         let (pos, o) = (frame.pos, frame.pos.truncate());
         match solid {
@@ -65,14 +81,14 @@ impl DepthCamera {
                 let Some((c0, c1)) = self.columns_of_footprint(frame, &e.footprint, range) else { return };
                 let (zlo, zhi) = (e.z_min - pos.z, e.z_max - pos.z);
                 for col in c0..=c1 {
-                    let track: DVec2 = frame.fwd + frame.right * self.column_u(col);
+                    let track: DVec2 = frame.fwd + frame.right * slopes.us[col];
                     let Some((t_in, t_out)) = footprint_interval(o, track, &e.footprint) else { continue };
                     let (a, b) = (t_in.max(0.0), t_out.min(range));
                     if b < a {
                         continue;
                     }
                     for r in 0..h {
-                        let t = extrusion_row_hit(self.row_v(r), a, b, zlo, zhi);
+                        let t = extrusion_row_hit(slopes.vs[r], a, b, zlo, zhi);
                         let px = &mut out[r * w + col];
                         if t < *px {
                             *px = t;
@@ -85,9 +101,9 @@ impl DepthCamera {
                 let Some((c0, c1)) = self.columns_of_footprint(frame, &fp, range) else { return };
                 let ball = Primitive::Sphere(Sphere { center: *center, radius: *radius });
                 for col in c0..=c1 {
-                    let track = frame.fwd + frame.right * self.column_u(col);
+                    let track = frame.fwd + frame.right * slopes.us[col];
                     for r in 0..h {
-                        let dir = track.extend(self.row_v(r));
+                        let dir = track.extend(slopes.vs[r]);
                         if let Some(t) = query::ray_hit(pos, dir, &ball) {
                             let px = &mut out[r * w + col];
                             if t < *px {
