@@ -26,7 +26,7 @@ use uavnav_sim::env::{clip_action, ActionError, DepthImage, Env, EnvSnapshot, En
 use uavnav_sim::episode::Episode;
 use uavnav_sim::geometry::query::ground_distance;
 use uavnav_sim::remote::{AirSimServer, DepthEncoding, RemoteMotion};
-use uavnav_sim::render::{self, Image};
+use uavnav_sim::render::Image;
 use uavnav_sim::scenario::{ScenarioConfig, ScenarioError};
 use uavnav_sim::snapshot::SnapshotError;
 use uavnav_sim::start_goal::check_world;
@@ -220,11 +220,16 @@ impl AirSimEnv {
         }
         call(link, "enableApiControl", vec![true.into(), self.vehicle()])?;
         call(link, "armDisarm", vec![true.into(), self.vehicle()])?;
+        self.place(link)
+    }
+
+    /// Puts the vehicle at the episode's pose and takes it: the collision
+    /// record as found, the observation there.
+    fn place(&mut self, link: &mut Link) -> Result<(), ClientError> {
         self.teleport(link, self.ep.pos, self.ep.yaw, true)?;
         self.stale = Some(self.collision(link)?);
         link.holder = Some(self.id);
-        self.sense(link)?;
-        Ok(())
+        self.sense(link).map(|_| ())
     }
 
     fn try_step(&mut self, command: Command) -> Result<Step, ClientError> {
@@ -352,26 +357,11 @@ impl Env for AirSimEnv {
         self.ep = Episode::of_snapshot(s);
         let shared = self.link.clone();
         let link = &mut *shared.lock().unwrap_or_else(|e| e.into_inner());
-        link.holder = None;
-        let put_back = self.take_vehicle(link).and_then(|()| {
-            self.teleport(link, self.ep.pos, self.ep.yaw, true)?;
-            self.stale = Some(self.collision(link)?);
-            self.sense(link).map(|_| ())
-        });
-        self.failure = put_back.err().map(|e| e.to_string());
+        self.failure = self.place(link).err().map(|e| e.to_string());
         Ok(())
     }
 
     fn render(&self, width: usize, height: usize) -> Image {
-        render::top_view(
-            &self.world,
-            self.ep.time,
-            self.ep.pos,
-            self.ep.yaw,
-            self.ep.goal,
-            self.cfg.task.accept_radius,
-            width,
-            height,
-        )
+        self.ep.top_view(&self.world, self.cfg.task.accept_radius, width, height)
     }
 }

@@ -6,6 +6,7 @@
 
 use crate::dynamics::Command;
 use crate::env::{Outcome, Telemetry};
+use crate::render::{self, Image};
 use crate::scenario::ScenarioConfig;
 use crate::snapshot::UavSnapshot;
 use crate::start_goal::draw_goal;
@@ -72,6 +73,11 @@ impl Episode {
             goal: self.goal.to_array(),
             command: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
         }
+    }
+
+    /// A top view of the episode on `world` (`rgb_array` rendering).
+    pub fn top_view(&self, world: &World, accept_radius: f64, width: usize, height: usize) -> Image {
+        render::top_view(world, self.time, self.pos, self.yaw, self.goal, accept_radius, width, height)
     }
 
     /// The episode's part of a snapshot (the env adds its streams).

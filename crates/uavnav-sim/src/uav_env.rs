@@ -12,7 +12,7 @@ use crate::episode::Episode;
 use crate::geometry::sweep::Flight;
 use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
-use crate::render::{self, Image};
+use crate::render::Image;
 use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
 use crate::start_goal::check_world;
@@ -338,15 +338,6 @@ impl Env for UavEnv {
     }
 
     fn render(&self, width: usize, height: usize) -> Image {
-        render::top_view(
-            &self.world,
-            self.ep.time,
-            self.ep.pos,
-            self.ep.yaw,
-            self.ep.goal,
-            self.cfg.task.accept_radius,
-            width,
-            height,
-        )
+        self.ep.top_view(&self.world, self.cfg.task.accept_radius, width, height)
     }
 }
