@@ -71,15 +71,17 @@ def test_tensorboard_reads_back_the_jsonl_scalars(run):
 def test_a_resumed_run_reads_as_the_uninterrupted_one(run, uavnav_bin, tmp_path):
     out = tmp_path / "run"
     child = subprocess.Popen(train_cmd(uavnav_bin, out), stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    # Killed (no chance to checkpoint) once episodes past the second
-    # evaluation's checkpoint are logged: the resumed run does those steps again.
+    # Killed (no chance to checkpoint) once two episodes past the second
+    # evaluation's checkpoint are in episodes.jsonl: the first of them is
+    # then in the event file too (a kill can fall between an episode's JSONL
+    # line and its TensorBoard record), and the resumed run does those steps again.
     deadline = time.time() + 120
     while time.time() < deadline and child.poll() is None:
         ev, ep = out / "evals.jsonl", out / "episodes.jsonl"
-        evals = ev.read_text().splitlines() if ev.exists() else []
+        evals = ev.read_text().split("\n")[:-1] if ev.exists() else []  # whole lines only
         if len(evals) >= 2:
-            last = ep.read_text().splitlines()[-1:]
-            if last and json.loads(last[0])["step"] > json.loads(evals[1])["step"] + 100:
+            past = [x for x in ep.read_text().split("\n")[:-1] if json.loads(x)["step"] > json.loads(evals[1])["step"]]
+            if len(past) >= 2:
                 child.kill()
                 break
         time.sleep(0.002)
