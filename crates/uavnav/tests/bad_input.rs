@@ -60,6 +60,16 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "path": { "type": "orbit", "center": [10.0, 0.0], "speed": 120.0 }
         }])
     });
+    // Scenarios flown in AirSim: nh-center's preset with an [airsim] table.
+    let preset =
+        std::fs::read_to_string(concat!(env!("CARGO_MANIFEST_DIR"), "/../../configs/scenarios/nh-center.toml"));
+    let airsim = |name: &str, table: &str| -> String {
+        std::fs::write(d.join(name), format!("{}\n[airsim]\n{table}\n", preset.as_ref().unwrap())).unwrap();
+        p(name)
+    };
+    let port0 = airsim("port0.toml", "port = 0");
+    let closed = airsim("closed.toml", "port = 1");
+    let fly = airsim("fly.toml", "motion = \"fly\"");
     let huge = d.join("huge.json");
     std::fs::write(&huge, std::fs::read_to_string(&base).unwrap().replacen("60.0", "1e999", 1)).unwrap();
     let out = p("run");
@@ -179,6 +189,13 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (vec!["export".into(), p("no-such-run"), "--out".into(), p("x.onnx")], "no-such-run/config.toml: cannot read"),
         (vec!["view".into(), p("no-such-run"), "--out".into(), p("x.html")], "no-such-run/config.toml: cannot read"),
         (vec!["airsim-server".into(), "--scenario".into(), "nope".into()], "unknown scenario `nope`: allowed are"),
+        (on_scene(&port0), "airsim.port = 0 is not allowed: expected a port in 1..=65535"),
+        (on_scene(&closed), "cannot reach the AirSim server at 127.0.0.1:1"),
+        (on_scene(&fly), "unknown variant `fly`, expected `teleport` or `velocity`"),
+        (
+            [on_scene(&closed), vec!["--set".into(), "env.wind_mean=[1.0, 0.0, 0.0]".into()]].concat(),
+            "imperfections = set is not allowed: expected none with [airsim]",
+        ),
         (vec!["airsim-server".into(), "--bind".into(), "no.such.host.invalid".into()], "cannot listen on no.such.host.invalid:41451"),
         (
             vec!["view".into(), published.clone(), "--episodes".into(), "3,50".into(), "--out".into(), p("x.html")],
