@@ -261,8 +261,16 @@ impl AirSimEnv {
                 )?;
                 call(link, "simContinueForTime", vec![dt.into()])?;
                 link.client.wait(mv)?;
-                // AirSim continues in the background: wait until it has paused again.
+                // AirSim continues in the background: wait until it has paused
+                // again, no longer than an answer may take.
+                let deadline = std::time::Instant::now() + Duration::from_secs_f64(self.server.timeout);
                 while !link.client.call::<bool>("simIsPaused", vec![])? {
+                    if std::time::Instant::now() > deadline {
+                        return Err(ClientError::Call {
+                            method: "simContinueForTime".into(),
+                            message: format!("the server had not paused again after {} s", self.server.timeout),
+                        });
+                    }
                     std::thread::sleep(Duration::from_millis(1));
                 }
             }
