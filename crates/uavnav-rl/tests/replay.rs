@@ -43,6 +43,28 @@ proptest! {
         }
     }
 
+    /// The batch operations are the one-at-a-time ones: the same tree
+    /// (every node, bit for bit) and the same slots.
+    #[test]
+    fn batch_set_and_find_equal_one_at_a_time(
+        cap in 1usize..300,
+        rounds in prop::collection::vec(prop::collection::vec((0usize..300, 0.0f64..10.0), 1..130), 1..6),
+        draws in prop::collection::vec(0.0f64..1.0, 1..130),
+    ) {
+        let (mut one, mut batch) = (SumTree::new(cap), SumTree::new(cap));
+        for items in rounds {
+            let items: Vec<(usize, f64)> = items.into_iter().map(|(i, v)| (i % cap, v)).collect();
+            for &(i, v) in &items {
+                one.set(i, v);
+            }
+            batch.set_all(&items);
+            prop_assert_eq!(&one, &batch);
+        }
+        let us: Vec<f64> = draws.iter().map(|d| d * one.total()).collect();
+        let each: Vec<usize> = us.iter().map(|&u| one.find(u)).collect();
+        prop_assert_eq!(batch.find_all(&us), each);
+    }
+
     #[test]
     fn weights_are_eq_43_by_brute_force(prios in prop::collection::vec(0.0f64..5.0, 4..60), beta in 0.0f64..1.0) {
         let n = prios.len();

@@ -46,13 +46,19 @@ pub fn exp_f32(x: f32) -> f32 {
     // 1.5·2²³: adding and subtracting it rounds to the nearest integer.
     const ROUND: f32 = 12_582_912.0;
     let xc = x.clamp(-87.0, 88.0);
-    let k = (xc * std::f32::consts::LOG2_E + ROUND) - ROUND;
+    let rounded = xc * std::f32::consts::LOG2_E + ROUND;
+    let k = rounded - ROUND;
     let r = k.mul_add(-LN2_LO, k.mul_add(-LN2_HI, xc));
     let mut p: f32 = 1.0 / 5040.0;
     for c in [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
         p = p.mul_add(r, c);
     }
-    let two_k = f32::from_bits(((k as i32 + 127) as u32) << 23);
+    // k as an integer, read from the bits of ROUND + k (one ulp is 1 there,
+    // and |k| ≤ 127): the same value as `k as i32`, whose saturating
+    // conversion x86 cannot do on a vector (it ran lane by lane, 16 scalar
+    // conversions per vector, a tenth of an AM-SAC step).
+    let k_int = rounded.to_bits() as i32 - ROUND.to_bits() as i32;
+    let two_k = f32::from_bits(((k_int + 127) as u32) << 23);
     if x < -87.0 {
         0.0
     } else {
@@ -173,6 +179,40 @@ mod tests {
         let mut v = vec![-1.5f32, 0.25, 3.0];
         exp_slice_f32(&mut v);
         assert_eq!(v, vec![exp_f32(-1.5), exp_f32(0.25), exp_f32(3.0)]);
+    }
+
+    /// The exponent read from the rounding constant's bits is `k as i32`:
+    /// every finite input (and a dense sweep of the working range) gives
+    /// the bits of the formula written with the conversion, scalar and
+    /// widened.
+    #[test]
+    fn exp_reads_k_as_the_conversion_would() {
+        fn with_conversion(x: f32) -> f32 {
+            const ROUND: f32 = 12_582_912.0;
+            let xc = x.clamp(-87.0, 88.0);
+            let k = (xc * std::f32::consts::LOG2_E + ROUND) - ROUND;
+            let r = k.mul_add(-1.428_606_8e-6, k.mul_add(-0.693_145_75, xc));
+            let mut p: f32 = 1.0 / 5040.0;
+            for c in [1.0 / 720.0, 1.0 / 120.0, 1.0 / 24.0, 1.0 / 6.0, 0.5, 1.0, 1.0] {
+                p = p.mul_add(r, c);
+            }
+            let two_k = f32::from_bits(((k as i32 + 127) as u32) << 23);
+            if x < -87.0 {
+                0.0
+            } else {
+                p * two_k
+            }
+        }
+        let sweep = (-1_000_000..1_000_000).map(|i| i as f32 * 1e-4);
+        let spread = (0..1 << 16).map(|i| f32::from_bits((i as u32) << 16)).filter(|x| x.is_finite());
+        let xs: Vec<f32> = sweep.chain(spread).chain([f32::MAX, -f32::MAX, f32::INFINITY]).collect();
+        let mut v = xs.clone();
+        exp_slice_f32(&mut v);
+        for (x, y) in xs.iter().zip(&v) {
+            let want = with_conversion(*x).to_bits();
+            assert_eq!(exp_f32(*x).to_bits(), want, "x = {x}");
+            assert_eq!(y.to_bits(), want, "x = {x}, widened");
+        }
     }
 
     /// The vectorised slice gives the scalar function's bits.

@@ -80,7 +80,8 @@ pub enum BodyTape<T: Scalar> {
     #[default]
     Identity,
     Dpca(DpcaTape<T>),
-    Attention(AttentionTape<T>),
+    /// Boxed: the attention keeps many buffers, the other tapes few.
+    Attention(Box<AttentionTape<T>>),
     Scale(ScaleTape<T>),
 }
 
@@ -111,7 +112,7 @@ impl<T: Scalar> Body<T> {
         match self {
             Body::Identity => BodyTape::Identity,
             Body::Dpca(_) => BodyTape::Dpca(DpcaTape::default()),
-            Body::Attention(_) => BodyTape::Attention(AttentionTape::default()),
+            Body::Attention(_) => BodyTape::Attention(Box::default()),
             Body::Scale(_) => BodyTape::Scale(ScaleTape::default()),
         }
     }

@@ -70,12 +70,9 @@ impl Per {
     pub fn sample<T: Scalar>(&self, store: &Transitions<T>, batch: usize, beta: f64, rng: &mut impl Rng) -> Batch<T> {
         let total = self.tree.total();
         let seg = total / batch as f64;
-        let index: Vec<usize> = (0..batch)
-            .map(|i| {
-                let u = (i as f64 + rng.random::<f64>()) * seg;
-                self.tree.find(u.min(total * (1.0 - 1e-12))).min(store.len() - 1)
-            })
-            .collect();
+        let us: Vec<f64> =
+            (0..batch).map(|i| ((i as f64 + rng.random::<f64>()) * seg).min(total * (1.0 - 1e-12))).collect();
+        let index = self.tree.find_all(&us).into_iter().map(|j| j.min(store.len() - 1)).collect();
         let mut b = store.gather(index);
         // w_j = (P_j / P_min)^−β: the normalisation by the max weight.
         let n = store.len() as f64;
@@ -90,13 +87,15 @@ impl Per {
 
     /// Eq. 44/50: `p_j ← |δ_j| + ε`, skipping slots overwritten since sampling.
     pub fn update<T: Scalar>(&mut self, store: &Transitions<T>, batch: &Batch<T>, td: &[f64]) {
+        let mut fresh = Vec::with_capacity(td.len());
         for ((&j, &gen), &d) in batch.index.iter().zip(&batch.generation).zip(td) {
             if store.generation(j) != gen {
                 continue;
             }
             let p = d.abs() + self.epsilon;
             self.max_priority = self.max_priority.max(p);
-            self.tree.set(j, p.powf(self.kappa));
+            fresh.push((j, p.powf(self.kappa)));
         }
+        self.tree.set_all(&fresh);
     }
 }
