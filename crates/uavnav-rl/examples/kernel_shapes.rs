@@ -2,6 +2,13 @@
 //! the products of the default networks (batch 128), interleaved, medians
 //! of 21 rounds of 200 calls: `cargo run --release -p uavnav-rl --example
 //! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
+//! `BATCH=n` changes the batch. With AVX-512 it also times a loop of
+//! nothing but independent FMAs (this core's peak, which on this VM moves
+//! by ±25 % from minute to minute), interleaved with the products, and
+//! gives each product's rate of multiply-adds as a share of it.
+
+// The peak loop is std::arch intrinsics on registers only.
+#![allow(unsafe_code)]
 
 use std::time::Instant;
 use uavnav_rl::nn::{general_product, product, Epilogue, Init, Product};
@@ -30,11 +37,12 @@ fn medians(calls: &mut [Call]) -> Vec<f64> {
 }
 
 fn main() {
-    let b = 128;
+    let b: usize = std::env::var("BATCH").ok().and_then(|v| v.parse().ok()).unwrap_or(128);
     // (in, out) of the nh-center actor and critics ([64, 32, 16], obs 10, act 3)
     // and of the RLtools comparison's [64, 64].
     let layers =
         [(10, 64), (13, 64), (64, 32), (32, 16), (16, 3), (16, 1), (3, 64), (64, 64), (64, 1), (64, 3), (32, 2)];
+    let peak = fma_peak();
     println!("layer (in x out), ns per call: ours / gemm for the forward, weight gradient, input gradient; ours with tanh fused");
     for (k, n) in layers {
         let val = |len: usize, s: f32| (0..len).map(|i| (i as f32 * s).sin()).collect::<Vec<f32>>();
@@ -161,5 +169,58 @@ fn main() {
             "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}  forward+tanh {:6.0}",
             t[0], t[1], t[2], t[3], t[4], t[5], t[6]
         );
+        if let Some(peak) = peak.as_ref() {
+            // Multiply-adds per ns at the peak: 16 per FMA.
+            let now = peak.ns_per_fma();
+            let share = |ns: f64| (b * k * n) as f64 / ns / (16.0 / now);
+            println!(
+                "           of the FMA peak now ({:.2} FMA/ns): forward {:4.0} %, weight grad {:4.0} %, input grad {:4.0} %",
+                1.0 / now,
+                100.0 * share(t[0]),
+                100.0 * share(t[2]),
+                100.0 * share(t[4])
+            );
+        }
     }
+}
+
+/// The peak loop: 12 chains of AVX-512 FMAs on registers, timed each time
+/// it is asked (so that it shares the minute with the products it rates).
+struct Peak;
+
+fn fma_peak() -> Option<Peak> {
+    #[cfg(target_arch = "x86_64")]
+    if is_x86_feature_detected!("avx512f") {
+        return Some(Peak);
+    }
+    None
+}
+
+impl Peak {
+    /// ns per FMA, the best of five runs of 12 × 200 000 FMAs.
+    fn ns_per_fma(&self) -> f64 {
+        (0..5)
+            .map(|_| {
+                let start = Instant::now();
+                // SAFETY: `fma_peak` checked that the CPU has AVX-512F.
+                #[cfg(target_arch = "x86_64")]
+                std::hint::black_box(unsafe { chains() });
+                start.elapsed().as_secs_f64() * 1e9 / (12.0 * 200_000.0)
+            })
+            .fold(f64::INFINITY, f64::min)
+    }
+}
+
+#[cfg(target_arch = "x86_64")]
+#[target_feature(enable = "avx512f")]
+unsafe fn chains() -> f32 {
+    use std::arch::x86_64::*;
+    let (x, y) = (_mm512_set1_ps(0.999), _mm512_set1_ps(1e-3));
+    let mut acc = [_mm512_setzero_ps(); 12];
+    for _ in 0..200_000 {
+        for a in acc.iter_mut() {
+            *a = _mm512_fmadd_ps(*a, x, y);
+        }
+    }
+    acc.iter().map(|&a| _mm512_reduce_add_ps(a)).sum()
 }

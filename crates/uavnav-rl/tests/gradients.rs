@@ -344,6 +344,57 @@ fn deterministic_actor_and_critics() {
     );
 }
 
+/// SAC's actor loss (Eq. 52) gives each row a gradient from one critic: the
+/// action gradient then goes back through each critic's own rows only. It
+/// equals finite differences (f64), and in f32 it has the bits of the
+/// whole-batch pass through each network with the zeros left in.
+#[test]
+fn critics_action_gradient_with_one_critic_per_row() {
+    let (d, k, b) = (4, 2, 23);
+    let mut r = rng();
+    let mut critics = Critics::<f64>::new(2, &spec(d, k, &[7, 5], Activation::Tanh, BodyKind::Mlp, 4), &mut r);
+    let obs = randv(&mut r, b * d);
+    let mut act = randv(&mut r, b * k);
+    let mut c = vec![vec![0.0; b]; 2];
+    for j in 0..b {
+        c[usize::from(r.random_range(0.0..1.0) < 0.4)][j] = r.random_range(-1.0..1.0);
+    }
+    let mut t = CriticsTape::default();
+    critics.forward(&mut t, b, &obs, &act);
+    let da = critics.action_gradient(&mut t, &c).to_vec();
+    let c2 = critics.clone();
+    check_input(
+        &mut act,
+        &da,
+        &mut |a| {
+            let q = c2.forward(&mut t, b, &obs, a);
+            dot(&q[0], &c[0]) + dot(&q[1], &c[1])
+        },
+        "critic action gradient, one critic per row",
+    );
+
+    let mut critics = Critics::<f32>::new(2, &spec(d, k, &[64, 32, 16], Activation::Tanh, BodyKind::Mlp, 4), &mut r);
+    let (obs, act): (Vec<f32>, Vec<f32>) = (
+        randv(&mut r, b * d).iter().map(|&x| x as f32).collect(),
+        randv(&mut r, b * k).iter().map(|&x| x as f32).collect(),
+    );
+    let c: Vec<Vec<f32>> = c.iter().map(|ci| ci.iter().map(|&x| x as f32).collect()).collect();
+    let mut t = CriticsTape::default();
+    critics.forward(&mut t, b, &obs, &act);
+    let da = critics.action_gradient(&mut t, &c).to_vec();
+    let input: Vec<f32> =
+        (0..b).flat_map(|j| obs[j * d..(j + 1) * d].iter().chain(&act[j * k..(j + 1) * k]).copied()).collect();
+    let mut whole = vec![0.0f32; b * k];
+    for (net, ci) in critics.nets().iter().zip(&c) {
+        let (mut net, mut tape) = (net.clone(), MlpTape::default());
+        net.forward(&mut tape, b, &input);
+        for (a, g) in whole.iter_mut().zip(net.input_gradient(&mut tape, ci, d..d + k)) {
+            *a += *g;
+        }
+    }
+    assert!(da.iter().zip(&whole).all(|(x, y)| x.to_bits() == y.to_bits()), "{da:?} vs {whole:?}");
+}
+
 /// A backward reads only the pass its tape holds: without a forward, after
 /// another network's forward (a target is a clone, and another network), or
 /// twice after one forward, it fails in every build.

@@ -111,6 +111,32 @@ impl<T: Scalar> Mlp<T> {
         }
     }
 
+    /// `input_gradient` for some rows of the tape's batch only: `dy` holds
+    /// their gradients in the order of `rows`, and so does the result, which
+    /// `sub` keeps. Rows do not mix in a backward pass, so each row comes out
+    /// as it would in the whole batch, and rows whose gradient is zero can be
+    /// left out (in Eq. 52 only the smaller critic of each row has one).
+    pub fn input_gradient_of_rows<'t>(
+        &mut self,
+        tape: &mut MlpTape<T>,
+        rows: &[usize],
+        sub: &'t mut MlpTape<T>,
+        dy: &[T],
+        cols: Range<usize>,
+    ) -> &'t [T] {
+        let batch = tape.stamp.take(&self.id, "Mlp::input_gradient_of_rows");
+        sub.outs.resize_with(tape.outs.len(), Vec::new);
+        for (part, whole) in sub.outs.iter_mut().zip(&tape.outs) {
+            let w = whole.len() / batch;
+            part.clear();
+            for &r in rows {
+                part.extend_from_slice(&whole[r * w..(r + 1) * w]);
+            }
+        }
+        sub.stamp.record(&self.id, rows.len());
+        self.input_gradient(sub, dy, cols)
+    }
+
     fn backward_to<'t>(
         &mut self,
         tape: &'t mut MlpTape<T>,

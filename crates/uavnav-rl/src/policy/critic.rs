@@ -15,13 +15,17 @@ pub struct Critics<T: Scalar> {
 }
 
 /// One pass of the critics: their shared input `[s, a]`, each network's
-/// tape and values, and the action gradient's buffer.
+/// tape and values, and the action gradient's buffers (the rows a critic
+/// has a gradient for, their gradients, and their part of the tape).
 #[derive(Clone, Debug, Default)]
 pub struct CriticsTape<T: Scalar> {
     input: Vec<T>,
     nets: Vec<MlpTape<T>>,
     q: Vec<Vec<T>>,
     da: Vec<T>,
+    rows: Vec<usize>,
+    dq_rows: Vec<T>,
+    part: MlpTape<T>,
     stamp: Stamp,
 }
 
@@ -70,19 +74,35 @@ impl<T: Scalar> Critics<T> {
         }
     }
 
-    /// `∂L/∂a` `[batch × k]` from `∂L/∂Q_i`, without touching parameter gradients.
+    /// `∂L/∂a` `[batch × k]` from `∂L/∂Q_i`, without touching parameter
+    /// gradients. A critic goes back through the rows it has a gradient for
+    /// only (SAC's actor loss, Eq. 52, takes the smaller critic per row, so
+    /// each of the twins has about half); the others would add zeros.
     pub fn action_gradient<'t>(&mut self, tape: &'t mut CriticsTape<T>, dq: &[Vec<T>]) -> &'t [T] {
         let batch = tape.stamp.take(&self.id, "Critics::action_gradient");
         let (d, k) = (self.obs_dim, self.act_dim);
-        let CriticsTape { nets, da, .. } = tape;
+        let CriticsTape { nets, da, rows, dq_rows, part, .. } = tape;
         da.clear();
         da.resize(batch * k, T::zero());
         for ((net, t), g) in self.nets.iter_mut().zip(nets.iter_mut()).zip(dq) {
-            if g.iter().all(|x| *x == T::zero()) {
+            rows.clear();
+            rows.extend((0..batch).filter(|&j| g[j] != T::zero()));
+            if rows.is_empty() {
                 continue;
             }
-            for (a, g) in da.iter_mut().zip(net.input_gradient(t, g, d..d + k)) {
-                *a += *g;
+            if rows.len() == batch {
+                for (a, g) in da.iter_mut().zip(net.input_gradient(t, g, d..d + k)) {
+                    *a += *g;
+                }
+                continue;
+            }
+            dq_rows.clear();
+            dq_rows.extend(rows.iter().map(|&j| g[j]));
+            let dx = net.input_gradient_of_rows(t, rows, part, dq_rows, d..d + k);
+            for (&j, g) in rows.iter().zip(dx.chunks_exact(k)) {
+                for (a, g) in da[j * k..(j + 1) * k].iter_mut().zip(g) {
+                    *a += *g;
+                }
             }
         }
         &tape.da
