@@ -355,10 +355,10 @@ fn critics_action_gradient_with_one_critic_per_row() {
     let mut critics = Critics::<f64>::new(2, &spec(d, k, &[7, 5], Activation::Tanh, BodyKind::Mlp, 4), &mut r);
     let obs = randv(&mut r, b * d);
     let mut act = randv(&mut r, b * k);
-    let mut c = vec![vec![0.0; b]; 2];
-    for j in 0..b {
-        c[usize::from(r.random_range(0.0..1.0) < 0.4)][j] = r.random_range(-1.0..1.0);
-    }
+    // Each row's gradient goes to critic 0 or 1.
+    let picks: Vec<(usize, f64)> =
+        (0..b).map(|_| (usize::from(r.random_range(0.0..1.0) < 0.4), r.random_range(-1.0..1.0))).collect();
+    let c: Vec<Vec<f64>> = (0..2).map(|i| picks.iter().map(|&(w, g)| if w == i { g } else { 0.0 }).collect()).collect();
     let mut t = CriticsTape::default();
     critics.forward(&mut t, b, &obs, &act);
     let da = critics.action_gradient(&mut t, &c).to_vec();
