@@ -9,6 +9,11 @@ use super::simd::wide;
 /// this project (iterated weighted least squares on [0, 7.9]); evaluated in
 /// f32 by Horner's rule with FMAs the absolute error stays below 2.9e-7 (the
 /// test checks 1e-6). One division and no branches, so loops over it vectorise.
+///
+/// No clamp of the result is needed: over every f32 the quotient stays in
+/// [−0.9999999, 0.9999999] (checked once over all 2³¹ non-negative floats,
+/// and by the test below over [2, 7.9], where it comes near 1; it is odd in
+/// x bit for bit). It had cost two of the fused epilogue's fifteen operations.
 #[inline(always)]
 pub fn tanh_f32(x: f32) -> f32 {
     let (cp, cq) = (TANH_P, TANH_Q);
@@ -16,10 +21,10 @@ pub fn tanh_f32(x: f32) -> f32 {
     let x2 = x * x;
     let p = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(cp[4], cp[3]), cp[2]), cp[1]), cp[0]);
     let q = x2.mul_add(x2.mul_add(x2.mul_add(x2.mul_add(cq[4], cq[3]), cq[2]), cq[1]), cq[0]);
-    (x * p / q).clamp(-1.0, 1.0)
+    x * p / q
 }
 
-/// `tanh_f32`'s coefficients and its clamp (the kernel's fused epilogue
+/// `tanh_f32`'s coefficients and its input's clamp (the kernel's fused epilogue
 /// evaluates the same rational function).
 pub(crate) const TANH_P: [f32; 5] = [1.0, 0.134_539_1, 0.003_583_086_2, 2.209_999e-5, 1.555_824_6e-8];
 pub(crate) const TANH_Q: [f32; 5] = [1.0, 0.467_872_35, 0.026_207_315, 0.000_343_072, 8.646_614_4e-7];
@@ -179,6 +184,22 @@ mod tests {
         let mut v = vec![-1.5f32, 0.25, 3.0];
         exp_slice_f32(&mut v);
         assert_eq!(v, vec![exp_f32(-1.5), exp_f32(0.25), exp_f32(3.0)]);
+    }
+
+    /// Where tanh comes near 1, every float: the quotient never leaves the
+    /// unit interval (so no clamp of the result), and the function is odd.
+    #[test]
+    fn tanh_stays_inside_the_unit_interval_without_a_clamp() {
+        let (from, to) = (2.0f32.to_bits(), TANH_LIMIT.to_bits() + 1);
+        let xs: Vec<f32> = (from..=to).map(f32::from_bits).chain([f32::MAX, f32::INFINITY]).collect();
+        let mut v = xs.clone();
+        tanh_slice_f32(&mut v);
+        let largest = v.iter().copied().fold(0.0f32, f32::max);
+        assert!(largest < 1.0, "tanh reached {largest}");
+        assert!(largest > 0.999_999, "the sweep missed the top: {largest}");
+        for x in xs.iter().step_by(97) {
+            assert_eq!(tanh_f32(-x).to_bits(), (-tanh_f32(*x)).to_bits(), "x = {x}");
+        }
     }
 
     /// The exponent read from the rounding constant's bits is `k as i32`:

@@ -53,8 +53,8 @@ pub(super) unsafe fn tanh_v<L: Lanes>(x: L::V) -> L::V {
             v
         };
         let (p, q) = (horner(P), horner(Q));
-        let t = L::div(L::mul(x, p), q);
-        L::max(L::set(-1.0), L::min(L::set(1.0), t))
+        // Inside (−1, 1) without a clamp (`fast_math::tanh_f32`).
+        L::div(L::mul(x, p), q)
     }
 }
 
