@@ -42,7 +42,6 @@ fn main() {
     // and of the RLtools comparison's [64, 64].
     let layers =
         [(10, 64), (13, 64), (64, 32), (32, 16), (16, 3), (16, 1), (3, 64), (64, 64), (64, 1), (64, 3), (32, 2)];
-    let peak = fma_peak();
     println!("layer (in x out), ns per call: ours / gemm for the forward, weight gradient, input gradient; ours with tanh fused");
     for (k, n) in layers {
         let val = |len: usize, s: f32| (0..len).map(|i| (i as f32 * s).sin()).collect::<Vec<f32>>();
@@ -169,9 +168,8 @@ fn main() {
             "{k:3} x {n:3}: forward {:6.0} / {:6.0}  weight grad {:6.0} / {:6.0}  input grad {:6.0} / {:6.0}  forward+tanh {:6.0}",
             t[0], t[1], t[2], t[3], t[4], t[5], t[6]
         );
-        if let Some(peak) = peak.as_ref() {
+        if let Some(now) = ns_per_fma() {
             // Multiply-adds per ns at the peak: 16 per FMA.
-            let now = peak.ns_per_fma();
             let share = |ns: f64| (b * k * n) as f64 / ns / (16.0 / now);
             println!(
                 "           of the FMA peak now ({:.2} FMA/ns): forward {:4.0} %, weight grad {:4.0} %, input grad {:4.0} %",
@@ -184,31 +182,21 @@ fn main() {
     }
 }
 
-/// The peak loop: 12 chains of AVX-512 FMAs on registers, timed each time
-/// it is asked (so that it shares the minute with the products it rates).
-struct Peak;
-
-fn fma_peak() -> Option<Peak> {
+/// This core's peak now, ns per AVX-512 FMA: the best of five runs of 12
+/// chains × 200 000 FMAs on registers, timed each time it is asked so that
+/// it shares the minute with the products it rates. `None` without AVX-512.
+fn ns_per_fma() -> Option<f64> {
     #[cfg(target_arch = "x86_64")]
     if is_x86_feature_detected!("avx512f") {
-        return Some(Peak);
+        let run = || {
+            let start = Instant::now();
+            // SAFETY: the CPU has AVX-512F (checked above).
+            std::hint::black_box(unsafe { chains() });
+            start.elapsed().as_secs_f64() * 1e9 / (12.0 * 200_000.0)
+        };
+        return Some((0..5).map(|_| run()).fold(f64::INFINITY, f64::min));
     }
     None
-}
-
-impl Peak {
-    /// ns per FMA, the best of five runs of 12 × 200 000 FMAs.
-    fn ns_per_fma(&self) -> f64 {
-        (0..5)
-            .map(|_| {
-                let start = Instant::now();
-                // SAFETY: `fma_peak` checked that the CPU has AVX-512F.
-                #[cfg(target_arch = "x86_64")]
-                std::hint::black_box(unsafe { chains() });
-                start.elapsed().as_secs_f64() * 1e9 / (12.0 * 200_000.0)
-            })
-            .fold(f64::INFINITY, f64::min)
-    }
 }
 
 #[cfg(target_arch = "x86_64")]
