@@ -31,17 +31,24 @@ impl Activation {
         }
     }
 
-    /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`.
-    pub fn backward<T: Scalar>(self, y: &[T], dy: &mut [T]) {
+    /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`, into
+    /// `dx` (resized to `dy`'s length). Out of place, because in place
+    /// LLVM turns the ReLU's select into a store through a mask (`if y ≤ 0
+    /// { *d = 0 }`), which AMD microcodes: a third of a ReLU step on Zen 3.
+    pub fn backward<T: Scalar>(self, y: &[T], dy: &[T], dx: &mut Vec<T>) {
+        dx.resize(dy.len(), T::zero());
         match self {
             Activation::Tanh => wide(
                 #[inline(always)]
-                || dy.iter_mut().zip(y).for_each(|(d, &y)| *d *= T::one() - y * y),
+                || dx.iter_mut().zip(dy.iter().zip(y)).for_each(|(d, (&g, &y))| *d = g * (T::one() - y * y)),
             ),
-            // A select, not a branch, so the loop vectorises (the same values).
+            // A select, not a branch, so the loop vectorises (a blend).
             Activation::Relu => wide(
                 #[inline(always)]
-                || dy.iter_mut().zip(y).for_each(|(d, &y)| *d = if y <= T::zero() { T::zero() } else { *d }),
+                || {
+                    let pairs = dx.iter_mut().zip(dy.iter().zip(y));
+                    pairs.for_each(|(d, (&g, &y))| *d = if y <= T::zero() { T::zero() } else { g })
+                },
             ),
         }
     }

@@ -152,7 +152,8 @@ impl<T: Scalar> Mlp<T> {
         d.extend_from_slice(dy);
         for i in (0..n).rev() {
             if self.activated(i) {
-                self.activation.backward(&outs[i], d);
+                self.activation.backward(&outs[i], d, next);
+                std::mem::swap(d, next);
             }
             let xi: &[T] = if i == 0 { x } else { &outs[i - 1] };
             let need_dx = i > 0 || dx_cols.is_some();

@@ -46,14 +46,20 @@ pub(super) unsafe fn columns<L: Lanes>(g: &Geometry) {
                 let a = g.a.add(r * g.rsa);
                 let mut acc = [L::zero(); 2];
                 let mut p0 = 0;
-                while p0 < g.k {
+                while p0 + LANES <= g.k {
+                    for (i, s) in acc.iter_mut().enumerate().take(groups) {
+                        let off = p0 + i * L::N;
+                        *s = L::fma(L::load(a.add(off)), L::load(col.as_ptr().add(off)), *s);
+                    }
+                    p0 += LANES;
+                }
+                if p0 < g.k {
                     for (i, s) in acc.iter_mut().enumerate().take(groups) {
                         let off = p0 + i * L::N;
                         let m = L::mask(g.k.saturating_sub(off));
-                        let (x, y) = (L::load(a.wrapping_add(off), m), L::load(col.as_ptr().wrapping_add(off), m));
-                        *s = L::fma(x, y, *s);
+                        let (pa, pc) = (a.wrapping_add(off), col.as_ptr().wrapping_add(off));
+                        *s = L::fma(L::load_masked(pa, m), L::load_masked(pc, m), *s);
                     }
-                    p0 += LANES;
                 }
                 let s = L::sum16(acc);
                 let c = g.c.add(r * g.rsc + j);

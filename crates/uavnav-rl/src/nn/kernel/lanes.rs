@@ -18,8 +18,14 @@ pub(super) trait Lanes {
     unsafe fn mask(valid: usize) -> Self::M;
     unsafe fn zero() -> Self::V;
     unsafe fn splat(p: *const f32) -> Self::V;
-    unsafe fn load(p: *const f32, m: Self::M) -> Self::V;
-    unsafe fn store(p: *mut f32, v: Self::V, m: Self::M);
+    /// All `N` lanes.
+    unsafe fn load(p: *const f32) -> Self::V;
+    unsafe fn store(p: *mut f32, v: Self::V);
+    /// The lanes of `m` (the rest read as 0, never touched). Only for a
+    /// row's last, partial vector: AVX2's masked store is microcoded on
+    /// AMD (AVX2 tiles ran 2–3× slower with every access masked).
+    unsafe fn load_masked(p: *const f32, m: Self::M) -> Self::V;
+    unsafe fn store_masked(p: *mut f32, v: Self::V, m: Self::M);
     /// `a·b + c`, rounded once.
     unsafe fn fma(a: Self::V, b: Self::V, c: Self::V) -> Self::V;
     unsafe fn set(x: f32) -> Self::V;
@@ -97,11 +103,19 @@ pub(super) mod x86 {
             unsafe { _mm512_set1_ps(*p) }
         }
         #[inline(always)]
-        unsafe fn load(p: *const f32, m: __mmask16) -> __m512 {
+        unsafe fn load(p: *const f32) -> __m512 {
+            unsafe { _mm512_loadu_ps(p) }
+        }
+        #[inline(always)]
+        unsafe fn store(p: *mut f32, v: __m512) {
+            unsafe { _mm512_storeu_ps(p, v) }
+        }
+        #[inline(always)]
+        unsafe fn load_masked(p: *const f32, m: __mmask16) -> __m512 {
             unsafe { _mm512_maskz_loadu_ps(m, p) }
         }
         #[inline(always)]
-        unsafe fn store(p: *mut f32, v: __m512, m: __mmask16) {
+        unsafe fn store_masked(p: *mut f32, v: __m512, m: __mmask16) {
             unsafe { _mm512_mask_storeu_ps(p, m, v) }
         }
         #[inline(always)]
@@ -166,12 +180,29 @@ pub(super) mod x86 {
             unsafe { _mm256_set1_ps(*p) }
         }
         #[inline(always)]
-        unsafe fn load(p: *const f32, m: __m256i) -> __m256 {
+        unsafe fn load(p: *const f32) -> __m256 {
+            unsafe { _mm256_loadu_ps(p) }
+        }
+        #[inline(always)]
+        unsafe fn store(p: *mut f32, v: __m256) {
+            unsafe { _mm256_storeu_ps(p, v) }
+        }
+        #[inline(always)]
+        unsafe fn load_masked(p: *const f32, m: __m256i) -> __m256 {
             unsafe { _mm256_maskload_ps(p, m) }
         }
         #[inline(always)]
-        unsafe fn store(p: *mut f32, v: __m256, m: __m256i) {
-            unsafe { _mm256_maskstore_ps(p, m, v) }
+        unsafe fn store_masked(p: *mut f32, v: __m256, m: __m256i) {
+            // Through the stack, lane by lane: `vmaskmovps` to memory is
+            // microcoded on AMD (~35 cycles on Zen 3, `kernel_shapes`).
+            unsafe {
+                let mut lanes = [0f32; 8];
+                _mm256_storeu_ps(lanes.as_mut_ptr(), v);
+                let valid = _mm256_movemask_ps(_mm256_castsi256_ps(m)).count_ones() as usize;
+                for (i, &x) in lanes.iter().enumerate().take(valid) {
+                    *p.add(i) = x;
+                }
+            }
         }
         #[inline(always)]
         unsafe fn fma(a: __m256, b: __m256, c: __m256) -> __m256 {

@@ -181,7 +181,8 @@ unsafe fn panels<L: Lanes>(g: &Geometry) {
 
 /// Column panels of up to `PANEL` vectors; rows per tile chosen so the
 /// accumulators, one row of `B` and a broadcast fit the register file
-/// (32 registers with AVX-512, 16 with AVX2).
+/// (32 registers with AVX-512, 16 with AVX2). Only a panel whose width is
+/// not a whole number of vectors masks its last vector.
 #[inline(always)]
 unsafe fn tiles<L: Lanes>(g: &Geometry) {
     let width = L::PANEL * L::N;
@@ -189,16 +190,26 @@ unsafe fn tiles<L: Lanes>(g: &Geometry) {
     while j0 < g.n {
         let w = width.min(g.n - j0);
         let nv = w.div_ceil(L::N);
+        let last = L::mask(w - (nv - 1) * L::N);
+        let tail = w % L::N != 0;
         // SAFETY (the calls below): the tiles stay inside m × [j0, j0 + w).
+        macro_rules! panel {
+            ($nv:literal, $mr:literal) => {
+                if tail {
+                    rows::<L, $nv, $mr, true>(g, j0, last)
+                } else {
+                    rows::<L, $nv, $mr, false>(g, j0, last)
+                }
+            };
+        }
         unsafe {
-            let mask = |v: usize| L::mask(w - v * L::N);
             match (L::PANEL, nv) {
-                (4, 4) => rows::<L, 4, 6>(g, j0, [mask(0), mask(1), mask(2), mask(3)]),
-                (4, 3) => rows::<L, 3, 8>(g, j0, [mask(0), mask(1), mask(2)]),
-                (4, 2) => rows::<L, 2, 12>(g, j0, [mask(0), mask(1)]),
-                (4, 1) => rows::<L, 1, 24>(g, j0, [mask(0)]),
-                (_, 2) => rows::<L, 2, 6>(g, j0, [mask(0), mask(1)]),
-                _ => rows::<L, 1, 12>(g, j0, [mask(0)]),
+                (4, 4) => panel!(4, 6),
+                (4, 3) => panel!(3, 8),
+                (4, 2) => panel!(2, 12),
+                (4, 1) => panel!(1, 24),
+                (_, 2) => panel!(2, 6),
+                _ => panel!(1, 12),
             }
         }
         j0 += w;
@@ -221,24 +232,40 @@ unsafe fn activate<L: Lanes>(g: &Geometry) {
     };
     let (rows, width) = if g.rsc == g.n { (1, g.m * g.n) } else { (g.m, g.n) };
     for r in 0..rows {
-        let mut j = 0;
-        while j < width {
-            // SAFETY: row r < m, columns j..j + N masked to the row's width.
-            unsafe {
-                let (p, m) = (g.c.add(r * g.rsc + j), L::mask(width - j));
-                let x = L::load(p, m);
-                let y = if then == Epilogue::Tanh { tanh_v::<L>(x) } else { relu_v::<L>(x) };
-                L::store(p, y, m);
+        // SAFETY: row r < m, columns j..j + N inside the row's width (the
+        // last vector masked to it).
+        unsafe {
+            let row = g.c.add(r * g.rsc);
+            let mut j = 0;
+            while j + L::N <= width {
+                L::store(row.add(j), apply::<L>(then, L::load(row.add(j))));
+                j += L::N;
             }
-            j += L::N;
+            if j < width {
+                let m = L::mask(width - j);
+                L::store_masked(row.add(j), apply::<L>(then, L::load_masked(row.add(j), m)), m);
+            }
+        }
+    }
+}
+
+#[inline(always)]
+unsafe fn apply<L: Lanes>(then: Epilogue, x: L::V) -> L::V {
+    // SAFETY: register arithmetic only.
+    unsafe {
+        if then == Epilogue::Tanh {
+            tanh_v::<L>(x)
+        } else {
+            relu_v::<L>(x)
         }
     }
 }
 
 /// All rows of one column panel: tiles of `MR` rows, then the remainder in
-/// tiles of 16, 8, 4, 2 and 1.
+/// tiles of 16, 8, 4, 2 and 1. `TAIL`: the last of the `NV` vectors is
+/// partial, its lanes `last`.
 #[inline(always)]
-unsafe fn rows<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, j0: usize, masks: [L::M; NV]) {
+unsafe fn rows<L: Lanes, const NV: usize, const MR: usize, const TAIL: bool>(g: &Geometry, j0: usize, last: L::M) {
     let mut i = 0;
     // SAFETY (all tiles): rows i..i + rows are below m.
     unsafe {
@@ -254,13 +281,13 @@ unsafe fn rows<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, j0: usi
                     }
                 }
             }
-            tile::<L, NV, MR>(g, i, j0, &masks);
+            tile::<L, NV, MR, TAIL>(g, i, j0, last);
             i += MR;
         }
         macro_rules! rest {
             ($($t:literal),*) => {$(
                 if $t < MR && g.m - i >= $t {
-                    tile::<L, NV, $t>(g, i, j0, &masks);
+                    tile::<L, NV, $t, TAIL>(g, i, j0, last);
                     i += $t;
                 }
             )*};
@@ -270,9 +297,39 @@ unsafe fn rows<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, j0: usi
     debug_assert_eq!(i, g.m);
 }
 
+/// Vector `v` of a tile's row at `p`: masked only if it is the partial last.
+#[inline(always)]
+unsafe fn load_v<L: Lanes, const NV: usize, const TAIL: bool>(p: *const f32, v: usize, last: L::M) -> L::V {
+    // SAFETY: the caller's `p` holds N lanes, or those of `last`.
+    unsafe {
+        if TAIL && v == NV - 1 {
+            L::load_masked(p, last)
+        } else {
+            L::load(p)
+        }
+    }
+}
+
+#[inline(always)]
+unsafe fn store_v<L: Lanes, const NV: usize, const TAIL: bool>(p: *mut f32, x: L::V, v: usize, last: L::M) {
+    // SAFETY: as `load_v`.
+    unsafe {
+        if TAIL && v == NV - 1 {
+            L::store_masked(p, x, last)
+        } else {
+            L::store(p, x)
+        }
+    }
+}
+
 /// `C[i0..i0+MR, j0..j0+NV·N] (=|+=) init + A[i0.., ·]·B[·, j0..]`.
 #[inline(always)]
-unsafe fn tile<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, i0: usize, j0: usize, masks: &[L::M; NV]) {
+unsafe fn tile<L: Lanes, const NV: usize, const MR: usize, const TAIL: bool>(
+    g: &Geometry,
+    i0: usize,
+    j0: usize,
+    last: L::M,
+) {
     // SAFETY: every offset below is a row < m, a column < n or a p < k of
     // an operand the caller checked; masked lanes are not accessed.
     unsafe {
@@ -281,12 +338,12 @@ unsafe fn tile<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, i0: usi
         if g.accumulate {
             for (r, row) in acc.iter_mut().enumerate() {
                 for (v, x) in row.iter_mut().enumerate() {
-                    *x = L::load(c.add(r * g.rsc + v * L::N), masks[v]);
+                    *x = load_v::<L, NV, TAIL>(c.add(r * g.rsc + v * L::N), v, last);
                 }
             }
         } else if !g.bias.is_null() {
             for v in 0..NV {
-                let bias = L::load(g.bias.add(j0 + v * L::N), masks[v]);
+                let bias = load_v::<L, NV, TAIL>(g.bias.add(j0 + v * L::N), v, last);
                 for row in acc.iter_mut() {
                     row[v] = bias;
                 }
@@ -301,7 +358,7 @@ unsafe fn tile<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, i0: usi
         for _ in 0..g.k {
             let mut bv = [L::zero(); NV];
             for (v, x) in bv.iter_mut().enumerate() {
-                *x = L::load(bp.add(v * L::N), masks[v]);
+                *x = load_v::<L, NV, TAIL>(bp.add(v * L::N), v, last);
             }
             for (row, p) in acc.iter_mut().zip(ap.iter_mut()) {
                 let av = L::splat(*p);
@@ -314,7 +371,7 @@ unsafe fn tile<L: Lanes, const NV: usize, const MR: usize>(g: &Geometry, i0: usi
         }
         for (r, row) in acc.iter().enumerate() {
             for (v, &x) in row.iter().enumerate() {
-                L::store(c.add(r * g.rsc + v * L::N), x, masks[v]);
+                store_v::<L, NV, TAIL>(c.add(r * g.rsc + v * L::N), x, v, last);
             }
         }
     }
