@@ -2,10 +2,11 @@
 //! the products of the default networks (batch 128), interleaved, medians
 //! of 21 rounds of 200 calls: `cargo run --release -p uavnav-rl --example
 //! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
-//! `BATCH=n` changes the batch, `LAYER=10x64` keeps one layer. With AVX-512 or AVX2 it also times a loop
-//! of nothing but independent FMAs (this core's peak, which on this VM moves
-//! by ±25 % from minute to minute), interleaved with the products, and
-//! gives each product's rate of multiply-adds as a share of it.
+//! `BATCH=n` changes the batch, `LAYER=10x64` keeps one layer. With
+//! AVX-512 or AVX2 it also times a loop of nothing but independent FMAs
+//! (this core's peak, which on this VM moves by ±25 % from minute to
+//! minute), interleaved with the products, and gives each product's rate
+//! of multiply-adds as a share of it.
 
 // The peak loop is std::arch intrinsics on registers only.
 #![allow(unsafe_code)]

@@ -194,7 +194,8 @@ pub(super) mod x86 {
         #[inline(always)]
         unsafe fn store_masked(p: *mut f32, v: __m256, m: __m256i) {
             // Through the stack, lane by lane: `vmaskmovps` to memory is
-            // microcoded on AMD (~35 cycles on Zen 3, `kernel_shapes`).
+            // microcoded on AMD (tens of cycles on Zen 3: `kernel_shapes`'
+            // 16 × 3 head ran twice as fast this way).
             unsafe {
                 let mut lanes = [0f32; 8];
                 _mm256_storeu_ps(lanes.as_mut_ptr(), v);

@@ -113,7 +113,8 @@ fn avx512_and_avx2_round_the_same() {
 fn fused_activations_equal_the_separate_passes() {
     use crate::nn::fast_math::tanh_slice_f32;
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
-    let (m, k, n) = (29, 17, 40);
+    // 29 × 41 elements: a partial last vector on both units.
+    let (m, k, n) = (29, 17, 41);
     let mut a: Vec<f32> = (0..m * k).map(|_| rng.random_range(-3.0f32..3.0)).collect();
     a[5 * k] = f32::NAN;
     let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
