@@ -34,7 +34,8 @@ impl Activation {
     /// `dx = dy · f'(x)`, written in terms of the output `y = f(x)`, into
     /// `dx` (resized to `dy`'s length). Out of place, because in place
     /// LLVM turns the ReLU's select into a store through a mask (`if y ≤ 0
-    /// { *d = 0 }`), which AMD microcodes: a third of a ReLU step on Zen 3.
+    /// { *d = 0 }`), which AMD microcodes: 10 % of a TD3 step on the ReLU
+    /// Pendulum table on Zen 3.
     pub fn backward<T: Scalar>(self, y: &[T], dy: &[T], dx: &mut Vec<T>) {
         dx.resize(dy.len(), T::zero());
         match self {
