@@ -23,8 +23,9 @@ pub fn scene_rgb(cam: &DepthCamera, pos: DVec3, yaw: f64, planar: &[f64]) -> Vec
     let (s, c) = yaw.sin_cos();
     let (fwd, right) = (DVec3::new(c, s, 0.0), DVec3::new(s, -c, 0.0));
     let mut out = Vec::with_capacity(w * h * 3);
+    let lens = cam.pinhole();
     for r in 0..h {
-        let v = cam.row_v(r);
+        let v = lens.row_v(r);
         for col in 0..w {
             let d = planar[r * w + col];
             if d >= cam.range {
@@ -32,7 +33,7 @@ pub fn scene_rgb(cam: &DepthCamera, pos: DVec3, yaw: f64, planar: &[f64]) -> Vec
                 continue;
             }
             // The point seen: planar depth along forward + u·right + v·up.
-            let z = (pos + d * (fwd + right * cam.column_u(col) + DVec3::Z * v)).z;
+            let z = (pos + d * (fwd + right * lens.column_u(col) + DVec3::Z * v)).z;
             let base = if z <= GROUND_EPS { GROUND } else { lerp(LOW, HIGH, (z / TALL).min(1.0)) };
             let fog = d / cam.range;
             for k in 0..3 {

@@ -238,8 +238,9 @@ impl Sim {
         self.vehicle.depth_image(&cam, &mut self.depth);
         let planar = &self.depth;
         // Perspective depth: along each pixel's ray, |ray| = √(1 + u² + v²) per unit of planar depth.
+        let lens = cam.pinhole();
         let perspective = |i: usize| {
-            let (u, v) = (cam.column_u(i % w), cam.row_v(i / w));
+            let (u, v) = (lens.column_u(i % w), lens.row_v(i / w));
             planar[i] * (1.0 + u * u + v * v).sqrt()
         };
         let mut resp = ImageResponse {

@@ -166,7 +166,7 @@ fn dpca_gate() {
         assert!((t.gate()[j] - gate).abs() < 1e-14 && gate > 0.0 && gate < 1.0);
     }
     g.zero_grad();
-    let df = g.backward(&mut t, &c).to_vec();
+    let df = g.backward(&mut t, &c, true).unwrap().to_vec();
     let ff = f.clone();
     check_params(&mut g, &mut |g| dot(g.forward(&mut t, b, &ff), &c), "dpca");
     let g2 = g.clone();
@@ -190,7 +190,7 @@ fn scale_gate() {
         assert!((o - x / (1.0 + (-w).exp())).abs() < 1e-14, "f̃ = σ(w) ⊙ f at {i}");
     }
     g.zero_grad();
-    let df = g.backward(&mut t, &c).to_vec();
+    let df = g.backward(&mut t, &c, true).unwrap().to_vec();
     let ff = f.clone();
     check_params(&mut g, &mut |g| dot(g.forward(&mut t, b, &ff), &c), "scale");
     let g2 = g.clone();
@@ -238,11 +238,52 @@ fn self_attention() {
     }
     assert_eq!(out.len(), b * n);
     a.zero_grad();
-    let ds = a.backward(&mut t, &c).to_vec();
+    let ds = a.backward(&mut t, &c, true).unwrap().to_vec();
     let ss = s.clone();
     check_params(&mut a, &mut |a| dot(a.forward(&mut t, b, &ss), &c), "attention");
     let a2 = a.clone();
     check_input(&mut s, &ds, &mut |x| dot(a2.forward(&mut t, b, x), &c), "attention");
+}
+
+/// The gradients a body's parameters get (all in `m.visit` order).
+fn grads_of<M: Params<f64>>(m: &mut M) -> Vec<Vec<f64>> {
+    let mut out = Vec::new();
+    m.visit(&Name::ROOT, &mut |_, _, g| out.push(g.clone()));
+    out
+}
+
+/// Training never asks a body for its input gradient (the extractor before
+/// it is the identity); skipping it must leave every parameter gradient as
+/// it was, bit for bit, and the skipped backward returns nothing.
+#[test]
+fn bodies_without_their_input_gradient_learn_the_same() {
+    let mut r = rng();
+    let (d, b) = (7, 5);
+    let f = randv(&mut r, b * d);
+    let c = randv(&mut r, b * d);
+    let dpca = Dpca::<f64>::new(d, 4, &mut r);
+    let attention = SelfAttention::<f64>::new(d, &mut r);
+    let mut scale = Scale::<f64>::new(d);
+    scale.visit(&Name::ROOT, &mut |_, w, _| w.iter_mut().enumerate().for_each(|(j, x)| *x = j as f64 / 3.0 - 1.0));
+    let both = |want: bool| {
+        let (mut g, mut a, mut s) = (dpca.clone(), attention.clone(), scale.clone());
+        let (mut tg, mut ta, mut ts) = (DpcaTape::default(), AttentionTape::default(), ScaleTape::default());
+        g.forward(&mut tg, b, &f);
+        a.forward(&mut ta, b, &f);
+        s.forward(&mut ts, b, &f);
+        let given = [
+            g.backward(&mut tg, &c, want).is_some(),
+            a.backward(&mut ta, &c, want).is_some(),
+            s.backward(&mut ts, &c, want).is_some(),
+        ];
+        assert_eq!(given, [want; 3], "an input gradient is returned exactly when asked");
+        [grads_of(&mut g), grads_of(&mut a), grads_of(&mut s)]
+    };
+    let (with, without) = (both(true), both(false));
+    for (name, (w, wo)) in ["dpca", "attention", "scale"].iter().zip(with.iter().zip(&without)) {
+        assert!(w.iter().flatten().any(|&x| x != 0.0), "{name}: the gradients are not all zero");
+        assert_eq!(w, wo, "{name}: parameter gradients with and without the input gradient");
+    }
 }
 
 #[test]

@@ -169,8 +169,9 @@ impl<T: Scalar> SelfAttention<T> {
         &tape.out
     }
 
-    /// Accumulates the gradients of W_q, W_k, W_v and returns `∂L/∂s`.
-    pub fn backward<'t>(&mut self, tape: &'t mut AttentionTape<T>, d_out: &[T]) -> &'t [T] {
+    /// Accumulates the gradients of W_q, W_k, W_v; returns `∂L/∂s` if
+    /// `want_ds` (as `Dpca::backward`: training never asks).
+    pub fn backward<'t>(&mut self, tape: &'t mut AttentionTape<T>, d_out: &[T], want_ds: bool) -> Option<&'t [T]> {
         let batch = tape.stamp.take(&self.id, "SelfAttention::backward");
         let (n, nb) = (self.dim, batch);
         let scale = T::one() / T::of(n as f64).sqrt();
@@ -221,6 +222,12 @@ impl<T: Scalar> SelfAttention<T> {
         for (t, d) in d_t.iter().zip(d.iter_mut()) {
             transpose_into(t, n, nb, d);
         }
+        if !want_ds {
+            for (lin, d) in [&mut self.wq, &mut self.wk, &mut self.wv].into_iter().zip(d.iter()) {
+                lin.backward(batch, s, d, None);
+            }
+            return None;
+        }
         ds.clear();
         ds.extend_from_slice(d_out); // the residual path
         for (lin, d) in [&mut self.wq, &mut self.wk, &mut self.wv].into_iter().zip(d.iter()) {
@@ -229,7 +236,7 @@ impl<T: Scalar> SelfAttention<T> {
                 *x += *y;
             }
         }
-        &tape.ds
+        Some(&tape.ds)
     }
 }
 

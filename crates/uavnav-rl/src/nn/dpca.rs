@@ -20,11 +20,11 @@ pub struct Dpca<T: Scalar> {
     id: NetId,
 }
 
-/// One pass of the gate: its input f, Φ's stacked input and tape, the
-/// argmax of each row, the gate g and the output f̃; and the backward's buffers.
+/// One pass of the gate: Φ's stacked input (which holds the input f) and
+/// tape, the argmax of each row, the gate g and the output f̃; and the
+/// backward's buffers.
 #[derive(Clone, Debug, Default)]
 pub struct DpcaTape<T: Scalar> {
-    f: Vec<T>,
     /// Φ's input: rows 0..B are f, rows B..2B are m·1.
     stacked: Vec<T>,
     phi: MlpTape<T>,
@@ -56,9 +56,7 @@ impl<T: Scalar> Dpca<T> {
     /// f̃ = f ⊙ g (Eq. 30) for `batch` rows of `f`.
     pub fn forward<'t>(&self, tape: &'t mut DpcaTape<T>, batch: usize, f: &[T]) -> &'t [T] {
         let d = self.dim;
-        let DpcaTape { f: tf, stacked, phi, argmax, gate, out, .. } = tape;
-        tf.clear();
-        tf.extend_from_slice(f);
+        let DpcaTape { stacked, phi, argmax, gate, out, .. } = tape;
         // Both paths through Φ in one pass: rows 0..B are f, rows B..2B are m·1.
         stacked.clear();
         stacked.extend_from_slice(f);
@@ -82,22 +80,24 @@ impl<T: Scalar> Dpca<T> {
         &tape.out
     }
 
-    /// Accumulates Φ's gradients and returns `∂L/∂f`.
-    pub fn backward<'t>(&mut self, tape: &'t mut DpcaTape<T>, d_out: &[T]) -> &'t [T] {
+    /// Accumulates Φ's gradients; returns `∂L/∂f` if `want_df`. The actor's
+    /// extractor is the identity over the state, so training never asks:
+    /// skipping it saves Φ's first input gradient and the argmax pass.
+    pub fn backward<'t>(&mut self, tape: &'t mut DpcaTape<T>, d_out: &[T], want_df: bool) -> Option<&'t [T]> {
         let b = tape.stamp.take(&self.id, "Dpca::backward");
         let d = self.dim;
-        let DpcaTape { f, stacked, phi, argmax, gate, df, dz2, .. } = tape;
-        // f̃ = f ⊙ g: the direct gradient, and the gate's.
+        let DpcaTape { stacked, phi, argmax, gate, df, dz2, .. } = tape;
+        let f = &stacked[..b * d];
+        // z = Φ(f) + Φ(m·1), f̃ = f ⊙ g: the same dz = ∂L/∂f̃ ⊙ f ⊙ g(1 − g)
+        // flows into both stacked halves.
+        dz2.clear();
+        dz2.extend(d_out.iter().zip(f).zip(gate.iter()).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)));
+        dz2.extend_from_within(..);
+        let dx = self.phi.backward(phi, stacked, dz2, true, want_df)?;
+        let (d_direct, d_max) = dx.split_at(b * d);
+        // The direct gradient of f̃ = f ⊙ g, then the gate's.
         df.clear();
         df.extend(d_out.iter().zip(gate.iter()).map(|(x, g)| *x * *g));
-        // z = Φ(f) + Φ(m·1): the same dz flows into both stacked halves.
-        dz2.clear();
-        dz2.extend(d_out.iter().zip(f.iter()).zip(gate.iter()).map(|((dy, f), g)| *dy * *f * *g * (T::one() - *g)));
-        dz2.extend_from_within(..);
-        let Some(dx) = self.phi.backward(phi, stacked, dz2, true, true) else {
-            unreachable!("Mlp::backward returns the input gradient when asked")
-        };
-        let (d_direct, d_max) = dx.split_at(b * d);
         for (i, (dfr, (ddr, dmr))) in
             df.chunks_exact_mut(d).zip(d_direct.chunks_exact(d).zip(d_max.chunks_exact(d))).enumerate()
         {
@@ -107,7 +107,7 @@ impl<T: Scalar> Dpca<T> {
             // m = max_j f_j sends its gradient (summed over the broadcast) to the argmax.
             dfr[argmax[i]] += dmr.iter().copied().sum::<T>();
         }
-        &tape.df
+        Some(&tape.df)
     }
 }
 

@@ -96,16 +96,7 @@ impl<T: Scalar> Linear<T> {
         let (init, then, c) = (Init::Accumulate, Epilogue::None, &mut self.gw[..]);
         product(Product { m: n, k: batch, n: k, a: dy, rsa: 1, csa: n, b: x, rsb: k, init, then, c, rsc: k });
         if self.bias {
-            wide(
-                #[inline(always)]
-                || {
-                    for row in dy.chunks_exact(self.n_out) {
-                        for (g, d) in self.gb.iter_mut().zip(row) {
-                            *g += *d;
-                        }
-                    }
-                },
-            );
+            add_column_sums(&mut self.gb, dy);
         }
         if let Some(dx) = dx {
             self.backward_input(batch, dy, dx);
@@ -129,6 +120,42 @@ impl<T: Scalar> Linear<T> {
     }
 }
 
+/// `db += Σ_r dy[r, ·]`: each column's sum one chain of additions in row
+/// order, as the plain loop adds them, but kept in registers across the
+/// rows in blocks of up to 64 columns (the plain loop stored and reloaded
+/// `db` for every row, a store-to-load round trip per addition).
+fn add_column_sums<T: Scalar>(db: &mut [T], dy: &[T]) {
+    #[inline(always)]
+    fn block<T: Scalar, const W: usize>(db: &mut [T], dy: &[T], j0: &mut usize) {
+        let n = db.len();
+        while *j0 + W <= n {
+            let cols = *j0..*j0 + W;
+            let mut acc = [T::zero(); W];
+            acc.copy_from_slice(&db[cols.clone()]);
+            for row in dy.chunks_exact(n) {
+                for (a, &d) in acc.iter_mut().zip(&row[cols.clone()]) {
+                    *a += d;
+                }
+            }
+            db[cols].copy_from_slice(&acc);
+            *j0 += W;
+        }
+    }
+    wide(
+        #[inline(always)]
+        || {
+            let mut j0 = 0;
+            block::<T, 64>(db, dy, &mut j0);
+            block::<T, 32>(db, dy, &mut j0);
+            block::<T, 16>(db, dy, &mut j0);
+            block::<T, 8>(db, dy, &mut j0);
+            block::<T, 4>(db, dy, &mut j0);
+            block::<T, 2>(db, dy, &mut j0);
+            block::<T, 1>(db, dy, &mut j0);
+        },
+    );
+}
+
 impl<T: Scalar> Params<T> for Linear<T> {
     fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
         f(&prefix.join("weight"), &mut self.w, &mut self.gw);
@@ -137,6 +164,32 @@ impl<T: Scalar> Params<T> for Linear<T> {
         }
         if access == Access::Write {
             self.pack();
+        }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::add_column_sums;
+
+    /// Every width through each block size and their remainders: the same
+    /// f32 bits as adding the rows one by one into `db`.
+    #[test]
+    fn column_sums_round_as_the_row_loop() {
+        for n in 1..=140 {
+            let rows = 37;
+            let dy: Vec<f32> = (0..rows * n).map(|i| ((i * 7919 % 1000) as f32 - 500.0) * 1.37e-3).collect();
+            let start: Vec<f32> = (0..n).map(|j| (j as f32).sin()).collect();
+            let mut want = start.clone();
+            for row in dy.chunks_exact(n) {
+                for (g, d) in want.iter_mut().zip(row) {
+                    *g += *d;
+                }
+            }
+            let mut got = start;
+            add_column_sums(&mut got, &dy);
+            let bits = |v: &[f32]| v.iter().map(|x| x.to_bits()).collect::<Vec<_>>();
+            assert_eq!(bits(&got), bits(&want), "width {n}");
         }
     }
 }

@@ -61,9 +61,9 @@ impl<T: Scalar> Scale<T> {
         &tape.out
     }
 
-    /// Accumulates `∂L/∂w_j = Σ_b ∂L/∂f̃_bj · f_bj · σ(w_j)(1 − σ(w_j))` and
-    /// returns `∂L/∂f = ∂L/∂f̃ ⊙ σ(w)`.
-    pub fn backward<'t>(&mut self, tape: &'t mut ScaleTape<T>, d_out: &[T]) -> &'t [T] {
+    /// Accumulates `∂L/∂w_j = Σ_b ∂L/∂f̃_bj · f_bj · σ(w_j)(1 − σ(w_j))`;
+    /// returns `∂L/∂f = ∂L/∂f̃ ⊙ σ(w)` if `want_df` (as `Dpca::backward`).
+    pub fn backward<'t>(&mut self, tape: &'t mut ScaleTape<T>, d_out: &[T], want_df: bool) -> Option<&'t [T]> {
         tape.stamp.take(&self.id, "Scale::backward");
         let d = self.w.len();
         let ScaleTape { f, gate, df, .. } = tape;
@@ -72,9 +72,12 @@ impl<T: Scalar> Scale<T> {
                 self.gw[j] += dy[j] * x[j] * g[j] * (T::one() - g[j]);
             }
         }
+        if !want_df {
+            return None;
+        }
         df.clear();
         df.extend(d_out.iter().zip(gate.iter()).map(|(dy, g)| *dy * *g));
-        &tape.df
+        Some(&tape.df)
     }
 }
 

@@ -128,18 +128,20 @@ impl<T: Scalar> Body<T> {
         }
     }
 
-    /// Accumulates the body's parameter gradients from `∂L/∂f̃`.
+    /// Accumulates the body's parameter gradients from `∂L/∂f̃`. Its input
+    /// gradient is not computed: the extractor before it is the identity,
+    /// which has nothing to learn.
     pub fn backward(&mut self, tape: &mut BodyTape<T>, d: &[T]) {
         match (self, tape) {
             (Body::Identity, _) => {}
             (Body::Dpca(x), BodyTape::Dpca(t)) => {
-                x.backward(t, d);
+                x.backward(t, d, false);
             }
             (Body::Attention(x), BodyTape::Attention(t)) => {
-                x.backward(t, d);
+                x.backward(t, d, false);
             }
             (Body::Scale(x), BodyTape::Scale(t)) => {
-                x.backward(t, d);
+                x.backward(t, d, false);
             }
             _ => panic!("Body::backward: the tape is another kind of body's"),
         }

@@ -48,22 +48,58 @@ impl Default for DepthCamera {
     }
 }
 
-impl DepthCamera {
+/// The pinhole's slopes with the image size: what a pixel's ray direction
+/// needs, taken once per image (the sensor's hot loops had recomputed the
+/// `tan` per column and row: 1.5 % of a training step).
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Pinhole {
+    width: usize,
+    height: usize,
     /// `tan(hfov/2)`: the largest |u| at the image edge.
-    pub fn tan_half_h(&self) -> f64 {
-        (0.5 * self.hfov_deg.to_radians()).tan()
-    }
+    tan_half_h: f64,
     /// `tan(vfov/2)`, from the aspect ratio.
+    tan_half_v: f64,
+}
+
+impl Pinhole {
+    pub fn tan_half_h(&self) -> f64 {
+        self.tan_half_h
+    }
     pub fn tan_half_v(&self) -> f64 {
-        self.tan_half_h() * self.height as f64 / self.width as f64
+        self.tan_half_v
     }
     /// Lateral slope of column `c` (negative = left).
     pub fn column_u(&self, c: usize) -> f64 {
-        self.tan_half_h() * (2.0 * (c as f64 + 0.5) / self.width as f64 - 1.0)
+        self.tan_half_h * (2.0 * (c as f64 + 0.5) / self.width as f64 - 1.0)
     }
     /// Vertical slope of row `r` (row 0 is the top, looking up).
     pub fn row_v(&self, r: usize) -> f64 {
-        self.tan_half_v() * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
+        self.tan_half_v * (1.0 - 2.0 * (r as f64 + 0.5) / self.height as f64)
+    }
+}
+
+impl DepthCamera {
+    /// The slopes of this camera's pixels (one `tan`), for a frame's loops.
+    pub fn pinhole(&self) -> Pinhole {
+        let tan_half_h = (0.5 * self.hfov_deg.to_radians()).tan();
+        let tan_half_v = tan_half_h * self.height as f64 / self.width as f64;
+        Pinhole { width: self.width, height: self.height, tan_half_h, tan_half_v }
+    }
+    /// `tan(hfov/2)`: the largest |u| at the image edge.
+    pub fn tan_half_h(&self) -> f64 {
+        self.pinhole().tan_half_h
+    }
+    /// `tan(vfov/2)`, from the aspect ratio.
+    pub fn tan_half_v(&self) -> f64 {
+        self.pinhole().tan_half_v
+    }
+    /// Lateral slope of column `c` (negative = left).
+    pub fn column_u(&self, c: usize) -> f64 {
+        self.pinhole().column_u(c)
+    }
+    /// Vertical slope of row `r` (row 0 is the top, looking up).
+    pub fn row_v(&self, r: usize) -> f64 {
+        self.pinhole().row_v(r)
     }
     /// How many rows, from the top, the band minima read.
     pub fn rows_read(&self) -> usize {

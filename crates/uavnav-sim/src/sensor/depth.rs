@@ -25,7 +25,7 @@
 //! closed-form column minimum and its per-shape cases here are one
 //! derivation and read together.
 
-use super::camera::{CameraRows, DepthCamera};
+use super::camera::{CameraRows, DepthCamera, Pinhole};
 use super::solid::{Footprint, Solid, Solids};
 use crate::geometry::index::Visited;
 use glam::{DVec2, DVec3};
@@ -38,17 +38,18 @@ pub struct SensorScratch {
     visited: Visited,
 }
 
-/// The camera's pose in the world frame for one frame.
+/// The camera's pose in the world frame for one frame, and its pinhole.
 pub(super) struct Frame {
     pub(super) pos: DVec3,
     pub(super) fwd: DVec2,
     pub(super) right: DVec2,
+    pub(super) lens: Pinhole,
 }
 
 impl Frame {
-    pub(super) fn new(pos: DVec3, yaw: f64) -> Self {
+    pub(super) fn new(camera: &DepthCamera, pos: DVec3, yaw: f64) -> Self {
         let (s, c) = yaw.sin_cos();
-        Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c) }
+        Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c), lens: camera.pinhole() }
     }
 
     /// World xy point to (forward, right) camera coordinates.
@@ -64,9 +65,9 @@ impl DepthCamera {
     /// `z = 0` is seen like any obstacle.
     pub fn band_risks(&self, solids: Solids, pos: DVec3, yaw: f64, scratch: &mut SensorScratch, out: &mut [f64]) {
         let (w, range) = (self.width, self.range);
-        let frame = Frame::new(pos, yaw);
-        let tu = self.tan_half_h();
-        let v_top = self.row_v(0);
+        let frame = Frame::new(self, pos, yaw);
+        let tu = frame.lens.tan_half_h();
+        let v_top = frame.lens.row_v(0);
 
         // Ground: the steepest row (the bottom one) meets it first, in every
         // column; rows above the horizon never meet it.
@@ -126,7 +127,7 @@ impl DepthCamera {
                     return;
                 };
                 for (col, best) in column_min.iter_mut().enumerate().take(c1 + 1).skip(c0) {
-                    let h = frame.fwd + frame.right * self.column_u(col);
+                    let h = frame.fwd + frame.right * frame.lens.column_u(col);
                     let Some((t_in, t_out)) = footprint_interval(o, h, &e.footprint) else {
                         continue;
                     };
@@ -135,7 +136,7 @@ impl DepthCamera {
                     if a >= *best || b < a {
                         continue;
                     }
-                    let d = self.extrusion_column_min(a, b, zlo, zhi);
+                    let d = self.extrusion_column_min(&frame.lens, a, b, zlo, zhi);
                     if d < *best {
                         *best = d;
                     }
@@ -152,7 +153,7 @@ impl DepthCamera {
                 };
                 let (cf, cl) = frame.to_cam(center.truncate());
                 for (col, best) in column_min.iter_mut().enumerate().take(c1 + 1).skip(c0) {
-                    let d = self.ball_column_min(self.column_u(col), cf, cl, rel.z, *radius);
+                    let d = self.ball_column_min(&frame.lens, frame.lens.column_u(col), cf, cl, rel.z, *radius);
                     if d < *best {
                         *best = d;
                     }
@@ -177,7 +178,7 @@ impl DepthCamera {
                 [center + f + r, center + f - r, center - f + r, center - f - r]
             }
         };
-        let tu = self.tan_half_h();
+        let tu = frame.lens.tan_half_h();
         let (mut f_min, mut f_max) = (f64::INFINITY, f64::NEG_INFINITY);
         let (mut u_min, mut u_max) = (f64::INFINITY, f64::NEG_INFINITY);
         for p in corners {
@@ -208,20 +209,20 @@ impl DepthCamera {
 
     /// Index of the first row whose slope is `<= x` (rows go top to bottom,
     /// slopes decrease), in `0..=height`.
-    fn first_row_at_or_below(&self, x: f64) -> usize {
+    fn first_row_at_or_below(&self, lens: &Pinhole, x: f64) -> usize {
         let h = self.height as f64;
-        let r = ((h * (1.0 - x / self.tan_half_v()) - 1.0) * 0.5).ceil();
+        let r = ((h * (1.0 - x / lens.tan_half_v()) - 1.0) * 0.5).ceil();
         r.clamp(0.0, h) as usize
     }
 
     /// Smallest depth over one column's rows for an extrusion that the
     /// column's ground track crosses over depths `[a, b]`, its heights being
     /// `[lo, hi]` relative to the camera.
-    fn extrusion_column_min(&self, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
+    fn extrusion_column_min(&self, lens: &Pinhole, a: f64, b: f64, lo: f64, hi: f64) -> f64 {
         let last = self.rows_read() - 1;
         let mut best = f64::INFINITY;
         let mut try_row = |r: usize| {
-            let t = extrusion_row_hit(self.row_v(r), a, b, lo, hi);
+            let t = extrusion_row_hit(lens.row_v(r), a, b, lo, hi);
             if t < best {
                 best = t;
             }
@@ -236,7 +237,7 @@ impl DepthCamera {
         } else {
             // The rows on either side of the front edge's top (hi/a) and, in
             // the same way, of its bottom; `r_hi` is the first row at or below hi/a.
-            let r_hi = self.first_row_at_or_below(hi / a);
+            let r_hi = self.first_row_at_or_below(lens, hi / a);
             for r in r_hi.saturating_sub(2).min(last)..=(r_hi + 1).min(last) {
                 try_row(r);
             }
@@ -246,7 +247,7 @@ impl DepthCamera {
 
     /// Smallest depth over one column's rows for a ball whose centre is at
     /// (`cf` forward, `cl` right, `cz` up) from the camera.
-    fn ball_column_min(&self, u: f64, cf: f64, cl: f64, cz: f64, radius: f64) -> f64 {
+    fn ball_column_min(&self, lens: &Pinhole, u: f64, cf: f64, cl: f64, cz: f64, radius: f64) -> f64 {
         // The column's rays lie in a vertical plane; `s` is horizontal
         // distance along it, so a ray of vertical slope v has height (v/L)·s
         // and planar depth s/L, where L = |forward + u·right|.
@@ -284,13 +285,13 @@ impl DepthCamera {
             // depth is unimodal in the slope, so the rows around it win.
             let v_star = cz / (s_c - rho) * l;
             // Below the rows read, the nearest of them (the last) wins.
-            let (r, last) = (self.first_row_at_or_below(v_star), self.rows_read() - 1);
+            let (r, last) = (self.first_row_at_or_below(lens, v_star), self.rows_read() - 1);
             for r in r.saturating_sub(2).min(last)..=(r + 1).min(last) {
-                best = best.min(row_hit(self.row_v(r)));
+                best = best.min(row_hit(lens.row_v(r)));
             }
         } else {
             for r in 0..self.rows_read() {
-                best = best.min(row_hit(self.row_v(r)));
+                best = best.min(row_hit(lens.row_v(r)));
             }
         }
         best

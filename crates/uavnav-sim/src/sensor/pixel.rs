@@ -18,8 +18,8 @@ use glam::{DVec2, DVec3};
 pub struct PixelScratch {
     candidates: Vec<u32>,
     visited: Visited,
-    /// `column_u` of every column and `row_v` of every row (a `tan` each:
-    /// computed once per image, not once per pixel and solid).
+    /// `column_u` of every column and `row_v` of every row, once per image
+    /// (not once per pixel and solid).
     us: Vec<f64>,
     vs: Vec<f64>,
 }
@@ -36,12 +36,12 @@ impl DepthCamera {
     pub fn depth_image(&self, solids: Solids, pos: DVec3, yaw: f64, scratch: &mut PixelScratch, out: &mut [f64]) {
         let (w, h, range) = (self.width, self.height, self.range);
         assert_eq!(out.len(), w * h, "a depth image has width × height pixels");
-        let frame = Frame::new(pos, yaw);
+        let frame = Frame::new(self, pos, yaw);
         let (mut us, mut vs) = (std::mem::take(&mut scratch.us), std::mem::take(&mut scratch.vs));
         us.clear();
-        us.extend((0..w).map(|c| self.column_u(c)));
+        us.extend((0..w).map(|c| frame.lens.column_u(c)));
         vs.clear();
-        vs.extend((0..h).map(|r| self.row_v(r)));
+        vs.extend((0..h).map(|r| frame.lens.row_v(r)));
         for (r, &v) in vs.iter().enumerate() {
             let ground = if pos.z <= 0.0 {
                 0.0
@@ -54,7 +54,7 @@ impl DepthCamera {
         }
         // Everything whose footprint box meets the view wedge out to the range.
         let o = pos.truncate();
-        let tu = self.tan_half_h();
+        let tu = frame.lens.tan_half_h();
         let far_l = o + frame.fwd * range - frame.right * (range * tu);
         let far_r = o + frame.fwd * range + frame.right * (range * tu);
         let (lo, hi) = (o.min(far_l).min(far_r), o.max(far_l).max(far_r));
