@@ -79,11 +79,11 @@ mod tests {
         let pos = DVec3::new(0.0, 0.0, 5.0);
         // Row 0 looks up (v > 0): sky and a wall at 7.5 m; row 1 looks down
         // (v < 0): the ground where the ray meets z = 0.
-        let v1 = cam.row_v(1);
+        let v1 = cam.pinhole().row_v(1);
         let ground = pos.z / -v1;
         let img = scene_rgb(&cam, pos, 0.0, &[cam.range, 0.5 * cam.range, ground, ground]);
         assert_eq!(&img[0..3], &SKY);
-        let z_wall = pos.z + 0.5 * cam.range * cam.row_v(0);
+        let z_wall = pos.z + 0.5 * cam.range * cam.pinhole().row_v(0);
         let t = z_wall / TALL;
         let want: Vec<u8> =
             (0..3).map(|k| ((LOW[k] + (HIGH[k] - LOW[k]) * t) * 0.5 + SKY[k] as f64 * 0.5).round() as u8).collect();

@@ -85,22 +85,6 @@ impl DepthCamera {
         let tan_half_v = tan_half_h * self.height as f64 / self.width as f64;
         Pinhole { width: self.width, height: self.height, tan_half_h, tan_half_v }
     }
-    /// `tan(hfov/2)`: the largest |u| at the image edge.
-    pub fn tan_half_h(&self) -> f64 {
-        self.pinhole().tan_half_h
-    }
-    /// `tan(vfov/2)`, from the aspect ratio.
-    pub fn tan_half_v(&self) -> f64 {
-        self.pinhole().tan_half_v
-    }
-    /// Lateral slope of column `c` (negative = left).
-    pub fn column_u(&self, c: usize) -> f64 {
-        self.pinhole().column_u(c)
-    }
-    /// Vertical slope of row `r` (row 0 is the top, looking up).
-    pub fn row_v(&self, r: usize) -> f64 {
-        self.pinhole().row_v(r)
-    }
     /// How many rows, from the top, the band minima read.
     pub fn rows_read(&self) -> usize {
         match self.rows {
