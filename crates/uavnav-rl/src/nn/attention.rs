@@ -222,21 +222,17 @@ impl<T: Scalar> SelfAttention<T> {
         for (t, d) in d_t.iter().zip(d.iter_mut()) {
             transpose_into(t, n, nb, d);
         }
-        if !want_ds {
-            for (lin, d) in [&mut self.wq, &mut self.wk, &mut self.wv].into_iter().zip(d.iter()) {
-                lin.backward(batch, s, d, None);
-            }
-            return None;
-        }
         ds.clear();
-        ds.extend_from_slice(d_out); // the residual path
+        if want_ds {
+            ds.extend_from_slice(d_out); // the residual path
+        }
         for (lin, d) in [&mut self.wq, &mut self.wk, &mut self.wv].into_iter().zip(d.iter()) {
-            lin.backward(batch, s, d, Some(tmp));
+            lin.backward(batch, s, d, want_ds.then_some(&mut *tmp));
             for (x, y) in ds.iter_mut().zip(tmp.iter()) {
                 *x += *y;
             }
         }
-        Some(&tape.ds)
+        want_ds.then_some(&tape.ds)
     }
 }
 
