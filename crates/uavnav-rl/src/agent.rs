@@ -5,7 +5,7 @@ use crate::algo::sac::{Sac, SacConfig};
 use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
 use crate::config::RunConfig;
-use crate::nn::{Adam, Name, Params, Scalar};
+use uavnav_nn::{Adam, Name, Params, Scalar};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::{Rng, RngExt};
@@ -142,10 +142,11 @@ impl<T: Scalar> Agent<T> {
             p.visit(&Name::root(prefix), &mut |n, v, _| f(&n.to_string(), v));
         }
         fn opt<T: Scalar>(prefix: &str, o: &mut Adam<T>, f: &mut dyn FnMut(&str, &mut Vec<T>)) {
-            for (i, m) in o.m.iter_mut().enumerate() {
+            let (m, v) = o.moments_mut();
+            for (i, m) in m.iter_mut().enumerate() {
                 f(&format!("{prefix}.exp_avg.{i}"), m);
             }
-            for (i, v) in o.v.iter_mut().enumerate() {
+            for (i, v) in v.iter_mut().enumerate() {
                 f(&format!("{prefix}.exp_avg_sq.{i}"), v);
             }
         }
@@ -182,12 +183,12 @@ impl<T: Scalar> Agent<T> {
     pub fn counters(&self) -> Counters {
         match self {
             Agent::Sac(s) => Counters::Sac {
-                actor_steps: s.actor_opt.step,
-                critic_steps: s.critic_opt.step,
-                alpha_steps: s.alpha_opt.step,
+                actor_steps: s.actor_opt.steps(),
+                critic_steps: s.critic_opt.steps(),
+                alpha_steps: s.alpha_opt.steps(),
             },
             Agent::Td3(t) => {
-                Counters::Td3 { actor_steps: t.actor_opt.step, critic_steps: t.critic_opt.step, updates: t.updates }
+                Counters::Td3 { actor_steps: t.actor_opt.steps(), critic_steps: t.critic_opt.steps(), updates: t.updates }
             }
         }
     }
@@ -196,13 +197,13 @@ impl<T: Scalar> Agent<T> {
     pub fn set_counters(&mut self, c: &Counters) -> Result<(), &'static str> {
         match (self, *c) {
             (Agent::Sac(s), Counters::Sac { actor_steps, critic_steps, alpha_steps }) => {
-                s.actor_opt.step = actor_steps;
-                s.critic_opt.step = critic_steps;
-                s.alpha_opt.step = alpha_steps;
+                s.actor_opt.set_steps(actor_steps);
+                s.critic_opt.set_steps(critic_steps);
+                s.alpha_opt.set_steps(alpha_steps);
             }
             (Agent::Td3(t), Counters::Td3 { actor_steps, critic_steps, updates }) => {
-                t.actor_opt.step = actor_steps;
-                t.critic_opt.step = critic_steps;
+                t.actor_opt.set_steps(actor_steps);
+                t.critic_opt.set_steps(critic_steps);
                 t.updates = updates;
             }
             _ => return Err("the counters are another algorithm's than this run's"),

@@ -1,4 +1,4 @@
-//! `uavnav-rl`: the learners. Hand-written networks (`nn`), the policies
+//! `uavnav-rl`: the learners, over the networks of `uavnav-nn`: the policies
 //! (`policy`), replay buffers (`replay`), the ARF reward-weight schedule
 //! (`schedule`), SAC / TD3 / DDPG (`algo`), the method table (`method`) and
 //! a run's config (`config`), the training loop (`trainer`), what a run
@@ -17,7 +17,6 @@ pub mod file_error;
 pub mod jsonl;
 pub mod lock;
 pub mod method;
-pub mod nn;
 pub mod onnx;
 pub mod policy;
 pub mod provenance;

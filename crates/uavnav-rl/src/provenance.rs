@@ -43,7 +43,7 @@ impl Session {
             uavnav_version: env!("CARGO_PKG_VERSION").to_string(),
             commit: env!("UAVNAV_COMMIT").to_string(),
             rustc: env!("UAVNAV_RUSTC").to_string(),
-            cpu_path: crate::nn::simd::path_name().to_string(),
+            cpu_path: uavnav_nn::simd::path_name().to_string(),
             dependencies,
         }
     }

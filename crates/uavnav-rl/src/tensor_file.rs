@@ -2,7 +2,7 @@
 //! and exported models (PyTorch and SB3 read it).
 
 use crate::file_error::{err, FileError};
-use crate::nn::Scalar;
+use uavnav_nn::Scalar;
 use safetensors::{Dtype, SafeTensors};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};

@@ -2,10 +2,10 @@
 
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use uavnav_rl::nn::attention::{AttentionTape, SelfAttention};
-use uavnav_rl::nn::dpca::{Dpca, DpcaTape};
-use uavnav_rl::nn::scale::{Scale, ScaleTape};
-use uavnav_rl::nn::{Activation, Linear, Mlp, MlpTape, Name, Params};
+use uavnav_nn::attention::{AttentionTape, SelfAttention};
+use uavnav_nn::dpca::{Dpca, DpcaTape};
+use uavnav_nn::scale::{Scale, ScaleTape};
+use uavnav_nn::{Activation, Linear, Mlp, MlpTape, Name, Params};
 use uavnav_rl::policy::critic::{Critics, CriticsTape};
 use uavnav_rl::policy::deterministic::DeterministicActor;
 use uavnav_rl::policy::gaussian::GaussianActor;

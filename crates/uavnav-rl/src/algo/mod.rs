@@ -5,7 +5,7 @@ pub mod ddpg;
 pub mod sac;
 pub mod td3;
 
-use crate::nn::{Access, Name, Params, Scalar, Visitor};
+use uavnav_nn::{Access, Name, Params, Scalar, Visitor};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]

@@ -6,7 +6,7 @@
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
 use super::{first_non_finite, Scalar1, UpdateStats};
-use crate::nn::{Adam, Params, Scalar};
+use uavnav_nn::{Adam, Params, Scalar};
 use crate::policy::critic::{Critics, CriticsTape};
 use crate::policy::gaussian::{GaussianActor, GaussianTape};
 use crate::policy::NetSpec;

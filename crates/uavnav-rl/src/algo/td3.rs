@@ -3,7 +3,7 @@
 //! DDPG is this algorithm with one critic, no delay and no smoothing (`ddpg`).
 
 use super::{first_non_finite, mean, UpdateStats};
-use crate::nn::{Adam, Params, Scalar};
+use uavnav_nn::{Adam, Params, Scalar};
 use crate::policy::critic::{Critics, CriticsTape};
 use crate::policy::deterministic::{DeterministicActor, DeterministicTape};
 use crate::policy::NetSpec;

@@ -2,7 +2,7 @@
 //! system, as `RUN_DIR/config.toml` holds it.
 
 use crate::algo::AlgorithmKind;
-use crate::nn::Activation;
+use uavnav_nn::Activation;
 use crate::policy::BodyKind;
 use crate::schedule::RewardSchedule;
 use serde::{Deserialize, Serialize};

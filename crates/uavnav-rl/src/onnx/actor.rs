@@ -7,10 +7,10 @@
 
 use super::graph::{int, ints, Graph};
 use crate::agent::Agent;
-use crate::nn::attention::SelfAttention;
-use crate::nn::dpca::Dpca;
-use crate::nn::scale::Scale;
-use crate::nn::{Activation, Linear, Mlp};
+use uavnav_nn::attention::SelfAttention;
+use uavnav_nn::dpca::Dpca;
+use uavnav_nn::scale::Scale;
+use uavnav_nn::{Activation, Linear, Mlp};
 use crate::policy::Body;
 
 /// `tanh` of the actor's output for `obs` (`[batch, obs_dim]`): the action in [−1, 1].

@@ -2,8 +2,8 @@
 //! side by side (twin for SAC and TD3, one for DDPG).
 
 use super::NetSpec;
-use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Access, Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use uavnav_nn::tape::{NetId, Stamp};
+use uavnav_nn::{Access, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]

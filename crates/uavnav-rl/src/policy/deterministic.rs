@@ -2,8 +2,8 @@
 //! TD3 actor (an MLP whose output is squashed).
 
 use super::{Body, BodyTape, NetSpec};
-use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Access, Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use uavnav_nn::tape::{NetId, Stamp};
+use uavnav_nn::{Access, Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 #[derive(Clone, Debug)]

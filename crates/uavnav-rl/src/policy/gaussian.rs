@@ -4,8 +4,8 @@
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
 use super::{Body, BodyTape, NetSpec};
-use crate::nn::tape::{NetId, Stamp};
-use crate::nn::{Access, Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
+use uavnav_nn::tape::{NetId, Stamp};
+use uavnav_nn::{Access, Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;

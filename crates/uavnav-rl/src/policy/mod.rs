@@ -7,10 +7,10 @@ pub mod critic;
 pub mod deterministic;
 pub mod gaussian;
 
-use crate::nn::attention::{AttentionTape, SelfAttention};
-use crate::nn::dpca::{Dpca, DpcaTape};
-use crate::nn::scale::{Scale, ScaleTape};
-use crate::nn::{Access, Name, Params, Scalar, Visitor};
+use uavnav_nn::attention::{AttentionTape, SelfAttention};
+use uavnav_nn::dpca::{Dpca, DpcaTape};
+use uavnav_nn::scale::{Scale, ScaleTape};
+use uavnav_nn::{Access, Name, Params, Scalar, Visitor};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 
@@ -21,7 +21,7 @@ pub struct NetSpec {
     pub obs_dim: usize,
     pub act_dim: usize,
     pub hidden: Vec<usize>,
-    pub activation: crate::nn::Activation,
+    pub activation: uavnav_nn::Activation,
     pub body: BodyKind,
     /// Width of the DPCA gate's hidden layer (Φ).
     pub dpca_hidden: usize,

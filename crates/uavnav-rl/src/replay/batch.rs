@@ -1,6 +1,6 @@
 //! A sampled mini-batch of transitions.
 
-use crate::nn::Scalar;
+use uavnav_nn::Scalar;
 
 /// A sampled mini-batch, row-major.
 #[derive(Clone, Debug, Default, PartialEq)]

@@ -8,7 +8,7 @@ use super::batch::Batch;
 use super::sum_tree::SumTree;
 use super::uniform::Transitions;
 use crate::file_error::FileError;
-use crate::nn::Scalar;
+use uavnav_nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
 

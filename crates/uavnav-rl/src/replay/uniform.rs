@@ -3,8 +3,8 @@
 
 use super::batch::Batch;
 use crate::file_error::{err, FileError};
-use crate::nn::simd::prefetch;
-use crate::nn::Scalar;
+use uavnav_nn::simd::prefetch;
+use uavnav_nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
 

@@ -98,7 +98,7 @@ pub fn squash_slice_f32(x: &mut [f32]) {
     );
 }
 
-/// The logistic `σ(x) = 1/(1 + e^{−x})` as `activation::sigmoid` writes it
+/// The logistic `σ(x) = 1/(1 + e^{−x})` as `sigmoid_f64` writes it
 /// (stable at both ends: `e = e^{−|x|}`, then `1/(1 + e)` or `e/(1 + e)`),
 /// with `exp_f32` and no branch, so the DPCA gate's loop vectorises (libm's
 /// `expf` there was 3.5 % of a step). Within 2e-7 of the f64 logistic.
@@ -110,6 +110,17 @@ pub fn sigmoid_f32(x: f32) -> f32 {
         s
     } else {
         e * s
+    }
+}
+
+/// The logistic in f64 (the networks' reference precision), stable at
+/// both ends: `1/(1 + e^{−x})` for x ≥ 0, `e^x/(1 + e^x)` below.
+pub fn sigmoid_f64(x: f64) -> f64 {
+    if x >= 0.0 {
+        1.0 / (1.0 + (-x).exp())
+    } else {
+        let e = x.exp();
+        e / (1.0 + e)
     }
 }
 
@@ -152,6 +163,13 @@ pub fn ln_slice_f32(x: &mut [f32]) {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn sigmoid_f64_is_stable_at_the_extremes() {
+        assert_eq!(sigmoid_f64(-1000.0), 0.0);
+        assert_eq!(sigmoid_f64(1000.0), 1.0);
+        assert!((sigmoid_f64(0.3) - 1.0 / (1.0 + (-0.3f64).exp())).abs() < 1e-15);
+    }
 
     #[test]
     fn fast_tanh_is_within_1e_6_everywhere() {

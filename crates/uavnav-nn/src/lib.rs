@@ -1,4 +1,4 @@
-//! The few layers the paper's networks need, written out with explicit
+//! `uavnav-nn`: the few layers the paper's networks need, written out with explicit
 //! forward and backward passes (the RL-core issue explains why: at this size
 //! frameworks spend their time in per-op overhead). Matrix products run on
 //! our small-shape f32 kernel (`kernel/`: no packing, masked narrow
@@ -15,6 +15,14 @@
 //! Layout: a batch is row-major, one sample per row. Weights are stored as
 //! PyTorch does, `[out, in]`, so checkpoints load there unchanged; each
 //! layer also keeps `Wᵀ` packed for its forward product (`linear.rs`).
+//!
+//! This is the workspace's only crate with `unsafe` code (the kernels and
+//! the run-time dispatch, each use with a SAFETY comment), and it knows
+//! nothing of the learner: the actors, critics and algorithms are
+//! `uavnav-rl`'s. Hot functions are `#[inline]` or generic, so they inline
+//! across the crate boundary into the learner's loops.
+
+#![deny(clippy::unwrap_used)]
 
 pub mod activation;
 pub mod adam;

@@ -1,6 +1,6 @@
 //! Our small-shape kernel against the general GEMM (the `gemm` crate) on
 //! the products of the default networks (batch 128), interleaved, medians
-//! of 21 rounds of 200 calls: `cargo run --release -p uavnav-rl --example
+//! of 21 rounds of 200 calls: `cargo run --release -p uavnav-nn --example
 //! kernel_shapes`. Pin it to one core (`taskset -c 0`) for steadier numbers.
 //! `BATCH=n` changes the batch, `LAYER=10x64` keeps one layer. With
 //! AVX-512 or AVX2 it also times a loop of nothing but independent FMAs
@@ -12,7 +12,7 @@
 #![allow(unsafe_code)]
 
 use std::time::Instant;
-use uavnav_rl::nn::{general_product, product, Epilogue, Init, Product};
+use uavnav_nn::{general_product, product, Epilogue, Init, Product};
 
 type Call<'a> = Box<dyn FnMut() + 'a>;
 

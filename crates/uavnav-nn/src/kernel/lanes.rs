@@ -46,7 +46,7 @@ pub(super) trait Lanes {
 /// operand of min/max when either is NaN).
 #[inline(always)]
 pub(super) unsafe fn tanh_v<L: Lanes>(x: L::V) -> L::V {
-    use crate::nn::fast_math::{TANH_LIMIT, TANH_P as P, TANH_Q as Q};
+    use crate::fast_math::{TANH_LIMIT, TANH_P as P, TANH_Q as Q};
     // SAFETY: register arithmetic only.
     unsafe {
         let x = L::max(L::set(-TANH_LIMIT), L::min(L::set(TANH_LIMIT), x));

@@ -54,24 +54,3 @@ impl Activation {
         }
     }
 }
-
-pub fn sigmoid<T: Scalar>(x: T) -> T {
-    if x >= T::zero() {
-        T::one() / (T::one() + (-x).exp())
-    } else {
-        let e = x.exp();
-        e / (T::one() + e)
-    }
-}
-
-#[cfg(test)]
-mod tests {
-    use super::*;
-
-    #[test]
-    fn sigmoid_is_stable_at_the_extremes() {
-        assert_eq!(sigmoid(-1000.0f64), 0.0);
-        assert_eq!(sigmoid(1000.0f64), 1.0);
-        assert!((sigmoid(0.3f64) - 1.0 / (1.0 + (-0.3f64).exp())).abs() < 1e-15);
-    }
-}

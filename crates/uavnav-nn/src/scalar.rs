@@ -193,7 +193,7 @@ fn ln_slice_f64(x: &mut [f64]) {
 }
 
 fn sigmoid_slice_f64(x: &mut [f64]) {
-    x.iter_mut().for_each(|v| *v = super::activation::sigmoid(*v));
+    x.iter_mut().for_each(|v| *v = fast_math::sigmoid_f64(*v));
 }
 
 /// Runs the product `p` (`Product`): on our kernel in f32, else on the

@@ -1,8 +1,8 @@
 //! The kernel against the general GEMM and an f64 reference.
 
 use super::*;
-use crate::nn::scalar::general_product;
-use crate::nn::simd::Level;
+use crate::scalar::general_product;
+use crate::simd::Level;
 use rand::{RngExt, SeedableRng};
 
 /// `init + A·B` in f64, element by element.
@@ -111,7 +111,7 @@ fn avx512_and_avx2_round_the_same() {
 /// separate pass stores, bit for bit, NaN included.
 #[test]
 fn fused_activations_equal_the_separate_passes() {
-    use crate::nn::fast_math::tanh_slice_f32;
+    use crate::fast_math::tanh_slice_f32;
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(11);
     // 29 × 41 elements: a partial last vector on both units.
     let (m, k, n) = (29, 17, 41);

@@ -23,6 +23,22 @@ impl<T: Scalar> Adam<T> {
         Adam { lr, beta1: 0.9, beta2: 0.999, eps: 1e-8, step: 0, v: m.clone(), m }
     }
 
+    /// Updates taken so far (t in the bias corrections); a checkpoint keeps it.
+    pub fn steps(&self) -> u64 {
+        self.step
+    }
+
+    /// Continues from `steps` updates (a checkpoint's counter).
+    pub fn set_steps(&mut self, steps: u64) {
+        self.step = steps;
+    }
+
+    /// The first and second moments, one tensor per parameter tensor in
+    /// visit order (what a checkpoint saves and loads).
+    pub fn moments_mut(&mut self) -> (&mut [Vec<T>], &mut [Vec<T>]) {
+        (&mut self.m, &mut self.v)
+    }
+
     /// One update from the accumulated gradients, exactly as `torch.optim.Adam`.
     /// Returns the first parameter tensor that is no longer finite after it
     /// (its name and the offending value), so divergence is caught at the
@@ -84,7 +100,7 @@ mod tests {
         b: (Vec<f64>, Vec<f64>),
     }
     impl Params<f64> for Two {
-        fn visit_with(&mut self, prefix: &crate::nn::Name, _: Access, f: &mut crate::nn::Visitor<f64>) {
+        fn visit_with(&mut self, prefix: &crate::Name, _: Access, f: &mut crate::Visitor<f64>) {
             f(&prefix.join("a"), &mut self.a.0, &mut self.a.1);
             f(&prefix.join("b"), &mut self.b.0, &mut self.b.1);
         }
