@@ -60,7 +60,7 @@ impl NativeEnv {
     #[pyo3(signature = (scenario, options="{}"))]
     fn new(scenario: &str, options: &str) -> PyResult<Self> {
         let options = env_options(options)?;
-        let env = uavnav_rl::envs::make_envs(scenario, &options, 1).map_err(value_error)?.remove(0);
+        let env = uavnav_app::make_envs(scenario, &options, 1).map_err(value_error)?.remove(0);
         Ok(NativeEnv { env: Mutex::new(env) })
     }
 

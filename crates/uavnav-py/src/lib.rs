@@ -2,11 +2,14 @@
 //! Gymnasium classes themselves are thin Python (python/uavnav/envs.py) over
 //! these types, so that the env API is Gymnasium's own base classes.
 //!
-//! Errors cross as Python exceptions: bad input is `ValueError`, a file
-//! problem is `OSError`, anything else `RuntimeError`; never a panic.
+//! Every call goes to `uavnav_app`, the layer the CLI calls too. Errors
+//! cross as Python exceptions: bad input is `ValueError`, a file problem is
+//! `OSError`, memory `MemoryError`, anything else `RuntimeError`; never a
+//! panic.
 
 mod env;
 mod policy;
+mod stop;
 mod study;
 mod train;
 mod vec_env;
@@ -28,6 +31,23 @@ pub fn value_error(e: impl std::fmt::Display) -> PyErr {
     pyo3::exceptions::PyValueError::new_err(e.to_string())
 }
 
+/// The application layer's error as the exception of its kind.
+pub fn to_py(e: uavnav_app::AppError) -> PyErr {
+    use uavnav_app::AppError::*;
+    match e {
+        Invalid(m) => pyo3::exceptions::PyValueError::new_err(m),
+        File(m) => pyo3::exceptions::PyOSError::new_err(m),
+        Memory(m) => pyo3::exceptions::PyMemoryError::new_err(m),
+        Failed(m) => pyo3::exceptions::PyRuntimeError::new_err(m),
+    }
+}
+
+/// A JSON value as the Python object `json.loads` makes of it.
+pub fn json_to_py(py: Python<'_>, v: &serde_json::Value) -> PyResult<Py<PyAny>> {
+    let text = serde_json::to_string(v).expect("json values serialise");
+    Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
+}
+
 #[pymodule]
 fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_class::<env::NativeEnv>()?;
@@ -47,6 +67,6 @@ fn _native(m: &Bound<'_, PyModule>) -> PyResult<()> {
     m.add_function(wrap_pyfunction!(weights::run_tensors, m)?)?;
     m.add("OUTCOMES", OUTCOMES.iter().map(|o| o.as_str()).collect::<Vec<_>>())?;
     m.add("REWARD_TERMS", env::TERM_NAMES.to_vec())?;
-    m.add("METHODS", uavnav_rl::method::names())?;
+    m.add("METHODS", uavnav_app::methods())?;
     Ok(())
 }

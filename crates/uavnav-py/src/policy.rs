@@ -2,16 +2,16 @@
 //! out (the deterministic action, `tanh(μ)` for SAC), as onboard inference
 //! would run it.
 
-use crate::value_error;
+use crate::{to_py, value_error};
 use numpy::{PyArray1, PyArrayMethods, PyReadonlyArrayDyn, PyUntypedArrayMethods};
 use pyo3::prelude::*;
 use std::path::PathBuf;
 use std::sync::Mutex;
-use uavnav_rl::agent::Agent;
+use uavnav_app::policy::Policy;
 
 #[pyclass(module = "uavnav._native")]
 pub struct NativePolicy {
-    agent: Mutex<Agent<f32>>,
+    policy: Mutex<Policy>,
     out: Vec<f32>,
     #[pyo3(get)]
     obs_dim: usize,
@@ -27,16 +27,14 @@ pub struct NativePolicy {
 /// `model.safetensors` where it keeps none (published runs).
 #[pyfunction]
 pub fn load_policy(run_dir: PathBuf) -> PyResult<NativePolicy> {
-    let (cfg, agent, _) = uavnav_rl::trainer::load_policy(&run_dir).map_err(crate::train::to_py)?;
-    let spec = uavnav_sim::registry::env_spec(&cfg.scenario).map_err(value_error)?;
-    let (obs_dim, act_dim) = (spec.obs_dim, agent.act_dim());
+    let policy = Policy::load(&run_dir).map_err(to_py)?;
     Ok(NativePolicy {
-        agent: Mutex::new(agent),
         out: Vec::new(),
-        obs_dim,
-        act_dim,
-        method: cfg.method,
-        scenario: cfg.scenario,
+        obs_dim: policy.obs_dim,
+        act_dim: policy.act_dim,
+        method: policy.method.clone(),
+        scenario: policy.scenario.clone(),
+        policy: Mutex::new(policy),
     })
 }
 
@@ -57,20 +55,16 @@ impl NativePolicy {
                 self.obs_dim, self.obs_dim
             )));
         }
-        let x = obs.as_slice()?;
-        if let Some(i) = x.iter().position(|v| !v.is_finite()) {
-            return Err(value_error(format!("observation value {} at flat index {i} is not finite", x[i])));
-        }
-        let agent = self.agent.get_mut().unwrap_or_else(|p| p.into_inner());
-        agent.act_greedy(n, x, &mut self.out);
+        let policy = self.policy.get_mut().unwrap_or_else(|p| p.into_inner());
+        policy.act(n, obs.as_slice()?, &mut self.out).map_err(to_py)?;
         let a = PyArray1::from_slice(py, &self.out[..n * self.act_dim]);
         Ok(if shape.len() == 1 { a.into_any() } else { a.reshape([n, self.act_dim])?.into_any() })
     }
 }
 
 /// Flies a run's policy on another scenario or with other env options
-/// (`uavnav eval RUN_DIR --scenario S --set env.K=V`), with the GIL
-/// released; returns the results' directory and `transfer.json` as JSON.
+/// (`uavnav eval RUN_DIR --scenario S --set env.K=V`) on a worker thread;
+/// returns the results' directory and `transfer.json` as JSON.
 #[pyfunction]
 #[pyo3(signature = (run_dir, scenario=None, set=Vec::new(), name=None, episodes=50))]
 pub fn transfer(
@@ -81,12 +75,11 @@ pub fn transfer(
     name: Option<String>,
     episodes: usize,
 ) -> PyResult<(String, String)> {
-    use uavnav_rl::transfer::{run, Target, TransferError};
-    let target = Target { scenario, set, name, episodes };
-    let (dir, result) = py.detach(|| run(&run_dir, &target)).map_err(|e| match e {
-        TransferError::Train(t) => crate::train::to_py(t),
-        TransferError::File(_) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
-        TransferError::Invalid(_) => value_error(e),
-    })?;
+    let target = uavnav_app::Target { scenario, set, name, episodes };
+    let flown =
+        crate::stop::stoppable(py, |stop| uavnav_app::evaluate::transfer(&run_dir, &target, stop))?.map_err(to_py)?;
+    let Some((dir, result)) = flown else {
+        return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted; nothing written"));
+    };
     Ok((dir.display().to_string(), serde_json::to_string(&result).expect("results serialise")))
 }

@@ -1,61 +1,27 @@
-//! `uavnav.train` and `uavnav.resume`: the Rust trainer, run with the GIL
-//! released. Every 1 000 steps the trainer briefly takes the GIL back to
-//! check for Ctrl-C; on one it saves a checkpoint and raises
-//! `KeyboardInterrupt`, so `uavnav.resume(run_dir)` continues the run.
+//! `uavnav.train` and `uavnav.resume`: `uavnav_app::train` on a worker
+//! thread (`stop.rs`). A signal saves a checkpoint and raises its
+//! exception (`KeyboardInterrupt`), so `uavnav.resume(run_dir)` continues
+//! the run; resuming a finished run returns its test result.
 
-use crate::value_error;
+use crate::{json_to_py, to_py};
 use pyo3::prelude::*;
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
-use uavnav_rl::config::RunRequest;
-use uavnav_rl::trainer::{Progress, RunOutcome, TrainError, Trainer};
+use uavnav_app::train::{TrainRequest, Trained};
+use uavnav_app::{Quiet, RunRequest};
 
-pub fn to_py(e: TrainError) -> PyErr {
-    match e {
-        TrainError::File(_) => pyo3::exceptions::PyOSError::new_err(e.to_string()),
-        TrainError::Scenario(_) | TrainError::Exists(_) => value_error(e),
-        TrainError::Diverged { .. } => pyo3::exceptions::PyRuntimeError::new_err(e.to_string()),
-        TrainError::Memory(_) => pyo3::exceptions::PyMemoryError::new_err(e.to_string()),
-    }
-}
-
-/// Stops the trainer when Python has a pending signal (Ctrl-C; SIGTERM and
-/// SIGHUP through the handlers `uavnav.train` sets).
-struct Signals<'a> {
-    stop: &'a AtomicBool,
-    raised: Option<PyErr>,
-}
-
-impl Progress for Signals<'_> {
-    fn step(&mut self, _step: u64, _total: u64) {
-        if self.raised.is_none() {
-            if let Err(e) = Python::attach(|py| py.check_signals()) {
-                self.raised = Some(e);
-                self.stop.store(true, Ordering::SeqCst);
-            }
-        }
-    }
-}
-
-/// Runs `trainer` to the end and returns its test metrics as a dict.
-fn drive(py: Python<'_>, mut trainer: Trainer) -> PyResult<Py<PyAny>> {
-    let stop = AtomicBool::new(false);
-    let mut signals = Signals { stop: &stop, raised: None };
-    let outcome = py.detach(|| trainer.run(&stop, &mut signals));
-    if let Some(e) = signals.raised {
-        return Err(e);
-    }
-    match outcome.map_err(to_py)? {
-        RunOutcome::Finished(summary) => {
-            let mut v = serde_json::to_value(summary).expect("summaries serialise");
-            v["run_dir"] = serde_json::Value::String(trainer.dir().display().to_string());
-            let text = serde_json::to_string(&v).expect("json");
-            Ok(py.import("json")?.call_method1("loads", (text,))?.unbind())
-        }
-        RunOutcome::Interrupted { step } => {
-            Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(format!("interrupted at step {step}; checkpoint saved")))
-        }
-    }
+/// The test metrics as a dict with `run_dir` (and `already_finished` for a
+/// finished run resumed).
+fn result(py: Python<'_>, trained: Trained) -> PyResult<Py<PyAny>> {
+    let Some(summary) = trained.summary() else {
+        let Trained::Interrupted { step, .. } = trained else { unreachable!("only an interrupted run has no summary") };
+        return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err(format!(
+            "interrupted at step {step}; checkpoint saved"
+        )));
+    };
+    let mut v = serde_json::to_value(summary).expect("summaries serialise");
+    v["run_dir"] = serde_json::Value::String(trained.dir().display().to_string());
+    v["already_finished"] = serde_json::Value::Bool(matches!(trained, Trained::AlreadyFinished { .. }));
+    json_to_py(py, &v)
 }
 
 /// Trains one run, like `uavnav train`, and returns the final test's
@@ -75,18 +41,15 @@ pub fn train(
     config: Option<PathBuf>,
     force: bool,
 ) -> PyResult<Py<PyAny>> {
-    let cfg = RunRequest { method, scenario, seed, steps, config, set }.resolve().map_err(value_error)?;
-    let dir = out.unwrap_or_else(|| cfg.default_dir());
-    let trainer = Trainer::create(cfg, &dir, force).map_err(to_py)?;
-    drive(py, trainer)
+    let request = TrainRequest { run: RunRequest { method, scenario, seed, steps, config, set }, out, force };
+    let trained = crate::stop::stoppable(py, |stop| uavnav_app::train::train(&request, stop, &mut Quiet))?;
+    result(py, trained.map_err(to_py)?)
 }
 
-/// Continues an interrupted run from its last checkpoint, bit-exactly.
+/// Continues an interrupted run from its last checkpoint, bit-exactly; a
+/// finished run's test result as it is.
 #[pyfunction]
 pub fn resume(py: Python<'_>, run_dir: PathBuf) -> PyResult<Py<PyAny>> {
-    if Trainer::is_finished(&run_dir) {
-        return Err(value_error(format!("{} is finished (test.json exists); nothing to resume", run_dir.display())));
-    }
-    let trainer = Trainer::resume(&run_dir).map_err(to_py)?;
-    drive(py, trainer)
+    let trained = crate::stop::stoppable(py, |stop| uavnav_app::train::resume(&run_dir, stop, &mut Quiet))?;
+    result(py, trained.map_err(to_py)?)
 }

@@ -10,6 +10,10 @@ use std::sync::Mutex;
 use uavnav_sim::vec_env::VecEnv;
 use uavnav_sim::Env;
 
+/// The most envs one vector env may hold (each UAV env is a few KB beside
+/// their shared world; a typo should not allocate the machine).
+const MAX_ENVS: usize = 4096;
+
 #[pyclass(module = "uavnav._native")]
 pub struct NativeVecEnv {
     v: Mutex<VecEnv<Box<dyn Env>>>,
@@ -48,11 +52,13 @@ impl NativeVecEnv {
     #[new]
     #[pyo3(signature = (scenario, num_envs, seed=0, options="{}"))]
     fn new(scenario: &str, num_envs: usize, seed: u64, options: &str) -> PyResult<Self> {
-        if num_envs == 0 {
-            return Err(value_error("num_envs = 0: a vector env needs at least 1 env"));
+        if num_envs == 0 || num_envs > MAX_ENVS {
+            return Err(value_error(format!(
+                "num_envs = {num_envs} is not allowed: expected a whole number in [1, {MAX_ENVS}]"
+            )));
         }
         let options = crate::env::env_options(options)?;
-        let envs = uavnav_rl::envs::make_envs(scenario, &options, num_envs).map_err(value_error)?;
+        let envs = uavnav_app::make_envs(scenario, &options, num_envs).map_err(value_error)?;
         let (obs_dim, act_dim) = (envs[0].spec().obs_dim, envs[0].spec().act_dim);
         Ok(NativeVecEnv { v: Mutex::new(VecEnv::new(envs, seed)), obs_dim, act_dim })
     }

@@ -8,7 +8,6 @@ use numpy::PyArray1;
 use pyo3::prelude::*;
 use pyo3::types::PyDict;
 use std::path::PathBuf;
-use uavnav_rl::checkpoint::PolicySource;
 
 /// `(config_json, source, tensors)`: the run's resolved config (as JSON), where the
 /// networks were read from (`"checkpoint"`: every network with its target
@@ -16,26 +15,10 @@ use uavnav_rl::checkpoint::PolicySource;
 /// temperature only, as `model.safetensors` keeps them), and the tensors.
 #[pyfunction]
 pub fn run_tensors(py: Python<'_>, run_dir: PathBuf) -> PyResult<(String, String, Bound<'_, PyDict>)> {
-    let (cfg, mut agent, source) = uavnav_rl::trainer::load_policy(&run_dir).map_err(crate::train::to_py)?;
+    let t = uavnav_app::policy::tensors(&run_dir).map_err(crate::to_py)?;
     let tensors = PyDict::new(py);
-    let mut failure = None;
-    let mut put = |name: &str, v: &mut Vec<f32>| {
-        if let Err(e) = tensors.set_item(name, PyArray1::from_slice(py, v)) {
-            failure.get_or_insert(e);
-        }
-    };
-    let kind = match source {
-        PolicySource::Checkpoint(_) => {
-            agent.visit_state(&mut put);
-            "checkpoint"
-        }
-        PolicySource::Model(_) => {
-            agent.visit_model(&mut put);
-            "model"
-        }
-    };
-    match failure {
-        Some(e) => Err(e),
-        None => Ok((serde_json::to_string(&cfg).map_err(crate::value_error)?, kind.to_string(), tensors)),
+    for (name, v) in t.named {
+        tensors.set_item(name, PyArray1::from_vec(py, v))?;
     }
+    Ok((t.config, t.source.to_string(), tensors))
 }

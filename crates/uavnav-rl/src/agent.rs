@@ -5,12 +5,12 @@ use crate::algo::sac::{Sac, SacConfig};
 use crate::algo::td3::Td3;
 use crate::algo::{ddpg, td3::Td3Config, AlgorithmKind, UpdateStats};
 use crate::config::RunConfig;
-use uavnav_nn::{Adam, Name, Params, Scalar};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::{Rng, RngExt};
 use rand_distr::{Distribution, Normal, StandardNormal};
 use serde::{Deserialize, Serialize};
+use uavnav_nn::{Adam, Name, Params, Scalar};
 
 /// The scalar state of a learner: Adam's step counts (their bias
 /// corrections depend on them) and TD3's update count (its policy delay).
@@ -187,9 +187,11 @@ impl<T: Scalar> Agent<T> {
                 critic_steps: s.critic_opt.steps(),
                 alpha_steps: s.alpha_opt.steps(),
             },
-            Agent::Td3(t) => {
-                Counters::Td3 { actor_steps: t.actor_opt.steps(), critic_steps: t.critic_opt.steps(), updates: t.updates }
-            }
+            Agent::Td3(t) => Counters::Td3 {
+                actor_steps: t.actor_opt.steps(),
+                critic_steps: t.critic_opt.steps(),
+                updates: t.updates,
+            },
         }
     }
 

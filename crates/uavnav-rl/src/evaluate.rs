@@ -3,7 +3,7 @@
 
 use crate::agent::Agent;
 use uavnav_sim::rollout::{self, BadAction, Episode, Policy};
-use uavnav_sim::Env;
+use uavnav_sim::{Env, Stop};
 
 /// The learner's deterministic action (tanh(μ) for SAC, μ for TD3/DDPG).
 pub struct Greedy<'a> {
@@ -31,18 +31,20 @@ pub struct Evaluation {
     pub mean_gate: Option<Vec<f64>>,
 }
 
-/// The greedy policy on the episodes `seeds`, recording trajectories if asked.
+/// The greedy policy on the episodes `seeds`, recording trajectories if
+/// asked; `None` if `stop` was requested before it ended.
 pub fn evaluate(
     agent: &mut Agent<f32>,
     env: &mut dyn Env,
     seeds: impl IntoIterator<Item = u64>,
     record: bool,
-) -> Result<Evaluation, BadAction> {
+    stop: &Stop,
+) -> Result<Option<Evaluation>, BadAction> {
     let mut gate = GateMean { inner: Greedy::new(agent), sum: Vec::new(), n: 0 };
-    let episodes = rollout::evaluate(env, &mut gate, seeds, record)?;
+    let Some(episodes) = rollout::evaluate(env, &mut gate, seeds, record, stop)? else { return Ok(None) };
     let n = gate.n as f64;
     let mean_gate = (gate.n > 0).then(|| gate.sum.iter().map(|s| s / n).collect());
-    Ok(Evaluation { episodes, mean_gate })
+    Ok(Some(Evaluation { episodes, mean_gate }))
 }
 
 /// The greedy policy, summing the DPCA gate of every action taken.

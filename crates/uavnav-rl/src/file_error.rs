@@ -15,3 +15,10 @@ pub struct FileError {
 pub fn err(path: &Path, message: impl Into<String>) -> FileError {
     FileError { path: path.to_path_buf(), line: None, message: message.into() }
 }
+
+/// A TensorBoard file is one of a run's record files too.
+impl From<uavnav_tensorboard::EventError> for FileError {
+    fn from(e: uavnav_tensorboard::EventError) -> Self {
+        FileError { path: e.path, line: None, message: e.message }
+    }
+}

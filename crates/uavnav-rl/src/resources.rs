@@ -1,38 +1,81 @@
 //! What a run needs from the machine, checked before anything is allocated
-//! or written and without consuming what is checked: memory for its replay
-//! buffer and networks (against what the process may still use: the
+//! or written and without consuming what is checked: memory for every
+//! buffer its settings size — replay, networks, the update's batch, the
+//! final test's recorded episodes (against what the process may still use: the
 //! machine's available memory, or its cgroup's where that is lower), and
 //! disk for two checkpoints (the free space is read, not written).
 
 use crate::config::RunConfig;
 use crate::file_error::{err, FileError};
 use std::path::Path;
+use uavnav_sim::EnvSpec;
 
-/// About how many bytes a run holds, in memory and in a checkpoint alike:
-/// the replay buffer at full capacity (observations twice, actions,
-/// reward, done, write count, priority) plus the networks with their
-/// targets and Adam moments.
-pub fn run_bytes(cfg: &RunConfig) -> Result<u64, uavnav_sim::ScenarioError> {
-    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
-    let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
-    let row = 4 * (2 * d + k + 2) + 8 + 8;
-    let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
-    let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
-    // Generously: every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
-    let nets = 7 * 3 * 4 * (d + k + h) * widest;
-    Ok((cfg.train.buffer_size as u64).saturating_mul(row).saturating_add(nets))
+/// About how many bytes a run holds, part by part, from its config and its
+/// env's spec alone (nothing is allocated to find out). Generous: each is
+/// an upper estimate.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Footprint {
+    /// The replay buffer at full capacity: observations twice, actions,
+    /// reward, done, write count, priority.
+    pub replay: u64,
+    /// Every network with its targets and Adam moments.
+    pub networks: u64,
+    /// One update's batch and the tapes of its passes.
+    pub batch: u64,
+    /// The final test's episodes, each step recorded, in memory and as the
+    /// text of `test_episodes.jsonl`.
+    pub test: u64,
 }
 
-/// The most memory a run takes at once: its state, plus two more copies
-/// while a checkpoint is written (the tensors' bytes, then the serialised
-/// file) or read back (the file, then the tensors).
-pub fn peak_bytes(cfg: &RunConfig) -> Result<u64, uavnav_sim::ScenarioError> {
-    Ok(run_bytes(cfg)?.saturating_mul(3))
+/// Bytes of one recorded step of a test episode: position, yaw, the
+/// observation's risks and the action (vectors with their headers), the
+/// reward terms; about as much again as JSON text.
+fn recorded_step_bytes(d: u64, k: u64) -> u64 {
+    2 * (24 + 8 + (24 + 4 * d) + (24 + 4 * k) + 40)
+}
+
+impl Footprint {
+    pub fn of(cfg: &RunConfig, spec: &EnvSpec) -> Self {
+        let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
+        let row = 4 * (2 * d + k + 2) + 8 + 8;
+        let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
+        let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
+        let layers = cfg.train.hidden.len() as u64 + 1;
+        let steps = spec.max_steps as u64 + 1;
+        Footprint {
+            replay: (cfg.train.buffer_size as u64).saturating_mul(row),
+            // Every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
+            networks: 7 * 3 * 4 * (d + k + h) * widest,
+            // Per row: inputs and every layer's outputs and gradients, for
+            // the actor and the twin critics and their targets (16 passes).
+            batch: (cfg.train.batch_size as u64) * 16 * 4 * (d + k + layers * widest),
+            test: (cfg.eval.test_episodes as u64).saturating_mul(steps).saturating_mul(recorded_step_bytes(d, k)),
+        }
+    }
+
+    /// What a checkpoint holds (in memory, and on disk).
+    pub fn state(&self) -> u64 {
+        self.replay.saturating_add(self.networks)
+    }
+
+    /// The most memory a run takes at once: its state, plus two more
+    /// copies while a checkpoint is written (the tensors' bytes, then the
+    /// serialised file) or read back (the file, then the tensors), the
+    /// update's batch, and the final test's episodes.
+    pub fn peak(&self) -> u64 {
+        self.state().saturating_mul(3).saturating_add(self.batch).saturating_add(self.test)
+    }
+
+    /// Disk for two checkpoints (the current one and the next, staged) and
+    /// the test's episodes file.
+    pub fn disk(&self) -> u64 {
+        self.state().saturating_mul(2).saturating_add(self.test / 2).saturating_add(1 << 20)
+    }
 }
 
 /// Not enough memory for what is about to be allocated.
 #[derive(Debug, thiserror::Error)]
-#[error("not enough memory: {what} needs {} MiB, and {} MiB is available to this process ({from}); lower train.buffer_size{more}", .need.div_ceil(1 << 20), .available >> 20)]
+#[error("not enough memory: {what} needs {} MiB, and {} MiB is available to this process ({from}); lower train.buffer_size or eval.test_episodes{more}", .need.div_ceil(1 << 20), .available >> 20)]
 pub struct MemoryError {
     pub what: String,
     pub need: u64,

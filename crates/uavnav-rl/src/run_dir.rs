@@ -9,6 +9,10 @@
 //!         test_episodes.jsonl  the final test's episodes, with trajectories
 //!         model.safetensors    the trained networks (no targets, no optimizer)
 //!         test.json            the TestResult, written last: a finished run
+//!         tb/                  TensorBoard event files, one per session
+//!         .lock                held by the process training here (lock.rs)
+//!         eval_episodes.jsonl  `uavnav eval RUN_DIR`'s episodes (re-tests)
+//!         transfer/NAME/       the policy flown elsewhere (transfer.rs)
 //! ```
 
 use crate::config::{ConfigError, RunConfig};
@@ -29,13 +33,12 @@ pub const EVALS_LOG: &str = "evals.jsonl";
 pub const TEST_EPISODES: &str = "test_episodes.jsonl";
 pub const MODEL: &str = "model.safetensors";
 pub const TEST: &str = "test.json";
+pub const EVAL_EPISODES: &str = "eval_episodes.jsonl";
 
 #[derive(Debug, thiserror::Error)]
 pub enum RunDirError {
     #[error(transparent)]
     File(#[from] FileError),
-    #[error(transparent)]
-    Scenario(#[from] uavnav_sim::ScenarioError),
     #[error("{0}")]
     Exists(String),
 }
@@ -67,11 +70,12 @@ impl RunDir {
     /// Makes the directory ready for a new run of `cfg` and holds it (the
     /// lock, `lock.rs`, is the caller's for as long as it trains there):
     /// refuses a directory another process holds, and a run without
-    /// `force`; checks that the disk takes two checkpoints (the current one
-    /// and the next, staged) before any training starts, so an unwritable
-    /// or full directory fails here and not hours later; then writes the
-    /// config (whole or not at all) and empty logs.
-    pub fn create(path: &Path, force: bool, cfg: &RunConfig) -> Result<(Self, DirLock), RunDirError> {
+    /// `force`; checks that the disk takes `disk` bytes (two checkpoints
+    /// and the test's episodes, `resources::Footprint::disk`) before any
+    /// training starts, so an unwritable or full directory fails here and
+    /// not hours later; then writes the config (whole or not at all) and
+    /// empty logs.
+    pub fn create(path: &Path, force: bool, cfg: &RunConfig, disk: u64) -> Result<(Self, DirLock), RunDirError> {
         let dir = RunDir::new(path);
         std::fs::create_dir_all(path).map_err(|e| err(path, format!("cannot create run directory: {e}")))?;
         let lock = DirLock::exclusive(path)?;
@@ -94,7 +98,7 @@ impl RunDir {
                 removed.map_err(|e| err(&p, format!("cannot clear: {e}")))?;
             }
         }
-        crate::resources::check_disk(path, 2 * crate::resources::run_bytes(cfg)? + (1 << 20))?;
+        crate::resources::check_disk(path, disk)?;
         dir.write_config(cfg)?;
         dir.empty_logs()?;
         Ok((dir, lock))
@@ -173,6 +177,13 @@ impl RunDir {
             return Ok(None);
         }
         TestResult::read(&p).map(Some)
+    }
+
+    /// A re-test's episodes (`uavnav eval RUN_DIR`), beside the run's own
+    /// files and never over them, atomically.
+    pub fn write_eval_episodes(&self, episodes: &[Episode]) -> Result<(), FileError> {
+        let p = self.file(EVAL_EPISODES);
+        write_atomic(&p, jsonl::lines(episodes).as_bytes()).map_err(|e| err(&p, format!("cannot write: {e}")))
     }
 
     /// Writes the final outputs, `test.json` last so that its presence

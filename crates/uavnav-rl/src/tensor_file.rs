@@ -2,10 +2,10 @@
 //! and exported models (PyTorch and SB3 read it).
 
 use crate::file_error::{err, FileError};
-use uavnav_nn::Scalar;
 use safetensors::{Dtype, SafeTensors};
 use std::collections::BTreeMap;
 use std::path::{Path, PathBuf};
+use uavnav_nn::Scalar;
 
 /// Named tensors, ready to be written.
 #[derive(Default)]

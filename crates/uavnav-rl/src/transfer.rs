@@ -8,8 +8,7 @@
 //!                       test_episodes.jsonl  the episodes, with trajectories
 //! ```
 
-use crate::config::{env_options_with, RunConfig};
-use crate::envs::make_envs;
+use crate::config::env_options_with;
 use crate::evaluate;
 use crate::file_error::{err, FileError};
 use crate::jsonl;
@@ -17,10 +16,10 @@ use crate::records::canonical_pretty;
 use crate::trainer::{load_policy, TrainError};
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
-use uavnav_sim::registry::{env_spec, EnvOptions};
+use uavnav_sim::registry::EnvOptions;
 use uavnav_sim::rollout::{self, Episode, Summary, TEST_SEED_BASE};
 use uavnav_sim::scene::file::write_atomic;
-use uavnav_sim::{heuristics, ScenarioConfig};
+use uavnav_sim::{heuristics, EnvFactory, Scenario, Stop};
 
 pub const DIR: &str = "transfer";
 pub const RESULT: &str = "transfer.json";
@@ -67,11 +66,19 @@ pub struct TransferResult {
 }
 
 impl Target {
-    /// The scenario and env options this target flies in, from the run's.
-    fn resolve(&self, cfg: &RunConfig) -> Result<(String, EnvOptions), TransferError> {
-        let scenario = self.scenario.clone().unwrap_or_else(|| cfg.scenario.clone());
-        let env = env_options_with(&cfg.env, &self.set).map_err(|e| TransferError::Invalid(e.to_string()))?;
-        Ok((scenario, env))
+    /// The scenario this target flies in (the run's own, `own`, when it
+    /// names none) with its settings over `options`, resolved once.
+    fn resolve(&self, own: &str, options: &EnvOptions) -> Result<Scenario, TransferError> {
+        if self.episodes == 0 || self.episodes > crate::config::limits::EPISODES {
+            return Err(TransferError::Invalid(format!(
+                "--episodes = {} is not allowed: expected a whole number in [1, {}]",
+                self.episodes,
+                crate::config::limits::EPISODES
+            )));
+        }
+        let scenario = self.scenario.as_deref().unwrap_or(own);
+        let env = env_options_with(options, &self.set).map_err(|e| TransferError::Invalid(e.to_string()))?;
+        Scenario::resolve(scenario, &env).map_err(|e| TransferError::Invalid(e.to_string()))
     }
 
     /// The directory name: `--name`, or the scenario and settings.
@@ -97,87 +104,96 @@ impl Target {
 
 /// Flies the run's policy on the target's test episodes and writes the
 /// results under `RUN_DIR/transfer/NAME/`; returns that directory and the
-/// result. A scenario whose observation or action does not match the
-/// policy's is refused before anything is written.
-pub fn run(dir: &Path, target: &Target) -> Result<(PathBuf, TransferResult), TransferError> {
-    if target.episodes == 0 {
-        return Err(TransferError::Invalid("--episodes = 0 is not allowed: expected a whole number >= 1".into()));
-    }
-    let (cfg, mut agent, _) = load_policy(dir)?;
-    let (scenario, env_options) = target.resolve(&cfg)?;
-    let (own, there) =
-        (env_spec(&cfg.scenario).map_err(TrainError::from)?, env_spec(&scenario).map_err(TrainError::from)?);
-    if (own.obs_dim, own.act_dim) != (there.obs_dim, there.act_dim) || own.obs_names != there.obs_names {
+/// result, or `None` (nothing written) if `stop` was requested first. A
+/// scenario whose observation or action does not match the policy's is
+/// refused before anything is flown or written.
+pub fn run(
+    dir: &Path,
+    target: &Target,
+    envs: &dyn EnvFactory,
+    stop: &Stop,
+) -> Result<Option<(PathBuf, TransferResult)>, TransferError> {
+    let (trained, mut agent, _) = load_policy(dir)?;
+    let cfg = trained.config();
+    let there = target.resolve(&cfg.scenario, &cfg.env)?;
+    let (own, spec) = (trained.scenario().spec(), there.spec());
+    if (own.obs_dim, own.act_dim) != (spec.obs_dim, spec.act_dim) || own.obs_names != spec.obs_names {
         return Err(TransferError::Invalid(format!(
-            "--scenario {scenario}: its observation ({} values: {}) and action ({}) are not the policy's ({} values: {}; action {}), trained on {}",
-            there.obs_dim,
-            there.obs_names.join(", "),
-            there.act_dim,
+            "--scenario {}: its observation ({} values: {}) and action ({}) are not the policy's ({} values: {}; action {}), trained on {}",
+            there.source(),
+            spec.obs_dim,
+            spec.obs_names.join(", "),
+            spec.act_dim,
             own.obs_dim,
             own.obs_names.join(", "),
             own.act_dim,
             cfg.scenario
         )));
     }
-    let name = target.dir_name(&scenario)?;
-    let mut env = make_envs(&scenario, &env_options, 1).map_err(TrainError::from)?.remove(0);
+    let name = target.dir_name(there.source())?;
+    let mut env = envs.make(&there, 1).map_err(TrainError::from)?.remove(0);
     let seeds = (0..target.episodes as u64).map(|i| TEST_SEED_BASE + i);
-    let run = evaluate::evaluate(&mut agent, env.as_mut(), seeds, true)
-        .map_err(|e| TransferError::Invalid(format!("{}: {e}", dir.display())))?;
-    let result = TransferResult {
-        format_version: FORMAT_VERSION,
-        method: cfg.method.clone(),
-        seed: cfg.seed,
-        trained_on: cfg.scenario.clone(),
-        scenario,
-        env: env_options,
-        seeds: [TEST_SEED_BASE, TEST_SEED_BASE + target.episodes as u64 - 1],
-        summary: Summary::of(&run.episodes),
+    let Some(flown) = evaluate::evaluate(&mut agent, env.as_mut(), seeds, true, stop)
+        .map_err(|e| TransferError::Invalid(format!("{}: {e}", dir.display())))?
+    else {
+        return Ok(None);
     };
+    let result = result(cfg.method.clone(), cfg.seed, cfg.scenario.clone(), &there, &flown.episodes);
     let out = dir.join(DIR).join(&name);
-    write(&out, &result, &run.episodes)?;
-    Ok((out, result))
+    write(&out, &result, &flown.episodes)?;
+    Ok(Some((out, result)))
 }
 
 /// A classical controller (`uavnav_sim::heuristics`) flown as [`run`] flies
 /// a policy: on the target's scenario (`scenario` when it names none) with
 /// its settings over `env`, written into `out` (`transfer.json`, `method`
-/// the controller's name, seed 0, `trained_on` "-": nothing was trained).
+/// the controller's name, seed 0, `trained_on` "-": nothing was trained);
+/// `None` (nothing written) if `stop` was requested first.
 pub fn run_controller(
     controller: &str,
     scenario: &str,
     env: &EnvOptions,
     target: &Target,
     out: &Path,
-) -> Result<TransferResult, TransferError> {
-    if target.episodes == 0 {
-        return Err(TransferError::Invalid("--episodes = 0 is not allowed: expected a whole number >= 1".into()));
-    }
-    let scenario = target.scenario.clone().unwrap_or_else(|| scenario.to_string());
-    let env_options = env_options_with(env, &target.set).map_err(|e| TransferError::Invalid(e.to_string()))?;
-    let cfg = env_options.apply(ScenarioConfig::resolve(&scenario).map_err(TrainError::from)?);
-    let Some(mut policy) = heuristics::by_name(controller, &cfg) else {
+    envs: &dyn EnvFactory,
+    stop: &Stop,
+) -> Result<Option<TransferResult>, TransferError> {
+    let there = target.resolve(scenario, env)?;
+    let Some(cfg) = there.uav() else {
+        return Err(TransferError::Invalid(format!(
+            "controller {controller:?} flies the UAV scenarios, not {scenario}"
+        )));
+    };
+    let Some(mut policy) = heuristics::by_name(controller, cfg) else {
         return Err(TransferError::Invalid(format!(
             "controller {controller:?} is unknown: allowed are {}",
             heuristics::NAMES.join(", ")
         )));
     };
-    let mut env = make_envs(&scenario, &env_options, 1).map_err(TrainError::from)?.remove(0);
+    let mut env = envs.make(&there, 1).map_err(TrainError::from)?.remove(0);
     let seeds = (0..target.episodes as u64).map(|i| TEST_SEED_BASE + i);
-    let episodes = rollout::evaluate(env.as_mut(), policy.as_mut(), seeds, true)
-        .map_err(|e| TransferError::Invalid(format!("{controller} on {scenario}: {e}")))?;
-    let result = TransferResult {
-        format_version: FORMAT_VERSION,
-        method: controller.to_string(),
-        seed: 0,
-        trained_on: "-".into(),
-        scenario,
-        env: env_options,
-        seeds: [TEST_SEED_BASE, TEST_SEED_BASE + target.episodes as u64 - 1],
-        summary: Summary::of(&episodes),
+    let Some(episodes) = rollout::evaluate(env.as_mut(), policy.as_mut(), seeds, true, stop)
+        .map_err(|e| TransferError::Invalid(format!("{controller} on {}: {e}", there.source())))?
+    else {
+        return Ok(None);
     };
+    let result = result(controller.to_string(), 0, "-".into(), &there, &episodes);
     write(out, &result, &episodes)?;
-    Ok(result)
+    Ok(Some(result))
+}
+
+/// `transfer.json` of `episodes` flown in `there`.
+fn result(method: String, seed: u64, trained_on: String, there: &Scenario, episodes: &[Episode]) -> TransferResult {
+    TransferResult {
+        format_version: FORMAT_VERSION,
+        method,
+        seed,
+        trained_on,
+        scenario: there.source().to_string(),
+        env: there.options().clone(),
+        seeds: [TEST_SEED_BASE, TEST_SEED_BASE + episodes.len() as u64 - 1],
+        summary: Summary::of(episodes),
+    }
 }
 
 /// The episodes first and the result last, each atomically: a

@@ -22,13 +22,16 @@ pub mod scene;
 pub mod sensor;
 pub mod snapshot;
 pub mod start_goal;
+pub mod stop;
 pub mod task;
 pub mod uav_env;
 pub mod vec_env;
 pub mod world;
 
 pub use env::{ActionError, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
+pub use registry::{EnvFactory, Scenario, Simulator};
 pub use scenario::{ScenarioConfig, ScenarioError};
+pub use stop::Stop;
 pub use task::reward::{RewardTerms, RewardWeights};
 pub use world::World;
 

@@ -3,6 +3,7 @@
 //! sets, and the summary metrics every evaluation reports.
 
 use crate::env::{Env, Outcome, Telemetry};
+use crate::stop::Stop;
 use crate::task::reward::RewardWeights;
 use serde::{Deserialize, Serialize};
 
@@ -80,8 +81,16 @@ pub struct BadAction {
     pub error: crate::env::ActionError,
 }
 
-/// Runs one episode from `seed` to its end.
-pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record: bool) -> Result<Episode, BadAction> {
+/// Runs one episode from `seed` to its end; `None` if `stop` was requested
+/// first (checked before every step: an episode flown in a remote
+/// simulator can last minutes).
+pub fn run_episode(
+    env: &mut dyn Env,
+    policy: &mut dyn Policy,
+    seed: u64,
+    record: bool,
+    stop: &Stop,
+) -> Result<Option<Episode>, BadAction> {
     let k = env.spec().act_dim;
     let mut obs = env.reset(Some(seed)).to_vec();
     policy.reset();
@@ -105,6 +114,9 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
     let mut ret = 0.0;
     let mut length = 0;
     loop {
+        if stop.requested() {
+            return Ok(None);
+        }
         policy.act(&obs, &mut action);
         let step = env.step(&action).map_err(|error| BadAction { seed, step: length, error })?;
         length += 1;
@@ -116,7 +128,7 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
             steps.terms.push([t.goal, t.obstacle, t.altitude, t.heading, t.terminal]);
         }
         if step.terminated || step.truncated {
-            return Ok(Episode {
+            return Ok(Some(Episode {
                 seed,
                 outcome: step.outcome,
                 length,
@@ -126,7 +138,7 @@ pub fn run_episode(env: &mut dyn Env, policy: &mut dyn Policy, seed: u64, record
                 straight_line: straight,
                 trajectory,
                 steps: (!steps.yaw.is_empty()).then_some(steps),
-            });
+            }));
         }
         obs.clear();
         obs.extend_from_slice(env.observation());
@@ -190,12 +202,22 @@ impl Summary {
     }
 }
 
-/// Runs the test set (or any seed range) with one policy.
+/// Runs the test set (or any seed range) with one policy; `None` if `stop`
+/// was requested before the last episode ended (what was flown is dropped:
+/// an evaluation is all of its episodes or nothing).
 pub fn evaluate(
     env: &mut dyn Env,
     policy: &mut dyn Policy,
     seeds: impl IntoIterator<Item = u64>,
     record: bool,
-) -> Result<Vec<Episode>, BadAction> {
-    seeds.into_iter().map(|s| run_episode(env, policy, s, record)).collect()
+    stop: &Stop,
+) -> Result<Option<Vec<Episode>>, BadAction> {
+    let mut episodes = Vec::new();
+    for seed in seeds {
+        match run_episode(env, policy, seed, record, stop)? {
+            Some(e) => episodes.push(e),
+            None => return Ok(None),
+        }
+    }
+    Ok(Some(episodes))
 }

@@ -1,13 +1,14 @@
 //! The imperfections (`imperfection`) against hand-computed and
 //! statistical expectations, through the env where they act.
 
+use common::make_envs;
 use glam::DVec3;
 use std::sync::Arc;
 use uavnav_sim::env::Env;
 use uavnav_sim::imperfection::perturber::Perturber;
 use uavnav_sim::imperfection::wind::Wind;
 use uavnav_sim::imperfection::Imperfections;
-use uavnav_sim::registry::{make_envs, EnvOptions};
+use uavnav_sim::registry::EnvOptions;
 use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::{ScenarioConfig, World};
 

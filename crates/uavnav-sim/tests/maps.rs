@@ -2,10 +2,13 @@
 //! that range of generator seeds, the way a training set and a held-out
 //! set of maps are declared.
 
+mod common;
+
+use common::make_envs;
 use std::collections::BTreeSet;
 use uavnav_sim::env::Env;
 use uavnav_sim::env_options::Maps;
-use uavnav_sim::registry::{make_envs, EnvOptions};
+use uavnav_sim::registry::EnvOptions;
 use uavnav_sim::scenario::Generator;
 use uavnav_sim::uav_env::UavEnv;
 use uavnav_sim::ScenarioConfig;

@@ -271,10 +271,11 @@ fn vec_env_matches_single_envs_with_auto_reset() {
 #[test]
 fn recorded_steps_replay_the_episode() {
     use uavnav_sim::rollout::run_episode;
+    use uavnav_sim::Stop;
     let cfg = ScenarioConfig::builtin("nh-center").unwrap();
     let mut env = UavEnv::new(&cfg).unwrap();
     let mut policy = uavnav_sim::heuristics::by_name("apf", &cfg).unwrap();
-    let ep = run_episode(&mut env, policy.as_mut(), 1_000_003, true).unwrap();
+    let ep = run_episode(&mut env, policy.as_mut(), 1_000_003, true, &Stop::new()).unwrap().unwrap();
     let s = ep.steps.as_ref().expect("a UAV episode records its steps");
     assert_eq!((s.yaw.len(), s.risks.len(), ep.trajectory.len()), (ep.length + 1, ep.length + 1, ep.length + 1));
     assert_eq!((s.action.len(), s.terms.len()), (ep.length, ep.length));
@@ -293,7 +294,7 @@ fn recorded_steps_replay_the_episode() {
     }
     assert_eq!(fresh.telemetry().unwrap().position, *ep.trajectory.last().unwrap());
     // Not recorded, nothing is kept but the path's length.
-    let quiet = run_episode(&mut env, policy.as_mut(), 1_000_003, false).unwrap();
+    let quiet = run_episode(&mut env, policy.as_mut(), 1_000_003, false, &Stop::new()).unwrap().unwrap();
     assert!(quiet.steps.is_none() && quiet.trajectory.is_empty());
     // Metres flown: the recorded trajectory's segments, summed here; ℓ the
     // straight line from the start to this episode's goal.

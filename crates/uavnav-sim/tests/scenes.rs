@@ -8,7 +8,7 @@ use uavnav_sim::heuristics;
 use uavnav_sim::rollout::{evaluate, Summary, TEST_SEED_BASE};
 use uavnav_sim::scene::{file, GoalSpec};
 use uavnav_sim::uav_env::UavEnv;
-use uavnav_sim::{ScenarioConfig, World};
+use uavnav_sim::{ScenarioConfig, Stop, World};
 
 #[test]
 fn generators_are_deterministic_and_seeded() {
@@ -187,7 +187,9 @@ fn measure(name: &str, policy: &str) -> Summary {
     let cfg = ScenarioConfig::builtin(name).unwrap();
     let mut env = UavEnv::new(&cfg).unwrap();
     let mut p = heuristics::by_name(policy, &cfg).unwrap();
-    Summary::of(&evaluate(&mut env, p.as_mut(), (0..50).map(|i| TEST_SEED_BASE + i), false).unwrap())
+    Summary::of(
+        &evaluate(&mut env, p.as_mut(), (0..50).map(|i| TEST_SEED_BASE + i), false, &Stop::new()).unwrap().unwrap(),
+    )
 }
 
 #[test]

@@ -1,13 +1,14 @@
 //! The design variants (task::variant, the camera's rows) against values
 //! worked out by hand, and the env options that switch them.
 
+use common::make_envs;
 use glam::DVec3;
 use std::f64::consts::PI;
 use std::sync::Arc;
 use uavnav_sim::env::{Env, Outcome};
 use uavnav_sim::env_options::Variants;
 use uavnav_sim::geometry::{Primitive, Sphere};
-use uavnav_sim::registry::{make_envs, EnvOptions};
+use uavnav_sim::registry::EnvOptions;
 use uavnav_sim::sensor::CameraRows;
 use uavnav_sim::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use uavnav_sim::uav_env::UavEnv;

@@ -18,20 +18,25 @@ use std::fmt::Write as _;
 use std::path::Path;
 use uavnav_rl::run_dir::RunDir;
 use uavnav_rl::transfer::{self, TransferResult};
+use uavnav_sim::{EnvFactory, Stop};
 
 /// Flies a finished run under every condition it has not been flown under
-/// yet, on as many test episodes as its own test had.
-pub fn fly(study: &Study, run: &Path) -> Result<()> {
-    let Some(test) = RunDir::new(run).read_test()? else { return Ok(()) };
+/// yet, on as many test episodes as its own test had; `false` if `stop`
+/// cut that short (the conditions flown stay, the one under way is dropped).
+pub fn fly(study: &Study, run: &Path, envs: &dyn EnvFactory, stop: &Stop) -> Result<bool> {
+    let Some(test) = RunDir::new(run).read_test()? else { return Ok(true) };
     let episodes = (test.seeds[1] - test.seeds[0] + 1) as usize;
     for c in &study.tests {
         if run.join(transfer::DIR).join(&c.name).join(transfer::RESULT).exists() {
             continue;
         }
-        transfer::run(run, &c.target(episodes))
+        let flown = transfer::run(run, &c.target(episodes), envs, stop)
             .map_err(|e| StudyError::Invalid(format!("{}: test {}: {e}", run.display(), c.name)))?;
+        if flown.is_none() {
+            return Ok(false);
+        }
     }
-    Ok(())
+    Ok(true)
 }
 
 /// Every condition's results, `[condition][arm][seed]`.
@@ -182,7 +187,7 @@ pub fn write(conditions: &[ConditionSummary], primary: &Metric, md: &mut String)
     }
 }
 
-/// The figure of the conditions (`figures/conditions.{svg,png}`): the
+/// The figure of the conditions (`figures/conditions.svg`): the
 /// primary metric of every arm (mean over seeds with its interval) on its
 /// own test and under each condition in the declared order, and, when the
 /// primary metric is the success rate, each classical controller's with

@@ -17,12 +17,14 @@
 
 use crate::error::{Result, StudyError};
 use crate::interval::Interval;
+use crate::plan::Plan;
 use crate::study::Study;
 use serde::Serialize;
 use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use uavnav_rl::transfer::{self, Target, TransferResult};
+use uavnav_sim::{EnvFactory, Stop};
 
 pub const DIR: &str = "controllers";
 
@@ -42,7 +44,7 @@ fn stand_ins(study: &Study) -> Result<Vec<StandIn>> {
     for arm in study.arms() {
         let suffix = arm.label[arm.method.len()..].to_string();
         let cfg =
-            study.request(&arm, 0).resolve().map_err(|e| StudyError::Invalid(format!("arm {}: {e}", arm.label)))?;
+            study.request(&arm, 0).config().map_err(|e| StudyError::Invalid(format!("arm {}: {e}", arm.label)))?;
         for c in &study.controllers {
             let name = format!("{c}{suffix}");
             if seen.insert(name.clone()) {
@@ -64,24 +66,28 @@ fn dir_of(out: &Path, name: &str) -> PathBuf {
 }
 
 /// Flies every stand-in on its own test set and under each condition that
-/// has no result yet.
-pub fn fly(study: &Study, out: &Path) -> Result<()> {
+/// has no result yet; `false` if `stop` cut that short.
+pub fn fly(plan: &Plan, out: &Path, envs: &dyn EnvFactory, stop: &Stop) -> Result<bool> {
+    let study = plan.study();
     for s in stand_ins(study)? {
         let root = dir_of(out, &s.name);
         let fail = |what: &str, e: transfer::TransferError| StudyError::Invalid(format!("{} ({what}): {e}", s.name));
-        if !root.join(transfer::RESULT).exists() {
-            let own = Target { episodes: s.episodes, ..Default::default() };
-            transfer::run_controller(&s.controller, &s.scenario, &s.env, &own, &root).map_err(|e| fail("test", e))?;
-        }
-        for c in &study.tests {
-            let there = root.join(transfer::DIR).join(&c.name);
-            if !there.join(transfer::RESULT).exists() {
-                transfer::run_controller(&s.controller, &s.scenario, &s.env, &c.target(s.episodes), &there)
-                    .map_err(|e| fail(&c.name, e))?;
+        let own = Target { episodes: s.episodes, ..Default::default() };
+        let targets = std::iter::once((root.clone(), "test", own)).chain(
+            study.tests.iter().map(|c| (root.join(transfer::DIR).join(&c.name), c.name.as_str(), c.target(s.episodes))),
+        );
+        for (dir, what, target) in targets {
+            if dir.join(transfer::RESULT).exists() {
+                continue;
+            }
+            let flown = transfer::run_controller(&s.controller, &s.scenario, &s.env, &target, &dir, envs, stop)
+                .map_err(|e| fail(what, e))?;
+            if flown.is_none() {
+                return Ok(false);
             }
         }
     }
-    Ok(())
+    Ok(true)
 }
 
 /// A stand-in's results: its own test, then each condition's (`None`: not flown).

@@ -3,7 +3,7 @@
 //! interval as a line with whiskers; the default level is marked.
 
 use crate::error::{Result, StudyError};
-use crate::figures::{category_label, svg_and_png, PALETTE};
+use crate::figures::{category_label, report_svg, PALETTE};
 use crate::grid_summary::FactorSummary;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -18,7 +18,7 @@ fn columns(factors: usize) -> usize {
     }
 }
 
-/// Draws `stem.svg` and `stem.png` for the factors of one metric.
+/// Draws `stem.svg` for the factors of one metric.
 pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str, stem: &Path) -> Result<()> {
     fn draw<DB: DrawingBackend>(
         root: &DrawingArea<DB, Shift>,
@@ -102,5 +102,5 @@ pub fn factor_panels(factors: &[FactorSummary], methods: &[String], title: &str,
         Ok(())
     }
     let height = 120 + 380 * factors.len().div_ceil(columns(factors.len())) as u32;
-    svg_and_png(stem, (1300, height), &|r| draw(r, factors, methods, title), &|r| draw(r, factors, methods, title))
+    report_svg(stem, (1300, height), &|r| draw(r, factors, methods, title))
 }

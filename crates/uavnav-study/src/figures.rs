@@ -45,6 +45,21 @@ pub fn top_view(scene: &Scene, tracks: &[Track], title: &str, path: &Path) -> Re
     render(path, (900, 900), &|r| draw_top(r, scene, tracks, title), &|r| draw_top(r, scene, tracks, title))
 }
 
+/// DejaVu Sans, the figures' only face (its licence beside it): embedded,
+/// so drawing needs no font on the machine and no system font library.
+const SANS: &[u8] = include_bytes!("../assets/fonts/DejaVuSans.ttf");
+
+/// Registers the embedded face as "sans-serif", once per process.
+fn fonts() -> Result<()> {
+    static REGISTERED: std::sync::OnceLock<bool> = std::sync::OnceLock::new();
+    let ok = *REGISTERED.get_or_init(|| plotters::style::register_font("sans-serif", FontStyle::Normal, SANS).is_ok());
+    if ok {
+        Ok(())
+    } else {
+        Err(StudyError::Figure("the embedded DejaVu Sans font does not load".into()))
+    }
+}
+
 /// Renders into `path`, SVG or PNG by its extension.
 fn render(
     path: &Path,
@@ -52,26 +67,27 @@ fn render(
     draw_svg: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
     draw_png: &dyn Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
 ) -> Result<()> {
-    let ext = path.extension().and_then(|e| e.to_str()).unwrap_or("");
-    match ext {
-        "svg" => {
-            let root = SVGBackend::new(path, size).into_drawing_area();
-            draw_svg(&root)?;
-            root.present().map_err(|e| io(path, format!("cannot write: {e}")))?;
-        }
+    match path.extension().and_then(|e| e.to_str()).unwrap_or("") {
+        "svg" => svg(path, size, draw_svg),
         "png" => {
+            fonts()?;
             let root = BitMapBackend::new(path, size).into_drawing_area();
             draw_png(&root)?;
-            root.present().map_err(|e| io(path, format!("cannot write: {e}")))?;
+            root.present().map_err(|e| io(path, format!("cannot write: {e}")))
         }
-        _ => {
-            return Err(StudyError::Invalid(format!(
-                "--out {}: unknown figure format `{ext}`; allowed are .svg and .png",
-                path.display()
-            )))
-        }
+        ext => Err(StudyError::Invalid(format!(
+            "--out {}: unknown figure format `{ext}`; allowed are .svg and .png",
+            path.display()
+        ))),
     }
-    Ok(())
+}
+
+/// Renders into the SVG file `path`.
+fn svg(path: &Path, size: (u32, u32), draw: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>) -> Result<()> {
+    fonts()?;
+    let root = SVGBackend::new(path, size).into_drawing_area();
+    draw(&root)?;
+    root.present().map_err(|e| io(path, format!("cannot write: {e}")))
 }
 
 fn draw_top<DB: DrawingBackend>(
@@ -187,15 +203,15 @@ pub(crate) fn category_label(labels: &[String], x: f64) -> String {
     }
 }
 
-/// Draws into `stem.svg` and `stem.png`.
-pub(crate) fn svg_and_png(
+/// Draws a report's figure into `stem.svg`: reports keep one format (SVG:
+/// vector, small, shown by browsers and GitHub; maps alone can also be
+/// drawn as PNG, `uavnav scene show --out map.png`).
+pub(crate) fn report_svg(
     stem: &Path,
     size: (u32, u32),
-    draw_svg: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
-    draw_png: &dyn Fn(&DrawingArea<BitMapBackend, Shift>) -> Result<()>,
+    draw: &dyn Fn(&DrawingArea<SVGBackend, Shift>) -> Result<()>,
 ) -> Result<()> {
-    render(&stem.with_extension("svg"), size, draw_svg, draw_png)?;
-    render(&stem.with_extension("png"), size, draw_svg, draw_png)
+    svg(&stem.with_extension("svg"), size, draw)
 }
 
 /// One method's curve in one panel: x, mean and its interval at each x.
@@ -271,7 +287,7 @@ pub fn curve_panels(panels: &[(String, Vec<Curve>)], title: &str, stem: &Path) -
         }
         Ok(())
     }
-    svg_and_png(stem, (1300, 900), &|r| draw(r, panels, title), &|r| draw(r, panels, title))
+    report_svg(stem, (1300, 900), &|r| draw(r, panels, title))
 }
 
 /// One bar: label, colour, mean and interval.
@@ -334,7 +350,7 @@ pub fn bar_panels(panels: &[(String, Vec<Bar>)], title: &str, stem: &Path) -> Re
         }
         Ok(())
     }
-    svg_and_png(stem, (1300, 900), &|r| draw(r, panels, title), &|r| draw(r, panels, title))
+    report_svg(stem, (1300, 900), &|r| draw(r, panels, title))
 }
 
 /// Colour of an episode outcome in trajectory figures.
@@ -387,5 +403,5 @@ pub fn side_view(tracks: &[Track], ceiling: f64, title: &str, path: &Path) -> Re
         Ok(())
     }
     let stem = path.with_extension("");
-    svg_and_png(&stem, (1100, 450), &|r| draw(r, tracks, ceiling, title), &|r| draw(r, tracks, ceiling, title))
+    report_svg(&stem, (1100, 450), &|r| draw(r, tracks, ceiling, title))
 }

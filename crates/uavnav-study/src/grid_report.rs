@@ -13,7 +13,7 @@ use crate::summary::StudySummary;
 use std::fmt::Write as _;
 use std::path::Path;
 
-/// Appends the grid section to `md` and draws `figures/grid.{svg,png}`;
+/// Appends the grid section to `md` and draws `figures/grid.svg`;
 /// does nothing for a study without a grid.
 pub fn write(dir: &Path, study: &Study, summary: &StudySummary, md: &mut String) -> Result<()> {
     let Some(grid) = &study.grid else { return Ok(()) };

@@ -18,6 +18,7 @@ pub mod grid_report;
 pub mod grid_summary;
 pub mod interval;
 pub mod metric;
+pub mod plan;
 pub mod power;
 pub mod replay;
 pub mod replay_page;
@@ -31,4 +32,5 @@ pub mod tables;
 pub mod test_condition;
 
 pub use error::StudyError;
+pub use plan::Plan;
 pub use study::{Job, Study};

@@ -8,18 +8,22 @@
 //! the trajectory and the per-step records are the run's
 //! `test_episodes.jsonl`, unchanged but for rounding (millimetres; 1e-4 for
 //! angles, risks, actions and reward terms), which keeps a page with many
-//! episodes a few megabytes.
+//! episodes a few megabytes. A test episode whose trajectory the run does
+//! not keep (published runs keep a few) is flown again: the run's policy on
+//! the same seed in our simulator, deterministic, so it is the episode the
+//! test flew (`tests/replay.rs` checks it field by field).
 
 use crate::error::{io, Result, StudyError};
 use crate::study::Study;
 use serde::Serialize;
 use std::path::Path;
+use uavnav_rl::agent::Agent;
 use uavnav_rl::run_dir::RunDir;
-use uavnav_sim::rollout::{Episode, StepLog, TEST_SEED_BASE};
+use uavnav_sim::rollout::{StepLog, TEST_SEED_BASE};
 use uavnav_sim::scene::Scene;
 use uavnav_sim::sensor::DepthCamera;
 use uavnav_sim::uav_env::UavEnv;
-use uavnav_sim::{registry, Env, Outcome, ScenarioConfig};
+use uavnav_sim::{Env, Outcome, ScenarioConfig, Stop};
 
 /// The page data's format version: the viewer refuses another.
 pub const FORMAT: u32 = 1;
@@ -163,7 +167,7 @@ impl Replay {
         for m in chosen {
             for &seed in seeds {
                 let run = study.run_dir(dir, m, seed);
-                if run.join(uavnav_rl::run_dir::TEST_EPISODES).exists() {
+                if run.join(uavnav_rl::run_dir::TEST).exists() {
                     r.add_run(&run, Some(format!("{m} seed {seed}")), episodes)?;
                 }
             }
@@ -179,22 +183,54 @@ impl Replay {
 
     fn add_run(&mut self, dir: &Path, label: Option<String>, which: &Episodes) -> Result<()> {
         let run = RunDir::new(dir);
-        let cfg = run.read_config()?;
-        let recorded = run.read_test_episodes()?;
-        let chosen = choose(&recorded, which, dir)?;
-        let scenario = registry::scenario_config(&cfg.scenario, &cfg.env).map_err(|e| io(dir, e.to_string()))?;
+        let Some(test) = run.read_test()? else {
+            return Err(io(dir, "the run has not finished (no test.json): nothing to replay"));
+        };
+        let trained = uavnav_rl::trainer::read_run(dir)?;
+        let cfg = trained.config();
+        let Some(scenario) = trained.scenario().uav() else {
+            return Err(io(dir, format!("scenario {} has no vehicle to replay", cfg.scenario)));
+        };
+        let recorded =
+            if run.file(uavnav_rl::run_dir::TEST_EPISODES).exists() { run.read_test_episodes()? } else { Vec::new() };
+        let indices = which.indices((test.seeds[1] - test.seeds[0] + 1) as usize, dir)?;
         // The episodes' maps, starts and goals from our simulator: for a run
         // flown in AirSim, its declared map, without connecting to the server.
         let local = ScenarioConfig { airsim: None, ..scenario.clone() };
         let env = &mut UavEnv::new(&local).map_err(|e| io(dir, e.to_string()))?;
+        let mut policy: Option<Agent<f32>> = None;
+        let mut chosen = Vec::with_capacity(indices.len());
+        for i in indices {
+            let seed = test.seeds[0] + i as u64;
+            match recorded.get(i).filter(|e| e.seed == seed && !e.trajectory.is_empty()) {
+                Some(e) => chosen.push(e.clone()),
+                None if scenario.airsim.is_some() => {
+                    return Err(io(
+                        dir,
+                        format!(
+                            "test episode {i} is not stored, and the run flew in AirSim: it cannot be flown again here"
+                        ),
+                    ))
+                }
+                None => {
+                    if policy.is_none() {
+                        policy = Some(uavnav_rl::trainer::load_policy(dir)?.1);
+                    }
+                    let agent = policy.as_mut().expect("loaded above");
+                    let flown = uavnav_rl::evaluate::evaluate(agent, env, [seed], true, &Stop::new())
+                        .map_err(|e| io(dir, format!("flying test episode {i} again: {e}")))?;
+                    chosen.extend(flown.map(|f| f.episodes).unwrap_or_default());
+                }
+            }
+        }
         let mut episodes = Vec::with_capacity(chosen.len());
-        for e in chosen {
+        for e in &chosen {
             env.reset(Some(e.seed));
             let (Some(t), Some(scene)) = (env.telemetry(), env.scene()) else {
                 return Err(io(dir, format!("scenario {} has no vehicle to replay", cfg.scenario)));
             };
             let movers = mover_offsets(scene, scenario.task.dt, e.length);
-            let view = scene_view(scene.clone(), &scenario);
+            let view = scene_view(scene.clone(), scenario);
             let scene = match self.scenes.iter().position(|s| *s == view) {
                 Some(i) => i,
                 None => {
@@ -218,7 +254,7 @@ impl Replay {
         }
         self.runs.push(RunView {
             label: label.unwrap_or_else(|| format!("{} seed {}", cfg.method, cfg.seed)),
-            method: cfg.method,
+            method: cfg.method.clone(),
             seed: cfg.seed,
             dir: dir.display().to_string(),
             episodes,
@@ -237,27 +273,24 @@ fn scene_view(scene: Scene, scenario: &uavnav_sim::ScenarioConfig) -> SceneView 
     }
 }
 
-/// The recorded episodes `which` names, in the order named.
-fn choose<'a>(recorded: &'a [Episode], which: &Episodes, dir: &Path) -> Result<Vec<&'a Episode>> {
-    let n = recorded.len();
-    let out: Vec<&Episode> = match which {
-        Episodes::All => recorded.iter().collect(),
-        Episodes::First(k) => recorded.iter().take(*k).collect(),
-        Episodes::List(list) => {
-            if let Some(&i) = list.iter().find(|&&i| i >= n) {
-                return Err(StudyError::Invalid(format!(
-                    "--episodes {i}: {} has {n} test episodes (0 to {})",
-                    dir.display(),
-                    n.saturating_sub(1)
-                )));
+impl Episodes {
+    /// The indices named, in the order named, of a test set of `n` episodes.
+    fn indices(&self, n: usize, dir: &Path) -> Result<Vec<usize>> {
+        Ok(match self {
+            Episodes::All => (0..n).collect(),
+            Episodes::First(k) => (0..n.min(*k)).collect(),
+            Episodes::List(list) => {
+                if let Some(&i) = list.iter().find(|&&i| i >= n) {
+                    return Err(StudyError::Invalid(format!(
+                        "--episodes {i}: {} has {n} test episodes (0 to {})",
+                        dir.display(),
+                        n.saturating_sub(1)
+                    )));
+                }
+                list.clone()
             }
-            list.iter().map(|&i| &recorded[i]).collect()
-        }
-    };
-    if let Some(e) = out.iter().find(|e| e.trajectory.is_empty()) {
-        return Err(io(dir, format!("test episode with seed {} has no recorded trajectory", e.seed)));
+        })
     }
-    Ok(out)
 }
 
 fn mover_offsets(scene: &Scene, dt: f64, length: usize) -> Vec<Vec<[f64; 3]>> {

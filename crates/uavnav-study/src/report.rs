@@ -218,7 +218,6 @@ fn draw_figures(dir: &Path, study: &Study, results: &Results, md: &mut String) -
         let stem = fig.join(format!("trajectories_{m}"));
         let caption = format!("{m} (seed {seed}): first {} test episodes", shown.len());
         figures::top_view(&scene, &tracks, &caption, &stem.with_extension("svg"))?;
-        figures::top_view(&scene, &tracks, &caption, &stem.with_extension("png"))?;
         let _ = write!(md, "![{m} trajectories](figures/trajectories_{m}.svg)");
         if three_d {
             let side = fig.join(format!("trajectories_{m}_side.svg"));

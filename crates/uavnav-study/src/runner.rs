@@ -1,15 +1,17 @@
 //! Running a study's jobs, J at a time on one machine (rayon): each job
 //! resumes its run if a checkpoint is there and does nothing if the run is
 //! finished, so running a study again continues it. A failed job is
-//! reported and the others go on.
+//! reported and the others go on. The envs come from the factory the
+//! caller hands in; a stop request reaches every job's loops.
 
 use crate::error::{Result, StudyError};
-use crate::study::{Job, Study};
+use crate::plan::Plan;
+use crate::study::Job;
 use rayon::prelude::*;
 use std::path::Path;
-use std::sync::atomic::AtomicBool;
 use uavnav_rl::lock::DirLock;
 use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
+use uavnav_sim::{EnvFactory, Stop};
 
 /// How a job ended.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
@@ -44,43 +46,50 @@ impl Progress for Increments<'_> {
     }
 }
 
-/// Runs (or resumes, or skips) one job of `study`.
-pub fn run_job(study: &Study, job: &Job, stop: &AtomicBool, progress: &dyn StudyProgress) -> Result<Done> {
-    if Trainer::is_finished(&job.dir) {
-        progress.advance(study.steps);
-        crate::conditions::fly(study, &job.dir)?;
-        return Ok(Done::Skipped);
-    }
-    let mut trainer = if uavnav_rl::checkpoint::find(&job.dir).is_some() {
-        Trainer::resume(&job.dir)?
-    } else {
-        let cfg = study.request(&job.arm, job.seed).resolve()?;
-        Trainer::create(cfg, &job.dir, true)?
-    };
-    let start = trainer.step();
-    progress.advance(start);
-    let mut inc = Increments { total: progress, last: start };
-    let outcome = trainer.run(stop, &mut inc)?;
-    // Progress is reported every 1 000 steps; add what the last report missed.
-    progress.advance(trainer.step().saturating_sub(inc.last));
-    Ok(match outcome {
-        RunOutcome::Finished(_) => {
-            crate::conditions::fly(study, &job.dir)?;
-            Done::Finished
-        }
-        RunOutcome::Interrupted { .. } => Done::Interrupted,
-    })
+/// What a job's runs are flown with, and when to stop.
+#[derive(Clone, Copy)]
+pub struct Context<'a> {
+    pub envs: &'a dyn EnvFactory,
+    pub stop: &'a Stop,
+    pub progress: &'a dyn StudyProgress,
 }
 
-/// Prepares `out` for `study` and runs job `index` alone (a scheduler's
-/// array task): resumed from its checkpoint, skipped if finished.
-pub fn run_one(
-    study: &Study,
-    out: &Path,
-    index: usize,
-    stop: &AtomicBool,
-    progress: &dyn StudyProgress,
-) -> Result<Done> {
+/// Runs (or resumes, or skips) one job of the plan, then flies the finished
+/// run under the study's test conditions.
+pub fn run_job(plan: &Plan, job: &Job, cx: Context) -> Result<Done> {
+    let study = plan.study();
+    if Trainer::is_finished(&job.dir) {
+        cx.progress.advance(study.steps);
+        return fly_conditions(plan, job, cx, Done::Skipped);
+    }
+    let mut trainer = if uavnav_rl::checkpoint::find(&job.dir).is_some() {
+        Trainer::resume(&job.dir, cx.envs)?
+    } else {
+        Trainer::create(plan.run(job)?, &job.dir, true, cx.envs)?
+    };
+    let start = trainer.step();
+    cx.progress.advance(start);
+    let mut inc = Increments { total: cx.progress, last: start };
+    let outcome = trainer.run(cx.stop, &mut inc)?;
+    // Progress is reported every 1 000 steps; add what the last report missed.
+    cx.progress.advance(trainer.step().saturating_sub(inc.last));
+    drop(trainer);
+    match outcome {
+        RunOutcome::Finished(_) => fly_conditions(plan, job, cx, Done::Finished),
+        RunOutcome::Interrupted { .. } => Ok(Done::Interrupted),
+    }
+}
+
+/// The conditions of a finished run; `done` unless a stop cut them short.
+fn fly_conditions(plan: &Plan, job: &Job, cx: Context, done: Done) -> Result<Done> {
+    let flown = crate::conditions::fly(plan.study(), &job.dir, cx.envs, cx.stop)?;
+    Ok(if flown { done } else { Done::Interrupted })
+}
+
+/// Prepares `out` for the plan's study and runs job `index` alone (a
+/// scheduler's array task): resumed from its checkpoint, skipped if finished.
+pub fn run_one(plan: &Plan, out: &Path, index: usize, cx: Context) -> Result<Done> {
+    let study = plan.study();
     let jobs = study.jobs(out);
     let Some(job) = jobs.get(index) else {
         return Err(StudyError::Invalid(format!(
@@ -90,9 +99,9 @@ pub fn run_one(
             jobs.len().saturating_sub(1)
         )));
     };
-    study.prepare(out)?;
+    plan.prepare(out)?;
     let _held = DirLock::shared(out)?;
-    run_job(study, job, stop, progress)
+    run_job(plan, job, cx)
 }
 
 /// What running a study did.
@@ -110,40 +119,31 @@ pub fn default_threads() -> usize {
     std::thread::available_parallelism().map(|n| n.get()).unwrap_or(1)
 }
 
-/// Prepares `out` for `study` and runs every job, `threads` at a time.
-pub fn run_study(
-    study: &Study,
-    out: &Path,
-    threads: usize,
-    stop: &AtomicBool,
-    progress: &dyn StudyProgress,
-) -> Result<Tally> {
+/// Prepares `out` for the plan's study and runs every job, `threads` at a time.
+pub fn run_study(plan: &Plan, out: &Path, threads: usize, cx: Context) -> Result<Tally> {
+    let study = plan.study();
     if threads == 0 {
         return Err(StudyError::Invalid("--jobs = 0 is not allowed: expected a whole number > 0".into()));
     }
     let jobs = study.jobs(out);
-    study.check_runs()?;
     // The largest run, `threads` at a time, must fit before anything is written.
-    let mut largest = 0;
-    for arm in study.arms() {
-        let cfg = study.request(&arm, 0).resolve()?;
-        largest = largest.max(uavnav_rl::resources::peak_bytes(&cfg)?);
-    }
     let what = format!("the largest run of {}", study.name);
-    uavnav_rl::resources::check_memory(&what, largest, threads.min(jobs.len().max(1)))
+    uavnav_rl::resources::check_memory(&what, plan.largest_run(), threads.min(jobs.len().max(1)))
         .map_err(|e| StudyError::Invalid(e.to_string()))?;
-    study.prepare(out)?;
+    plan.prepare(out)?;
     // Held shared while the jobs run: nothing rewrites the study under them.
     let _held = DirLock::shared(out)?;
     // The floor first: the controllers fly in seconds, whatever the runs do.
-    crate::controllers::fly(study, out)?;
+    let mut t = Tally::default();
+    if !crate::controllers::fly(plan, out, cx.envs, cx.stop)? {
+        t.interrupted = jobs.len();
+        return Ok(t);
+    }
     let pool = rayon::ThreadPoolBuilder::new()
         .num_threads(threads)
         .build()
         .map_err(|e| StudyError::Invalid(format!("cannot start {threads} worker threads: {e}")))?;
-    let results: Vec<Result<Done>> =
-        pool.install(|| jobs.par_iter().map(|j| run_job(study, j, stop, progress)).collect());
-    let mut t = Tally::default();
+    let results: Vec<Result<Done>> = pool.install(|| jobs.par_iter().map(|j| run_job(plan, j, cx)).collect());
     for (job, r) in jobs.into_iter().zip(results) {
         match r {
             Ok(Done::Finished) => t.finished += 1,

@@ -93,19 +93,6 @@ pub struct Job {
     pub dir: PathBuf,
 }
 
-/// A job as `--list-jobs --json` prints it, for a scheduler to hand out.
-#[derive(Clone, Debug, Serialize)]
-pub struct JobListing {
-    /// The job's index, as `--job I` takes it.
-    pub index: usize,
-    pub arm: String,
-    pub method: String,
-    pub seed: u64,
-    pub dir: PathBuf,
-    /// The `uavnav train` arguments that make the same run.
-    pub train_args: Vec<String>,
-}
-
 impl Study {
     /// A built-in study by name, or a study file.
     pub fn resolve(spec: &str) -> Result<Self> {
@@ -258,22 +245,6 @@ impl Study {
             .collect()
     }
 
-    /// Every job as a scheduler sees it.
-    pub fn listing(&self, out: &Path) -> Vec<JobListing> {
-        self.jobs(out)
-            .into_iter()
-            .enumerate()
-            .map(|(index, j)| JobListing {
-                index,
-                train_args: self.request(&j.arm, j.seed).train_args(&j.dir),
-                arm: j.arm.label,
-                method: j.arm.method,
-                seed: j.seed,
-                dir: j.dir,
-            })
-            .collect()
-    }
-
     /// One run of this study, as `uavnav train` would ask for it: the
     /// study's settings, then the arm's.
     pub fn request(&self, arm: &Arm, seed: u64) -> RunRequest {
@@ -285,75 +256,5 @@ impl Study {
             config: None,
             set: self.set.iter().chain(&arm.set).cloned().collect(),
         }
-    }
-
-    /// Checks that every arm's config resolves and that each factor's
-    /// declared default is the value its methods' configs hold (a key the
-    /// config leaves out, such as `dpca.hidden`, takes the declared default
-    /// on trust: its value is derived in code).
-    pub fn check_runs(&self) -> Result<()> {
-        let invalid = |m: String| StudyError::Invalid(format!("study {}, {m}", self.name));
-        for arm in self.arms() {
-            let cfg = self.request(&arm, 0).resolve().map_err(|e| invalid(format!("arm {}: {e}", arm.label)))?;
-            let Some(grid) = self.grid.as_ref().filter(|_| arm.is_default()) else { continue };
-            let table: toml::Table = cfg.to_toml().parse().expect("a resolved config parses");
-            for f in grid.factors.iter().filter(|f| f.applies_to(&arm.method)) {
-                let mut value = Some(&toml::Value::Table(table.clone()));
-                for part in f.key.split('.') {
-                    value = value.and_then(|v| v.get(part));
-                }
-                let Some(v) = value.filter(|v| !v.is_table()) else { continue };
-                let same = match (v.as_float(), f.default.as_float().or(f.default.as_integer().map(|i| i as f64))) {
-                    (Some(a), Some(b)) => a == b,
-                    _ => *v == f.default,
-                };
-                if !same {
-                    return Err(invalid(format!(
-                        "grid factor {}: default = {} is not allowed: {} runs with {} = {v}",
-                        f.name, f.default, arm.method, f.key
-                    )));
-                }
-            }
-        }
-        Ok(())
-    }
-
-    /// Makes `out` this study's directory: every run's config must resolve
-    /// first; a directory holding another study (other than in having fewer
-    /// seeds) is refused.
-    pub fn prepare(&self, out: &Path) -> Result<()> {
-        self.check_runs()?;
-        std::fs::create_dir_all(out).map_err(|e| io(out, format!("cannot create the study directory: {e}")))?;
-        let record = out.join(RECORD);
-        let text = toml::to_string(self).expect("studies serialise");
-        let mut _rewriting = None;
-        if record.exists() {
-            let old = Study::read(out)?;
-            // What the runs do must match; the analysis (reference, metrics
-            // and test conditions) is the new file's and does not touch a run.
-            let same_but_seeds = Study {
-                seeds: self.seeds,
-                reference: self.reference.clone(),
-                primary: self.primary.clone(),
-                secondary: self.secondary.clone(),
-                tests: self.tests.clone(),
-                controllers: self.controllers.clone(),
-                ..old.clone()
-            } == *self;
-            if !same_but_seeds || self.seeds < old.seeds {
-                return Err(StudyError::Invalid(format!(
-                    "{} holds a different experiment (other methods, steps or settings, or fewer seeds): choose another --out",
-                    out.display()
-                )));
-            }
-            if std::fs::read_to_string(&record).is_ok_and(|t| t == text) {
-                return Ok(());
-            }
-            // Rewriting the record (more seeds, another analysis) waits for no
-            // one: it is refused while other jobs of the study hold it.
-            _rewriting = Some(uavnav_rl::lock::DirLock::exclusive(out)?);
-        }
-        uavnav_sim::scene::file::write_atomic(&record, text.as_bytes())
-            .map_err(|e| io(&record, format!("cannot write: {e}")))
     }
 }

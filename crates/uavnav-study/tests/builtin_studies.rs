@@ -1,5 +1,5 @@
 //! The built-in studies: each parses, every arm's config resolves and every
-//! grid default is the methods' own value (`Study::prepare` into a scratch
+//! grid default is the methods' own value (`Study::plan`, then `Plan::prepare` into a scratch
 //! directory), and the grids have the points counted here by hand.
 
 use uavnav_study::study::{builtin_names, Study};
@@ -28,7 +28,8 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
         assert_eq!(study.arms().len(), arms, "{name}");
         assert_eq!(study.jobs(std::path::Path::new("x")).len() as u64, arms as u64 * study.seeds);
         let dir = tempfile::tempdir().unwrap();
-        study.prepare(dir.path()).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let plan = study.plan().unwrap_or_else(|e| panic!("{name}: {e}"));
+        plan.prepare(dir.path()).unwrap_or_else(|e| panic!("{name}: {e}"));
     }
     let s = Study::resolve("sensitivity-3d").unwrap();
     let labels: Vec<String> = s.arms().into_iter().map(|a| a.label).collect();

@@ -80,12 +80,25 @@ fn intervals_hold_their_level_on_populations_like_ours() {
     println!("{table}");
 }
 
-/// Reported, not asserted: a seed collapses to 0 with probability 0.2 (as
-/// td3's seed 3 did on nh-center), the rest Beta(mean 0.6, sd 0.15).
+/// A seed collapses to 0 with probability 0.2 (as td3's seed 3 did on
+/// nh-center), the rest Beta(mean 0.6, sd 0.15). The intervals are not
+/// required to hold 95 % here (the statistics issue decides how to treat
+/// such populations); their current coverage is held as a regression
+/// bound: the simulation is seeded, so a change to an interval's method
+/// moves these numbers and must be seen. Measured (2 000 studies per cell):
+/// report 0.909 / 0.945 / 0.966, percentile 0.803 / 0.899 / 0.941 at
+/// n = 5 / 10 / 30.
 #[test]
 fn coverage_when_a_seed_may_collapse() {
-    for n in [5, 10, 30] {
+    let measured = [(5, 0.909, 0.803), (10, 0.945, 0.899), (30, 0.966, 0.941)];
+    for (n, report, percentile) in measured {
         let c = coverage(0.6, 0.15, 0.2, n, &[mean_interval, percentile_interval]);
         println!("collapse 0.2, n {n}: report {:.3}, percentile {:.3}", c[0], c[1]);
+        assert!((c[0] - report).abs() <= 0.0015, "n {n}: the report's interval now covers {:.4}, was {report}", c[0]);
+        assert!(
+            (c[1] - percentile).abs() <= 0.0015,
+            "n {n}: the percentile interval now covers {:.4}, was {percentile}",
+            c[1]
+        );
     }
 }

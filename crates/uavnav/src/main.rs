@@ -3,6 +3,7 @@ mod cmd;
 
 use clap::{Parser, Subcommand};
 use std::process::ExitCode;
+use uavnav_app::Stop;
 
 #[derive(Parser)]
 #[command(
@@ -51,23 +52,36 @@ fn main() -> ExitCode {
             return ExitCode::from(code);
         }
     };
+    let done = |r: anyhow::Result<()>| r.map(|()| ExitCode::SUCCESS);
     let result = match cli.command {
-        Command::Scene(c) => cmd::scene::run(c),
-        Command::Train(a) => cmd::train::run(a),
-        Command::Resume(a) => cmd::train::resume(a),
-        Command::Eval(a) => cmd::eval::run(a),
-        Command::Experiment(a) => cmd::experiment::run(a),
-        Command::Export(a) => cmd::export::run(a),
-        Command::View(a) => cmd::view::run(a),
-        Command::AirsimServer(a) => cmd::airsim_server::run(a),
-        Command::Report(a) => cmd::report::run(a),
-        Command::Bench(c) => cmd::bench::run(c),
+        Command::Scene(c) => done(cmd::scene::run(c)),
+        Command::Train(a) => stop_on_signals().and_then(|stop| cmd::train::run(a, &stop)),
+        Command::Resume(a) => stop_on_signals().and_then(|stop| cmd::train::resume(a, &stop)),
+        Command::Eval(a) => stop_on_signals().and_then(|stop| cmd::eval::run(a, &stop)),
+        Command::Experiment(a) => stop_on_signals().and_then(|stop| cmd::experiment::run(a, &stop)),
+        Command::Export(a) => done(cmd::export::run(a)),
+        Command::View(a) => done(cmd::view::run(a)),
+        Command::AirsimServer(a) => done(cmd::airsim_server::run(a)),
+        Command::Report(a) => done(cmd::report::run(a)),
+        Command::Bench(c) => done(cmd::bench::run(c)),
     };
     match result {
-        Ok(()) => ExitCode::SUCCESS,
+        Ok(code) => code,
         Err(e) => {
             eprintln!("error: {}", cmd::one_line(&e));
             ExitCode::from(2)
         }
     }
+}
+
+/// The stop request of a command that trains or flies: Ctrl-C, SIGTERM (a
+/// scheduler preempting) and SIGHUP (a closed terminal) raise it, and every
+/// loop honours it at its next unit of work (a checkpoint, then exit 130).
+/// Other commands keep the signals' default: they end at once, having
+/// written nothing half.
+fn stop_on_signals() -> anyhow::Result<Stop> {
+    let stop = Stop::new();
+    let raised = stop.clone();
+    ctrlc::set_handler(move || raised.request()).map_err(|e| anyhow::anyhow!("cannot handle stop signals: {e}"))?;
+    Ok(stop)
 }

@@ -5,6 +5,21 @@ use crate::scalar::general_product;
 use crate::simd::Level;
 use rand::{RngExt, SeedableRng};
 
+/// Skips what this CPU cannot run, visibly: prints `SKIPPED: what (why)`
+/// and appends the line to `$UAVNAV_SKIP_LOG`, whose lines the test
+/// command counts in its summary (so that on an AVX2 machine nobody is
+/// told the AVX-512 path was checked).
+fn skip(what: &str, why: &str) {
+    let line = format!("SKIPPED: {what} ({why})");
+    eprintln!("{line}");
+    if let Some(log) = std::env::var_os("UAVNAV_SKIP_LOG") {
+        use std::io::Write;
+        if let Ok(mut f) = std::fs::OpenOptions::new().create(true).append(true).open(log) {
+            let _ = writeln!(f, "{line}");
+        }
+    }
+}
+
 /// `init + A·B` in f64, element by element.
 #[allow(clippy::too_many_arguments)]
 fn reference(m: usize, k: usize, n: usize, a: &[f32], rsa: usize, csa: usize, b: &[f32], rsb: usize) -> Vec<f64> {
@@ -26,6 +41,8 @@ fn the_kernel_matches_the_general_gemm_and_f64() {
     let mut levels = vec![];
     if is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("fma") {
         levels.push(Level::Avx512);
+    } else {
+        skip("avx512", "this CPU has no AVX-512F: the AVX-512 kernel against gemm and f64 is unchecked here");
     }
     if is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
         levels.push(Level::Avx2);
@@ -87,7 +104,7 @@ fn the_kernel_matches_the_general_gemm_and_f64() {
 #[test]
 fn avx512_and_avx2_round_the_same() {
     if !(is_x86_feature_detected!("avx512f") && is_x86_feature_detected!("avx2")) {
-        return;
+        return skip("avx512", "this CPU lacks AVX-512F or AVX2: that both units round the same is unchecked here");
     }
     let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(3);
     // Register tiles; the dot form with one column and with three.
@@ -120,6 +137,7 @@ fn fused_activations_equal_the_separate_passes() {
     let b: Vec<f32> = (0..k * n).map(|_| rng.random_range(-1.0f32..1.0)).collect();
     for level in [Level::Avx512, Level::Avx2] {
         if level == Level::Avx512 && !is_x86_feature_detected!("avx512f") || !is_x86_feature_detected!("avx2") {
+            skip(&format!("{level:?}").to_lowercase(), "this CPU lacks it: its fused activations are unchecked here");
             continue;
         }
         let run = |then| {

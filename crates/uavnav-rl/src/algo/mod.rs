@@ -5,8 +5,8 @@ pub mod ddpg;
 pub mod sac;
 pub mod td3;
 
-use uavnav_nn::{Access, Name, Params, Scalar, Visitor};
 use serde::{Deserialize, Serialize};
+use uavnav_nn::{Access, Name, Params, Scalar, Visitor};
 
 #[derive(Clone, Copy, Debug, PartialEq, Eq, Serialize, Deserialize)]
 #[serde(rename_all = "snake_case")]

@@ -6,13 +6,13 @@
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
 use super::{first_non_finite, Scalar1, UpdateStats};
-use uavnav_nn::{Adam, Params, Scalar};
 use crate::policy::critic::{Critics, CriticsTape};
 use crate::policy::gaussian::{GaussianActor, GaussianTape};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
+use uavnav_nn::{Adam, Params, Scalar};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct SacConfig {

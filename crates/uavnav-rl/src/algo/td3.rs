@@ -3,13 +3,13 @@
 //! DDPG is this algorithm with one critic, no delay and no smoothing (`ddpg`).
 
 use super::{first_non_finite, mean, UpdateStats};
-use uavnav_nn::{Adam, Params, Scalar};
 use crate::policy::critic::{Critics, CriticsTape};
 use crate::policy::deterministic::{DeterministicActor, DeterministicTape};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
 use rand_distr::{Distribution, Normal};
+use uavnav_nn::{Adam, Params, Scalar};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Td3Config {

@@ -12,7 +12,7 @@
 
 mod state;
 
-pub use state::{TrainState, UpdateSums, FORMAT_VERSION};
+pub use state::{Pending, TrainState, UpdateSums, FORMAT_VERSION};
 
 use crate::agent::Agent;
 use crate::config::RunConfig;
@@ -22,6 +22,7 @@ use crate::tensor_file::{write_synced, Loaded, TensorFile};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::path::{Path, PathBuf};
+use uavnav_sim::EnvSpec;
 
 const AGENT: &str = "agent.safetensors";
 const REPLAY: &str = "replay.safetensors";
@@ -154,10 +155,10 @@ pub enum SaveError {
 
 /// The learner of `cfg` with its weights and counters from the newest
 /// complete checkpoint of `run` (verified), and that checkpoint's folder.
-pub fn load_agent(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PathBuf), LoadError> {
+pub fn load_agent(run: &Path, cfg: &RunConfig, spec: &EnvSpec) -> Result<(Agent<f32>, PathBuf), FileError> {
     let ck = find(run).ok_or_else(|| err(&run.join("checkpoint"), "no complete checkpoint in this run directory"))?;
     verify(&ck)?;
-    let agent = fill(cfg, &Loaded::open(&ck.join(AGENT))?, Agent::visit_state)?;
+    let agent = fill(cfg, spec, &Loaded::open(&ck.join(AGENT))?, Agent::visit_state)?;
     Ok((agent, ck))
 }
 
@@ -183,16 +184,16 @@ impl std::fmt::Display for PolicySource {
 /// when it has none (published runs), from `model.safetensors`. Only the
 /// networks are meant to be used (acting, exporting): a policy from the
 /// model file has no optimizer state and cannot continue training.
-pub fn load_policy(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PolicySource), LoadError> {
+pub fn load_policy(run: &Path, cfg: &RunConfig, spec: &EnvSpec) -> Result<(Agent<f32>, PolicySource), FileError> {
     if find(run).is_some() {
-        let (agent, ck) = load_agent(run, cfg)?;
+        let (agent, ck) = load_agent(run, cfg, spec)?;
         return Ok((agent, PolicySource::Checkpoint(ck)));
     }
     let path = run.join(crate::run_dir::MODEL);
     if !path.exists() {
-        return Err(err(run, "no complete checkpoint and no model.safetensors in this run directory").into());
+        return Err(err(run, "no complete checkpoint and no model.safetensors in this run directory"));
     }
-    let agent = fill(cfg, &Loaded::open(&path)?, Agent::visit_model)?;
+    let agent = fill(cfg, spec, &Loaded::open(&path)?, Agent::visit_model)?;
     Ok((agent, PolicySource::Model(path)))
 }
 
@@ -200,8 +201,7 @@ pub fn load_policy(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, PolicySou
 type Visit = fn(&mut Agent<f32>, &mut dyn FnMut(&str, &mut Vec<f32>));
 
 /// The learner of `cfg` with every tensor that `visit` names read from `file`.
-fn fill(cfg: &RunConfig, file: &Loaded, visit: Visit) -> Result<Agent<f32>, LoadError> {
-    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
+fn fill(cfg: &RunConfig, spec: &EnvSpec, file: &Loaded, visit: Visit) -> Result<Agent<f32>, FileError> {
     let mut agent = Agent::new(cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
     let mut failure = None;
     visit(&mut agent, &mut |n, v| {
@@ -213,18 +213,17 @@ fn fill(cfg: &RunConfig, file: &Loaded, visit: Visit) -> Result<Agent<f32>, Load
         }
     });
     match failure {
-        Some(e) => Err(e.into()),
+        Some(e) => Err(e),
         None => Ok(agent),
     }
 }
 
 /// Everything a run continues from: its learner (counters set), replay and state.
-pub fn load(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, Replay, TrainState), LoadError> {
-    let (mut agent, ck) = load_agent(run, cfg)?;
+pub fn load(run: &Path, cfg: &RunConfig, spec: &EnvSpec) -> Result<(Agent<f32>, Replay, TrainState), FileError> {
+    let (mut agent, ck) = load_agent(run, cfg, spec)?;
     let state_path = ck.join(STATE);
     let st = TrainState::read(&state_path, agent.is_sac())?;
     agent.set_counters(&st.counters).map_err(|m| err(&state_path, format!("damaged: {m}")))?;
-    let spec = uavnav_sim::registry::env_spec(&cfg.scenario)?;
     let replay = Replay::load(
         &Loaded::open(&ck.join(REPLAY))?,
         cfg.train.buffer_size,
@@ -234,12 +233,4 @@ pub fn load(run: &Path, cfg: &RunConfig) -> Result<(Agent<f32>, Replay, TrainSta
         st.per_max_priority,
     )?;
     Ok((agent, replay, st))
-}
-
-#[derive(Debug, thiserror::Error)]
-pub enum LoadError {
-    #[error(transparent)]
-    File(#[from] FileError),
-    #[error(transparent)]
-    Scenario(#[from] uavnav_sim::ScenarioError),
 }

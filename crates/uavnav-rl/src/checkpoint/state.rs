@@ -3,9 +3,12 @@
 //! the learner's counters, the sums of the current log intervals, and the
 //! sizes of the logs when the checkpoint was taken.
 //!
-//! Format version 1 (this one) names the counters; version 0 (checkpoints
-//! written before versions existed) kept them as a list of three numbers and
-//! is still read.
+//! Format version 2 (this one) says what work of the current step was
+//! still due (`Pending`: a stop can land between gradient steps or in an
+//! evaluation); version 1 named the counters and was written between steps
+//! only (it reads as nothing pending); version 0 (checkpoints written
+//! before versions existed) kept the counters as a list of three numbers.
+//! All three are read.
 
 use crate::agent::Counters;
 use crate::file_error::{err, FileError};
@@ -15,7 +18,7 @@ use std::path::Path;
 use uavnav_sim::EnvSnapshot;
 
 /// The version this build writes; it reads this one and every older one.
-pub const FORMAT_VERSION: u32 = 1;
+pub const FORMAT_VERSION: u32 = 2;
 
 /// Running sums of the update statistics since the last evaluation.
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
@@ -26,6 +29,19 @@ pub struct UpdateSums {
     pub actor_updates: u64,
     pub actor_loss: f64,
     pub alpha: f64,
+}
+
+/// The work of the current step still due when a checkpoint was taken.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case", deny_unknown_fields)]
+pub enum Pending {
+    /// None: the next thing is the next step (or, after the last, the test).
+    #[default]
+    Nothing,
+    /// The step was collected and `done` of its gradient steps taken.
+    Updates { done: usize },
+    /// The evaluation due at this step (and the checkpoint after it).
+    Evaluation,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
@@ -56,6 +72,9 @@ pub struct TrainState {
     pub wall_seconds: f64,
     pub steps_at_last_eval: u64,
     pub wall_at_last_eval: f64,
+    /// Absent before version 2: nothing.
+    #[serde(default)]
+    pub pending: Pending,
 }
 
 impl TrainState {
@@ -87,6 +106,7 @@ impl TrainState {
         if version == 0 {
             upgrade_v0(obj, sac).map_err(|m| err(path, format!("damaged: {m}")))?;
         }
+        obj.insert("format_version".into(), FORMAT_VERSION.into());
         serde_json::from_value(v).map_err(|e| err(path, format!("damaged: {e}")))
     }
 }
@@ -104,6 +124,5 @@ fn upgrade_v0(obj: &mut serde_json::Map<String, serde_json::Value>, sac: bool) -
         Counters::Td3 { actor_steps, critic_steps, updates: third }
     };
     obj.insert("counters".into(), serde_json::to_value(counters).expect("counters serialise"));
-    obj.insert("format_version".into(), FORMAT_VERSION.into());
     Ok(())
 }

@@ -4,6 +4,7 @@
 
 use super::error::ConfigError;
 use super::legacy;
+use super::resolved::ResolvedRun;
 use super::run_config::RunConfig;
 
 /// What a user asks for when starting one run. The CLI, the experiment
@@ -22,28 +23,15 @@ pub struct RunRequest {
 }
 
 impl RunRequest {
-    /// The `uavnav train` arguments that make this request's run in `dir`
-    /// (the program name left out).
-    pub fn train_args(&self, dir: &std::path::Path) -> Vec<String> {
-        let mut v: Vec<String> = vec!["train".into(), "--method".into(), self.method.clone()];
-        v.extend(["--scenario".into(), self.scenario.clone(), "--seed".into(), self.seed.to_string()]);
-        if let Some(n) = self.steps {
-            v.extend(["--steps".into(), n.to_string()]);
-        }
-        if let Some(c) = &self.config {
-            v.extend(["--config".into(), c.display().to_string()]);
-        }
-        for kv in &self.set {
-            v.extend(["--set".into(), kv.clone()]);
-        }
-        v.extend(["--out".into(), dir.display().to_string()]);
-        v
+    /// The validated config with its scenario resolved (once: files read,
+    /// no env built), so that a bad one fails before anything is written.
+    pub fn resolve(&self) -> Result<ResolvedRun, ConfigError> {
+        ResolvedRun::new(self.config()?)
     }
 
-    /// The validated config: method defaults, then the config file, then
-    /// `steps`, then each `set`. The scenario is built once so that a bad
-    /// one fails before anything is written.
-    pub fn resolve(&self) -> Result<RunConfig, ConfigError> {
+    /// The validated config alone: method defaults, then the config file,
+    /// then `steps`, then each `set`.
+    pub fn config(&self) -> Result<RunConfig, ConfigError> {
         let mut table = crate::method::base_table(&self.method)?;
         table.insert("scenario".into(), toml::Value::String(self.scenario.clone()));
         table.insert("seed".into(), toml::Value::Integer(self.seed as i64));
@@ -64,9 +52,7 @@ impl RunRequest {
         for kv in &self.set {
             apply_set(&mut table, kv)?;
         }
-        let cfg = RunConfig::from_table(table, "configuration")?;
-        crate::envs::make_envs(&cfg.scenario, &cfg.env, 1).map_err(|e| ConfigError::Scenario(e.to_string()))?;
-        Ok(cfg)
+        RunConfig::from_table(table, "configuration")
     }
 }
 

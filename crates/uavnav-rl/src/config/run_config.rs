@@ -2,10 +2,10 @@
 //! system, as `RUN_DIR/config.toml` holds it.
 
 use crate::algo::AlgorithmKind;
-use uavnav_nn::Activation;
 use crate::policy::BodyKind;
 use crate::schedule::RewardSchedule;
 use serde::{Deserialize, Serialize};
+use uavnav_nn::Activation;
 use uavnav_sim::registry::EnvOptions;
 use uavnav_sim::RewardWeights;
 

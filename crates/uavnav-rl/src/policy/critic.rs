@@ -2,9 +2,9 @@
 //! side by side (twin for SAC and TD3, one for DDPG).
 
 use super::NetSpec;
+use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
 use uavnav_nn::{Access, Mlp, MlpTape, Name, Params, Scalar, Visitor};
-use rand::Rng;
 
 #[derive(Clone, Debug)]
 pub struct Critics<T: Scalar> {

@@ -2,9 +2,9 @@
 //! TD3 actor (an MLP whose output is squashed).
 
 use super::{Body, BodyTape, NetSpec};
+use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
 use uavnav_nn::{Access, Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor};
-use rand::Rng;
 
 #[derive(Clone, Debug)]
 pub struct DeterministicActor<T: Scalar> {

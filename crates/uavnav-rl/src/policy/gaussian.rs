@@ -4,9 +4,9 @@
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
 use super::{Body, BodyTape, NetSpec};
+use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
 use uavnav_nn::{Access, Linear, Mlp, MlpTape, Name, Params, Scalar, Visitor};
-use rand::Rng;
 
 pub const LOG_STD_MIN: f64 = -20.0;
 pub const LOG_STD_MAX: f64 = 2.0;

@@ -7,12 +7,12 @@ pub mod critic;
 pub mod deterministic;
 pub mod gaussian;
 
+use rand::Rng;
+use serde::{Deserialize, Serialize};
 use uavnav_nn::attention::{AttentionTape, SelfAttention};
 use uavnav_nn::dpca::{Dpca, DpcaTape};
 use uavnav_nn::scale::{Scale, ScaleTape};
 use uavnav_nn::{Access, Name, Params, Scalar, Visitor};
-use rand::Rng;
-use serde::{Deserialize, Serialize};
 
 /// The shape of an actor-critic pair: sizes, hidden layers, activation, and
 /// the actor's body.

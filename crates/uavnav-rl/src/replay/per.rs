@@ -8,9 +8,9 @@ use super::batch::Batch;
 use super::sum_tree::SumTree;
 use super::uniform::Transitions;
 use crate::file_error::FileError;
-use uavnav_nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
+use uavnav_nn::Scalar;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Per {

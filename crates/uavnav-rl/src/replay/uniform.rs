@@ -3,10 +3,10 @@
 
 use super::batch::Batch;
 use crate::file_error::{err, FileError};
-use uavnav_nn::simd::prefetch;
-use uavnav_nn::Scalar;
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::{Rng, RngExt};
+use uavnav_nn::simd::prefetch;
+use uavnav_nn::Scalar;
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Transitions<T: Scalar> {

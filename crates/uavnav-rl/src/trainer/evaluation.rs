@@ -6,12 +6,20 @@ use crate::evaluate::{evaluate, Evaluation};
 use crate::records::{EvalRecord, TestResult};
 use crate::tensor_file::TensorFile;
 use uavnav_sim::rollout::{Summary, EVAL_SEED_BASE, TEST_SEED_BASE};
+use uavnav_sim::Stop;
 
 impl Trainer {
-    /// The deterministic policy on `episodes` episodes from `seed_base`.
-    pub fn evaluate(&mut self, episodes: usize, seed_base: u64, record: bool) -> Result<Evaluation, TrainError> {
+    /// The deterministic policy on `episodes` episodes from `seed_base`;
+    /// `None` if `stop` was requested before the last one ended.
+    fn evaluate(
+        &mut self,
+        episodes: usize,
+        seed_base: u64,
+        record: bool,
+        stop: &Stop,
+    ) -> Result<Option<Evaluation>, TrainError> {
         let seeds = (0..episodes as u64).map(|i| seed_base + i);
-        evaluate(&mut self.agent, self.eval_env.as_mut(), seeds, record).map_err(|e| TrainError::Diverged {
+        evaluate(&mut self.agent, self.eval_env.as_mut(), seeds, record, stop).map_err(|e| TrainError::Diverged {
             step: self.st.step,
             quantity: format!("the greedy action in evaluation ({e})"),
             value: f64::NAN,
@@ -19,9 +27,11 @@ impl Trainer {
         })
     }
 
-    /// Evaluates on the fixed evaluation episodes and logs an [`EvalRecord`].
-    pub(super) fn evaluate_and_log(&mut self, progress_cb: &mut dyn Progress) -> Result<(), TrainError> {
-        let ev = self.evaluate(self.cfg.eval.episodes, EVAL_SEED_BASE, false)?;
+    /// Evaluates on the fixed evaluation episodes and logs an [`EvalRecord`];
+    /// `false` (nothing logged) if `stop` was requested first.
+    pub(super) fn evaluate_and_log(&mut self, stop: &Stop, progress_cb: &mut dyn Progress) -> Result<bool, TrainError> {
+        progress_cb.evaluating(self.st.step, self.cfg.eval.episodes, false);
+        let Some(ev) = self.evaluate(self.cfg.eval.episodes, EVAL_SEED_BASE, false, stop)? else { return Ok(false) };
         let s = Summary::of(&ev.episodes);
         let a = std::mem::take(&mut self.st.acc);
         let wall = self.wall();
@@ -50,19 +60,22 @@ impl Trainer {
         let names = &self.env.spec().obs_names;
         self.tb.scalars(record.step, &super::board::evaluation(&record, names))?;
         progress_cb.eval(self.st.step, &s);
-        Ok(())
+        Ok(true)
     }
 
     /// The test episodes shared by all methods, with trajectories; writes
-    /// the run's final outputs.
-    pub fn final_test(&mut self) -> Result<Summary, TrainError> {
-        let ev = self.evaluate(self.cfg.eval.test_episodes, TEST_SEED_BASE, true)?;
+    /// the run's final outputs. `None` (nothing written) if `stop` was
+    /// requested before the last episode ended.
+    pub(super) fn final_test(&mut self, stop: &Stop) -> Result<Option<Summary>, TrainError> {
+        let Some(ev) = self.evaluate(self.cfg.eval.test_episodes, TEST_SEED_BASE, true, stop)? else {
+            return Ok(None);
+        };
         let summary = Summary::of(&ev.episodes);
         let mut model = TensorFile::default();
         self.agent.visit_model(&mut |n, v| model.put::<f32>(n, vec![v.len()], v));
         let last = TEST_SEED_BASE + ev.episodes.len() as u64 - 1;
         let result = TestResult { step: self.st.step, summary: summary.clone(), seeds: [TEST_SEED_BASE, last] };
         self.dir.finish(&ev.episodes, &model, &result)?;
-        Ok(summary)
+        Ok(Some(summary))
     }
 }

@@ -5,6 +5,14 @@
 //! episodes (`evaluation`), a checkpoint after each evaluation, and the
 //! final test on the episodes shared by all methods.
 //!
+//! A stop request is honoured between any two units of work — env steps,
+//! gradient steps, evaluation episodes — with a checkpoint that records
+//! what of the current step was still due (`checkpoint::Pending`), so the
+//! resumed run does exactly that and goes on as if never stopped.
+//!
+//! The trainer is handed its envs' factory (`uavnav_sim::EnvFactory`): it
+//! knows the `Env` interface and nothing of our simulator or AirSim.
+//!
 //! The ARF reward is computed when a transition is collected, with the
 //! weights at that step's progress ρ (Eq. 39 at time t), and stored as such.
 //! What the loop writes, and where, is `run_dir`'s; what a checkpoint
@@ -15,23 +23,22 @@ mod collect;
 mod evaluation;
 
 use crate::agent::Agent;
-use crate::checkpoint::{self, LoadError, SaveError, TrainState, UpdateSums, FORMAT_VERSION};
-use crate::config::RunConfig;
-use crate::envs::make_envs;
+use crate::checkpoint::{self, Pending, SaveError, TrainState, UpdateSums, FORMAT_VERSION};
+use crate::config::{ResolvedRun, RunConfig};
 use crate::file_error::{err, FileError};
 use crate::lock::DirLock;
 use crate::replay::Replay;
+use crate::resources::Footprint;
 use crate::run_dir::{RunDir, RunDirError};
 use crate::schedule::arf::progress;
 use crate::schedule::RewardSchedule;
-use crate::tensorboard::EventFile;
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::path::Path;
-use std::sync::atomic::{AtomicBool, Ordering};
 use std::time::Instant;
 use uavnav_sim::rollout::Summary;
-use uavnav_sim::{Env, RewardWeights};
+use uavnav_sim::{Env, EnvFactory, RewardWeights, Scenario, Stop};
+use uavnav_tensorboard::EventFile;
 
 #[derive(Debug, thiserror::Error)]
 pub enum TrainError {
@@ -48,34 +55,39 @@ pub enum TrainError {
     Memory(#[from] crate::resources::MemoryError),
 }
 
-/// This run's replay buffer and networks fit in memory, before either is allocated.
-fn check_memory(cfg: &RunConfig) -> Result<(), TrainError> {
-    let what = format!("this run ({} transitions of replay)", cfg.train.buffer_size);
-    Ok(crate::resources::check_memory(&what, crate::resources::peak_bytes(cfg)?, 1)?)
+/// This run's buffers fit in memory, before any is allocated.
+fn check_memory(cfg: &RunConfig, footprint: &Footprint) -> Result<(), TrainError> {
+    let what = format!(
+        "this run ({} transitions of replay, {} recorded test episodes)",
+        cfg.train.buffer_size, cfg.eval.test_episodes
+    );
+    Ok(crate::resources::check_memory(&what, footprint.peak(), 1)?)
+}
+
+impl From<uavnav_tensorboard::EventError> for TrainError {
+    fn from(e: uavnav_tensorboard::EventError) -> Self {
+        TrainError::File(e.into())
+    }
 }
 
 impl From<RunDirError> for TrainError {
     fn from(e: RunDirError) -> Self {
         match e {
             RunDirError::File(e) => TrainError::File(e),
-            RunDirError::Scenario(e) => TrainError::Scenario(e),
             RunDirError::Exists(m) => TrainError::Exists(m),
-        }
-    }
-}
-
-impl From<LoadError> for TrainError {
-    fn from(e: LoadError) -> Self {
-        match e {
-            LoadError::File(e) => TrainError::File(e),
-            LoadError::Scenario(e) => TrainError::Scenario(e),
         }
     }
 }
 
 /// Where progress goes (the CLI draws a bar; tests stay quiet).
 pub trait Progress {
+    /// Once, as `run` starts: the run, its scenario's name and the step it
+    /// starts from (0, or a resumed run's checkpoint).
+    fn begin(&mut self, _run: &RunConfig, _scenario: &str, _step: u64) {}
     fn step(&mut self, _step: u64, _total: u64) {}
+    /// An evaluation of `episodes` episodes starts at `step` (the final
+    /// test when `test`).
+    fn evaluating(&mut self, _step: u64, _episodes: usize, _test: bool) {}
     fn eval(&mut self, _step: u64, _s: &Summary) {}
 }
 
@@ -89,6 +101,7 @@ pub enum RunOutcome {
 
 pub struct Trainer {
     cfg: RunConfig,
+    scenario: Scenario,
     dir: RunDir,
     env: Box<dyn Env>,
     eval_env: Box<dyn Env>,
@@ -114,18 +127,28 @@ fn stream(seed: u64, salt: u64) -> u64 {
 }
 
 impl Trainer {
-    /// A new run of `cfg` in `dir`: refuses to replace a run there unless
-    /// `force`, checks the disk, writes the config, and starts at step 0.
-    pub fn create(cfg: RunConfig, dir: &Path, force: bool) -> Result<Self, TrainError> {
-        check_memory(&cfg)?;
-        let (run, lock) = RunDir::create(dir, force, &cfg)?;
-        Self::start(cfg, run, lock)
+    /// A new run in `dir`: its envs built (a scenario that cannot be flown
+    /// fails before anything is written), a run there refused unless
+    /// `force`, memory and disk checked, the config written, step 0.
+    pub fn create(run: ResolvedRun, dir: &Path, force: bool, envs: &dyn EnvFactory) -> Result<Self, TrainError> {
+        let (cfg, scenario) = run.into_parts();
+        let footprint = Footprint::of(&cfg, scenario.spec());
+        check_memory(&cfg, &footprint)?;
+        let pair = env_pair(&scenario, envs)?;
+        let (run, lock) = RunDir::create(dir, force, &cfg, footprint.disk())?;
+        Self::start(cfg, scenario, pair, run, lock)
     }
 
     /// Step 0 of a run whose directory holds its config.
-    fn start(cfg: RunConfig, dir: RunDir, lock: DirLock) -> Result<Self, TrainError> {
-        let (mut env, eval_env) = env_pair(&cfg)?;
-        let (d, k) = (env.spec().obs_dim, env.spec().act_dim);
+    fn start(
+        cfg: RunConfig,
+        scenario: Scenario,
+        envs: EnvPair,
+        dir: RunDir,
+        lock: DirLock,
+    ) -> Result<Self, TrainError> {
+        let (mut env, eval_env) = envs;
+        let (d, k) = (scenario.spec().obs_dim, scenario.spec().act_dim);
         let agent = Agent::new(&cfg, d, k, &mut Xoshiro256PlusPlus::seed_from_u64(stream(cfg.seed, 1)));
         let replay = Replay::new(cfg.train.buffer_size, d, k, cfg.per_section());
         let obs = env.reset(Some(stream(cfg.seed, 2))).to_vec();
@@ -149,6 +172,7 @@ impl Trainer {
             wall_seconds: 0.0,
             steps_at_last_eval: 0,
             wall_at_last_eval: 0.0,
+            pending: Pending::Nothing,
         };
         dir.empty_logs()?;
         dir.record_session(0)?;
@@ -158,7 +182,8 @@ impl Trainer {
         }
         let tb = EventFile::create(&tb_dir, 0)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, tb, started: Instant::now(), _lock: lock })
+        let started = Instant::now();
+        Ok(Trainer { cfg, scenario, dir, env, eval_env, agent, replay, schedule, st, tb, started, _lock: lock })
     }
 
     /// Re-opens a run from its newest complete checkpoint.
@@ -166,16 +191,19 @@ impl Trainer {
     /// A run killed before its first checkpoint kept nothing but its config;
     /// it starts again from step 0, which gives the same run (all of it is a
     /// function of the config and the seed).
-    pub fn resume(path: &Path) -> Result<Self, TrainError> {
+    pub fn resume(path: &Path, envs: &dyn EnvFactory) -> Result<Self, TrainError> {
         let dir = RunDir::new(path);
-        let cfg = dir.read_config()?;
+        let (cfg, scenario) = ResolvedRun::new(dir.read_config()?)
+            .map_err(|e| err(&dir.file(crate::run_dir::CONFIG), e.to_string()))?
+            .into_parts();
         let lock = DirLock::exclusive(path)?;
-        check_memory(&cfg)?;
+        check_memory(&cfg, &Footprint::of(&cfg, scenario.spec()))?;
+        let pair = env_pair(&scenario, envs)?;
         if checkpoint::find(path).is_none() {
-            return Self::start(cfg, dir, lock);
+            return Self::start(cfg, scenario, pair, dir, lock);
         }
-        let (agent, replay, st) = checkpoint::load(path, &cfg)?;
-        let (mut env, eval_env) = env_pair(&cfg)?;
+        let (agent, replay, st) = checkpoint::load(path, &cfg, scenario.spec())?;
+        let (mut env, eval_env) = pair;
         let state_file = || checkpoint::find(path).unwrap_or_default().join("state.json");
         if st.obs.len() != env.spec().obs_dim {
             return Err(err(&state_file(), format!("damaged: observation of {} values", st.obs.len())).into());
@@ -188,7 +216,8 @@ impl Trainer {
         // earlier ones logged past the checkpoint (from its next step on).
         let tb = EventFile::create(&dir.file(TB_DIR), st.step + 1)?;
         let schedule = cfg.schedule();
-        Ok(Trainer { cfg, dir, env, eval_env, agent, replay, schedule, st, tb, started: Instant::now(), _lock: lock })
+        let started = Instant::now();
+        Ok(Trainer { cfg, scenario, dir, env, eval_env, agent, replay, schedule, st, tb, started, _lock: lock })
     }
 
     pub fn config(&self) -> &RunConfig {
@@ -199,7 +228,7 @@ impl Trainer {
     }
     /// The scenario's own name (`simple-avoid`, `nh-center`, `pendulum`, ...).
     pub fn scenario_name(&self) -> &str {
-        &self.env.spec().name
+        &self.scenario.spec().name
     }
     pub fn step(&self) -> u64 {
         self.st.step
@@ -213,39 +242,92 @@ impl Trainer {
         self.schedule.weights(progress(self.st.step, self.cfg.train.steps))
     }
 
-    /// Trains to the end (or until `stop` is set), with evaluations and
-    /// checkpoints, then runs the final test.
-    pub fn run(&mut self, stop: &AtomicBool, progress_cb: &mut dyn Progress) -> Result<RunOutcome, TrainError> {
+    /// Trains to the end, with evaluations and checkpoints, then runs the
+    /// final test; or, when `stop` is requested, checkpoints at the next
+    /// unit of work and returns `Interrupted`.
+    pub fn run(&mut self, stop: &Stop, progress_cb: &mut dyn Progress) -> Result<RunOutcome, TrainError> {
         let total = self.cfg.train.steps;
-        while self.st.step < total {
-            if stop.load(Ordering::Relaxed) {
-                self.save_checkpoint()?;
-                return Ok(RunOutcome::Interrupted { step: self.st.step });
-            }
-            self.collect_and_train()?;
-            if self.st.step.is_multiple_of(1000) {
-                progress_cb.step(self.st.step, total);
-            }
-            if self.st.step.is_multiple_of(self.cfg.eval.every) || self.st.step == total {
-                self.evaluate_and_log(progress_cb)?;
-                self.save_checkpoint()?;
+        progress_cb.begin(&self.cfg, &self.scenario.spec().name, self.st.step);
+        loop {
+            match self.st.pending {
+                Pending::Nothing if self.st.step >= total => break,
+                Pending::Nothing => {
+                    if stop.requested() {
+                        return self.interrupted();
+                    }
+                    self.collect(progress(self.st.step, total))?;
+                    self.st.pending =
+                        if self.updates_due() { Pending::Updates { done: 0 } } else { self.after_updates() };
+                    if self.st.step.is_multiple_of(1000) {
+                        progress_cb.step(self.st.step, total);
+                    }
+                }
+                Pending::Updates { done } => {
+                    for i in done..self.cfg.train.gradient_steps {
+                        if stop.requested() {
+                            self.st.pending = Pending::Updates { done: i };
+                            return self.interrupted();
+                        }
+                        self.gradient_step(i)?;
+                    }
+                    self.st.pending = self.after_updates();
+                }
+                Pending::Evaluation => {
+                    if !self.evaluate_and_log(stop, progress_cb)? {
+                        return self.interrupted();
+                    }
+                    self.st.pending = Pending::Nothing;
+                    self.save_checkpoint()?;
+                }
             }
         }
-        Ok(RunOutcome::Finished(self.final_test()?))
+        progress_cb.evaluating(self.st.step, self.cfg.eval.test_episodes, true);
+        match self.final_test(stop)? {
+            Some(summary) => Ok(RunOutcome::Finished(summary)),
+            None => self.interrupted(),
+        }
     }
 
-    /// One env step and the gradient steps due after it, both at the
-    /// progress ρ of the step's start.
-    pub fn collect_and_train(&mut self) -> Result<(), TrainError> {
-        let rho = progress(self.st.step, self.cfg.train.steps);
-        self.collect(rho)?;
+    /// A checkpoint of where the loop is, then `Interrupted`.
+    fn interrupted(&mut self) -> Result<RunOutcome, TrainError> {
+        self.save_checkpoint()?;
+        Ok(RunOutcome::Interrupted { step: self.st.step })
+    }
+
+    /// Whether the step just collected is followed by gradient steps.
+    fn updates_due(&self) -> bool {
         let t = &self.cfg.train;
-        if self.st.step > t.learning_starts && self.st.step.is_multiple_of(t.train_freq) {
-            for i in 0..t.gradient_steps {
-                let stats = self.update(rho)?;
-                if i == 0 && self.st.step.is_multiple_of(board::LOSS_EVERY) {
-                    self.tb.scalars(self.st.step, &board::update(&stats))?;
-                }
+        self.st.step > t.learning_starts && self.st.step.is_multiple_of(t.train_freq)
+    }
+
+    /// What follows a step's gradient steps: its evaluation, if one is due.
+    fn after_updates(&self) -> Pending {
+        let (step, total) = (self.st.step, self.cfg.train.steps);
+        if step.is_multiple_of(self.cfg.eval.every) || step == total {
+            Pending::Evaluation
+        } else {
+            Pending::Nothing
+        }
+    }
+
+    /// Gradient step `i` of the step just collected, at the progress ρ of
+    /// that step's start (as its transition was collected).
+    fn gradient_step(&mut self, i: usize) -> Result<(), TrainError> {
+        let rho = progress(self.st.step - 1, self.cfg.train.steps);
+        let stats = self.update(rho)?;
+        if i == 0 && self.st.step.is_multiple_of(board::LOSS_EVERY) {
+            self.tb.scalars(self.st.step, &board::update(&stats))?;
+        }
+        Ok(())
+    }
+
+    /// One env step and all the gradient steps due after it, both at the
+    /// progress ρ of the step's start, with no stop check (benchmarks).
+    pub fn collect_and_train(&mut self) -> Result<(), TrainError> {
+        self.collect(progress(self.st.step, self.cfg.train.steps))?;
+        if self.updates_due() {
+            for i in 0..self.cfg.train.gradient_steps {
+                self.gradient_step(i)?;
             }
         }
         Ok(())
@@ -282,34 +364,42 @@ impl Trainer {
     }
 }
 
-type BoxedEnv = Box<dyn Env>;
+/// A run's training env and its evaluation env.
+type EnvPair = (Box<dyn Env>, Box<dyn Env>);
 
 /// The run's TensorBoard folder: `tensorboard --logdir` on a run or a study
 /// shows each run's `tb/` as one run.
 pub const TB_DIR: &str = "tb";
 
 /// The training env and the evaluation env of a run.
-fn env_pair(cfg: &RunConfig) -> Result<(BoxedEnv, BoxedEnv), TrainError> {
-    let mut envs = make_envs(&cfg.scenario, &cfg.env, 2)?;
-    match (envs.pop(), envs.pop()) {
+fn env_pair(scenario: &Scenario, envs: &dyn EnvFactory) -> Result<EnvPair, TrainError> {
+    let mut made = envs.make(scenario, 2)?;
+    match (made.pop(), made.pop()) {
         (Some(eval), Some(train)) => Ok((train, eval)),
-        _ => unreachable!("make_envs builds as many envs as asked"),
+        _ => unreachable!("an env factory builds as many envs as asked"),
     }
+}
+
+/// A run's config with its scenario resolved, as its `config.toml` has it.
+pub fn read_run(dir: &Path) -> Result<ResolvedRun, TrainError> {
+    let run = RunDir::new(dir);
+    let cfg = run.read_config()?;
+    Ok(ResolvedRun::new(cfg).map_err(|e| err(&run.file(crate::run_dir::CONFIG), e.to_string()))?)
 }
 
 /// A run's config and learner as of its newest complete checkpoint, for
 /// evaluation.
-pub fn load_agent(dir: &Path) -> Result<(RunConfig, Agent<f32>), TrainError> {
-    let cfg = RunDir::new(dir).read_config()?;
-    let (agent, _) = checkpoint::load_agent(dir, &cfg)?;
-    Ok((cfg, agent))
+pub fn load_agent(dir: &Path) -> Result<(ResolvedRun, Agent<f32>), TrainError> {
+    let run = read_run(dir)?;
+    let (agent, _) = checkpoint::load_agent(dir, run.config(), run.scenario().spec())?;
+    Ok((run, agent))
 }
 
 /// A run's config and trained networks, for acting and exporting: from its
 /// newest complete checkpoint, or from `model.safetensors` where the run
 /// keeps no checkpoint (published runs); the source says which.
-pub fn load_policy(dir: &Path) -> Result<(RunConfig, Agent<f32>, checkpoint::PolicySource), TrainError> {
-    let cfg = RunDir::new(dir).read_config()?;
-    let (agent, source) = checkpoint::load_policy(dir, &cfg)?;
-    Ok((cfg, agent, source))
+pub fn load_policy(dir: &Path) -> Result<(ResolvedRun, Agent<f32>, checkpoint::PolicySource), TrainError> {
+    let run = read_run(dir)?;
+    let (agent, source) = checkpoint::load_policy(dir, run.config(), run.scenario().spec())?;
+    Ok((run, agent, source))
 }

@@ -99,6 +99,10 @@ pub enum SensorModel {
     Pixel,
 }
 
+/// The most steps an observation may lag (`obs_latency`): the frames
+/// kept are this many plus one, and 1 000 steps is 100 s at the paper's Δt.
+pub const MAX_OBS_LATENCY: u32 = 1000;
+
 /// Gust correlation time when only `gust_sigma` is given, s.
 pub const DEFAULT_GUST_TAU: f64 = 2.0;
 
@@ -171,6 +175,9 @@ impl Imperfections {
         }
         if let Some(q) = self.depth_dropout.filter(|q| !(0.0..=1.0).contains(q)) {
             return Some(("depth_dropout".into(), q.to_string(), "a fraction in [0, 1]"));
+        }
+        if let Some(k) = self.obs_latency.filter(|k| *k > MAX_OBS_LATENCY) {
+            return Some(("obs_latency".into(), k.to_string(), "a whole number of steps in [0, 1000]"));
         }
         if let Some(w) = self.wind_mean.filter(|w| !w.iter().all(|x| x.is_finite())) {
             return Some(("wind_mean".into(), format!("{w:?}"), "three finite numbers, m/s"));

@@ -8,6 +8,9 @@
 
 use serde::{Deserialize, Serialize};
 
+/// The widest and tallest image a camera may have, pixels.
+pub const MAX_PIXELS: usize = 4096;
+
 /// Camera parameters (defaults in `configs/scenarios/*.toml`).
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -102,11 +105,18 @@ impl DepthCamera {
         (0..self.width).filter(|&c| self.band_of(c) == b).count() * self.rows_read()
     }
 
-    /// What is wrong with these parameters, if anything.
+    /// What is wrong with these parameters, if anything (an image's size
+    /// is bounded: the pixel sensor holds one of f64 depths).
     pub fn invalid_reason(&self) -> Option<String> {
         if self.width == 0 || self.height == 0 || self.bands == 0 {
             return Some(format!(
                 "width, height and bands must be > 0, got {}x{} with {} bands",
+                self.width, self.height, self.bands
+            ));
+        }
+        if self.width > MAX_PIXELS || self.height > MAX_PIXELS || self.bands > self.width {
+            return Some(format!(
+                "width and height must be at most {MAX_PIXELS} and bands at most the width, got {}x{} with {} bands",
                 self.width, self.height, self.bands
             ));
         }

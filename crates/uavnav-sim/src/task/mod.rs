@@ -8,9 +8,12 @@ pub mod state;
 pub mod termination;
 pub mod variant;
 
+use serde::{Deserialize, Serialize};
 use variant::{is_default, RewardForm, StartYaw, SuccessDistance};
 
-use serde::{Deserialize, Serialize};
+/// The longest episode a task may have, steps (recorded episodes keep
+/// every step, so this bounds an evaluation's memory).
+pub const MAX_EPISODE_STEPS: usize = 100_000;
 
 /// 2D SimpleAvoid (altitude held, action `[v_xy, ω]`, Eq. 13, 18) or 3D
 /// NH_center (action `[v_xy, v_z, ω]`, Eq. 9, 14).
@@ -103,8 +106,8 @@ impl TaskConfig {
                 return Some((name.into(), v.to_string(), "a finite number > 0"));
             }
         }
-        if self.max_steps == 0 {
-            return Some(("task.max_steps".into(), "0".into(), "a whole number > 0"));
+        if self.max_steps == 0 || self.max_steps > MAX_EPISODE_STEPS {
+            return Some(("task.max_steps".into(), self.max_steps.to_string(), "a whole number in [1, 100000]"));
         }
         let r = &self.reward;
         let non_negative = [

@@ -1,8 +1,15 @@
-//! Scenes shared by the MDP tests.
+//! What the simulator's tests share: scenes for the MDP tests, and envs
+//! built as a run builds them (a scenario resolved once, then our
+//! simulator's factory).
+// Each test binary uses some of these.
+#![allow(dead_code)]
 
 use glam::DVec3;
 use uavnav_sim::geometry::{Primitive, Sphere};
+use uavnav_sim::registry::{EnvFactory, EnvOptions, Scenario, Simulator};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
+use uavnav_sim::uav_env::EnvError;
+use uavnav_sim::Env;
 
 /// A scene with one far-away ball (scenes need an obstacle) and a fixed goal.
 pub fn open_scene(goal: DVec3, extra: Vec<Primitive>) -> Scene {
@@ -17,4 +24,9 @@ pub fn open_scene(goal: DVec3, extra: Vec<Primitive>) -> Scene {
         obstacles,
         movers: Vec::new(),
     }
+}
+
+/// `n` envs of scenario `name` with `options`, in our simulator.
+pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
+    Simulator.make(&Scenario::resolve(name, options)?, n)
 }

@@ -3,16 +3,12 @@
 //! under `RUN_DIR/transfer/NAME/`) or `uavnav eval --policy P --scenario S`
 //! (a classical controller), on the fixed test set.
 
-use anyhow::{bail, Context, Result};
+use anyhow::{bail, Result};
 use clap::Args;
 use std::path::PathBuf;
-use uavnav_rl::evaluate::Greedy;
-use uavnav_rl::trainer::load_policy;
-use uavnav_rl::transfer::{self, Target};
-use uavnav_sim::heuristics;
-use uavnav_sim::rollout::{evaluate, Episode, Summary, TEST_SEED_BASE};
-use uavnav_sim::uav_env::UavEnv;
-use uavnav_sim::ScenarioConfig;
+use std::process::ExitCode;
+use uavnav_app::evaluate;
+use uavnav_app::{Stop, Summary, Target};
 
 #[derive(Args)]
 pub struct EvalArgs {
@@ -35,7 +31,7 @@ pub struct EvalArgs {
     /// RUN_DIR/transfer/ (default: made from the scenario and settings).
     #[arg(long)]
     pub name: Option<String>,
-    /// Test episodes (seeds 1000000, 1000001, ...).
+    /// Test episodes (seeds 1000000, 1000001, ...), at most 10000.
     #[arg(long, default_value_t = 50)]
     pub episodes: usize,
     /// Print the metrics as JSON.
@@ -58,16 +54,16 @@ fn report(label: &str, scenario: &str, s: &Summary, json: bool) -> Result<()> {
     Ok(())
 }
 
-pub fn run(a: EvalArgs) -> Result<()> {
-    if a.episodes == 0 {
-        bail!("--episodes = 0 is not allowed: expected a whole number >= 1");
-    }
-    let seeds = (0..a.episodes as u64).map(|i| TEST_SEED_BASE + i);
+pub fn run(a: EvalArgs, stop: &Stop) -> Result<ExitCode> {
+    let interrupted = || {
+        eprintln!("interrupted; nothing written");
+        Ok(ExitCode::from(130))
+    };
     match (&a.run_dir, &a.policy) {
         (Some(dir), None) if a.scenario.is_some() || !a.set.is_empty() => {
             let target =
                 Target { scenario: a.scenario.clone(), set: a.set.clone(), name: a.name.clone(), episodes: a.episodes };
-            let (out, r) = transfer::run(dir, &target)?;
+            let Some((out, r)) = evaluate::transfer(dir, &target, stop)? else { return interrupted() };
             report(
                 &format!("{} (seed {}, trained on {})", r.method, r.seed, r.trained_on),
                 &r.scenario,
@@ -77,49 +73,29 @@ pub fn run(a: EvalArgs) -> Result<()> {
             if !a.json {
                 println!("  written to          {}", out.display());
             }
-            Ok(())
         }
         (Some(dir), None) => {
             if a.name.is_some() {
                 bail!("--name goes with --scenario or --set (a run evaluated where it trained writes eval_episodes.jsonl)");
             }
-            let (cfg, mut agent, source) = load_policy(dir)?;
+            let Some(r) = evaluate::retest(dir, a.episodes, stop)? else { return interrupted() };
             if !a.json {
-                println!("policy from {source}");
+                println!("policy from {}", r.source);
             }
-            let mut env = uavnav_rl::envs::make_envs(&cfg.scenario, &cfg.env, 1)?.remove(0);
-            let episodes = evaluate(env.as_mut(), &mut Greedy::new(&mut agent), seeds, true)
-                .with_context(|| format!("{}", dir.display()))?;
-            write_episodes(dir, &episodes)?;
-            report(
-                &format!("{} (seed {})", cfg.method, cfg.seed),
-                &env.spec().name.clone(),
-                &Summary::of(&episodes),
-                a.json,
-            )
+            report(&format!("{} (seed {})", r.method, r.seed), &r.scenario, &r.summary, a.json)?;
         }
         (None, Some(policy)) => {
             if !a.set.is_empty() || a.name.is_some() {
                 bail!("--set and --name go with a run directory");
             }
             let Some(scen) = &a.scenario else { bail!("--policy needs --scenario") };
-            let cfg = ScenarioConfig::resolve(scen).context("--scenario")?;
-            let Some(mut p) = heuristics::by_name(policy, &cfg) else {
-                bail!("--policy = {policy}: unknown controller; allowed are {}", heuristics::NAMES.join(", "));
+            let Some((name, summary)) = evaluate::controller(policy, scen, a.episodes, stop)? else {
+                return interrupted();
             };
-            let mut env = UavEnv::new(&cfg)?;
-            let episodes = evaluate(&mut env, p.as_mut(), seeds, false)?;
-            report(&format!("policy {policy}"), &cfg.name, &Summary::of(&episodes), a.json)
+            report(&format!("policy {policy}"), &name, &summary, a.json)?;
         }
         (Some(_), Some(_)) => bail!("give either a run directory or --policy, not both"),
         (None, None) => bail!("nothing to evaluate: give a run directory, or --policy P --scenario S"),
     }
-}
-
-/// Per-episode outcomes with trajectories, next to the run's own files.
-fn write_episodes(dir: &std::path::Path, episodes: &[Episode]) -> Result<()> {
-    let text = uavnav_rl::jsonl::lines(episodes);
-    let path = dir.join("eval_episodes.jsonl");
-    uavnav_sim::scene::file::write_atomic(&path, text.as_bytes())
-        .with_context(|| format!("cannot write {}", path.display()))
+    Ok(ExitCode::SUCCESS)
 }

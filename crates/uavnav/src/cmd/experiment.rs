@@ -7,11 +7,10 @@
 use anyhow::{bail, Context, Result};
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
-use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
-use uavnav_study::runner::{default_threads, run_one, run_study, Done, Silent, StudyProgress};
-use uavnav_study::Study;
+use std::path::{Path, PathBuf};
+use std::process::ExitCode;
+use uavnav_app::study::{self, StudyRequest};
+use uavnav_app::{Done, Silent, Stop, StudyProgress};
 
 #[derive(Args)]
 pub struct ExperimentArgs {
@@ -53,37 +52,46 @@ impl StudyProgress for Bar {
     }
 }
 
-pub fn run(a: ExperimentArgs) -> Result<()> {
-    let study = Study::resolve(&a.study)?.with(a.seeds, a.steps, &a.set)?;
-    let jobs = a.jobs.unwrap_or_else(default_threads);
-    let out = a.out.clone().unwrap_or_else(|| study.default_dir());
-    if a.list_jobs {
-        return list_jobs(&study, &out, a.json);
-    }
-    let stop = Arc::new(AtomicBool::new(false));
-    let flag = stop.clone();
-    let _ = ctrlc::set_handler(move || flag.store(true, Ordering::SeqCst));
-    if let Some(i) = a.job {
-        let done = run_one(&study, &out, i, &stop, &Silent)?;
-        println!("{} job {i}: {}", study.name, format!("{done:?}").to_lowercase());
-        if done == Done::Interrupted {
-            std::process::exit(130);
+impl ExperimentArgs {
+    fn request(&self) -> StudyRequest {
+        StudyRequest {
+            study: self.study.clone(),
+            seeds: self.seeds,
+            steps: self.steps,
+            set: self.set.clone(),
+            out: self.out.clone(),
         }
-        return Ok(());
     }
-    let runs = study.arms().len() as u64 * study.seeds;
-    let bar = ProgressBar::new(study.steps * runs);
+}
+
+pub fn run(a: ExperimentArgs, stop: &Stop) -> Result<ExitCode> {
+    let request = a.request();
+    if a.list_jobs {
+        return list_jobs(&request, a.json);
+    }
+    if let Some(i) = a.job {
+        let done = study::run_job(&request, i, stop, &Silent)?;
+        let (plan, _) = request.plan()?;
+        println!("{} job {i}: {}", plan.study().name, format!("{done:?}").to_lowercase());
+        return Ok(if done == Done::Interrupted { ExitCode::from(130) } else { ExitCode::SUCCESS });
+    }
+    let (plan, _) = request.plan()?;
+    let (name, runs, steps) = (&plan.study().name, plan.study().jobs(Path::new("")).len() as u64, plan.study().steps);
+    let jobs = a.jobs.unwrap_or_else(uavnav_app::study::default_jobs);
+    let bar = ProgressBar::new(steps * runs);
     bar.set_style(
         ProgressStyle::with_template("{prefix} [{bar:30}] {percent}% {per_sec} ETA {eta} {msg}")
             .context("progress bar template")?
             .progress_chars("=> "),
     );
-    bar.set_prefix(format!("{}: {runs} runs, {jobs} at a time", study.name));
-    let t = run_study(&study, &out, jobs, &stop, &Bar(bar.clone()))?;
+    bar.set_prefix(format!("{name}: {runs} runs, {jobs} at a time"));
+    let done = study::run_study(&request, Some(jobs), stop, &Bar(bar.clone()));
     bar.finish_and_clear();
+    let done = done?;
+    let t = &done.tally;
     println!(
         "{}: {} runs finished, {} already done, {} interrupted, {} failed",
-        study.name,
+        done.name,
         t.finished,
         t.skipped,
         t.interrupted,
@@ -92,21 +100,20 @@ pub fn run(a: ExperimentArgs) -> Result<()> {
     for (job, e) in &t.failed {
         eprintln!("failed: {} seed {}: {e}", job.arm.label, job.seed);
     }
-    if t.interrupted > 0 {
+    let Some(report) = &done.report else {
         eprintln!("interrupted; run the same command again to continue");
-        std::process::exit(130);
-    }
-    uavnav_study::report::build(&out)?;
-    println!("report: {}", out.join("report.md").display());
+        return Ok(ExitCode::from(130));
+    };
+    println!("report: {}", report.display());
     if !t.failed.is_empty() {
         bail!("{} of {runs} runs failed (listed above); the report covers the others", t.failed.len());
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
 /// The jobs one per line (`I ARM seedS DIR`), or as a JSON array.
-fn list_jobs(study: &Study, out: &std::path::Path, json: bool) -> Result<()> {
-    let listing = study.listing(out);
+fn list_jobs(request: &StudyRequest, json: bool) -> Result<ExitCode> {
+    let (_, listing) = study::list_jobs(request)?;
     if json {
         println!("{}", serde_json::to_string_pretty(&listing).context("job listing")?);
     } else {
@@ -114,5 +121,5 @@ fn list_jobs(study: &Study, out: &std::path::Path, json: bool) -> Result<()> {
             println!("{}\t{}\tseed{}\t{}", j.index, j.arm, j.seed, j.dir.display());
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }

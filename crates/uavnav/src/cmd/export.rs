@@ -1,10 +1,10 @@
 //! `uavnav export RUN_DIR --format onnx --out policy.onnx`: a trained policy
-//! as a file other programs run (`uavnav_rl::onnx`).
+//! as a file other programs run (`uavnav_app::export`).
 
 use anyhow::{Context, Result};
 use clap::{Args, ValueEnum};
 use std::path::PathBuf;
-use uavnav_rl::onnx::{export_run, ExportOptions};
+use uavnav_app::export::ExportOptions;
 
 #[derive(Clone, Copy, Debug, ValueEnum)]
 pub enum Format {
@@ -36,9 +36,8 @@ pub struct ExportArgs {
 pub fn run(a: ExportArgs) -> Result<()> {
     let Format::Onnx = a.format;
     let opts = ExportOptions { physical_units: a.physical_units, front_end: a.front_end };
-    let e = export_run(&a.run_dir, opts).with_context(|| format!("cannot export {}", a.run_dir.display()))?;
-    uavnav_sim::scene::file::write_atomic(&a.out, &e.bytes)
-        .with_context(|| format!("cannot write {}", a.out.display()))?;
+    let e = uavnav_app::export::onnx(&a.run_dir, &a.out, opts)
+        .with_context(|| format!("cannot export {}", a.run_dir.display()))?;
     println!("policy from {}", e.source);
     println!("wrote {} ({} bytes)", a.out.display(), e.bytes.len());
     println!("  inputs  {}", e.inputs.join(", "));

@@ -16,7 +16,7 @@ pub struct ReportArgs {
 }
 
 pub fn run(a: ReportArgs) -> Result<()> {
-    let summary = uavnav_study::report::build(&a.dir)?;
+    let summary = uavnav_app::study::report(&a.dir)?;
     if a.json {
         println!("{}", serde_json::to_string_pretty(&summary)?);
     } else {

@@ -1,12 +1,9 @@
 //! `uavnav scene show|save`: look at a map, or write it as a scene file to
 //! edit and fly later.
 
-use anyhow::{Context, Result};
+use anyhow::Result;
 use clap::{Args, Subcommand};
 use std::path::PathBuf;
-use uavnav_sim::scene::file;
-use uavnav_sim::ScenarioConfig;
-use uavnav_study::figures;
 
 #[derive(Subcommand)]
 pub enum SceneCmd {
@@ -44,38 +41,20 @@ pub struct SaveArgs {
 pub fn run(c: SceneCmd) -> Result<()> {
     match c {
         SceneCmd::Show(a) => {
-            let cfg = ScenarioConfig::resolve(&a.scenario)?;
-            let seed = a.seed.unwrap_or(cfg.map.seed);
-            let scene = cfg.scene(seed)?;
-            let title = match cfg.map.generator {
-                Some(_) => format!("{} (map seed {seed}, {})", cfg.name, counts(&scene)),
-                None => format!("{} ({})", cfg.name, counts(&scene)),
-            };
             if let Some(html) = &a.three_d {
-                let replay = uavnav_study::replay::Replay::of_scene(title.clone(), scene.clone(), &cfg);
-                uavnav_study::replay_page::write(&replay, html)?;
+                uavnav_app::scene::page(&a.scenario, a.seed, html)?;
                 println!("wrote {}", html.display());
             }
             if let Some(out) = &a.out {
-                figures::top_view(&scene, &[], &title, out)?;
+                uavnav_app::scene::draw(&a.scenario, a.seed, out)?;
                 println!("wrote {}", out.display());
             }
             Ok(())
         }
         SceneCmd::Save(a) => {
-            let cfg = ScenarioConfig::resolve(&a.scenario)?;
-            let scene = cfg.scene(a.seed.unwrap_or(cfg.map.seed))?;
-            file::save(&scene, &a.out).context("--out")?;
+            uavnav_app::scene::save(&a.scenario, a.seed, &a.out)?;
             println!("wrote {}", a.out.display());
             Ok(())
         }
-    }
-}
-
-/// "1483 obstacles", or "1483 obstacles, 20 moving" with movers.
-fn counts(scene: &uavnav_sim::scene::Scene) -> String {
-    match scene.movers.len() {
-        0 => format!("{} obstacles", scene.obstacles.len()),
-        m => format!("{} obstacles, {m} moving", scene.obstacles.len()),
     }
 }

@@ -5,15 +5,13 @@ use anyhow::Result;
 use clap::Args;
 use indicatif::{ProgressBar, ProgressStyle};
 use std::path::PathBuf;
-use std::sync::atomic::{AtomicBool, Ordering};
-use std::sync::Arc;
-use uavnav_rl::config::RunRequest;
-use uavnav_rl::trainer::{Progress, RunOutcome, Trainer};
-use uavnav_sim::rollout::Summary;
+use std::process::ExitCode;
+use uavnav_app::train::{TrainRequest, Trained};
+use uavnav_app::{Progress, RunConfig, RunRequest, Stop, Summary};
 
 #[derive(Args)]
 pub struct TrainArgs {
-    /// One of: sac, per-sac, arf-sac, arf-per-sac, dpca-arf-per-sac, am-sac, td3, ddpg.
+    /// A method of configs/methods.toml: sac, per-sac, arf-sac, arf-per-sac, dpca-arf-per-sac, am-sac, td3, ddpg, or a control (dpca-sac, arf-final-sac, scale-sac, wide-sac).
     #[arg(long)]
     pub method: String,
     /// A built-in scenario (simple-avoid, nh-center), a scenario .toml or a scene .json.
@@ -40,6 +38,10 @@ pub struct TrainArgs {
     /// Print the test metrics as JSON.
     #[arg(long)]
     pub json: bool,
+    /// Instead of a progress bar, one line on stderr as training starts and
+    /// as each evaluation starts and ends (for batch logs).
+    #[arg(long)]
+    pub progress_lines: bool,
 }
 
 #[derive(Args)]
@@ -47,6 +49,9 @@ pub struct ResumeArgs {
     pub run_dir: PathBuf,
     #[arg(long)]
     pub json: bool,
+    /// As for `uavnav train`.
+    #[arg(long)]
+    pub progress_lines: bool,
 }
 
 impl TrainArgs {
@@ -62,83 +67,109 @@ impl TrainArgs {
     }
 }
 
-struct Bar(ProgressBar);
+/// Where a run's progress goes: a bar on a terminal, or with
+/// `--progress-lines` one line per event on stderr — the start, each
+/// evaluation as it starts and as it ends, the final test — so that a batch
+/// job's log (or a test's pipe) says where the run is.
+struct Bar {
+    bar: Option<ProgressBar>,
+    lines: bool,
+    total: u64,
+}
+
+impl Bar {
+    fn new(lines: bool) -> Self {
+        Bar { bar: None, lines, total: 0 }
+    }
+}
 
 impl Progress for Bar {
+    fn begin(&mut self, run: &RunConfig, scenario: &str, step: u64) {
+        self.total = run.train.steps;
+        let prefix = format!("{} {scenario} seed {}", run.method, run.seed);
+        if self.lines {
+            eprintln!("{prefix}: training from step {step} to {}", self.total);
+            return;
+        }
+        let bar = ProgressBar::new(run.train.steps);
+        bar.set_style(
+            ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} steps {per_sec} ETA {eta} {msg}")
+                .expect("template")
+                .progress_chars("=> "),
+        );
+        bar.set_prefix(prefix);
+        bar.set_position(step);
+        self.bar = Some(bar);
+    }
     fn step(&mut self, step: u64, _total: u64) {
-        self.0.set_position(step);
+        if let Some(b) = &self.bar {
+            b.set_position(step);
+        }
+    }
+    fn evaluating(&mut self, step: u64, episodes: usize, test: bool) {
+        if self.lines {
+            let what = if test { "final test" } else { "evaluating" };
+            eprintln!("step {step}/{}: {what} ({episodes} episodes)", self.total);
+        }
     }
     fn eval(&mut self, step: u64, s: &Summary) {
-        self.0.set_message(format!(
+        let line = format!(
             "eval @{step}: success {:.2} collision {:.2} len {:.0}",
             s.success_rate, s.collision_rate, s.avg_episode_length
-        ));
+        );
+        match &self.bar {
+            Some(b) => b.set_message(line),
+            None if self.lines => eprintln!("step {step}/{}: {line}", self.total),
+            None => {}
+        }
     }
 }
 
-fn interrupt_flag() -> Arc<AtomicBool> {
-    let flag = Arc::new(AtomicBool::new(false));
-    let f = flag.clone();
-    // A second handler registration fails only if one exists; then the first one stays.
-    let _ = ctrlc::set_handler(move || f.store(true, Ordering::SeqCst));
-    flag
+impl Drop for Bar {
+    fn drop(&mut self) {
+        if let Some(b) = &self.bar {
+            b.finish_and_clear();
+        }
+    }
 }
 
-pub fn drive(mut trainer: Trainer, json: bool) -> Result<()> {
-    let total = trainer.config().train.steps;
-    let bar = ProgressBar::new(total);
-    bar.set_style(
-        ProgressStyle::with_template("{prefix} [{bar:30}] {pos}/{len} steps {per_sec} ETA {eta} {msg}")
-            .expect("template")
-            .progress_chars("=> "),
-    );
-    bar.set_prefix(format!("{} {} seed {}", trainer.config().method, trainer.scenario_name(), trainer.config().seed));
-    bar.set_position(trainer.step());
-    let flag = interrupt_flag();
-    let outcome = trainer.run(&flag, &mut Bar(bar.clone()));
-    bar.finish_and_clear();
-    match outcome? {
-        RunOutcome::Interrupted { step } => {
-            eprintln!(
-                "interrupted at step {step}; checkpoint saved. Continue with: uavnav resume {}",
-                trainer.dir().display()
-            );
-            std::process::exit(130);
+/// What the run came to, printed; 130 if it was interrupted.
+fn report(trained: Trained, json: bool) -> Result<ExitCode> {
+    match trained {
+        Trained::Interrupted { dir, step } => {
+            eprintln!("interrupted at step {step}; checkpoint saved. Continue with: uavnav resume {}", dir.display());
+            return Ok(ExitCode::from(130));
         }
-        RunOutcome::Finished(s) => {
+        Trained::AlreadyFinished { dir, summary } => {
+            if json {
+                println!("{}", serde_json::to_string(&summary)?);
+            } else {
+                println!("{} is finished (test.json exists); nothing to resume", dir.display());
+            }
+        }
+        Trained::Finished { dir, method, scenario, seed, summary: s } => {
             if json {
                 println!("{}", serde_json::to_string(&s)?);
             } else {
-                println!(
-                    "{} on {} (seed {}): {} test episodes",
-                    trainer.config().method,
-                    trainer.scenario_name(),
-                    trainer.config().seed,
-                    s.episodes
-                );
+                println!("{method} on {scenario} (seed {seed}): {} test episodes", s.episodes);
                 println!(
                     "  success rate {:.3}  collision rate {:.3}  avg length {:.1}  normalized return {:.3}",
                     s.success_rate, s.collision_rate, s.avg_episode_length, s.normalized_return
                 );
-                println!("  run directory: {}", trainer.dir().display());
+                println!("  run directory: {}", dir.display());
             }
         }
     }
-    Ok(())
+    Ok(ExitCode::SUCCESS)
 }
 
-pub fn run(a: TrainArgs) -> Result<()> {
-    let cfg = a.request().resolve()?;
-    let dir = a.out.clone().unwrap_or_else(|| cfg.default_dir());
-    let trainer = Trainer::create(cfg, &dir, a.force)?;
-    drive(trainer, a.json)
+pub fn run(a: TrainArgs, stop: &Stop) -> Result<ExitCode> {
+    let request = TrainRequest { run: a.request(), out: a.out.clone(), force: a.force };
+    let trained = uavnav_app::train::train(&request, stop, &mut Bar::new(a.progress_lines))?;
+    report(trained, a.json)
 }
 
-pub fn resume(a: ResumeArgs) -> Result<()> {
-    if Trainer::is_finished(&a.run_dir) {
-        println!("{} is finished (test.json exists); nothing to resume", a.run_dir.display());
-        return Ok(());
-    }
-    let trainer = Trainer::resume(&a.run_dir)?;
-    drive(trainer, a.json)
+pub fn resume(a: ResumeArgs, stop: &Stop) -> Result<ExitCode> {
+    let trained = uavnav_app::train::resume(&a.run_dir, stop, &mut Bar::new(a.progress_lines))?;
+    report(trained, a.json)
 }

@@ -1,11 +1,9 @@
 //! `uavnav view RUN_DIR|STUDY_DIR --out replay.html`: a 3D replay of test
-//! episodes as one self-contained HTML file (`uavnav_study::replay`).
+//! episodes as one self-contained HTML file (`uavnav_app::view`).
 
 use anyhow::Result;
 use clap::Args;
 use std::path::PathBuf;
-use uavnav_study::replay::{Episodes, Replay};
-use uavnav_study::replay_page;
 
 #[derive(Args)]
 pub struct ViewArgs {
@@ -28,9 +26,7 @@ pub struct ViewArgs {
 }
 
 pub fn run(a: ViewArgs) -> Result<()> {
-    let episodes = Episodes::parse(a.episodes.as_deref())?;
-    let replay = Replay::of_dir(&a.dir, &a.methods, &a.seeds, &episodes)?;
-    replay_page::write(&replay, &a.out)?;
-    println!("wrote {} ({} runs, {} episodes)", a.out.display(), replay.runs(), replay.episodes());
+    let (runs, episodes) = uavnav_app::view::view(&a.dir, &a.out, a.episodes.as_deref(), &a.methods, &a.seeds)?;
+    println!("wrote {} ({runs} runs, {episodes} episodes)", a.out.display());
     Ok(())
 }
