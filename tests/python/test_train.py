@@ -32,7 +32,8 @@ def test_python_train_is_the_binary_train_bit_for_bit(py_run, uavnav_bin, tmp_pa
     res = subprocess.run(cmd, capture_output=True, text=True, check=True)
     cli_metrics = json.loads(res.stdout)
     assert metrics["run_dir"] == str(out)
-    assert {k: v for k, v in metrics.items() if k != "run_dir"} == cli_metrics
+    assert metrics["already_finished"] is False
+    assert {k: v for k, v in metrics.items() if k not in ("run_dir", "already_finished")} == cli_metrics
     assert (out / "model.safetensors").read_bytes() == (cli / "model.safetensors").read_bytes()
     assert (out / "test_episodes.jsonl").read_text() == (cli / "test_episodes.jsonl").read_text()
 
@@ -134,8 +135,12 @@ def test_bad_config_and_existing_run_are_clear_errors(py_run):
         uavnav.train(method="sac", scenario="simple-avoid", set=["train.lr=-1"], out=out / "x")
     with pytest.raises(ValueError, match="already holds a run"):
         uavnav.train(**ARGS, out=out, set=SETS)
-    with pytest.raises(ValueError, match="nothing to resume"):
-        uavnav.resume(out)
+    # Resuming a finished run is no error: its test result, as `uavnav resume --json` prints it.
+    again = uavnav.resume(out)
+    assert again["already_finished"] is True
+    assert {k: v for k, v in again.items() if k != "already_finished"} == {
+        k: v for k, v in py_run[1].items() if k != "already_finished"
+    }
     with pytest.raises(OSError, match="config.toml"):
         uavnav.load_policy(out / "missing")
 
@@ -171,3 +176,46 @@ def test_sigterm_and_sighup_checkpoint_like_ctrl_c(tmp_path, uavnav_bin, sig):
         cmd += ["--set", s]
     subprocess.run(cmd, check=True, capture_output=True)
     assert (run / "model.safetensors").read_bytes() == (full / "model.safetensors").read_bytes()
+
+
+CHILD = """
+import json, sys
+import uavnav
+def progress(e):
+    if e["event"] == "evaluating":
+        print(json.dumps(e), flush=True)
+try:
+    uavnav.train(method="sac", scenario="simple-avoid", steps=1000, seed=5, out=sys.argv[1], progress=progress,
+                 set=["train.learning_starts=400", "eval.every=500", "eval.episodes=10000", "eval.test_episodes=3",
+                      "train.buffer_size=5000"])
+except KeyboardInterrupt as e:
+    print("interrupted:", e, flush=True)
+    sys.exit(130)
+"""
+
+
+@pytest.mark.parametrize("signal_name", ["SIGTERM", "SIGINT"])
+def test_a_signal_inside_an_evaluation_stops_python_training_within_a_second(tmp_path, signal_name):
+    """`uavnav.train` in a Python process: the progress callback says the
+    first evaluation (10 000 episodes, seconds of flying) has started; the
+    signal then ends the call within a second with a checkpoint that keeps
+    the evaluation due, and `uavnav.resume` finishes as the CLI would."""
+    import signal
+    import sys
+
+    out = tmp_path / "run"
+    child = subprocess.Popen([sys.executable, "-c", CHILD, str(out)], stdout=subprocess.PIPE, text=True)
+    line = json.loads(child.stdout.readline())
+    assert (line["step"], line["episodes"], line["test"]) == (500, 10000, False)
+    sent = time.monotonic()
+    child.send_signal(getattr(signal, signal_name))
+    rest, _ = child.communicate(timeout=60)
+    took = time.monotonic() - sent
+    assert child.returncode == 130 and "interrupted" in rest, rest
+    assert took <= 1.0, f"{signal_name} took {took:.2f} s to stop the run"
+    state = json.loads((out / "checkpoint" / "state.json").read_text())
+    assert (state["step"], state["pending"]) == (500, "evaluation")
+    events = []
+    resumed = uavnav.resume(out, progress=events.append)
+    assert resumed["already_finished"] is False and (out / "test.json").exists()
+    assert [e["step"] for e in events if e["event"] == "evaluating" and not e["test"]] == [500, 1000]

@@ -77,7 +77,7 @@ pub fn transfer(
 ) -> PyResult<(String, String)> {
     let target = uavnav_app::Target { scenario, set, name, episodes };
     let flown =
-        crate::stop::stoppable(py, |stop| uavnav_app::evaluate::transfer(&run_dir, &target, stop))?.map_err(to_py)?;
+        crate::stop::stoppable(py, None, |stop, _| uavnav_app::evaluate::transfer(&run_dir, &target, stop))?.map_err(to_py)?;
     let Some((dir, result)) = flown else {
         return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted; nothing written"));
     };

@@ -7,7 +7,7 @@ use crate::{json_to_py, to_py};
 use pyo3::prelude::*;
 use std::path::PathBuf;
 use uavnav_app::train::{TrainRequest, Trained};
-use uavnav_app::{Quiet, RunRequest};
+use uavnav_app::RunRequest;
 
 /// The test metrics as a dict with `run_dir` (and `already_finished` for a
 /// finished run resumed).
@@ -28,7 +28,7 @@ fn result(py: Python<'_>, trained: Trained) -> PyResult<Py<PyAny>> {
 /// metrics (success_rate, collision_rate, avg_episode_length,
 /// normalized_return, ...) plus `run_dir`.
 #[pyfunction]
-#[pyo3(signature = (method, scenario, steps=None, seed=0, out=None, set=Vec::new(), config=None, force=false))]
+#[pyo3(signature = (method, scenario, steps=None, seed=0, out=None, set=Vec::new(), config=None, force=false, progress=None))]
 #[allow(clippy::too_many_arguments)]
 pub fn train(
     py: Python<'_>,
@@ -40,16 +40,21 @@ pub fn train(
     set: Vec<String>,
     config: Option<PathBuf>,
     force: bool,
+    progress: Option<Bound<'_, PyAny>>,
 ) -> PyResult<Py<PyAny>> {
     let request = TrainRequest { run: RunRequest { method, scenario, seed, steps, config, set }, out, force };
-    let trained = crate::stop::stoppable(py, |stop| uavnav_app::train::train(&request, stop, &mut Quiet))?;
+    let trained =
+        crate::stop::stoppable(py, progress.as_ref(), |stop, events| uavnav_app::train::train(&request, stop, events))?;
     result(py, trained.map_err(to_py)?)
 }
 
 /// Continues an interrupted run from its last checkpoint, bit-exactly; a
 /// finished run's test result as it is.
 #[pyfunction]
-pub fn resume(py: Python<'_>, run_dir: PathBuf) -> PyResult<Py<PyAny>> {
-    let trained = crate::stop::stoppable(py, |stop| uavnav_app::train::resume(&run_dir, stop, &mut Quiet))?;
+#[pyo3(signature = (run_dir, progress=None))]
+pub fn resume(py: Python<'_>, run_dir: PathBuf, progress: Option<Bound<'_, PyAny>>) -> PyResult<Py<PyAny>> {
+    let trained = crate::stop::stoppable(py, progress.as_ref(), |stop, events| {
+        uavnav_app::train::resume(&run_dir, stop, events)
+    })?;
     result(py, trained.map_err(to_py)?)
 }

@@ -107,22 +107,32 @@ def train(
     set: list[str] | tuple[str, ...] = (),
     config: str | os.PathLike | None = None,
     force: bool = False,
+    progress=None,
 ) -> dict:
     """Train one run with the Rust trainer (as `uavnav train` does), with the
-    GIL released, and return the final test's metrics plus ``run_dir``.
+    GIL released, and return the final test's metrics plus ``run_dir`` (and
+    ``already_finished``, false).
 
     ``set`` takes ``"key=value"`` overrides, e.g. ``["train.lr=1e-3"]``.
-    Ctrl-C, SIGTERM or SIGHUP save a checkpoint and raise
-    ``KeyboardInterrupt``; continue with :func:`resume`.
+    ``progress``, a callable, is called with each event as a dict:
+    ``{"event": "begin", "step", "total", ...}``, ``"step"`` every 1 000
+    steps, ``"evaluating"`` as an evaluation (or, with ``"test"`` true, the
+    final test) starts, ``"eval"`` with its metrics. Ctrl-C, SIGTERM or
+    SIGHUP (or an exception raised by ``progress``) save a checkpoint within
+    a second and raise ``KeyboardInterrupt`` (or that exception); continue
+    with :func:`resume`.
     """
     with _stops_on_termination():
-        return _native.train(method, scenario, steps, seed, _path(out), list(set), _path(config), force)
+        return _native.train(method, scenario, steps, seed, _path(out), list(set), _path(config), force, progress)
 
 
-def resume(run_dir: str | os.PathLike) -> dict:
-    """Continue an interrupted run bit-exactly; returns its test metrics."""
+def resume(run_dir: str | os.PathLike, progress=None) -> dict:
+    """Continue an interrupted run bit-exactly; returns its test metrics
+    (for a run that had finished, its test result as it is, with
+    ``already_finished`` true: no error, as ``uavnav resume`` prints so and
+    exits 0)."""
     with _stops_on_termination():
-        return _native.resume(_path(run_dir))
+        return _native.resume(_path(run_dir), progress)
 
 
 class Policy:

@@ -33,7 +33,19 @@ import tempfile
 import time
 from pathlib import Path
 
-import ray
+
+def _missing_extra(e: ImportError) -> ImportError:
+    """The one line that says which extra to install."""
+    return ImportError(f"uavnav.ray needs the [ray] extra ({e.name or e} is not installed): pip install 'uavnav[ray]'")
+
+
+try:
+    import ray
+except ImportError as _e:
+    if __name__ == "__main__":
+        print(f"error: {_missing_extra(_e)}", file=sys.stderr)
+        sys.exit(2)
+    raise _missing_extra(_e) from None
 
 from uavnav import _native, _stops_on_termination
 
@@ -121,7 +133,10 @@ def run(
     local one when ``None`` and none is running) and builds its report.
     Returns the counts of ``finished``, ``skipped``, ``interrupted`` and the
     ``failed`` jobs as ``(arm, seed, error)``, with ``dir`` and ``report``."""
-    from tqdm import tqdm  # the driver's alone: the workers need not have it
+    try:
+        from tqdm import tqdm  # the driver's alone: the workers need not have it
+    except ImportError as e:
+        raise _missing_extra(e) from None
 
     out = os.path.abspath(os.fspath(out))
     sets = list(set)
@@ -208,7 +223,7 @@ def main(argv: list[str] | None = None) -> int:
     a = p.parse_args(argv)
     try:
         r = run(a.study, a.out, a.address, a.seeds, a.steps, a.cpus_per_job, a.max_retries, not a.no_shared_fs, a.wheel, a.set)
-    except (ValueError, OSError) as e:
+    except (ValueError, OSError, ImportError) as e:
         print(f"error: {e}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:

@@ -127,7 +127,8 @@ def export_sb3(run_dir: str | os.PathLike, path: str | os.PathLike, env=None):
         import torch
         import stable_baselines3  # noqa: F401
     except ImportError as e:
-        raise ImportError(f"export_sb3 needs Stable-Baselines3 and torch ({e}): pip install 'uavnav[sb3]'") from e
+        missing = e.name or e
+        raise ImportError(f"export_sb3 needs the [sb3] extra ({missing} is not installed): pip install 'uavnav[sb3]'") from None
     env = env if env is not None else UavNavEnv(cfg["scenario"], **cfg.get("env", {}))
     model = _model(cfg, tensors, env)
 
