@@ -1,8 +1,9 @@
 #!/usr/bin/env python3
 """Whether a rerun of a study wrote the same runs as the published one:
 every run's `model.safetensors` and `test.json` byte for byte, every field
-of every published test episode equal (publishing may keep fewer fields
-than a run writes), and the evaluations equal but for their timing.
+of every published test episode equal (publishing keeps fewer fields and
+episodes than a run writes, and trajectories to the millimetre:
+scripts/publish-study), and the evaluations equal but for their timing.
 Exit 0 if all are the same, 1 if any differs, 2 if a run is missing.
 
     python3 bench/same_runs.py docs/results/main-3d /path/to/rerun/main-3d
@@ -10,6 +11,7 @@ Exit 0 if all are the same, 1 if any differs, 2 if a run is missing.
 
 import filecmp
 import json
+import math
 import pathlib
 import sys
 
@@ -19,6 +21,20 @@ TIMING = {"steps_per_sec", "wall_seconds"}
 def lines(path):
     with open(path) as f:
         return [json.loads(line) for line in f]
+
+
+def rounded(trajectory):
+    """A trajectory to the millimetre, as a publication keeps it."""
+    return [[mm(v) for v in p] for p in trajectory]
+
+
+def mm(x):
+    """As scripts/publish-study and uavnav_study::precision::mm round."""
+    a = abs(x * 1e3)
+    whole = math.floor(a)
+    if a - whole >= 0.5:
+        whole += 1
+    return math.copysign(whole, x) / 1e3
 
 
 def untimed(record):
@@ -36,7 +52,8 @@ def main():
     bad = episodes = 0
     for run in runs:
         other = new / run.relative_to(pub)
-        for f in ["model.safetensors", "test.json", "test_episodes.jsonl", "evals.jsonl"]:
+        for f in ["model.safetensors", "test.json", "evals.jsonl"] + (
+                ["test_episodes.jsonl"] if (run / "test_episodes.jsonl").is_file() else []):
             if not (other / f).is_file():
                 print(f"same_runs: the rerun has no {other / f}", file=sys.stderr)
                 sys.exit(2)
@@ -44,12 +61,15 @@ def main():
             if not filecmp.cmp(run / f, other / f, shallow=False):
                 bad += 1
                 print(f"differs: {run / f}")
-        a, b = lines(run / "test_episodes.jsonl"), lines(other / "test_episodes.jsonl")
-        if len(a) != len(b):
+        a = lines(run / "test_episodes.jsonl") if (run / "test_episodes.jsonl").is_file() else []
+        b = lines(other / "test_episodes.jsonl") if a else []
+        if len(a) > len(b):
             bad += 1
             print(f"differs: {run} has {len(a)} test episodes, the rerun {len(b)}")
         for x, y in zip(a, b):
             episodes += 1
+            if "trajectory" in x and "trajectory" in y and rounded(x["trajectory"]) == x["trajectory"]:
+                y = dict(y, trajectory=rounded(y["trajectory"]))
             if any(x[k] != y.get(k) for k in x):
                 bad += 1
                 print(f"differs: {run} test episode seed {x.get('seed')}")

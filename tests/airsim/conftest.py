@@ -18,7 +18,7 @@ def free_port() -> int:
 @pytest.fixture
 def server():
     """A fresh `uavnav airsim-server` on nh-center; yields its port."""
-    binary = os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "release" / "uavnav")
+    binary = os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
     port = free_port()
     proc = subprocess.Popen([binary, "airsim-server", "--scenario", "nh-center", "--port", str(port)],
                             stderr=subprocess.PIPE, text=True)

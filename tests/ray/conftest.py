@@ -25,8 +25,8 @@ def wheel() -> str:
 
 @pytest.fixture(scope="session")
 def uavnav_bin() -> str:
-    """The `uavnav` binary (built by .ci/run; override with UAVNAV_BIN)."""
-    path = os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "release" / "uavnav")
+    """The `uavnav` binary (scripts/test-binary builds it; override with UAVNAV_BIN)."""
+    path = os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
     if not Path(path).exists() and shutil.which("uavnav") is None:
-        pytest.fail(f"the uavnav binary is needed at {path} (cargo build --release, or set UAVNAV_BIN)")
+        pytest.fail(f"the uavnav binary is needed at {path} (scripts/test-binary, or set UAVNAV_BIN)")
     return path if Path(path).exists() else shutil.which("uavnav")

@@ -76,8 +76,8 @@ pub fn transfer(
     episodes: usize,
 ) -> PyResult<(String, String)> {
     let target = uavnav_app::Target { scenario, set, name, episodes };
-    let flown =
-        crate::stop::stoppable(py, None, |stop, _| uavnav_app::evaluate::transfer(&run_dir, &target, stop))?.map_err(to_py)?;
+    let flown = crate::stop::stoppable(py, None, |stop, _| uavnav_app::evaluate::transfer(&run_dir, &target, stop))?
+        .map_err(to_py)?;
     let Some((dir, result)) = flown else {
         return Err(pyo3::exceptions::PyKeyboardInterrupt::new_err("interrupted; nothing written"));
     };

@@ -40,7 +40,8 @@ pub fn run_study(
     set: Vec<String>,
 ) -> PyResult<Py<PyAny>> {
     let request = request(study, out, seeds, steps, set);
-    let done = crate::stop::stoppable(py, None, |stop, _| study::run_study(&request, jobs, stop, &Silent))?.map_err(to_py)?;
+    let done =
+        crate::stop::stoppable(py, None, |stop, _| study::run_study(&request, jobs, stop, &Silent))?.map_err(to_py)?;
     let t = done.tally;
     let failed: Vec<(String, u64, String)> = t.failed.into_iter().map(|(j, e)| (j.arm.label, j.seed, e)).collect();
     let d = pyo3::types::PyDict::new(py);
@@ -102,7 +103,8 @@ pub fn run_job(
     set: Vec<String>,
 ) -> PyResult<&'static str> {
     let request = request(study, Some(out), seeds, steps, set);
-    let done = crate::stop::stoppable(py, None, |stop, _| study::run_job(&request, index, stop, &Silent))?.map_err(to_py)?;
+    let done =
+        crate::stop::stoppable(py, None, |stop, _| study::run_job(&request, index, stop, &Silent))?.map_err(to_py)?;
     Ok(match done {
         Done::Finished => "finished",
         Done::Skipped => "skipped",

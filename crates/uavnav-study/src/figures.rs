@@ -3,6 +3,7 @@
 //! The format follows the file name: `.svg` or `.png`.
 
 use crate::error::{io, Result, StudyError};
+use crate::precision::mm;
 use glam::DVec2;
 use plotters::coord::Shift;
 use plotters::prelude::*;
@@ -24,11 +25,23 @@ fn height_colour(h: f64, h_max: f64) -> RGBColor {
     RGBColor(lerp(a.0, b.0), lerp(a.1, b.1), lerp(a.2, b.2))
 }
 
-fn outline(p: &Primitive) -> Vec<(f64, f64)> {
+/// The vertices of a line worth drawing: those that `polyline::simplify`
+/// keeps at half a pixel, in the pixels `to_px` maps them to.
+fn drawn(points: Vec<(f64, f64)>, to_px: impl Fn(&(f64, f64)) -> (i32, i32)) -> Vec<(f64, f64)> {
+    let pixels: Vec<(f64, f64)> = points.iter().map(|p| to_px(p)).map(|(x, y)| (f64::from(x), f64::from(y))).collect();
+    crate::polyline::simplify(&pixels, 0.5).into_iter().map(|i| points[i]).collect()
+}
+
+/// A primitive's footprint as a polygon; circles get about one vertex per
+/// `VERTEX_PX` pixels of circumference (6 to 28), so a map of a thousand small
+/// trees stays a small SVG without a visible change.
+fn outline(p: &Primitive, px_per_m: f64) -> Vec<(f64, f64)> {
+    const VERTEX_PX: f64 = 4.0;
     let circle = |c: DVec2, r: f64| {
-        (0..28)
+        let n = (std::f64::consts::TAU * r * px_per_m / VERTEX_PX).ceil().clamp(6.0, 28.0) as usize;
+        (0..n)
             .map(|i| {
-                let a = i as f64 / 28.0 * std::f64::consts::TAU;
+                let a = i as f64 / n as f64 * std::f64::consts::TAU;
                 (c.x + r * a.cos(), c.y + r * a.sin())
             })
             .collect()
@@ -114,9 +127,17 @@ where
     let h_max = scene.obstacles.iter().map(|o| o.top()).fold(1.0, f64::max);
     let mut order: Vec<&Primitive> = scene.obstacles.iter().collect();
     order.sort_by(|a, b| a.top().total_cmp(&b.top()));
+    let px_per_m = f64::from(chart.plotting_area().dim_in_pixel().0) / (w.x[1] - w.x[0]);
+    let area = chart.plotting_area().clone();
     for o in order {
         let c = height_colour(o.top(), h_max);
-        chart.draw_series(std::iter::once(Polygon::new(outline(o), c.filled()))).map_err(e)?;
+        let shape = outline(o, px_per_m);
+        // A footprint thinner than a pixel in x or y fills nothing: skip it.
+        let px: Vec<(i32, i32)> = shape.iter().map(|p| area.map_coordinate(p)).collect();
+        if px.iter().all(|p| p.0 == px[0].0) || px.iter().all(|p| p.1 == px[0].1) {
+            continue;
+        }
+        chart.draw_series(std::iter::once(Polygon::new(shape, c.filled()))).map_err(e)?;
     }
 
     // Movers: where each is at time 0, and the path its centre follows.
@@ -137,7 +158,7 @@ where
             }
         };
         chart.draw_series(std::iter::once(PathElement::new(pts, mover.stroke_width(1)))).map_err(e)?;
-        chart.draw_series(std::iter::once(Polygon::new(outline(&m.at(0.0)), mover.filled()))).map_err(e)?;
+        chart.draw_series(std::iter::once(Polygon::new(outline(&m.at(0.0), px_per_m), mover.filled()))).map_err(e)?;
     }
 
     // The goal region: where goals are drawn, with the accept radius around it.
@@ -168,7 +189,7 @@ where
         }
     }
     for t in tracks {
-        let pts: Vec<(f64, f64)> = t.points.iter().map(|p| (p[0], p[1])).collect();
+        let pts = drawn(t.points.iter().map(|p| (mm(p[0]), mm(p[1]))).collect(), |p| area.map_coordinate(p));
         if let Some(&end) = pts.last() {
             chart.draw_series(std::iter::once(PathElement::new(pts, t.colour.stroke_width(2)))).map_err(e)?;
             chart.draw_series(std::iter::once(Cross::new(end, 5, t.colour.stroke_width(2)))).map_err(e)?;
@@ -377,11 +398,13 @@ pub fn side_view(tracks: &[Track], ceiling: f64, title: &str, path: &Path) -> Re
         let e = |err: DrawingAreaErrorKind<DB::ErrorType>| StudyError::Figure(format!("drawing failed: {err:?}"));
         root.fill(&WHITE).map_err(e)?;
         let along = |t: &Track| -> Vec<(f64, f64)> {
+            // To the millimetre, as a publication keeps trajectories.
+            let points: Vec<[f64; 3]> = t.points.iter().map(|p| p.map(mm)).collect();
             let mut s = 0.0;
-            let mut out = Vec::with_capacity(t.points.len());
-            for (i, p) in t.points.iter().enumerate() {
+            let mut out = Vec::with_capacity(points.len());
+            for (i, p) in points.iter().enumerate() {
                 if i > 0 {
-                    let q = t.points[i - 1];
+                    let q = points[i - 1];
                     s += ((p[0] - q[0]).powi(2) + (p[1] - q[1]).powi(2)).sqrt();
                 }
                 out.push((s, p[2]));
@@ -397,8 +420,10 @@ pub fn side_view(tracks: &[Track], ceiling: f64, title: &str, path: &Path) -> Re
             .build_cartesian_2d(0.0..s_max, 0.0..ceiling)
             .map_err(e)?;
         chart.configure_mesh().x_desc("distance flown (m)").y_desc("altitude (m)").draw().map_err(e)?;
+        let area = chart.plotting_area().clone();
         for t in tracks {
-            chart.draw_series(LineSeries::new(along(t), t.colour.stroke_width(2))).map_err(e)?;
+            let pts = drawn(along(t), |p| area.map_coordinate(p));
+            chart.draw_series(LineSeries::new(pts, t.colour.stroke_width(2))).map_err(e)?;
         }
         Ok(())
     }

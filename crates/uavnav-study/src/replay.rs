@@ -8,18 +8,19 @@
 //! the trajectory and the per-step records are the run's
 //! `test_episodes.jsonl`, unchanged but for rounding (millimetres; 1e-4 for
 //! angles, risks, actions and reward terms), which keeps a page with many
-//! episodes a few megabytes. A test episode whose trajectory the run does
-//! not keep (published runs keep a few) is flown again: the run's policy on
-//! the same seed in our simulator, deterministic, so it is the episode the
-//! test flew (`tests/replay.rs` checks it field by field).
+//! episodes a few megabytes. A test episode whose trajectory or per-step
+//! records the run does not keep (published runs keep a few trajectories)
+//! is flown again: the run's policy on the same seed in our simulator,
+//! deterministic, so it is the episode the test flew (`tests/replay.rs`
+//! checks it field by field, on a fresh run and on published ones).
 
 use crate::error::{io, Result, StudyError};
+use crate::precision::{mm, r4};
 use crate::study::Study;
 use serde::Serialize;
 use std::path::Path;
-use uavnav_rl::agent::Agent;
 use uavnav_rl::run_dir::RunDir;
-use uavnav_sim::rollout::{StepLog, TEST_SEED_BASE};
+use uavnav_sim::rollout::{Episode, StepLog, TEST_SEED_BASE};
 use uavnav_sim::scene::Scene;
 use uavnav_sim::sensor::DepthCamera;
 use uavnav_sim::uav_env::UavEnv;
@@ -183,10 +184,10 @@ impl Replay {
 
     fn add_run(&mut self, dir: &Path, label: Option<String>, which: &Episodes) -> Result<()> {
         let run = RunDir::new(dir);
+        let trained = uavnav_rl::trainer::read_run(dir)?;
         let Some(test) = run.read_test()? else {
             return Err(io(dir, "the run has not finished (no test.json): nothing to replay"));
         };
-        let trained = uavnav_rl::trainer::read_run(dir)?;
         let cfg = trained.config();
         let Some(scenario) = trained.scenario().uav() else {
             return Err(io(dir, format!("scenario {} has no vehicle to replay", cfg.scenario)));
@@ -194,35 +195,27 @@ impl Replay {
         let recorded =
             if run.file(uavnav_rl::run_dir::TEST_EPISODES).exists() { run.read_test_episodes()? } else { Vec::new() };
         let indices = which.indices((test.seeds[1] - test.seeds[0] + 1) as usize, dir)?;
+        // A stored episode is shown as stored when it has its trajectory and
+        // per-step records; otherwise it is flown again, which gives both
+        // (a run flown in AirSim shows what it stored).
+        let kept =
+            |i: usize| recorded.get(i).filter(|e| e.seed == test.seeds[0] + i as u64 && !e.trajectory.is_empty());
+        let remote = scenario.airsim.is_some();
+        let stored = |i: usize| kept(i).filter(|e| remote || e.steps.is_some());
         // The episodes' maps, starts and goals from our simulator: for a run
         // flown in AirSim, its declared map, without connecting to the server.
         let local = ScenarioConfig { airsim: None, ..scenario.clone() };
         let env = &mut UavEnv::new(&local).map_err(|e| io(dir, e.to_string()))?;
-        let mut policy: Option<Agent<f32>> = None;
-        let mut chosen = Vec::with_capacity(indices.len());
-        for i in indices {
-            let seed = test.seeds[0] + i as u64;
-            match recorded.get(i).filter(|e| e.seed == seed && !e.trajectory.is_empty()) {
-                Some(e) => chosen.push(e.clone()),
-                None if scenario.airsim.is_some() => {
-                    return Err(io(
-                        dir,
-                        format!(
-                            "test episode {i} is not stored, and the run flew in AirSim: it cannot be flown again here"
-                        ),
-                    ))
-                }
-                None => {
-                    if policy.is_none() {
-                        policy = Some(uavnav_rl::trainer::load_policy(dir)?.1);
-                    }
-                    let agent = policy.as_mut().expect("loaded above");
-                    let flown = uavnav_rl::evaluate::evaluate(agent, env, [seed], true, &Stop::new())
-                        .map_err(|e| io(dir, format!("flying test episode {i} again: {e}")))?;
-                    chosen.extend(flown.map(|f| f.episodes).unwrap_or_default());
-                }
-            }
+        let missing: Vec<usize> = indices.iter().copied().filter(|&i| stored(i).is_none()).collect();
+        if let (Some(&i), true) = (missing.first(), remote) {
+            return Err(io(
+                dir,
+                format!("test episode {i} is not stored, and the run flew in AirSim: it cannot be flown again here"),
+            ));
         }
+        let mut flown = fly(dir, env, test.seeds[0], &missing)?.into_iter();
+        let chosen: Vec<Episode> =
+            indices.iter().filter_map(|&i| stored(i).cloned().or_else(|| flown.next())).collect();
         let mut episodes = Vec::with_capacity(chosen.len());
         for e in &chosen {
             env.reset(Some(e.seed));
@@ -263,6 +256,35 @@ impl Replay {
     }
 }
 
+/// The run's test episodes `indices` (0 is the first of its test set) flown
+/// again in our simulator with its policy, recorded with trajectories and
+/// per-step logs: deterministic, so each equals the episode the run's test
+/// flew (what a published run no longer stores, `uavnav view` shows this way).
+pub fn fly_test_episodes(dir: &Path, indices: &[usize]) -> Result<Vec<Episode>> {
+    let run = RunDir::new(dir);
+    let trained = uavnav_rl::trainer::read_run(dir)?;
+    let Some(test) = run.read_test()? else {
+        return Err(io(dir, "the run has not finished (no test.json): it has no test episodes"));
+    };
+    let Some(scenario) = trained.scenario().uav() else {
+        return Err(io(dir, format!("scenario {} has no vehicle to fly", trained.config().scenario)));
+    };
+    let local = ScenarioConfig { airsim: None, ..scenario.clone() };
+    let env = &mut UavEnv::new(&local).map_err(|e| io(dir, e.to_string()))?;
+    fly(dir, env, test.seeds[0], indices)
+}
+
+fn fly(dir: &Path, env: &mut UavEnv, first_seed: u64, indices: &[usize]) -> Result<Vec<Episode>> {
+    if indices.is_empty() {
+        return Ok(Vec::new());
+    }
+    let mut agent = uavnav_rl::trainer::load_policy(dir)?.1;
+    let seeds = indices.iter().map(|&i| first_seed + i as u64);
+    let flown = uavnav_rl::evaluate::evaluate(&mut agent, env, seeds, true, &Stop::new())
+        .map_err(|e| io(dir, format!("flying test episodes {indices:?} again: {e}")))?;
+    Ok(flown.map(|f| f.episodes).unwrap_or_default())
+}
+
 fn scene_view(scene: Scene, scenario: &uavnav_sim::ScenarioConfig) -> SceneView {
     SceneView {
         scene,
@@ -300,14 +322,6 @@ fn mover_offsets(scene: &Scene, dt: f64, length: usize) -> Vec<Vec<[f64; 3]>> {
     (0..=length)
         .map(|k| scene.movers.iter().map(|m| m.displacement(k as f64 * dt).to_array().map(mm)).collect())
         .collect()
-}
-
-fn mm(x: f64) -> f64 {
-    (x * 1e3).round() / 1e3
-}
-
-fn r4(x: f64) -> f64 {
-    (x * 1e4).round() / 1e4
 }
 
 fn rounded(s: &StepLog) -> StepLog {

@@ -261,8 +261,10 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "arm sac@kappa=0.8: configuration: unknown field `kapa`",
         ),
         (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
-        // Refused before anything is allocated or written (1e10 transitions: terabytes).
-        (set("train.buffer_size=10000000000"), "not enough memory: this run (10000000000 transitions of replay) needs"),
+        // Past its bound; then within it but refused before anything is
+        // allocated or written (1e9 transitions: about 100 GB).
+        (set("train.buffer_size=10000000000"), "train.buffer_size = 10000000000 is not allowed: expected a whole number in [1, 1000000000]"),
+        (set("train.buffer_size=1000000000"), "not enough memory: this run (1000000000 transitions of replay, 50 recorded test episodes) needs"),
         (
             vec![
                 "experiment".into(),
@@ -270,7 +272,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
                 "--out".into(),
                 out.clone(),
                 "--set".into(),
-                "train.buffer_size=10000000000".into(),
+                "train.buffer_size=1000000000".into(),
             ],
             "not enough memory: 2 × the largest run of main-3d at once needs",
         ),

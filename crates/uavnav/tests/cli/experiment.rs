@@ -67,14 +67,13 @@ fn tiny_experiment_runs_reports_skips_and_resumes() {
     let csv = std::fs::read_to_string(out.join("tables").join("summary.csv")).unwrap();
     assert_eq!(csv.lines().count(), 1 + 7 * 2, "{csv}");
     for f in ["training_curves", "test_metrics", "trajectories_sac", "trajectories_dpca-arf-per-sac"] {
-        for ext in ["svg", "png"] {
-            let path = out.join("figures").join(format!("{f}.{ext}"));
-            assert!(
-                std::fs::metadata(&path).map(|m| m.len() > 1000).unwrap_or(false),
-                "{} missing or empty",
-                path.display()
-            );
-        }
+        let path = out.join("figures").join(format!("{f}.svg"));
+        assert!(
+            std::fs::metadata(&path).map(|m| m.len() > 1000).unwrap_or(false),
+            "{} missing or empty",
+            path.display()
+        );
+        assert!(!out.join("figures").join(format!("{f}.png")).exists(), "figures in one format: SVG");
         assert!(report.contains(&format!("figures/{f}.svg")), "report does not show {f}");
     }
     // Again: nothing to do.

@@ -153,7 +153,7 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     let csv = std::fs::read_to_string(out.join("tables/grid.csv")).unwrap();
     // 3 metrics × (yaw: 2 methods × 2 levels + lr: 1 method × 2 levels) rows + the header.
     assert_eq!(csv.lines().count(), 1 + 3 * 6, "{csv}");
-    assert!(std::fs::metadata(out.join("figures/grid.png")).unwrap().len() > 1000);
+    assert!(std::fs::metadata(out.join("figures/grid.svg")).unwrap().len() > 1000);
 }
 
 #[test]

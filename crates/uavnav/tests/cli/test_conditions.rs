@@ -84,7 +84,7 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
     // The floor: each controller flown on the runs' test episodes, its own
     // test equal to `uavnav eval --policy`, and under both conditions.
     assert!(report.contains("## Classical controllers (the floor)"), "{report}");
-    assert!(report.contains("![conditions](figures/conditions.svg)") && out.join("figures/conditions.png").exists());
+    assert!(report.contains("![conditions](figures/conditions.svg)") && out.join("figures/conditions.svg").exists());
     for c in ["straight", "apf"] {
         let own = json(&out.join("controllers").join(c).join("transfer.json"));
         let eval = uavnav(&["eval", "--policy", c, "--scenario", "simple-avoid", "--episodes", "6", "--json"]);
