@@ -28,7 +28,7 @@ fn height_colour(h: f64, h_max: f64) -> RGBColor {
 /// The vertices of a line worth drawing: those that `polyline::simplify`
 /// keeps at half a pixel, in the pixels `to_px` maps them to.
 fn drawn(points: Vec<(f64, f64)>, to_px: impl Fn(&(f64, f64)) -> (i32, i32)) -> Vec<(f64, f64)> {
-    let pixels: Vec<(f64, f64)> = points.iter().map(|p| to_px(p)).map(|(x, y)| (f64::from(x), f64::from(y))).collect();
+    let pixels: Vec<(f64, f64)> = points.iter().map(&to_px).map(|(x, y)| (f64::from(x), f64::from(y))).collect();
     crate::polyline::simplify(&pixels, 0.5).into_iter().map(|i| points[i]).collect()
 }
 

@@ -1,7 +1,8 @@
 //! Latency per action at batch 1: our actor against the same actor exported
 //! to ONNX and run by tract (`bench/onnx-latency` adds ONNX Runtime from
 //! Python on the models this writes). Usage:
-//! `cargo run --release -p uavnav-rl --example onnx_latency -- OUT_DIR [ROUNDS]`;
+//! `cargo bench -p uavnav-onnx --bench onnx_latency -- OUT_DIR [ROUNDS]` (a bench
+//! target, so that `cargo test` does not build it);
 //! prints one JSON line per method and runner: median and range of the
 //! rounds' mean µs per action.
 
