@@ -49,7 +49,8 @@ def test_run_study_is_uavnav_experiment(tmp_path, uavnav_bin):
     assert [m["mean"] for m in success["methods"]] == [r["success_rate"] for r in runs]
     with pytest.raises(ValueError, match="unknown study `nope`"):
         uavnav.run_study("nope")
-    with pytest.raises(OSError, match="experiment.toml"):
+    # Not a study directory is bad input, as from the CLI (exit code 2).
+    with pytest.raises(ValueError, match=r"nothing-here is not a study directory \(no experiment.toml\)"):
         uavnav.report(tmp_path / "nothing-here")
 
 

@@ -49,7 +49,7 @@ def test_vector_env_rejects_bad_shapes_and_sizes():
     vec.reset(seed=0)
     with pytest.raises(ValueError, match=r"shape \[4, 3\].*expects \[4, 2\]"):
         vec._native.step(np.zeros((4, 3), dtype=np.float32))
-    with pytest.raises(ValueError, match="at least 1 env"):
+    with pytest.raises(ValueError, match=r"num_envs = 0 is not allowed: expected a whole number in \[1, 4096\]"):
         uavnav.UavNavVectorEnv(0, scenario="simple-avoid")
 
 

@@ -100,7 +100,8 @@ def test_a_study_page_switches_runs_and_compares_two_on_one_episode(uavnav_bin, 
         np.testing.assert_allclose([side["pose"][a] for a in "xyz"], ep["trajectory"][min(25, ep["length"])], atol=1e-3)
     # These published runs keep trajectories but no per-step log: the page
     # flies their episodes again for it (the same episodes: the poses above).
-    assert "has no per-step records" not in dom(page, "#run=0&episode=0&step=5")
+    html = dom(page, "#run=0&episode=0&step=5")
+    assert "band risks" in html and "reward terms, step 5" in html
     assert methods[0] == report(page, "#run=0")["sides"][0]["run"].split()[0]
 
 
