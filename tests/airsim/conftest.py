@@ -15,10 +15,16 @@ def free_port() -> int:
         return s.getsockname()[1]
 
 
+def uavnav_binary() -> str:
+    """The `uavnav` binary under test: `scripts/test-binary`'s, passed in
+    UAVNAV_BIN, else the debug build."""
+    return os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
+
+
 @pytest.fixture
 def server():
     """A fresh `uavnav airsim-server` on nh-center; yields its port."""
-    binary = os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
+    binary = uavnav_binary()
     port = free_port()
     proc = subprocess.Popen([binary, "airsim-server", "--scenario", "nh-center", "--port", str(port)],
                             stderr=subprocess.PIPE, text=True)

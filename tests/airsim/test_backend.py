@@ -10,7 +10,7 @@ import subprocess
 import airsim
 import numpy as np
 
-from conftest import ROOT
+from conftest import ROOT, uavnav_binary
 
 RANGE, BANDS = 15.0, 5  # nh-center's camera
 
@@ -113,8 +113,7 @@ def test_the_gymnasium_env_flies_in_airsim_as_natively(server, tmp_path):
 
 
 def uavnav(*args):
-    binary = ROOT / "target" / "release" / "uavnav"
-    out = subprocess.run([str(binary), *args], capture_output=True, text=True)
+    out = subprocess.run([uavnav_binary(), *args], capture_output=True, text=True)
     assert out.returncode == 0, out.stderr
     return out
 
