@@ -1,26 +1,26 @@
-//! Two methods compared over seeds, and a study's family of comparisons.
+//! Two methods compared over seeds.
 //!
 //! Seed k of two methods are unrelated runs, so the two samples are
 //! independent: every resampling below resamples each method's seeds on
 //! its own (rliable's stratified bootstrap, one task). Per comparison: the
-//! difference of means with a 95 % interval (Welch's t below 10 seeds a
-//! side, the studentized bootstrap with Welch's standard error from 10), a
-//! two-sided permutation p-value, the probability of
-//! improvement with a 95 % percentile-bootstrap interval (as rliable
-//! reports it), and the power figures of `power.rs`; across a study's
-//! comparisons of one metric, Holm's step-down adjustment of the p-values.
+//! difference of means with its 95 % interval (Welch's t below 10 seeds a
+//! side, the studentized bootstrap with Welch's standard error from 10) and
+//! the 90 % interval of the same kind with the two one-sided tests (TOST)
+//! it stands for, a two-sided permutation p-value (`permutation.rs`), the
+//! probability of improvement with a 95 % percentile-bootstrap interval (as
+//! rliable reports it), and the power figures of `power.rs`. What a family
+//! of comparisons adds (Holm, Benjamini–Hochberg, verdicts) is in
+//! `multiplicity.rs` and `equivalence.rs`.
 
 use crate::interval::{quantile, Interval, BOOTSTRAP_FROM};
+use crate::permutation::{permutation_p, PermutationP};
 use crate::power::{detectable_difference, pooled_sd, seeds_needed};
 use crate::stats::{mean, probability_of_improvement, sd, t_quantile};
 use rand::{RngExt, SeedableRng};
 use serde::Serialize;
 
-/// Resamples of the two-sample bootstraps and the Monte Carlo permutation test.
+/// Resamples of the two-sample bootstraps.
 pub const RESAMPLES: usize = 4000;
-/// Up to this many ways to split the pooled seeds, the permutation test
-/// enumerates them all (C(20, 10) = 184 756).
-const EXACT_SPLITS: u64 = 200_000;
 
 /// `x` (a method) against `y` (the one it is compared with).
 #[derive(Clone, Debug, PartialEq, Serialize)]
@@ -28,10 +28,27 @@ pub struct Comparison {
     /// mean(x) − mean(y).
     pub difference: f64,
     pub difference_ci: Interval,
+    /// The 90 % interval of the same kind: the two one-sided tests at
+    /// α = 0.05 show equivalence within ±m exactly when it lies inside ±m.
+    pub difference_ci90: Interval,
+    /// The smallest margin m at which the data show equivalence:
+    /// max(|lo|, |hi|) of the 90 % interval (any larger m is shown).
+    pub equivalent_within: f64,
+    /// The equivalence margin the study declared for the metric, and the
+    /// two one-sided tests' p-value at it (`equivalence.rs`).
+    pub margin: Option<f64>,
+    pub tost_p: Option<f64>,
     /// Two-sided permutation p-value of the difference of means.
     pub p: f64,
-    /// `p` after Holm's adjustment across the family (set by `holm`).
+    /// Its Monte Carlo standard error (0 when every split was enumerated).
+    pub p_mc_error: f64,
+    pub p_exact: bool,
+    /// `p` after Holm's adjustment across the study's declared comparisons
+    /// of the metric (set by the family; absent for exploratory contrasts).
     pub p_holm: f64,
+    /// Benjamini–Hochberg's q across the study's exploratory contrasts of
+    /// the metric (set by the family; absent for declared comparisons).
+    pub q_bh: f64,
     /// P(a run of x beats a run of y), ties half.
     pub improvement: f64,
     pub improvement_ci: Interval,
@@ -43,17 +60,60 @@ pub struct Comparison {
     pub seeds_for_010: Option<usize>,
 }
 
-/// Compares `x` with `y` (both non-empty); `higher_is_better` orients the
-/// probability of improvement. `seed` fixes the resampling.
-pub fn compare(x: &[f64], y: &[f64], higher_is_better: bool, seed: u64) -> Comparison {
+/// A p-value as the report prints it: three decimals, and below 0.001 in
+/// scientific notation (`1.0e-6`), so that a small p does not read as 0.
+pub fn fmt_p(p: f64) -> String {
+    if p >= 0.0005 || p == 0.0 {
+        format!("{p:.3}")
+    } else {
+        format!("{p:.1e}")
+    }
+}
+
+impl Comparison {
+    /// The permutation p as the report prints it: `0.008` when every split
+    /// was counted, `0.0520 ± 0.0002` (its Monte Carlo error) when sampled.
+    pub fn p_shown(&self) -> String {
+        if self.p_exact {
+            fmt_p(self.p)
+        } else if self.p >= 0.0005 {
+            format!("{:.4} ± {:.4}", self.p, self.p_mc_error)
+        } else {
+            format!("{:.1e} ± {:.1e}", self.p, self.p_mc_error)
+        }
+    }
+}
+
+/// What a comparison needs to know of its metric: its direction, the
+/// number of episodes its values are shares of where it is a count
+/// (`permutation.rs`), and the declared equivalence margin, if any.
+#[derive(Clone, Copy, Debug)]
+pub struct Terms {
+    pub higher_is_better: bool,
+    pub episodes: Option<usize>,
+    pub margin: Option<f64>,
+}
+
+/// Compares `x` with `y` (both non-empty). `seed` fixes the resampling.
+pub fn compare(x: &[f64], y: &[f64], terms: Terms, seed: u64) -> Comparison {
     let sigma = pooled_sd(sd(x), sd(y));
+    let spread = Difference::of(x, y, seed);
+    let ci90 = spread.interval(0.10);
+    let PermutationP { p, mc_error, exact, .. } = permutation_p(x, y, terms.episodes, seed ^ 0x9E37_79B9);
     Comparison {
-        difference: mean(x) - mean(y),
-        difference_ci: difference_interval(x, y, seed),
-        p: permutation_p(x, y, seed ^ 0x9E37_79B9),
+        difference: spread.d,
+        difference_ci: spread.interval(0.05),
+        difference_ci90: ci90,
+        equivalent_within: ci90.lo.abs().max(ci90.hi.abs()),
+        margin: terms.margin,
+        tost_p: terms.margin.map(|m| spread.tost_p(m)),
+        p,
+        p_mc_error: mc_error,
+        p_exact: exact,
         p_holm: f64::NAN,
-        improvement: probability_of_improvement(x, y, higher_is_better),
-        improvement_ci: improvement_interval(x, y, higher_is_better, seed ^ 0x7F4A_7C15),
+        q_bh: f64::NAN,
+        improvement: probability_of_improvement(x, y, terms.higher_is_better),
+        improvement_ci: improvement_interval(x, y, terms.higher_is_better, seed ^ 0x7F4A_7C15),
         detectable: detectable_difference(sigma, x.len(), y.len()),
         seeds_for_005: seeds_needed(sigma, 0.05),
         seeds_for_010: seeds_needed(sigma, 0.10),
@@ -71,37 +131,105 @@ fn welch_se(x: &[f64], y: &[f64]) -> f64 {
     (sd(x).powi(2) / x.len() as f64 + sd(y).powi(2) / y.len() as f64).sqrt()
 }
 
-/// The 95 % interval of mean(x) − mean(y), as `interval::mean_interval`
-/// chooses for one mean: Welch's t (Welch–Satterthwaite degrees of freedom)
-/// while either side has fewer than 10 seeds, else the studentized
-/// bootstrap with each sample resampled on its own; the point when neither
-/// has spread.
-pub fn difference_interval(x: &[f64], y: &[f64], seed: u64) -> Interval {
-    let d = mean(x) - mean(y);
-    let se = welch_se(x, y);
-    if se == 0.0 || !se.is_finite() {
-        return Interval { lo: d, hi: d };
+/// The sampling distribution of mean(x) − mean(y), as
+/// `interval::mean_interval` chooses it for one mean: Welch's t
+/// (Welch–Satterthwaite degrees of freedom) while either side has fewer
+/// than 10 seeds, else the studentized bootstrap with each sample
+/// resampled on its own. Intervals at any level and the two one-sided
+/// tests come from the same distribution, so they agree.
+#[derive(Clone, Debug)]
+pub struct Difference {
+    d: f64,
+    se: f64,
+    pivot: Pivot,
+}
+
+#[derive(Clone, Debug)]
+enum Pivot {
+    /// Neither sample has spread: the difference is a point.
+    None,
+    Welch {
+        df: f64,
+    },
+    /// Sorted t* = (d* − d)/se* over the resamples.
+    Bootstrap(Vec<f64>),
+}
+
+impl Difference {
+    pub fn of(x: &[f64], y: &[f64], seed: u64) -> Difference {
+        let d = mean(x) - mean(y);
+        let se = welch_se(x, y);
+        if se == 0.0 || !se.is_finite() {
+            return Difference { d, se, pivot: Pivot::None };
+        }
+        if x.len().min(y.len()) < BOOTSTRAP_FROM {
+            let (vx, vy) = (sd(x).powi(2) / x.len() as f64, sd(y).powi(2) / y.len() as f64);
+            let df = (vx + vy).powi(2)
+                / (vx.powi(2) / (x.len() - 1).max(1) as f64 + vy.powi(2) / (y.len() - 1).max(1) as f64);
+            return Difference { d, se, pivot: Pivot::Welch { df } };
+        }
+        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
+        let (mut xb, mut yb) = (vec![0.0; x.len()], vec![0.0; y.len()]);
+        let mut t = Vec::with_capacity(RESAMPLES);
+        for _ in 0..RESAMPLES {
+            draw(&mut rng, x, &mut xb);
+            draw(&mut rng, y, &mut yb);
+            let se_b = welch_se(&xb, &yb);
+            if se_b > 0.0 {
+                t.push((mean(&xb) - mean(&yb) - d) / se_b);
+            }
+        }
+        t.sort_by(f64::total_cmp);
+        Difference { d, se, pivot: Pivot::Bootstrap(t) }
     }
-    if x.len().min(y.len()) < BOOTSTRAP_FROM {
-        let (vx, vy) = (sd(x).powi(2) / x.len() as f64, sd(y).powi(2) / y.len() as f64);
-        let df =
-            (vx + vy).powi(2) / (vx.powi(2) / (x.len() - 1).max(1) as f64 + vy.powi(2) / (y.len() - 1).max(1) as f64);
-        let half = t_quantile(0.975, df) * se;
-        return Interval { lo: d - half, hi: d + half };
-    }
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    let (mut xb, mut yb) = (vec![0.0; x.len()], vec![0.0; y.len()]);
-    let mut t = Vec::with_capacity(RESAMPLES);
-    for _ in 0..RESAMPLES {
-        draw(&mut rng, x, &mut xb);
-        draw(&mut rng, y, &mut yb);
-        let se_b = welch_se(&xb, &yb);
-        if se_b > 0.0 {
-            t.push((mean(&xb) - mean(&yb) - d) / se_b);
+
+    /// The two-sided 1 − `alpha` interval (α = 0.05 for the report's 95 %,
+    /// 0.10 for TOST's 90 %); α/2 is exact in binary, so the quantiles are
+    /// the ones the literal levels name.
+    pub fn interval(&self, alpha: f64) -> Interval {
+        let (lo_q, hi_q) = (alpha / 2.0, 1.0 - alpha / 2.0);
+        let (d, se) = (self.d, self.se);
+        match &self.pivot {
+            Pivot::None => Interval { lo: d, hi: d },
+            Pivot::Welch { df } => {
+                let half = t_quantile(hi_q, *df) * se;
+                Interval { lo: d - half, hi: d + half }
+            }
+            Pivot::Bootstrap(t) => Interval { lo: d - quantile(t, hi_q) * se, hi: d - quantile(t, lo_q) * se },
         }
     }
-    t.sort_by(f64::total_cmp);
-    Interval { lo: d - quantile(&t, 0.975) * se, hi: d - quantile(&t, 0.025) * se }
+
+    /// The two one-sided tests of H₀: |δ| ≥ m (Schuirmann 1987): the
+    /// larger of the p-values of δ ≤ −m and of δ ≥ m, each from the same
+    /// pivot as the intervals. Below 0.05 exactly when (up to the bootstrap's
+    /// discrete quantiles) the 90 % interval lies inside ±m.
+    pub fn tost_p(&self, m: f64) -> f64 {
+        let (d, se) = (self.d, self.se);
+        let (upper, lower) = ((d + m) / se, (d - m) / se);
+        match &self.pivot {
+            Pivot::None => {
+                if d.abs() < m {
+                    0.0
+                } else {
+                    1.0
+                }
+            }
+            Pivot::Welch { df } => {
+                use statrs::distribution::{ContinuousCDF, StudentsT};
+                let Ok(t) = StudentsT::new(0.0, 1.0, *df) else { return f64::NAN };
+                (1.0 - t.cdf(upper)).max(t.cdf(lower))
+            }
+            Pivot::Bootstrap(t) => {
+                let share = |f: &dyn Fn(f64) -> bool| t.iter().filter(|&&v| f(v)).count() as f64 / t.len() as f64;
+                share(&|v| v >= upper).max(share(&|v| v <= lower))
+            }
+        }
+    }
+}
+
+/// The report's 95 % interval of mean(x) − mean(y) (`Difference`).
+pub fn difference_interval(x: &[f64], y: &[f64], seed: u64) -> Interval {
+    Difference::of(x, y, seed).interval(0.05)
 }
 
 /// The 95 % percentile-bootstrap interval of the probability of improvement.
@@ -119,108 +247,9 @@ pub fn improvement_interval(x: &[f64], y: &[f64], higher_is_better: bool, seed: 
     Interval { lo: quantile(&v, 0.025), hi: quantile(&v, 0.975) }
 }
 
-/// C(n, k), saturating.
-fn choose(n: u64, k: u64) -> u64 {
-    (0..k).fold(1u64, |c, i| c.saturating_mul(n - i) / (i + 1))
-}
-
-/// The two-sided permutation p-value of mean(x) − mean(y): the share of
-/// splits of the pooled values into groups of |x| and |y| whose difference
-/// is at least as large in magnitude (ties count; 1e-12 allows for
-/// rounding). Every split when there are at most 200 000; otherwise
-/// `RESAMPLES` random ones, with p = (1 + hits)/(1 + RESAMPLES), which
-/// keeps the test valid.
-pub fn permutation_p(x: &[f64], y: &[f64], seed: u64) -> f64 {
-    let pooled: Vec<f64> = x.iter().chain(y).copied().collect();
-    let (n, k) = (pooled.len(), x.len());
-    let total: f64 = pooled.iter().sum();
-    let observed = (mean(x) - mean(y)).abs();
-    let diff = |sum_x: f64| (sum_x / k as f64 - (total - sum_x) / (n - k) as f64).abs();
-    if choose(n as u64, k as u64) <= EXACT_SPLITS {
-        let (mut hits, mut count) = (0u64, 0u64);
-        let mut pick: Vec<usize> = (0..k).collect();
-        loop {
-            let s: f64 = pick.iter().map(|&i| pooled[i]).sum();
-            hits += u64::from(diff(s) >= observed - 1e-12);
-            count += 1;
-            // The next k-combination in lexicographic order.
-            let Some(i) = (0..k).rev().find(|&i| pick[i] < n - k + i) else { break };
-            pick[i] += 1;
-            for j in i + 1..k {
-                pick[j] = pick[j - 1] + 1;
-            }
-        }
-        hits as f64 / count as f64
-    } else {
-        let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-        let mut v = pooled.clone();
-        let mut hits = 0u64;
-        for _ in 0..RESAMPLES {
-            // A random split: the first k after a partial Fisher–Yates shuffle.
-            for i in 0..k {
-                let j = rng.random_range(i..n);
-                v.swap(i, j);
-            }
-            hits += u64::from(diff(v[..k].iter().sum()) >= observed - 1e-12);
-        }
-        (1 + hits) as f64 / (1 + RESAMPLES) as f64
-    }
-}
-
-/// Holm's step-down adjustment: with the m p-values sorted, the i-th
-/// smallest becomes max over j ≤ i of min(1, (m − j + 1)·p₍ⱼ₎), returned
-/// in the input's order. Controls the chance of any false rejection in the
-/// family at the level the adjusted values are read at.
-pub fn holm(p: &[f64]) -> Vec<f64> {
-    let m = p.len();
-    let mut order: Vec<usize> = (0..m).collect();
-    order.sort_by(|&a, &b| p[a].total_cmp(&p[b]));
-    let mut out = vec![0.0; m];
-    let mut running: f64 = 0.0;
-    for (j, &i) in order.iter().enumerate() {
-        running = running.max(((m - j) as f64 * p[i]).min(1.0));
-        out[i] = running;
-    }
-    out
-}
-
 #[cfg(test)]
 mod tests {
     use super::*;
-
-    /// {0, 1} against {2, 3}: the 6 splits of {0, 1, 2, 3} into pairs have
-    /// |difference| 2 (twice: the observed split and its mirror), 1, 1, 0, 0.
-    #[test]
-    fn exact_permutation_p_by_hand() {
-        assert!((permutation_p(&[0.0, 1.0], &[2.0, 3.0], 1) - 2.0 / 6.0).abs() < 1e-15);
-        // Identical samples: every split is at least as extreme as 0.
-        assert_eq!(permutation_p(&[1.0, 1.0], &[1.0, 1.0], 1), 1.0);
-        // 5 against 5, fully separated: 2 of the 252 splits.
-        let p = permutation_p(&[0.0, 0.1, 0.2, 0.3, 0.4], &[1.0, 1.1, 1.2, 1.3, 1.4], 1);
-        assert!((p - 2.0 / 252.0).abs() < 1e-15);
-    }
-
-    /// Above 200 000 splits the test samples them; fully separated samples of
-    /// 20 stay at the smallest p it can give, 1/(1 + 4000).
-    #[test]
-    fn monte_carlo_permutation_p() {
-        let x: Vec<f64> = (0..20).map(|i| i as f64).collect();
-        let y: Vec<f64> = (0..20).map(|i| 100.0 + i as f64).collect();
-        assert_eq!(permutation_p(&x, &y, 1), 1.0 / 4001.0);
-        let p = permutation_p(&x, &x, 1);
-        assert!(p > 0.99, "{p}");
-    }
-
-    /// Holm by hand: p = (0.01, 0.04, 0.03) → sorted 0.01·3 = 0.03,
-    /// 0.03·2 = 0.06, 0.04·1 = 0.04 → running max 0.03, 0.06, 0.06.
-    #[test]
-    fn holm_by_hand() {
-        let adj = holm(&[0.01, 0.04, 0.03]);
-        let want = [0.03, 0.06, 0.06];
-        assert!(adj.iter().zip(want).all(|(a, w)| (a - w).abs() < 1e-15), "{adj:?}");
-        // 0.6·2 caps at 1, and the running maximum carries it to 0.9's place.
-        assert_eq!(holm(&[0.6, 0.9]), vec![1.0, 1.0]);
-    }
 
     /// Welch by hand: {0, 1, 2} against {0, 0, 0, 0, 4}: variances of the
     /// means 1/3 and 3.2/5 = 0.64, se = √0.97333, df = 0.97333² /
@@ -232,10 +261,31 @@ mod tests {
         assert!((i.lo - (0.2 - half)).abs() < 1e-3 && (i.hi - (0.2 + half)).abs() < 1e-3, "{i:?}");
     }
 
+    /// TOST by hand on the same samples (scipy): the 90 % Welch interval
+    /// d ± t(0.95, 5.9977)·se = [−1.717225, 2.117225], and at m = 3 the
+    /// larger one-sided p, max(sf((d + m)/se), cdf((d − m)/se)) = 0.0148265;
+    /// at the interval's own bound the binding test sits at 0.05 exactly.
+    #[test]
+    fn tost_by_hand() {
+        let d = Difference::of(&[0.0, 1.0, 2.0], &[0.0, 0.0, 0.0, 0.0, 4.0], 1);
+        let i = d.interval(0.10);
+        assert!((i.lo + 1.717_225).abs() < 1e-5 && (i.hi - 2.117_225).abs() < 1e-5, "{i:?}");
+        assert!((d.tost_p(3.0) - 0.014_826_54).abs() < 1e-6, "{}", d.tost_p(3.0));
+        assert!((d.tost_p(i.hi) - 0.05).abs() < 1e-9);
+        // The bootstrap pivot (10 seeds a side) agrees with its own interval:
+        // inside ±m exactly when TOST rejects, up to one resample's share.
+        let x: Vec<f64> = (0..10).map(|i| 0.5 + 0.03 * ((i * 7 % 10) as f64 - 4.5)).collect();
+        let y: Vec<f64> = (0..10).map(|i| 0.48 + 0.04 * ((i * 3 % 10) as f64 - 4.5)).collect();
+        let b = Difference::of(&x, &y, 5);
+        let i = b.interval(0.10);
+        let m = i.lo.abs().max(i.hi.abs());
+        assert!(b.tost_p(m * 1.01) <= 0.05 && b.tost_p(m * 0.99) > 0.05 - 1.0 / 4000.0, "{}", b.tost_p(m));
+    }
+
     #[test]
     fn comparison_fields_agree_with_their_parts() {
         let (x, y) = ([0.6, 0.7, 0.8, 0.5, 0.9], [0.4, 0.5, 0.6, 0.3, 0.7]);
-        let c = compare(&x, &y, true, 7);
+        let c = compare(&x, &y, Terms { higher_is_better: true, episodes: None, margin: Some(0.5) }, 7);
         assert!((c.difference - 0.2).abs() < 1e-12);
         assert!(c.difference_ci.contains(0.2) && c.difference_ci.lo > -0.2 && c.difference_ci.hi < 0.6);
         assert!(c.improvement_ci.contains(c.improvement));

@@ -5,8 +5,13 @@
 //! `uavnav_rl::transfer`, into `RUN/transfer/NAME/`. The report then sets
 //! each condition beside the nominal test, run by run: the change is a
 //! paired difference (the same policy, the same episode seeds), so its
-//! interval is the interval of a mean of per-seed differences.
+//! interval is the interval of a mean of per-seed differences. With a grid,
+//! each grid point is also set against its method at the defaults under
+//! every condition (unrelated runs, so an unpaired comparison): exploratory
+//! contrasts, counted in the primary metric's family (`multiplicity.rs`).
 
+use crate::compare::Terms;
+use crate::contrasts::{arm_contrasts, ArmContrast};
 use crate::error::{Result, StudyError};
 use crate::interval::Interval;
 use crate::metric::{Metric, RunResult};
@@ -96,15 +101,20 @@ pub struct ConditionSummary {
     pub set: Vec<String>,
     pub metric: &'static str,
     pub arms: Vec<ArmUnder>,
+    /// Each grid point against its method at the defaults, both under
+    /// this condition (empty without a grid).
+    pub contrasts: Vec<ArmContrast>,
 }
 
 /// Every condition's numbers on `primary`: each arm's nominal and
-/// conditioned mean with intervals, and the paired change.
+/// conditioned mean with intervals, the paired change, and the grid
+/// points' contrasts with their methods' defaults (compared on `terms`).
 pub fn summarize(
     study: &Study,
     results: &Results,
     tested: &[Vec<Vec<Option<RunResult>>>],
     primary: &Metric,
+    terms: &Terms,
 ) -> Vec<ConditionSummary> {
     study
         .tests
@@ -137,6 +147,12 @@ pub fn summarize(
                     }
                 })
                 .collect(),
+            contrasts: arm_contrasts(
+                study,
+                |ai| tested[ci][ai].iter().flatten().filter_map(primary.read).collect(),
+                terms,
+                (ci as u64 + 1) * 1000,
+            ),
         })
         .collect()
 }
@@ -144,8 +160,9 @@ pub fn summarize(
 /// The report's section: for each condition, each arm's (each method at
 /// its defaults, then the grid's points) nominal and conditioned mean of
 /// the primary metric with intervals, and the paired change with its
-/// interval.
-pub fn write(conditions: &[ConditionSummary], primary: &Metric, md: &mut String) {
+/// interval; with a grid, each point against its method's defaults there,
+/// with p and q over the primary metric's exploratory family of `family`.
+pub fn write(conditions: &[ConditionSummary], primary: &Metric, family: usize, md: &mut String) {
     if conditions.is_empty() {
         return;
     }
@@ -184,6 +201,10 @@ pub fn write(conditions: &[ConditionSummary], primary: &Metric, md: &mut String)
             );
         }
         let _ = writeln!(md);
+        if !c.contrasts.is_empty() {
+            let intro = format!("Under `{}`, each grid point against its method at the defaults (unrelated runs, unpaired; exploratory: q is Benjamini–Hochberg's over the family of {family} contrasts):", c.name);
+            crate::contrasts::contrast_table(&c.contrasts, primary, &intro, md);
+        }
     }
 }
 

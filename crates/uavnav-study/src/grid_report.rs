@@ -4,6 +4,7 @@
 //! the one at the defaults; and the factor figure. Every metric's grid
 //! numbers are in `report.json` and `tables/grid.csv`.
 
+use crate::contrasts::contrast_table;
 use crate::error::Result;
 use crate::factor_figure::factor_panels;
 use crate::grid::Design;
@@ -24,7 +25,7 @@ pub fn write(dir: &Path, study: &Study, summary: &StudySummary, md: &mut String)
         Design::Factorial => "full factorial (shown here as its one-at-a-time slice; every cell is in report.json)",
     };
     let _ = writeln!(md, "## Grid: {design} ({}, primary)\n", m.title);
-    let _ = writeln!(md, "Each factor's levels with every other setting at its default; the default level's runs are the methods' own, and every point has the study's {} seeds. The study's conclusions rest on the comparisons above (default against default); these curves show how much each setting matters. The differences below are exploratory (unadjusted for multiplicity), and picking the best level here and quoting its score would be biased upward (the same runs would select and score it): a chosen setting is retrained on fresh seeds before any claim. An order counts as resolved only where the difference's interval excludes 0.\n", study.seeds);
+    let _ = writeln!(md, "Each factor's levels with every other setting at its default; the default level's runs are the methods' own, and every point has the study's {} seeds. The study's conclusions rest on the comparisons above (default against default); these curves show how much each setting matters. The differences below are exploratory: p is unadjusted and q is Benjamini–Hochberg's over the metric's exploratory family of {} contrasts (the proposed method against the reference at every non-default level and factorial cell, every grid point against its method's defaults{}), so reading every q ≤ 0.05 as a lead keeps the expected share of false leads at 5 %; picking the best level here and quoting its score would be biased upward (the same runs would select and score it): a chosen setting is retrained on fresh seeds before any claim. An order counts as resolved only where the difference's interval excludes 0.\n", study.seeds, m.exploratory, if summary.conditions.iter().any(|c| !c.contrasts.is_empty()) { ", and the same under each test condition" } else { "" });
     for f in &m.grid {
         let _ = writeln!(md, "### `{}` (`{}`, default {})\n", f.name, f.key, f.default);
         let mut head = String::from("| level |");
@@ -36,8 +37,8 @@ pub fn write(dir: &Path, study: &Study, summary: &StudySummary, md: &mut String)
         let contrast = !f.contrasts.is_empty();
         if contrast {
             let reference = study.reference.as_deref().unwrap_or("");
-            let _ = write!(head, " `{}` − `{reference}` [95% CI] | p | order as at the default |", study.proposed);
-            rule.push_str("---|---|---|");
+            let _ = write!(head, " `{}` − `{reference}` [95% CI] | p | q | order as at the default |", study.proposed);
+            rule.push_str("---|---|---|---|");
         }
         let _ = writeln!(md, "{head}\n{rule}");
         let levels: Vec<String> =
@@ -67,21 +68,35 @@ pub fn write(dir: &Path, study: &Study, summary: &StudySummary, md: &mut String)
                             Some(false) => "reversed",
                             None => "—",
                         };
+                        let q = if k.default { "(declared)".to_string() } else { format!("{:.3}", r.q_bh) };
                         let _ = write!(
                             md,
-                            " {} [{}, {}] | {:.3} | {order} |",
+                            " {} [{}, {}] | {} | {q} | {order} |",
                             metric.fmt(r.difference),
                             metric.fmt(r.difference_ci.lo),
                             metric.fmt(r.difference_ci.hi),
-                            r.p
+                            r.p_shown()
                         );
                     }
-                    None => md.push_str(" no finished runs | | |"),
+                    None => md.push_str(" no finished runs | | | |"),
                 }
             }
             md.push('\n');
         }
         md.push('\n');
+    }
+    if !m.cell_contrasts.is_empty() {
+        let _ = writeln!(md, "### The proposed method against the reference at the other cells\n");
+        let intro = format!(
+            "The factorial's cells with two or more factors off their defaults; exploratory, q over the family of {}.",
+            m.exploratory
+        );
+        contrast_table(&m.cell_contrasts, &metric, &intro, md);
+    }
+    if !m.arm_contrasts.is_empty() {
+        let _ = writeln!(md, "### Each grid point against its method at the defaults\n");
+        let intro = format!("Unrelated runs, so unpaired; exploratory, q over the family of {}.", m.exploratory);
+        contrast_table(&m.arm_contrasts, &metric, &intro, md);
     }
     let fig = dir.join("figures");
     std::fs::create_dir_all(&fig).map_err(|e| crate::error::io(&fig, format!("cannot create: {e}")))?;

@@ -3,11 +3,12 @@
 //! factorial grid shows its one-at-a-time slice here), and, where the
 //! factor applies to both the proposed method and the reference, their
 //! difference at every level with whether their order is the one at the
-//! defaults. These contrasts are exploratory (no multiplicity adjustment):
-//! the study's claims rest on its default-against-default comparisons, and
-//! a best-of-grid setting needs fresh seeds before it is claimed.
+//! defaults. These contrasts are exploratory: they carry Benjamini–Hochberg
+//! q-values over the metric's exploratory family (`multiplicity.rs`), the
+//! study's claims rest on its default-against-default comparisons, and a
+//! best-of-grid setting needs fresh seeds before it is claimed.
 
-use crate::compare::{compare, Comparison};
+use crate::compare::{compare, Comparison, Terms};
 use crate::grid::{Arm, Grid};
 use crate::interval::Interval;
 use crate::metric::Metric;
@@ -37,6 +38,9 @@ pub struct FactorCurve {
 #[derive(Clone, Debug, Serialize)]
 pub struct LevelContrast {
     pub level: String,
+    /// The default level: its contrast is the study's declared comparison
+    /// (when it has one) and is not counted in the exploratory family.
+    pub default: bool,
     pub result: Option<Comparison>,
     /// Whether the difference has the sign it has at the defaults (`None`
     /// when either is missing or zero).
@@ -63,7 +67,7 @@ fn arm_index(study: &Study, arms: &[Arm], grid: &Grid, method: &str, f: usize, l
 }
 
 /// Every factor's summary on `metric` (empty without a grid).
-pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric) -> Vec<FactorSummary> {
+pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric, terms: &Terms) -> Vec<FactorSummary> {
     let Some(grid) = &study.grid else { return Vec::new() };
     let arms = study.arms();
     let mut out = Vec::new();
@@ -99,7 +103,7 @@ pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric) -> Ve
                         arm_index(study, &arms, grid, reference, f, level)?,
                     );
                     let (x, y) = (results.values(p, metric), results.values(r, metric));
-                    (!x.is_empty() && !y.is_empty()).then(|| compare(&x, &y, metric.higher_is_better, k))
+                    (!x.is_empty() && !y.is_empty()).then(|| compare(&x, &y, *terms, k))
                 };
                 let at_default = diff_at(&factor.default, 0).map(|c| c.difference);
                 for (k, level) in factor.levels.iter().enumerate() {
@@ -108,7 +112,12 @@ pub fn factor_summaries(study: &Study, results: &Results, metric: &Metric) -> Ve
                         (Some(d), Some(d0)) if d != 0.0 && d0 != 0.0 => Some((d > 0.0) == (d0 > 0.0)),
                         _ => None,
                     };
-                    contrasts.push(LevelContrast { level: factor.level_label(level), result, same_order });
+                    contrasts.push(LevelContrast {
+                        level: factor.level_label(level),
+                        default: *level == factor.default,
+                        result,
+                        same_order,
+                    });
                 }
             }
         }

@@ -2,14 +2,17 @@
 //! of a study file (`study`, its `grid` of settings around the defaults,
 //! `runner`), and the statistical report with its
 //! figures, built from the run directories alone (`report`, with `metric`,
-//! `stats`, `interval`, `compare`, `power` and `figures`). The CLI and the
+//! `stats`, `interval`, `compare`, `permutation`, `multiplicity`,
+//! `equivalence`, `power` and `figures`). The CLI and the
 //! Python package both drive studies through it.
 
 #![deny(clippy::unwrap_used)]
 
 pub mod compare;
 pub mod conditions;
+pub mod contrasts;
 pub mod controllers;
+pub mod equivalence;
 pub mod error;
 pub mod factor_figure;
 pub mod figures;
@@ -18,6 +21,8 @@ pub mod grid_report;
 pub mod grid_summary;
 pub mod interval;
 pub mod metric;
+pub mod multiplicity;
+pub mod permutation;
 pub mod plan;
 pub mod polyline;
 pub mod power;
@@ -27,6 +32,7 @@ pub mod replay_page;
 pub mod report;
 pub mod results;
 pub mod runner;
+pub mod shared;
 pub mod stats;
 pub mod study;
 pub mod summary;

@@ -29,6 +29,9 @@ pub struct Metric {
     pub higher_is_better: bool,
     /// A rate in [0, 1]: intervals are cut to it.
     pub rate: bool,
+    /// A share of the test episodes (a count over them): permutation
+    /// tests compare the integer counts.
+    pub counted: bool,
 }
 
 /// Every metric, in the report's order.
@@ -39,6 +42,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| Some(r.test.success_rate),
         higher_is_better: true,
         rate: true,
+        counted: true,
     },
     Metric {
         key: "collision_rate",
@@ -46,6 +50,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| Some(r.test.collision_rate),
         higher_is_better: false,
         rate: true,
+        counted: true,
     },
     Metric {
         key: "avg_episode_length",
@@ -53,6 +58,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| Some(r.test.avg_episode_length),
         higher_is_better: false,
         rate: false,
+        counted: false,
     },
     Metric {
         key: "normalized_return",
@@ -60,6 +66,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| Some(r.test.normalized_return),
         higher_is_better: true,
         rate: false,
+        counted: false,
     },
     Metric {
         key: "success_length",
@@ -67,6 +74,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| r.test.success_length,
         higher_is_better: false,
         rate: false,
+        counted: false,
     },
     Metric {
         key: "spl",
@@ -74,6 +82,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| r.test.spl,
         higher_is_better: true,
         rate: true,
+        counted: false,
     },
     Metric {
         key: "late_success",
@@ -81,6 +90,7 @@ pub const METRICS: [Metric; 7] = [
         read: |r| r.late_success,
         higher_is_better: true,
         rate: true,
+        counted: false,
     },
 ];
 

@@ -102,8 +102,8 @@ impl Plan {
         let mut _rewriting = None;
         if record.exists() {
             let old = Study::read(out)?;
-            // What the runs do must match; the analysis (reference, metrics
-            // and test conditions) is the new file's and does not touch a run.
+            // What the runs do must match; the analysis (reference, metrics,
+            // margins and test conditions) is the new file's and does not touch a run.
             let same_but_seeds = Study {
                 seeds: study.seeds,
                 reference: study.reference.clone(),
@@ -111,6 +111,7 @@ impl Plan {
                 secondary: study.secondary.clone(),
                 tests: study.tests.clone(),
                 controllers: study.controllers.clone(),
+                equivalence: study.equivalence.clone(),
                 ..old.clone()
             } == *study;
             if !same_but_seeds || study.seeds < old.seeds {

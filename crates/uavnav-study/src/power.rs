@@ -7,7 +7,8 @@
 //! tables use): a difference δ is detected with power 1 − β when
 //! `δ ≥ (t(1 − α/2, df) + t(1 − β, df))·σ·√(1/n₁ + 1/n₂)`, `df = n₁ + n₂ − 2`,
 //! with σ the pooled standard deviation `√((s₁² + s₂²)/2)`. The power test
-//! in `tests/power.rs` checks it by simulation.
+//! in `tests/power.rs` checks it by simulation (`cargo test -p uavnav-study
+//! --test power`).
 
 use crate::stats::t_quantile;
 

@@ -7,6 +7,7 @@
 //! probability of improvement with its interval, and what the seeds could
 //! resolve (`power.rs`).
 
+use crate::equivalence;
 use crate::error::{io, Result};
 use crate::figures::{self, Bar, Curve, Track, PALETTE};
 use crate::metric::{self, Metric};
@@ -32,25 +33,49 @@ fn write(path: &Path, bytes: &[u8]) -> Result<()> {
     uavnav_sim::scene::file::write_atomic(path, bytes).map_err(|e| io(path, format!("cannot write: {e}")))
 }
 
-/// Writes `DIR/report.md`, `DIR/report.json`, `DIR/tables/*.csv` and
-/// `DIR/figures/` from the study's run directories; returns the numbers.
-pub fn build(dir: &Path) -> Result<StudySummary> {
+/// A study directory read and summarised: what every output of the
+/// report is written from.
+pub struct Analysis {
+    pub study: Study,
+    pub results: Results,
+    /// The test conditions' results, `[condition][arm][seed]`.
+    pub tested: Vec<Vec<Vec<Option<crate::metric::RunResult>>>>,
+    pub summary: StudySummary,
+}
+
+/// Reads a study directory and computes its numbers, writing nothing.
+pub fn analyse(dir: &Path) -> Result<Analysis> {
     let study = Study::read(dir)?;
     let results = Results::read(dir, &study)?;
     let primary = study.metrics().0;
     let tested = crate::conditions::read(dir, &study)?;
-    let conditions = crate::conditions::summarize(&study, &results, &tested, &primary);
+    let terms = crate::summary::terms(&study, &results, &primary, false);
+    let conditions = crate::conditions::summarize(&study, &results, &tested, &primary, &terms);
     let controllers = crate::controllers::summarize(&study, dir)?;
-    let summary = StudySummary::compute(&study, &results, conditions, controllers);
+    let shared = crate::shared::find(dir, &study)?;
+    let summary = StudySummary::compute(&study, &results, conditions, controllers, shared);
+    Ok(Analysis { study, results, tested, summary })
+}
+
+/// `report.json`'s text for a summary.
+pub fn json(summary: &StudySummary) -> String {
+    serde_json::to_string_pretty(summary).expect("the summary serialises")
+}
+
+/// Writes `DIR/report.md`, `DIR/report.json`, `DIR/tables/*.csv` and
+/// `DIR/figures/` from the study's run directories; returns the numbers.
+pub fn build(dir: &Path) -> Result<StudySummary> {
+    let Analysis { study, results, tested, summary } = analyse(dir)?;
+    let primary = study.metrics().0;
     let mut md = markdown(dir, &study, &summary);
     crate::grid_report::write(dir, &study, &summary, &mut md)?;
-    crate::conditions::write(&summary.conditions, &primary, &mut md);
+    let family = summary.metrics.iter().find(|m| m.primary).map_or(0, |m| m.exploratory);
+    crate::conditions::write(&summary.conditions, &primary, family, &mut md);
     crate::controllers::write(&study, &summary.controllers, &mut md);
     draw_figures(dir, &study, &results, &mut md)?;
     crate::conditions::figure(dir, &study, &results, &tested, &summary.controllers, &primary, &mut md)?;
     write(&dir.join("report.md"), md.as_bytes())?;
-    let json = serde_json::to_string_pretty(&summary).expect("the summary serialises");
-    write(&dir.join("report.json"), json.as_bytes())?;
+    write(&dir.join("report.json"), json(&summary).as_bytes())?;
     crate::tables::write_all(&dir.join("tables"), &summary)?;
     Ok(summary)
 }
@@ -76,6 +101,8 @@ fn markdown(dir: &Path, study: &Study, summary: &StudySummary) -> String {
             summary.missing.join(", ")
         );
     }
+    verdicts(study, summary, &mut md);
+    shared_runs(summary, &mut md);
     let role = |primary: bool| if primary { "primary" } else { "secondary" };
     for m in &summary.metrics {
         let metric: Metric = metric::by_key(m.key).expect("summaries hold known metrics");
@@ -116,26 +143,30 @@ fn markdown(dir: &Path, study: &Study, summary: &StudySummary) -> String {
         }
         None => format!("the proposed `{}` against every other method", study.proposed),
     };
-    let _ = writeln!(md, "The study's comparisons: {who}. Seed k of two methods are unrelated runs, so each method's seeds are resampled on their own and no episodes are pooled. Difference: mean of the first minus mean of the second, with a 95 % studentized-bootstrap interval (Welch's standard error). p: two-sided permutation test of the difference of means (exact up to 200 000 splits; with 5 seeds a side it cannot go below 2/252 = 0.008). Holm: adjusted across the comparisons of that metric, so that the chance of any false claim among them stays at the level read. P(improvement): the probability that a run of the first beats a run of the second (ties half; rliable's definition), with a 95 % percentile-bootstrap interval. Detectable: the smallest difference a two-sided t-test at α = {ALPHA} detects with {:.0} % power at these seed counts and the observed spread; the last two columns are the seeds per method that differences of 0.05 and 0.10 would need. A non-significant difference below the detectable one is not evidence of no difference.\n", POWER * 100.0);
+    let _ = writeln!(md, "The study's comparisons: {who}. Seed k of two methods are unrelated runs, so each method's seeds are resampled on their own and no episodes are pooled. Difference: mean of the first minus mean of the second, with its 95 % interval (Welch's t below 10 seeds a side, the studentized bootstrap with Welch's standard error from 10) and the 90 % interval of the same kind, which the two one-sided tests of equivalence read. p: two-sided permutation test of the difference of means, on the integer counts where the metric is a share of the test episodes — exact up to 200 000 splits (with 5 seeds a side it cannot go below 2/252 = 0.008), else 10⁶ random splits, its Monte Carlo error shown after ±. Holm: adjusted across the comparisons of that metric, so that the chance of any false claim among them stays at the level read. Verdict and ≈ within: as above; ≈ within is the smallest margin at which the data show equivalence. P(improvement): the probability that a run of the first beats a run of the second (ties half; rliable's definition), with a 95 % percentile-bootstrap interval. Detectable: the smallest difference a two-sided t-test at α = {ALPHA} detects with {:.0} % power at these seed counts and the observed spread; the last two columns are the seeds per method that differences of 0.05 and 0.10 would need. A non-significant difference below the detectable one is not evidence of no difference.\n", POWER * 100.0);
     for m in &summary.metrics {
         let metric: Metric = metric::by_key(m.key).expect("summaries hold known metrics");
         let _ = writeln!(md, "### {} ({})\n", m.title, role(m.primary));
-        let _ = writeln!(md, "| comparison | difference [95% CI] | p | Holm p | P(improvement) [95% CI] | detectable (80 %) | seeds for 0.05 | seeds for 0.10 |\n|---|---|---|---|---|---|---|---|");
+        let _ = writeln!(md, "| comparison | difference [95% CI] | 90% CI | p | Holm p | verdict | ≈ within | P(improvement) [95% CI] | detectable (80 %) | seeds for 0.05 | seeds for 0.10 |\n|---|---|---|---|---|---|---|---|---|---|---|");
         for c in &m.comparisons {
             let name = format!("`{}` − `{}`", c.method, c.against);
             let Some(r) = &c.result else {
-                let _ = writeln!(md, "| {name} | no finished runs | | | | | | |");
+                let _ = writeln!(md, "| {name} | no finished runs | | | | | | | | | |");
                 continue;
             };
             let f = |x: f64| metric.fmt(x);
+            let verdict = c.verdict.map_or(String::new(), |v| equivalence::label(v, r.margin, &metric));
             let _ = writeln!(
                 md,
-                "| {name} | {} [{}, {}] | {:.3} | {:.3} | {:.2} [{:.2}, {:.2}] | {} | {} | {} |",
+                "| {name} | {} [{}, {}] | [{}, {}] | {} | {} | {verdict} | {} | {:.2} [{:.2}, {:.2}] | {} | {} | {} |",
                 f(r.difference),
                 f(r.difference_ci.lo),
                 f(r.difference_ci.hi),
-                r.p,
-                r.p_holm,
+                f(r.difference_ci90.lo),
+                f(r.difference_ci90.hi),
+                r.p_shown(),
+                crate::compare::fmt_p(r.p_holm),
+                f(r.equivalent_within),
                 r.improvement,
                 r.improvement_ci.lo,
                 r.improvement_ci.hi,
@@ -147,6 +178,64 @@ fn markdown(dir: &Path, study: &Study, summary: &StudySummary) -> String {
         md.push('\n');
     }
     md
+}
+
+/// The runs shared with the studies beside this one, per arm.
+fn shared_runs(summary: &StudySummary, md: &mut String) {
+    if summary.shared.is_empty() {
+        return;
+    }
+    let _ = writeln!(md, "## Shared runs\n");
+    let _ = writeln!(md, "{} of this study's runs are byte for byte runs of the studies beside it (same method, seed, settings and model; every one is listed in `report.json`'s `shared`). They are not independent replications: a claim that cites this study and one of those must not count them twice.\n", summary.shared.len());
+    let mut by_arm: Vec<(String, usize, std::collections::BTreeSet<String>)> = Vec::new();
+    for s in &summary.shared {
+        let arm = s.run.rsplit_once('/').map_or(s.run.as_str(), |(a, _)| a).to_string();
+        let studies = s.with.iter().filter_map(|w| w.split('/').next()).map(str::to_string);
+        match by_arm.iter_mut().find(|(a, _, _)| *a == arm) {
+            Some((_, n, set)) => {
+                *n += 1;
+                set.extend(studies);
+            }
+            None => by_arm.push((arm, 1, studies.collect())),
+        }
+    }
+    for (arm, n, studies) in by_arm {
+        let _ = writeln!(md, "- `{arm}`: {n} runs, also in {}", studies.into_iter().collect::<Vec<_>>().join(", "));
+    }
+    md.push('\n');
+}
+
+/// The report's verdicts: each declared comparison on every metric with a
+/// margin, and on the primary metric always, in the sentence generated from
+/// its numbers (`equivalence.rs`).
+fn verdicts(study: &Study, summary: &StudySummary, md: &mut String) {
+    let _ = writeln!(md, "## Verdicts\n");
+    let margins: Vec<String> = summary
+        .metrics
+        .iter()
+        .filter_map(|m| Some(format!("{} ±{}", m.key, metric::by_key(m.key)?.fmt(m.margin?))))
+        .collect();
+    let declared = match &study.equivalence {
+        None => "The study declares no margin of equivalence, so no comparison can be shown equivalent; each is *different* or *not shown different*.".to_string(),
+        Some(e) => format!(
+            "Margins of equivalence: {}, declared {}.",
+            margins.join(", "),
+            if e.declared_after_runs {
+                "after the runs had been seen (the study was published before margins existed): read the verdicts at them as after the fact, and the smallest margin shown as the data's own answer"
+            } else {
+                "in the study file before any run"
+            }
+        ),
+    };
+    let _ = writeln!(md, "Each declared comparison gets one of four verdicts by the rules of `docs/statistics.md`: *different* (Holm-adjusted permutation p < 0.05), *equivalent within ±m* (the two one-sided tests at α = 0.05: the 90 % interval lies inside ±m), *different but within ±m* (both), or *neither*. {declared} These sentences are generated from `report.json`'s numbers.\n");
+    for m in summary.metrics.iter().filter(|m| m.primary || m.margin.is_some()) {
+        for c in &m.comparisons {
+            if let Some(s) = &c.sentence {
+                let _ = writeln!(md, "- {s}");
+            }
+        }
+    }
+    md.push('\n');
 }
 
 /// The evaluation curves of one run: (step, success, collision, length, normalized return).

@@ -52,6 +52,14 @@ impl Results {
         self.runs[ai].iter().map(|r| r.as_ref().and_then(metric.read)).collect()
     }
 
+    /// The number of test episodes every finished run was tested on, if
+    /// they all agree (the count each rate is a share of).
+    pub fn test_episodes(&self) -> Option<usize> {
+        let mut n = self.runs.iter().flatten().flatten().map(|r| r.test.episodes);
+        let first = n.next()?;
+        n.all(|e| e == first).then_some(first)
+    }
+
     /// Whether seed `s` of arm `ai` has finished.
     pub fn finished(&self, ai: usize, s: usize) -> bool {
         self.runs[ai][s].is_some()

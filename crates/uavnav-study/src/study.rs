@@ -76,8 +76,23 @@ pub struct Study {
     /// test set and conditions, as the floor (`controllers.rs`).
     #[serde(default, skip_serializing_if = "Vec::is_empty")]
     pub controllers: Vec<String>,
+    /// Margins of equivalence per metric, in its units (`equivalence.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub equivalence: Option<Equivalence>,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
+}
+
+/// `[equivalence]`: the margin m per metric within which a difference is
+/// too small to matter, declared before any run — or, for a study
+/// published before margins existed, after, and then said so.
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct Equivalence {
+    pub margins: BTreeMap<String, f64>,
+    /// The margins were declared after the runs had been seen.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub declared_after_runs: bool,
 }
 
 fn default_primary() -> String {
@@ -158,7 +173,25 @@ impl Study {
                 return invalid(format!("{field} = {key} is not allowed: expected one of {}", metric::keys()));
             }
         }
+        for (key, m) in s.equivalence.iter().flat_map(|e| &e.margins) {
+            if metric::by_key(key).is_none() {
+                return invalid(format!(
+                    "equivalence.margins.{key} is not allowed: expected metric names from {}",
+                    metric::keys()
+                ));
+            }
+            if !(m.is_finite() && *m > 0.0) {
+                return invalid(format!(
+                    "equivalence.margins.{key} = {m} is not allowed: expected a number > 0 in the metric's units"
+                ));
+            }
+        }
         Ok(s)
+    }
+
+    /// The equivalence margin declared for a metric, if any.
+    pub fn margin(&self, key: &str) -> Option<f64> {
+        self.equivalence.as_ref()?.margins.get(key).copied()
     }
 
     /// The study a study directory holds.

@@ -1,7 +1,10 @@
 //! The report's tables as CSV (the `csv` crate), one file per table, for
 //! users' own analysis: `summary.csv` (per metric and method), `seeds.csv`
 //! (per metric, method and seed), `comparisons.csv`, and for a study with
-//! a grid `grid.csv` (per metric, factor, level and method).
+//! a grid `grid.csv` (per metric, factor, level and method), with test
+//! conditions `conditions.csv`, the grid points against their methods'
+//! defaults `contrasts.csv`,
+//! with controllers `controllers.csv`.
 
 use crate::error::{io, Result};
 use crate::summary::StudySummary;
@@ -21,8 +24,15 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
         "difference",
         "difference_ci_lo",
         "difference_ci_hi",
+        "difference_ci90_lo",
+        "difference_ci90_hi",
+        "equivalent_within",
+        "margin",
+        "tost_p",
         "p",
+        "p_mc_error",
         "p_holm",
+        "verdict",
         "improvement",
         "improvement_ci_lo",
         "improvement_ci_hi",
@@ -58,8 +68,15 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
                 &num(r.map(|r| r.difference)),
                 &num(r.map(|r| r.difference_ci.lo)),
                 &num(r.map(|r| r.difference_ci.hi)),
+                &num(r.map(|r| r.difference_ci90.lo)),
+                &num(r.map(|r| r.difference_ci90.hi)),
+                &num(r.map(|r| r.equivalent_within)),
+                &num(r.and_then(|r| r.margin)),
+                &num(r.and_then(|r| r.tost_p)),
                 &num(r.map(|r| r.p)),
+                &num(r.map(|r| r.p_mc_error)),
                 &num(r.map(|r| r.p_holm)),
+                &c.verdict.map_or(String::new(), |v| crate::equivalence::name(v).to_string()),
                 &num(r.map(|r| r.improvement)),
                 &num(r.map(|r| r.improvement_ci.lo)),
                 &num(r.map(|r| r.improvement_ci.hi)),
@@ -75,6 +92,9 @@ pub fn write_all(dir: &Path, s: &StudySummary) -> Result<()> {
     }
     if !s.conditions.is_empty() {
         tables.push(("conditions.csv", condition_rows(s)));
+    }
+    if s.metrics.iter().any(|m| !m.arm_contrasts.is_empty()) {
+        tables.push(("contrasts.csv", contrast_rows(s)));
     }
     if !s.controllers.is_empty() {
         tables.push(("controllers.csv", controller_rows(s)));
@@ -112,6 +132,7 @@ fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
         "difference_ci_lo",
         "difference_ci_hi",
         "p",
+        "q_bh",
         "same_order",
     ])];
     for m in &s.metrics {
@@ -138,6 +159,7 @@ fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
                         &num(r.map(|r| r.difference_ci.lo)),
                         &num(r.map(|r| r.difference_ci.hi)),
                         &num(r.map(|r| r.p)),
+                        &num(r.map(|r| r.q_bh).filter(|q| !q.is_nan())),
                         &contrast.and_then(|k| k.same_order).map_or(String::new(), |b| b.to_string()),
                     ]));
                 }
@@ -147,7 +169,6 @@ fn grid_rows(s: &StudySummary) -> Vec<Vec<String>> {
     rows
 }
 
-/// A value as a CSV cell: empty where there is none.
 /// One row per condition and arm: nominal, under the condition, and the
 /// paired change, each a mean with its interval.
 fn condition_rows(s: &StudySummary) -> Vec<Vec<String>> {
@@ -178,6 +199,31 @@ fn condition_rows(s: &StudySummary) -> Vec<Vec<String>> {
     rows
 }
 
+/// One row per metric, test (the own test, then each condition on the
+/// primary metric) and grid point against its method's defaults: the
+/// difference, its interval, p and Benjamini–Hochberg's q.
+fn contrast_rows(s: &StudySummary) -> Vec<Vec<String>> {
+    let mut rows = vec![csv_row(&["metric", "test", "arm", "against", "difference", "ci_lo", "ci_hi", "p", "q_bh"])];
+    let own = s
+        .metrics
+        .iter()
+        .flat_map(|m| m.cell_contrasts.iter().chain(&m.arm_contrasts).map(move |k| (m.key, "own test", k)));
+    let under = s.conditions.iter().flat_map(|c| c.contrasts.iter().map(move |k| (c.metric, c.name.as_str(), k)));
+    for (metric, test, k) in own.chain(under) {
+        let r = k.result.as_ref();
+        let mut row = csv_row(&[metric, test, &k.arm, &k.against]);
+        row.extend([
+            cell(r.map(|r| r.difference)),
+            cell(r.map(|r| r.difference_ci.lo)),
+            cell(r.map(|r| r.difference_ci.hi)),
+            cell(r.map(|r| r.p)),
+            cell(r.map(|r| r.q_bh)),
+        ]);
+        rows.push(row);
+    }
+    rows
+}
+
 /// One row per controller stand-in and condition ("own test" first).
 fn controller_rows(s: &StudySummary) -> Vec<Vec<String>> {
     let mut rows = vec![csv_row(&["controller", "condition", "success_rate", "ci_lo", "ci_hi"])];
@@ -195,6 +241,7 @@ fn controller_rows(s: &StudySummary) -> Vec<Vec<String>> {
     rows
 }
 
+/// A value as a CSV cell: empty where there is none.
 fn cell<T: ToString>(x: Option<T>) -> String {
     x.map_or(String::new(), |v| v.to_string())
 }

@@ -70,7 +70,7 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     assert!(!std::fs::read_to_string(out.join("sac/seed0/config.toml")).unwrap().contains("start_yaw"));
 
     let report = json(&out.join("report.json"));
-    assert_eq!(report["format_version"], 3);
+    assert_eq!(report["format_version"], 4);
     let primary = &report["metrics"][0];
     let success = |arm: &str, seed: usize| {
         json(&out.join(arm).join(format!("seed{seed}")).join("test.json"))["summary"]["success_rate"].as_f64().unwrap()
@@ -101,6 +101,17 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     assert_eq!(lr["curves"].as_array().unwrap().len(), 1);
     assert!(lr["contrasts"].as_array().unwrap().is_empty());
     assert_eq!(lr["curves"][0]["points"][1]["arm"], "sac@lr=0.001");
+    // The exploratory family, counted by hand: dpca-sac − sac at yaw=uniform,
+    // and each of the 3 grid points against its method's defaults = 4; every
+    // one carries a q no smaller than its p.
+    assert_eq!(primary["exploratory"], 4);
+    let own = primary["arm_contrasts"].as_array().unwrap();
+    let arms: Vec<&str> = own.iter().map(|c| c["arm"].as_str().unwrap()).collect();
+    assert_eq!(arms, ["sac@yaw=uniform", "dpca-sac@yaw=uniform", "sac@lr=0.001"]);
+    for c in own.iter().chain([&yaw["contrasts"][1]]) {
+        let r = &c["result"];
+        assert!(r["q_bh"].as_f64().unwrap() >= r["p"].as_f64().unwrap() - 1e-15, "{c}");
+    }
 
     // Secondary metrics from the runs' own files: SPL from the test
     // episodes' paths, late success from the last evaluations.
@@ -153,6 +164,9 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     let csv = std::fs::read_to_string(out.join("tables/grid.csv")).unwrap();
     // 3 metrics × (yaw: 2 methods × 2 levels + lr: 1 method × 2 levels) rows + the header.
     assert_eq!(csv.lines().count(), 1 + 3 * 6, "{csv}");
+    // 3 metrics × 3 grid points against their defaults + the header.
+    let contrasts = std::fs::read_to_string(out.join("tables/contrasts.csv")).unwrap();
+    assert_eq!(contrasts.lines().count(), 1 + 3 * 3, "{contrasts}");
     assert!(std::fs::metadata(out.join("figures/grid.svg")).unwrap().len() > 1000);
 }
 

@@ -1,0 +1,183 @@
+//! The published studies in `docs/results/` say what their files say:
+//! every `report.json` is what `uavnav report` computes now from the run
+//! files beside it, and the generated block of `docs/results/README.md`
+//! (each study's verdicts and shared runs) is what those reports give.
+//! After a change to the statistics, rebuild the reports (`uavnav report
+//! docs/results/STUDY`) and the block (`UAVNAV_BLESS=1 cargo test -p
+//! uavnav-study --test published`).
+
+use std::collections::BTreeMap;
+use std::path::{Path, PathBuf};
+use uavnav_study::report::{analyse, json};
+use uavnav_study::summary::StudySummary;
+
+const BEGIN: &str = "<!-- generated: verdicts and shared runs";
+const END: &str = "<!-- end of generated -->";
+
+fn results_dir() -> PathBuf {
+    Path::new(env!("CARGO_MANIFEST_DIR")).join("../../docs/results")
+}
+
+fn studies() -> Vec<(String, PathBuf)> {
+    let mut out: Vec<(String, PathBuf)> = std::fs::read_dir(results_dir())
+        .unwrap()
+        .flatten()
+        .map(|e| e.path())
+        .filter(|p| p.join("experiment.toml").is_file())
+        .map(|p| (p.file_name().unwrap().to_string_lossy().into_owned(), p))
+        .collect();
+    out.sort();
+    out
+}
+
+/// The README's block for these studies' summaries.
+fn block(summaries: &[(String, StudySummary)]) -> String {
+    let mut md = format!(
+        "{BEGIN} from each study's report.json by `UAVNAV_BLESS=1 cargo test -p uavnav-study --test published`; do not edit -->\n"
+    );
+    for (name, s) in summaries {
+        let primary = s.metrics.iter().find(|m| m.primary).expect("a primary metric");
+        md += &format!("\n**{name}** ({} seeds; [report]({name}/report.md)):\n\n", s.seeds);
+        for c in &primary.comparisons {
+            if let Some(sentence) = &c.sentence {
+                md += &format!("- {sentence}\n");
+            }
+        }
+        if s.shared.is_empty() {
+            md += "- Shared runs: none.\n";
+        } else {
+            let mut by: BTreeMap<String, (usize, std::collections::BTreeSet<String>)> = BTreeMap::new();
+            for r in &s.shared {
+                let arm = r.run.rsplit_once('/').map_or(r.run.clone(), |(a, _)| a.to_string());
+                let e = by.entry(arm).or_default();
+                e.0 += 1;
+                e.1.extend(r.with.iter().filter_map(|w| w.split('/').next()).map(str::to_string));
+            }
+            let parts: Vec<String> = by
+                .iter()
+                .map(|(arm, (n, w))| {
+                    format!("`{arm}` {n} (also in {})", w.iter().cloned().collect::<Vec<_>>().join(", "))
+                })
+                .collect();
+            md += &format!(
+                "- Shared runs ({} of them, not independent of those studies'): {}.\n",
+                s.shared.len(),
+                parts.join("; ")
+            );
+        }
+    }
+    md + "\n" + END
+}
+
+#[test]
+fn published_reports_are_what_their_files_give() {
+    let mut summaries = Vec::new();
+    for (name, dir) in studies() {
+        let analysis = analyse(&dir).unwrap_or_else(|e| panic!("{name}: {e}"));
+        let now = json(&analysis.summary);
+        let published = std::fs::read_to_string(dir.join("report.json")).unwrap();
+        assert!(now == published, "{name}: report.json is stale: run `uavnav report docs/results/{name}`");
+        summaries.push((name, analysis.summary));
+    }
+    let readme_path = results_dir().join("README.md");
+    let readme = std::fs::read_to_string(&readme_path).unwrap();
+    let (Some(a), Some(b)) = (readme.find(BEGIN), readme.find(END)) else {
+        panic!("docs/results/README.md has no generated block ({BEGIN} ... {END})")
+    };
+    let want = block(&summaries);
+    if readme[a..b + END.len()] != want {
+        if std::env::var_os("UAVNAV_BLESS").is_some() {
+            let text = format!("{}{want}{}", &readme[..a], &readme[b + END.len()..]);
+            std::fs::write(&readme_path, text).unwrap();
+        } else {
+            panic!("docs/results/README.md's generated block is stale: run UAVNAV_BLESS=1 cargo test -p uavnav-study --test published\nwant:\n{want}");
+        }
+    }
+}
+
+/// Every number of `report.json`, anywhere in it.
+fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
+    match v {
+        serde_json::Value::Number(n) => out.extend(n.as_f64()),
+        serde_json::Value::Array(a) => a.iter().for_each(|x| numbers(x, out)),
+        serde_json::Value::Object(o) => o.values().for_each(|x| numbers(x, out)),
+        _ => {}
+    }
+}
+
+/// The decimal numbers of `text` (`0.632`, `−0.104`, `+0.13`), each with
+/// its digits after the point; those followed by a unit (a time, a speed,
+/// a share in per cent) or by `†` (marked as from outside the reports)
+/// are left out.
+fn quoted_numbers(text: &str) -> Vec<(f64, usize, String)> {
+    let chars: Vec<char> = text.chars().collect();
+    let mut out = Vec::new();
+    let mut i = 0;
+    while i < chars.len() {
+        let starts = chars[i].is_ascii_digit() && (i == 0 || !(chars[i - 1].is_ascii_digit() || chars[i - 1] == '.'));
+        if !starts {
+            i += 1;
+            continue;
+        }
+        let mut j = i;
+        while j < chars.len() && chars[j].is_ascii_digit() {
+            j += 1;
+        }
+        let decimal = j + 1 < chars.len() && chars[j] == '.' && chars[j + 1].is_ascii_digit();
+        if !decimal {
+            i = j;
+            continue;
+        }
+        let mut k = j + 1;
+        while k < chars.len() && chars[k].is_ascii_digit() {
+            k += 1;
+        }
+        let token: String = chars[i..k].iter().collect();
+        let rest: String = chars[k..chars.len().min(k + 6)].iter().collect();
+        let unit = ["†", " s", " min", " h", " m/s", " m ", " m,", " m)", " %", " MiB", " GB", "×", " ×"]
+            .iter()
+            .any(|u| rest.starts_with(u));
+        if !unit {
+            out.push((token.parse().unwrap(), k - j - 1, token));
+        }
+        i = k;
+    }
+    out
+}
+
+/// The hand-written commentary of each study's section ("What it says" to
+/// the section's end) quotes only numbers its report has — or a report of
+/// a study the section names — at the printed precision.
+#[test]
+fn the_commentary_quotes_the_reports() {
+    let readme = std::fs::read_to_string(results_dir().join("README.md")).unwrap();
+    let all: BTreeMap<String, Vec<f64>> = studies()
+        .into_iter()
+        .map(|(name, dir)| {
+            let v: serde_json::Value =
+                serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+            let mut out = Vec::new();
+            numbers(&v, &mut out);
+            (name, out)
+        })
+        .collect();
+    let mut checked = 0;
+    let mut missing = Vec::new();
+    for section in readme.split("\n## ").skip(1) {
+        let Some(name) = section.split_whitespace().next().filter(|n| all.contains_key(*n)) else { continue };
+        let Some(start) = section.find("- What it says") else { continue };
+        let text = &section[start..];
+        let cited: Vec<&Vec<f64>> =
+            all.iter().filter(|(n, _)| *n == name || text.contains(n.as_str())).map(|(_, v)| v).collect();
+        for (x, digits, token) in quoted_numbers(text) {
+            let scale = 10f64.powi(digits as i32);
+            let found = cited.iter().any(|vs| vs.iter().any(|v| ((v.abs() * scale).round() - x * scale).abs() < 0.5));
+            checked += 1;
+            if !found {
+                missing.push(format!("{name}: {token}"));
+            }
+        }
+    }
+    assert!(checked > 300, "only {checked} numbers found: did the sections' headings change?");
+    assert!(missing.is_empty(), "numbers in docs/results/README.md that no report holds: {missing:?}");
+}
