@@ -7,16 +7,17 @@
 //! side, the studentized bootstrap with Welch's standard error from 10) and
 //! the 90 % interval of the same kind with the two one-sided tests (TOST)
 //! it stands for, a two-sided permutation p-value (`permutation.rs`), the
-//! probability of improvement with a 95 % percentile-bootstrap interval (as
-//! rliable reports it), and the power figures of `power.rs`. What a family
+//! probability of improvement with its 95 % BCa interval (`improvement.rs`),
+//! and the power figures of `power.rs`. What a family
 //! of comparisons adds (Holm, Benjamini–Hochberg, verdicts) is in
 //! `multiplicity.rs` and `equivalence.rs`.
 
-use crate::interval::{quantile, Interval, BOOTSTRAP_FROM};
+use crate::improvement::improvement_interval;
+use crate::interval::{draw, quantile, Interval, BOOTSTRAP_FROM};
 use crate::permutation::{permutation_p, PermutationP};
 use crate::power::{detectable_difference, pooled_sd, seeds_needed};
 use crate::stats::{mean, probability_of_improvement, sd, t_quantile};
-use rand::{RngExt, SeedableRng};
+use rand::SeedableRng;
 use serde::Serialize;
 
 /// Resamples of the two-sample bootstraps.
@@ -117,12 +118,6 @@ pub fn compare(x: &[f64], y: &[f64], terms: Terms, seed: u64) -> Comparison {
         detectable: detectable_difference(sigma, x.len(), y.len()),
         seeds_for_005: seeds_needed(sigma, 0.05),
         seeds_for_010: seeds_needed(sigma, 0.10),
-    }
-}
-
-fn draw(rng: &mut impl rand::Rng, from: &[f64], into: &mut [f64]) {
-    for v in into.iter_mut() {
-        *v = from[rng.random_range(0..from.len())];
     }
 }
 
@@ -230,21 +225,6 @@ impl Difference {
 /// The report's 95 % interval of mean(x) − mean(y) (`Difference`).
 pub fn difference_interval(x: &[f64], y: &[f64], seed: u64) -> Interval {
     Difference::of(x, y, seed).interval(0.05)
-}
-
-/// The 95 % percentile-bootstrap interval of the probability of improvement.
-pub fn improvement_interval(x: &[f64], y: &[f64], higher_is_better: bool, seed: u64) -> Interval {
-    let mut rng = rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(seed);
-    let (mut xb, mut yb) = (vec![0.0; x.len()], vec![0.0; y.len()]);
-    let mut v: Vec<f64> = (0..RESAMPLES)
-        .map(|_| {
-            draw(&mut rng, x, &mut xb);
-            draw(&mut rng, y, &mut yb);
-            probability_of_improvement(&xb, &yb, higher_is_better)
-        })
-        .collect();
-    v.sort_by(f64::total_cmp);
-    Interval { lo: quantile(&v, 0.025), hi: quantile(&v, 0.975) }
 }
 
 #[cfg(test)]

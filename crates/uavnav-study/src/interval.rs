@@ -85,6 +85,15 @@ pub fn resamples(n: usize, seed: u64, mut f: impl FnMut(&[usize])) {
     }
 }
 
+/// Fills `into` with values drawn from `from` with replacement (one
+/// sample's bootstrap resample; each sample of a comparison is resampled
+/// on its own).
+pub fn draw(rng: &mut impl rand::Rng, from: &[f64], into: &mut [f64]) {
+    for v in into.iter_mut() {
+        *v = from[rng.random_range(0..from.len())];
+    }
+}
+
 /// The `level` quantile of sorted values: the smallest value whose
 /// cumulative share reaches `level`.
 pub fn quantile(sorted: &[f64], level: f64) -> f64 {

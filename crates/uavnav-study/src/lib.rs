@@ -19,6 +19,7 @@ pub mod figures;
 pub mod grid;
 pub mod grid_report;
 pub mod grid_summary;
+pub mod improvement;
 pub mod interval;
 pub mod metric;
 pub mod multiplicity;

@@ -10,7 +10,8 @@
 
 use rand::{Rng, RngExt, SeedableRng};
 use rand_distr::{Bernoulli, Beta, Distribution, Normal};
-use uavnav_study::compare::{compare, difference_interval, improvement_interval, Terms};
+use uavnav_study::compare::{compare, difference_interval, Terms};
+use uavnav_study::improvement::improvement_interval;
 use uavnav_study::interval::{mean_interval, Interval};
 use uavnav_study::stats::mean;
 
@@ -106,7 +107,7 @@ fn the_paired_change_interval_holds_its_level() {
     assert!(worst >= 0.93, "{table}");
 }
 
-/// P(improvement) with rliable's percentile-bootstrap interval; the truth,
+/// P(improvement) with the report's BCa interval; the truth,
 /// P(X > Y) + ½ P(X = Y) for one seed of each, by 10⁶ draws.
 #[test]
 fn the_improvement_interval_coverage() {
@@ -127,18 +128,19 @@ fn the_improvement_interval_coverage() {
         .sum::<f64>()
         / 1e6;
     let mut table = format!("P(improvement) truth {truth:.4}\n");
-    // Measured: 0.889 / 0.927 / 0.941. The percentile bootstrap is short
-    // below 20 seeds, as it is for a mean (`coverage.rs`); held as a
-    // regression bound until the interval's method changes.
-    for (n, measured) in [(5, 0.889), (10, 0.927), (20, 0.941)] {
+    // The report's BCa interval; rliable's percentile bootstrap covered
+    // 0.889 / 0.927 / 0.941 here (the interval it replaced).
+    let mut cells = Vec::new();
+    for n in [5, 10, 20] {
         let mut r = rng(100 + n as u64);
         let c = covers((0..STUDIES).map(|k| {
             let (x, y) = (sample(&mut r, &bx, n), sample(&mut r, &by, n));
             (improvement_interval(&x, &y, true, k as u64), truth)
         }));
         table += &format!("P(improvement), n {n}: {c:.3}\n");
-        assert!((c - measured).abs() <= 0.0015, "n {n}: now {c:.4}, was {measured}\n{table}");
+        cells.push(c);
     }
+    assert!(cells.iter().all(|c| (0.93..=0.97).contains(c)), "{table}");
     assert!((truth - 0.6656).abs() < 0.001, "{truth}");
     println!("{table}");
 }
@@ -183,7 +185,8 @@ fn the_permutation_test_keeps_its_size() {
 /// main-3d-40's published per-seed success rates as the population: n seeds
 /// drawn with replacement from sac's 40 (and from the proposed method's for
 /// the difference), whose means are the truth. The difference holds its
-/// level (0.942 at 10 seeds, 0.936 at 20); one method's mean does not
+/// level (0.942 at 10 seeds, 0.936 at 20), and so does P(improvement)'s
+/// BCa interval (0.973, 0.965: conservative); one method's mean does not
 /// (0.919 and 0.912): sac's 40 seeds include a collapse to 0 and two below
 /// 0.25 that most samples miss, so a mean interval over 10 or 20 seeds of
 /// nh-center is optimistic. Held as regression bounds until the interval's
@@ -209,7 +212,14 @@ fn intervals_on_a_population_resampled_from_main_3d_40() {
             let (x, y) = (draw(&mut r, &proposed, n), draw(&mut r, &sac, n));
             (difference_interval(&x, &y, k as u64), mean(&proposed) - mean(&sac))
         }));
-        table += &format!("main-3d-40 resampled, n {n}: mean {one:.3}, difference {two:.3}\n");
+        let truth = uavnav_study::stats::probability_of_improvement(&proposed, &sac, true);
+        let three = covers((0..STUDIES).map(|k| {
+            let (x, y) = (draw(&mut r, &proposed, n), draw(&mut r, &sac, n));
+            (improvement_interval(&x, &y, true, k as u64), truth)
+        }));
+        table +=
+            &format!("main-3d-40 resampled, n {n}: mean {one:.3}, difference {two:.3}, P(improvement) {three:.3}\n");
+        assert!(three >= 0.93, "{table}");
         let (was_one, was_two) = if n == 10 { (0.919, 0.942) } else { (0.912, 0.936) };
         assert!((one - was_one).abs() <= 0.0015 && (two - was_two).abs() <= 0.0015, "{table}");
         assert!(two >= 0.93, "{table}");

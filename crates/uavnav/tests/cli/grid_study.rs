@@ -107,7 +107,7 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     assert_eq!(primary["exploratory"], 4);
     let own = primary["arm_contrasts"].as_array().unwrap();
     let arms: Vec<&str> = own.iter().map(|c| c["arm"].as_str().unwrap()).collect();
-    assert_eq!(arms, ["sac@yaw=uniform", "dpca-sac@yaw=uniform", "sac@lr=0.001"]);
+    assert_eq!(arms, ["sac@yaw=uniform", "sac@lr=0.001", "dpca-sac@yaw=uniform"]);
     for c in own.iter().chain([&yaw["contrasts"][1]]) {
         let r = &c["result"];
         assert!(r["q_bh"].as_f64().unwrap() >= r["p"].as_f64().unwrap() - 1e-15, "{c}");
