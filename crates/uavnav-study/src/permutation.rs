@@ -5,7 +5,8 @@
 //! values into groups of |x| and |y| was as likely as the one observed, and
 //! p is the share of splits whose Welch t is at least as large in
 //! magnitude; where only the means are equal and the spreads differ, the
-//! studentized statistic keeps the level (the plain difference does not).
+//! studentized statistic holds the level far better than the plain
+//! difference (`tests/comparisons_coverage.rs`, docs/statistics.md).
 //!
 //! Every split is enumerated when there are at most `EXACT_SPLITS` of them
 //! (10 against 10: C(20, 10) = 184 756), so p is exact. Beyond,
@@ -84,10 +85,12 @@ impl Welch {
 
 /// The two-sided permutation p-value of mean(x) − mean(y), studentized
 /// (Chung & Romano 2013): the statistic is Welch's |t|, whose permutation
-/// distribution keeps the test's level when the two methods' spreads and
-/// seed counts differ (the plain difference of means rejects a true null
-/// 11 % of the time at 10 against 7 seeds with sd 0.05 against 0.24;
-/// `tests/coverage.rs`). With a single value on a side there is no
+/// distribution comes close to the test's level when the two methods'
+/// spreads and seed counts differ (at 10 against 7 seeds with sd 0.05
+/// against 0.24 the plain difference of means rejected a true null 11 % of
+/// the time in a numpy simulation, Welch's t 7.5 %,
+/// `tests/comparisons_coverage.rs`; with equal seed counts the two order
+/// the splits alike). With a single value on a side there is no
 /// variance, and the statistic is the difference of means. `episodes`: the
 /// number of episodes each value is a share of, where the metric is a count
 /// (the statistic is then compared in exact integer arithmetic). `seed`

@@ -24,12 +24,14 @@ reaches the workers with ``--wheel PATH``, through Ray's ``pip``
 
 from __future__ import annotations
 
+import _thread
 import argparse
 import json
 import os
 import shutil
 import sys
 import tempfile
+import threading
 import time
 from pathlib import Path
 
@@ -70,19 +72,63 @@ def _study_here(spec, scratch: str) -> str:
     return path
 
 
-def _job_shared(spec, out, index, seeds, steps, sets):
+class _Stop:
+    """The driver's stop, as a Ray actor the tasks poll. A stopped driver
+    sets it and waits for its tasks to checkpoint and return "interrupted";
+    ``ray.cancel`` would do the same through a KeyboardInterrupt, but a task
+    that answers at once races with the cancellation in Ray's core worker,
+    which then aborts the driver (ray-project/ray#54798)."""
+
+    def __init__(self):
+        self._set = False
+
+    def set(self):
+        self._set = True
+
+    def is_set(self) -> bool:
+        return self._set
+
+
+def _run_job_until_stopped(stop, *args):
+    """``_native.run_job(*args)``, stopped as Ctrl-C stops it (the binding
+    checks signals from this thread) once the driver sets ``stop``."""
+    try:
+        if ray.get(stop.is_set.remote(), timeout=60):
+            return "interrupted"
+    except ray.exceptions.RayError:
+        pass  # no stop to read: the job runs as it would without one
+    finished = threading.Event()
+
+    def watch():
+        while not finished.wait(0.5):
+            try:
+                if ray.get(stop.is_set.remote(), timeout=10):
+                    if not finished.is_set():
+                        _thread.interrupt_main()
+                    return
+            except Exception:  # the driver is gone: Ray ends this task itself
+                return
+
+    threading.Thread(target=watch, daemon=True).start()
+    try:
+        return _native.run_job(*args)
+    finally:
+        finished.set()
+
+
+def _job_shared(stop, spec, out, index, seeds, steps, sets):
     with tempfile.TemporaryDirectory(prefix="uavnav-ray-") as scratch:
-        return _native.run_job(_study_here(spec, scratch), out, index, seeds, steps, sets)
+        return _run_job_until_stopped(stop, _study_here(spec, scratch), out, index, seeds, steps, sets)
 
 
-def _job_scratch(spec, index, seeds, steps, sets):
+def _job_scratch(stop, spec, index, seeds, steps, sets):
     """Trains job ``index`` in a scratch study directory; returns its run
     directory's files, relative to the run directory."""
     scratch = tempfile.mkdtemp(prefix="uavnav-ray-")
     try:
         study = _study_here(spec, scratch)
         jobs = json.loads(_native.list_jobs(study, os.path.join(scratch, "study"), seeds, steps, sets))
-        status = _native.run_job(study, os.path.join(scratch, "study"), index, seeds, steps, sets)
+        status = _run_job_until_stopped(stop, study, os.path.join(scratch, "study"), index, seeds, steps, sets)
         run = Path(jobs[index]["dir"])
         files = {str(p.relative_to(run)): p.read_bytes() for p in sorted(run.rglob("*")) if p.is_file()}
         return status, files
@@ -157,12 +203,14 @@ def run(
     options = dict(num_cpus=cpus_per_job, max_retries=max_retries)
     if env is not None:
         options["runtime_env"] = env
+    # The actor's class is this module's: it needs the wheel as the tasks do.
+    stop = ray.remote(**{"num_cpus": 0, **({"runtime_env": env} if env is not None else {})})(_Stop).remote()
     if shared_fs:
         task = ray.remote(**options)(_job_shared)
-        refs = {task.remote(spec, out, j["index"], seeds, steps, sets): j for j in todo}
+        refs = {task.remote(stop, spec, out, j["index"], seeds, steps, sets): j for j in todo}
     else:
         task = ray.remote(**options)(_job_scratch)
-        refs = {task.remote(spec, j["index"], seeds, steps, sets): j for j in todo}
+        refs = {task.remote(stop, spec, j["index"], seeds, steps, sets): j for j in todo}
     tally = {"finished": 0, "skipped": len(done), "interrupted": 0, "failed": []}
     bar = tqdm(total=len(jobs), initial=len(done), unit="job", disable=not progress, file=sys.stderr)
     started = time.time()
@@ -197,8 +245,13 @@ def run(
                     show(refresh=False)
                     bar.update(1)
         except KeyboardInterrupt:
-            for ref in refs:
-                ray.cancel(ref)
+            # Every task checkpoints and returns; a second Ctrl-C (or a
+            # minute) stops waiting for them.
+            stop.set.remote()
+            try:
+                ray.wait(list(refs), num_returns=len(refs), timeout=60.0)
+            except KeyboardInterrupt:
+                pass
             raise
         finally:
             bar.close()
