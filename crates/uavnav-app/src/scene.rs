@@ -26,7 +26,7 @@ pub fn map(scenario: &str, seed: Option<u64>) -> Result<(ScenarioConfig, Scene, 
 /// The map from above, as .svg or .png.
 pub fn draw(scenario: &str, seed: Option<u64>, out: &Path) -> Result<()> {
     let (_, scene, title) = map(scenario, seed)?;
-    Ok(uavnav_study::figures::top_view(&scene, &[], &title, out)?)
+    Ok(uavnav_study::map_figures::top_view(&scene, &[], &title, out)?)
 }
 
 /// The map as a 3D page (the replay page without runs).

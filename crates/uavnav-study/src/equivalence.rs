@@ -66,12 +66,12 @@ pub fn verdict(c: &Comparison) -> Verdict {
 /// A signed difference as the report prints it: `+0.005`, `−0.250`.
 fn signed(metric: &Metric, x: f64) -> String {
     let s = metric.fmt(x.abs());
-    if x < 0.0 && s.chars().any(|c| c.is_ascii_digit() && c != '0') {
-        format!("−{s}")
-    } else if x > 0.0 && s.chars().any(|c| c.is_ascii_digit() && c != '0') {
-        format!("+{s}")
-    } else {
-        s
+    // No sign on a value that prints as zero.
+    let shown_nonzero = s.chars().any(|c| c.is_ascii_digit() && c != '0');
+    match (shown_nonzero, x < 0.0) {
+        (false, _) => s,
+        (true, true) => format!("−{s}"),
+        (true, false) => format!("+{s}"),
     }
 }
 

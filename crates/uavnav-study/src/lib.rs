@@ -21,6 +21,7 @@ pub mod grid_report;
 pub mod grid_summary;
 pub mod improvement;
 pub mod interval;
+pub mod map_figures;
 pub mod metric;
 pub mod multiplicity;
 pub mod permutation;

@@ -9,7 +9,8 @@
 
 use crate::equivalence;
 use crate::error::{io, Result};
-use crate::figures::{self, Bar, Curve, Track, PALETTE};
+use crate::figures::{self, Bar, Curve, PALETTE};
+use crate::map_figures::{self, Track};
 use crate::metric::{self, Metric};
 use crate::power::{ALPHA, POWER};
 use crate::results::Results;
@@ -187,19 +188,7 @@ fn shared_runs(summary: &StudySummary, md: &mut String) {
     }
     let _ = writeln!(md, "## Shared runs\n");
     let _ = writeln!(md, "{} of this study's runs are byte for byte runs of the studies beside it (same method, seed, settings and model; every one is listed in `report.json`'s `shared`). They are not independent replications: a claim that cites this study and one of those must not count them twice.\n", summary.shared.len());
-    let mut by_arm: Vec<(String, usize, std::collections::BTreeSet<String>)> = Vec::new();
-    for s in &summary.shared {
-        let arm = s.run.rsplit_once('/').map_or(s.run.as_str(), |(a, _)| a).to_string();
-        let studies = s.with.iter().filter_map(|w| w.split('/').next()).map(str::to_string);
-        match by_arm.iter_mut().find(|(a, _, _)| *a == arm) {
-            Some((_, n, set)) => {
-                *n += 1;
-                set.extend(studies);
-            }
-            None => by_arm.push((arm, 1, studies.collect())),
-        }
-    }
-    for (arm, n, studies) in by_arm {
+    for (arm, n, studies) in crate::shared::by_arm(&summary.shared) {
         let _ = writeln!(md, "- `{arm}`: {n} runs, also in {}", studies.into_iter().collect::<Vec<_>>().join(", "));
     }
     md.push('\n');
@@ -302,15 +291,17 @@ fn draw_figures(dir: &Path, study: &Study, results: &Results, md: &mut String) -
         let Some(seed) = (0..study.seeds).find(|&s| results.finished(mi, s as usize)) else { continue };
         let episodes = read_episodes(&study.run_dir(dir, m, seed))?;
         let shown: Vec<&Episode> = episodes.iter().take(12).collect();
-        let tracks: Vec<Track> =
-            shown.iter().map(|e| Track { points: &e.trajectory, colour: figures::outcome_colour(e.outcome) }).collect();
+        let tracks: Vec<Track> = shown
+            .iter()
+            .map(|e| Track { points: &e.trajectory, colour: map_figures::outcome_colour(e.outcome) })
+            .collect();
         let stem = fig.join(format!("trajectories_{m}"));
         let caption = format!("{m} (seed {seed}): first {} test episodes", shown.len());
-        figures::top_view(&scene, &tracks, &caption, &stem.with_extension("svg"))?;
+        map_figures::top_view(&scene, &tracks, &caption, &stem.with_extension("svg"))?;
         let _ = write!(md, "![{m} trajectories](figures/trajectories_{m}.svg)");
         if three_d {
             let side = fig.join(format!("trajectories_{m}_side.svg"));
-            figures::side_view(&tracks, scene.workspace.z[1], &format!("{m} (seed {seed}): altitude"), &side)?;
+            map_figures::side_view(&tracks, scene.workspace.z[1], &format!("{m} (seed {seed}): altitude"), &side)?;
             let _ = write!(md, " ![{m} altitude](figures/trajectories_{m}_side.svg)");
         }
         md.push_str("\n\n");

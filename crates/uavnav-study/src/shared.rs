@@ -9,6 +9,7 @@
 use crate::error::{io, Result};
 use crate::study::{Study, RECORD};
 use serde::Serialize;
+use std::collections::BTreeSet;
 use std::path::{Path, PathBuf};
 use uavnav_rl::run_dir::{CONFIG, MODEL};
 
@@ -19,6 +20,24 @@ pub struct SharedRun {
     pub run: String,
     /// `STUDY_DIR/LABEL/seedS` of the same run in the studies beside it.
     pub with: Vec<String>,
+}
+
+/// The shared runs arm by arm, in the order they come: each arm's label,
+/// how many of its runs are shared, and the studies they are also in.
+pub fn by_arm(shared: &[SharedRun]) -> Vec<(String, usize, BTreeSet<String>)> {
+    let mut out: Vec<(String, usize, BTreeSet<String>)> = Vec::new();
+    for s in shared {
+        let arm = s.run.rsplit_once('/').map_or(s.run.as_str(), |(a, _)| a);
+        let studies = s.with.iter().filter_map(|w| w.split('/').next()).map(str::to_string);
+        match out.iter_mut().find(|(a, _, _)| a == arm) {
+            Some((_, n, set)) => {
+                *n += 1;
+                set.extend(studies);
+            }
+            None => out.push((arm.to_string(), 1, studies.collect())),
+        }
+    }
+    out
 }
 
 fn read(path: &Path) -> Result<Option<Vec<u8>>> {

@@ -46,18 +46,9 @@ fn block(summaries: &[(String, StudySummary)]) -> String {
         if s.shared.is_empty() {
             md += "- Shared runs: none.\n";
         } else {
-            let mut by: BTreeMap<String, (usize, std::collections::BTreeSet<String>)> = BTreeMap::new();
-            for r in &s.shared {
-                let arm = r.run.rsplit_once('/').map_or(r.run.clone(), |(a, _)| a.to_string());
-                let e = by.entry(arm).or_default();
-                e.0 += 1;
-                e.1.extend(r.with.iter().filter_map(|w| w.split('/').next()).map(str::to_string));
-            }
-            let parts: Vec<String> = by
-                .iter()
-                .map(|(arm, (n, w))| {
-                    format!("`{arm}` {n} (also in {})", w.iter().cloned().collect::<Vec<_>>().join(", "))
-                })
+            let parts: Vec<String> = uavnav_study::shared::by_arm(&s.shared)
+                .into_iter()
+                .map(|(arm, n, w)| format!("`{arm}` {n} (also in {})", w.into_iter().collect::<Vec<_>>().join(", ")))
                 .collect();
             md += &format!(
                 "- Shared runs ({} of them, not independent of those studies'): {}.\n",

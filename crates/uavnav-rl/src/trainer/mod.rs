@@ -17,6 +17,10 @@
 //! weights at that step's progress ρ (Eq. 39 at time t), and stored as such.
 //! What the loop writes, and where, is `run_dir`'s; what a checkpoint
 //! holds is `checkpoint`'s.
+//!
+//! This file is the loop itself, read top to bottom as CleanRL's are (its
+//! steps live beside it: `collect`, `evaluation`, `board`); at about 400
+//! lines, splitting the loop further would hide its order.
 
 mod board;
 mod collect;
