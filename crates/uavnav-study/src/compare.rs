@@ -4,16 +4,19 @@
 //! independent: every resampling below resamples each method's seeds on
 //! its own (rliable's stratified bootstrap, one task). Per comparison: the
 //! difference of means with its 95 % interval (Welch's t below 10 seeds a
-//! side, the studentized bootstrap with Welch's standard error from 10) and
-//! the 90 % interval of the same kind with the two one-sided tests (TOST)
-//! it stands for, a two-sided permutation p-value (`permutation.rs`), the
-//! probability of improvement with its 95 % BCa interval (`improvement.rs`),
-//! and the power figures of `power.rs`. What a family
-//! of comparisons adds (Holm, Benjamini–Hochberg, verdicts) is in
-//! `multiplicity.rs` and `equivalence.rs`.
+//! side, the studentized bootstrap with Welch's standard error from 10,
+//! either widened by the factor calibrated on nh-center's seeds,
+//! `difference_width_factor`) and the 90 % interval of the same kind with
+//! the two one-sided tests (TOST) it stands for; a two-sided p-value (the
+//! permutation test's, `permutation.rs`, with equal seed counts, else the
+//! bootstrap test's, `bootstrap_test.rs`); the probability of improvement
+//! with its 95 % BCa interval (`improvement.rs`); and the power figures of
+//! `power.rs`. What a family of comparisons adds (Holm, Benjamini–Hochberg,
+//! verdicts) is in `multiplicity.rs` and `equivalence.rs`.
 
+use crate::bootstrap_test::{bootstrap_p, RESAMPLES as BOOTSTRAP_RESAMPLES};
 use crate::improvement::improvement_interval;
-use crate::interval::{draw, quantile, Interval, BOOTSTRAP_FROM};
+use crate::interval::{calibrated, draw, quantile, Interval, BOOTSTRAP_FROM};
 use crate::permutation::{permutation_p, PermutationP};
 use crate::power::{detectable_difference, pooled_sd, seeds_needed};
 use crate::stats::{mean, probability_of_improvement, sd, t_quantile};
@@ -39,7 +42,8 @@ pub struct Comparison {
     /// two one-sided tests' p-value at it (`equivalence.rs`).
     pub margin: Option<f64>,
     pub tost_p: Option<f64>,
-    /// Two-sided permutation p-value of the difference of means.
+    /// Two-sided p-value of the difference of means (permutation with
+    /// equal seed counts, else bootstrap).
     pub p: f64,
     /// Its Monte Carlo standard error (0 when every split was enumerated).
     pub p_mc_error: f64,
@@ -100,7 +104,14 @@ pub fn compare(x: &[f64], y: &[f64], terms: Terms, seed: u64) -> Comparison {
     let sigma = pooled_sd(sd(x), sd(y));
     let spread = Difference::of(x, y, seed);
     let ci90 = spread.interval(0.10);
-    let PermutationP { p, mc_error, exact, .. } = permutation_p(x, y, terms.episodes, seed ^ 0x9E37_79B9);
+    // Equal seed counts: the permutation test, exact up to 200 000 splits;
+    // unequal: the bootstrap test, which keeps its size where the smaller
+    // sample spreads more (`bootstrap_test.rs`).
+    let PermutationP { p, mc_error, exact, .. } = if x.len() == y.len() {
+        permutation_p(x, y, terms.episodes, seed ^ 0x9E37_79B9)
+    } else {
+        bootstrap_p(x, y, BOOTSTRAP_RESAMPLES, seed ^ 0x9E37_79B9)
+    };
     Comparison {
         difference: spread.d,
         difference_ci: spread.interval(0.05),
@@ -151,7 +162,16 @@ enum Pivot {
 }
 
 impl Difference {
+    /// The report's distribution: the pivot's, its standard error widened
+    /// by `difference_width_factor` (so intervals and TOST widen alike).
     pub fn of(x: &[f64], y: &[f64], seed: u64) -> Difference {
+        let mut d = Difference::pivot(x, y, seed);
+        d.se *= difference_width_factor(x.len().min(y.len()));
+        d
+    }
+
+    /// Welch's or the bootstrap's distribution, unwidened.
+    pub fn pivot(x: &[f64], y: &[f64], seed: u64) -> Difference {
         let d = mean(x) - mean(y);
         let se = welch_se(x, y);
         if se == 0.0 || !se.is_finite() {
@@ -222,6 +242,18 @@ impl Difference {
     }
 }
 
+/// The factor κ(n) by which the report widens a difference's standard
+/// error when the smaller side has n seeds, calibrated as a mean's is
+/// (`interval::width_factor`) on main-3d-40's halves: each method against
+/// sac, even seeds against even and odd against odd, the smallest factor
+/// covering 95 % in every pair (`tests/comparisons_coverage.rs`).
+pub fn difference_width_factor(n: usize) -> f64 {
+    calibrated(&DIFFERENCE_WIDTH, n)
+}
+
+/// κ(n) of a difference at the seed counts it was calibrated at.
+pub const DIFFERENCE_WIDTH: [(usize, f64); 4] = [(5, 1.0), (10, 1.11), (20, 1.09), (40, 1.06)];
+
 /// The report's 95 % interval of mean(x) − mean(y) (`Difference`).
 pub fn difference_interval(x: &[f64], y: &[f64], seed: u64) -> Interval {
     Difference::of(x, y, seed).interval(0.05)
@@ -272,5 +304,33 @@ mod tests {
         // Both samples have sd √0.025: pooled the same.
         assert!((c.detectable - detectable_difference(0.025f64.sqrt(), 5, 5)).abs() < 1e-12);
         assert!(c.seeds_for_005.unwrap() > c.seeds_for_010.unwrap());
+    }
+
+    /// Equal seed counts take the permutation test, unequal ones the
+    /// bootstrap test, each from the seed `compare` derives.
+    #[test]
+    fn the_test_follows_the_seed_counts() {
+        let terms = Terms { higher_is_better: true, episodes: Some(50), margin: None };
+        let (x, y) = ([0.6, 0.7, 0.8, 0.5, 0.9], [0.4, 0.5, 0.6, 0.3, 0.7]);
+        let c = compare(&x, &y, terms, 7);
+        assert!(c.p_exact && c.p == permutation_p(&x, &y, Some(50), 7 ^ 0x9E37_79B9).p);
+        let c = compare(&x, &y[..3], terms, 7);
+        let b = bootstrap_p(&x, &y[..3], BOOTSTRAP_RESAMPLES, 7 ^ 0x9E37_79B9);
+        assert!(!c.p_exact && c.p == b.p && c.p_mc_error == b.mc_error);
+    }
+
+    /// From 10 seeds the report's difference is the pivot's with its
+    /// standard error scaled by κ: intervals widen about d by exactly κ.
+    #[test]
+    fn the_difference_is_widened_by_its_factor() {
+        let x: Vec<f64> = (0..12).map(|i| 0.5 + 0.03 * ((i * 7 % 12) as f64 - 5.5)).collect();
+        let y: Vec<f64> = (0..10).map(|i| 0.45 + 0.05 * ((i * 3 % 10) as f64 - 4.5)).collect();
+        let (of, pivot) = (Difference::of(&x, &y, 3), Difference::pivot(&x, &y, 3));
+        let kappa = difference_width_factor(10);
+        assert_eq!(kappa, 1.11);
+        for alpha in [0.05, 0.10] {
+            let (a, b) = (of.interval(alpha), pivot.interval(alpha).widened(of.d, kappa));
+            assert!((a.lo - b.lo).abs() < 1e-12 && (a.hi - b.hi).abs() < 1e-12, "{a:?} {b:?}");
+        }
     }
 }

@@ -36,6 +36,11 @@ impl Interval {
         Interval { lo: self.lo.clamp(min, max), hi: self.hi.clamp(min, max) }
     }
 
+    /// The interval with its distances from `centre` scaled by `kappa`.
+    pub fn widened(self, centre: f64, kappa: f64) -> Interval {
+        Interval { lo: centre - (centre - self.lo) * kappa, hi: centre + (self.hi - centre) * kappa }
+    }
+
     pub fn contains(&self, x: f64) -> bool {
         self.lo <= x && x <= self.hi
     }
@@ -104,15 +109,43 @@ pub fn quantile(sorted: &[f64], level: f64) -> f64 {
 /// Fewest values for the bootstrap-t; below, Student's t.
 pub const BOOTSTRAP_FROM: usize = 10;
 
-/// The report's 95 % interval of the mean of `x`: Student's t below
-/// `BOOTSTRAP_FROM` values, the studentized bootstrap from there (see the
-/// module). Values all equal give the single point.
+/// The report's 95 % interval of the mean of `x`: the `pivot_interval`
+/// widened by `width_factor` about the mean. Values all equal give the
+/// single point.
 pub fn mean_interval(x: &[f64]) -> Interval {
+    pivot_interval(x).widened(mean(x), width_factor(x.len()))
+}
+
+/// Student's t below `BOOTSTRAP_FROM` values, the studentized bootstrap
+/// from there (see the module).
+pub fn pivot_interval(x: &[f64]) -> Interval {
     if x.len() < BOOTSTRAP_FROM {
         student_t_interval(x)
     } else {
         studentized_interval(x)
     }
+}
+
+/// The factor κ(n) by which the report widens a mean's interval over n
+/// seeds about the mean, calibrated on nh-center's own seeds: main-3d-40's
+/// per-seed success rates of the four methods that learn, split into even
+/// and odd seeds, each half resampled as a population; κ(n) is the
+/// smallest (in steps of 0.01) at which the interval covers 95 % on every
+/// half of every method (`tests/comparisons_coverage.rs` recomputes it).
+/// Why: about one seed in 40 collapses and a few more stay low, most
+/// samples of 5, 10 or 20 seeds contain none of them, and the unwidened
+/// interval then covers 0.92 (at 20 seeds of sac, 0.91).
+pub fn width_factor(n: usize) -> f64 {
+    calibrated(&MEAN_WIDTH, n)
+}
+
+/// κ(n) of a mean at the seed counts it was calibrated at (`width_factor`).
+pub const MEAN_WIDTH: [(usize, f64); 4] = [(5, 1.66), (10, 1.34), (20, 1.38), (40, 1.04)];
+
+/// The factor of the largest calibrated seed count not above `n`, and
+/// below the smallest one that one's (fewer seeds need no less widening).
+pub fn calibrated(table: &[(usize, f64)], n: usize) -> f64 {
+    table.iter().rev().find(|(from, _)| n >= *from).or(table.first()).map_or(1.0, |(_, kappa)| *kappa)
 }
 
 /// The 95 % Student's t interval of the mean.
@@ -175,11 +208,18 @@ mod tests {
     }
 
     /// Below ten values, Student's t: {0, 1} has x̄ = ½, s = 1/√2, so the
-    /// half-width is t(0.975, 1)·½ = 12.7062·½.
+    /// half-width is t(0.975, 1)·½ = 12.7062·½, and the report's is that
+    /// times the 5-seed factor 1.66.
     #[test]
     fn student_t_below_ten_values() {
-        let i = mean_interval(&[0.0, 1.0]);
+        let i = pivot_interval(&[0.0, 1.0]);
         assert!((i.lo - (0.5 - 6.353_102)).abs() < 1e-5 && (i.hi - (0.5 + 6.353_102)).abs() < 1e-5, "{i:?}");
+        let w = mean_interval(&[0.0, 1.0]);
+        assert!((w.hi - (0.5 + 1.66 * 6.353_102)).abs() < 1e-5 && (w.lo - (0.5 - 1.66 * 6.353_102)).abs() < 1e-5);
+        assert_eq!(
+            (width_factor(2), width_factor(9), width_factor(10), width_factor(39), width_factor(400)),
+            (1.66, 1.66, 1.34, 1.38, 1.04)
+        );
         assert_eq!(mean_interval(&[0.7; 4]), Interval { lo: 0.7, hi: 0.7 });
         assert_eq!(mean_interval(&[0.7]), Interval { lo: 0.7, hi: 0.7 });
     }

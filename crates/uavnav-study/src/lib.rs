@@ -8,6 +8,7 @@
 
 #![deny(clippy::unwrap_used)]
 
+pub mod bootstrap_test;
 pub mod compare;
 pub mod conditions;
 pub mod contrasts;

@@ -94,7 +94,14 @@ fn markdown(dir: &Path, study: &Study, summary: &StudySummary) -> String {
         study.steps
     );
     let primary = summary.metrics.iter().find(|m| m.primary).map_or("", |m| m.title);
-    let _ = writeln!(md, "Built by `uavnav report {}` from the run directories alone; every number is also in `report.json` and `tables/*.csv`. Each value is one run's result on the fixed test episodes shared by all methods (seeds from 1000000). The study declared its primary metric, **{primary}**, before any run; the others are secondary. Intervals are 95 % intervals of the mean over seeds: Student's t below 10 seeds, the studentized bootstrap from 10, which hold their level on simulated populations like ours where the percentile bootstrap does not (`docs/statistics.md`). IQM is the interquartile mean. The paper's column is its own single-seed AirSim result.\n", dir.display());
+    let n = study.seeds as usize;
+    let pivot = if n < crate::interval::BOOTSTRAP_FROM { "Student's t" } else { "the studentized bootstrap" };
+    let intervals = format!(
+        "{pivot} widened by κ = {:.2}, the factor calibrated for {n} seeds on nh-center's own seeds (unwidened, \
+         intervals covered 0.91–0.92 of them at 10 and 20 seeds: a collapsed seed is missing from most samples)",
+        crate::interval::width_factor(n)
+    );
+    let _ = writeln!(md, "Built by `uavnav report {}` from the run directories alone; every number is also in `report.json` and `tables/*.csv`. Each value is one run's result on the fixed test episodes shared by all methods (seeds from 1000000). The study declared its primary metric, **{primary}**, before any run; the others are secondary. Intervals are 95 % intervals of the mean over seeds, {intervals} (`docs/statistics.md`). IQM is the interquartile mean. The paper's column is its own single-seed AirSim result.\n", dir.display());
     if !summary.missing.is_empty() {
         let _ = writeln!(
             md,

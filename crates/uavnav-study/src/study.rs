@@ -24,6 +24,11 @@ const STUDIES: &[(&str, &str)] = &[
     ("dynamic-3d", include_str!("../../../configs/experiments/dynamic-3d.toml")),
 ];
 
+/// Fewest seeds a confirmatory study may declare: at 10, a mean's interval
+/// on nh-center's seeds needed widening by 1.34 to hold its level, and five
+/// seeds no widening reaches (`interval::width_factor`).
+pub const CONFIRMATORY_SEEDS: u64 = 20;
+
 /// The file a study directory keeps its study in.
 pub const RECORD: &str = "experiment.toml";
 
@@ -79,6 +84,11 @@ pub struct Study {
     /// Margins of equivalence per metric, in its units (`equivalence.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub equivalence: Option<Equivalence>,
+    /// The study's declared comparisons are confirmatory: it then needs at
+    /// least `CONFIRMATORY_SEEDS` seeds and a margin on its primary metric
+    /// declared before any run (`docs/statistics.md`).
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub confirmatory: bool,
     #[serde(default)]
     pub paper: BTreeMap<String, PaperRow>,
 }
@@ -173,6 +183,9 @@ impl Study {
                 return invalid(format!("{field} = {key} is not allowed: expected one of {}", metric::keys()));
             }
         }
+        if let Some(why) = s.unconfirmatory_reason(s.seeds) {
+            return invalid(why);
+        }
         for (key, m) in s.equivalence.iter().flat_map(|e| &e.margins) {
             if metric::by_key(key).is_none() {
                 return invalid(format!(
@@ -187,6 +200,28 @@ impl Study {
             }
         }
         Ok(s)
+    }
+
+    /// Why a study that says `confirmatory = true` is not one at `seeds` seeds.
+    fn unconfirmatory_reason(&self, seeds: u64) -> Option<String> {
+        if !self.confirmatory {
+            return None;
+        }
+        if seeds < CONFIRMATORY_SEEDS {
+            return Some(format!(
+                "seeds = {seeds} is not allowed in a confirmatory study: expected at least {CONFIRMATORY_SEEDS}"
+            ));
+        }
+        match &self.equivalence {
+            Some(e) if e.declared_after_runs => {
+                Some("equivalence.declared_after_runs = true is not allowed in a confirmatory study: margins come before any run".into())
+            }
+            Some(e) if e.margins.contains_key(&self.primary) => None,
+            _ => Some(format!(
+                "a confirmatory study needs a margin on its primary metric: expected [equivalence] margins = {{ {} = ... }}",
+                self.primary
+            )),
+        }
     }
 
     /// The equivalence margin declared for a metric, if any.
@@ -208,6 +243,9 @@ impl Study {
         if let Some(s) = seeds {
             if s == 0 {
                 return Err(StudyError::Invalid("--seeds = 0 is not allowed: expected a whole number > 0".into()));
+            }
+            if let Some(why) = self.unconfirmatory_reason(s) {
+                return Err(StudyError::Invalid(format!("--seeds {s}: {why}")));
             }
             self.seeds = s;
         }

@@ -20,8 +20,18 @@ use serde::Serialize;
 /// metrics `success_length`, `spl`, `late_success`; 3: `conditions` and
 /// `controllers`; 4: comparisons' 90 % intervals, margins, TOST p,
 /// verdicts and sentences, the permutation p's Monte Carlo error,
-/// exploratory families with Benjamini–Hochberg q, and shared runs).
-pub const FORMAT_VERSION: u32 = 4;
+/// exploratory families with Benjamini–Hochberg q, and shared runs; 5:
+/// intervals from 10 seeds widened, and `widths`, the factors).
+pub const FORMAT_VERSION: u32 = 5;
+
+/// The factors the study's intervals were widened by at its seed count
+/// (`interval::width_factor`, `compare::difference_width_factor`); a
+/// method with fewer finished seeds takes its own count's.
+#[derive(Clone, Copy, Debug, Serialize)]
+pub struct Widths {
+    pub mean: f64,
+    pub difference: f64,
+}
 
 /// One comparison of a study on one metric: the two methods and the result
 /// (`None` when either has no finished run).
@@ -135,6 +145,7 @@ pub struct StudySummary {
     pub scenario: String,
     pub seeds: u64,
     pub steps: u64,
+    pub widths: Widths,
     pub proposed: String,
     pub reference: Option<String>,
     pub missing: Vec<String>,
@@ -205,6 +216,10 @@ impl StudySummary {
             scenario: study.scenario.clone(),
             seeds: study.seeds,
             steps: study.steps,
+            widths: Widths {
+                mean: crate::interval::width_factor(study.seeds as usize),
+                difference: crate::compare::difference_width_factor(study.seeds as usize),
+            },
             proposed: study.proposed.clone(),
             reference: study.reference.clone(),
             missing: results.missing.clone(),

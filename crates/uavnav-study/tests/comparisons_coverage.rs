@@ -10,9 +10,13 @@
 
 use rand::{Rng, RngExt, SeedableRng};
 use rand_distr::{Bernoulli, Beta, Distribution, Normal};
-use uavnav_study::compare::{compare, difference_interval, Terms};
+use uavnav_study::bootstrap_test::bootstrap_p;
+use uavnav_study::compare::{
+    compare, difference_interval, difference_width_factor, Difference, Terms, DIFFERENCE_WIDTH,
+};
 use uavnav_study::improvement::improvement_interval;
-use uavnav_study::interval::{mean_interval, Interval};
+use uavnav_study::interval::{mean_interval, pivot_interval, width_factor, Interval, MEAN_WIDTH};
+use uavnav_study::permutation::permutation_p;
 use uavnav_study::stats::mean;
 
 const STUDIES: usize = 2000;
@@ -145,84 +149,186 @@ fn the_improvement_interval_coverage() {
     println!("{table}");
 }
 
-/// The permutation test's size at α = 0.05: equal means, unequal spreads
-/// and sizes. Within [0.04, 0.06] wherever the seed counts are equal (every
-/// study's declared comparisons, unless runs are missing) and where the
-/// larger group has the larger spread; where the smaller group has the
-/// larger one (10 seeds of sd 0.05 against 7 of sd 0.24) the studentized
-/// statistic rejects 0.075 of the time (the plain difference of means
-/// 0.114 in a numpy simulation of the same cell), which is held as a
-/// regression bound and said in `docs/statistics.md`.
+/// The size at α = 0.05 of the report's test: equal means, unequal
+/// spreads and sizes. With equal seed counts it is the studentized
+/// permutation test (`compare` is called); with unequal ones the bootstrap
+/// test (called with 20 000 resamples instead of the report's 10⁶, which
+/// moves p by its Monte Carlo error and the size not at all). Where the
+/// smaller group has the larger spread (10 seeds of sd 0.05 against 7 of
+/// sd 0.24) the studentized permutation rejects 0.075 of the time (the
+/// plain difference of means 0.114 in a numpy simulation), which is why
+/// unequal counts take the bootstrap; printed beside it.
 #[test]
-fn the_permutation_test_keeps_its_size() {
+fn the_test_keeps_its_size() {
     let mut table = String::new();
-    let cells = [
-        (5, 0.15, 5, 0.15, None),
-        (10, 0.15, 10, 0.15, None),
-        (10, 0.05, 10, 0.24, None),
-        (10, 0.24, 7, 0.05, None),
-        (10, 0.05, 7, 0.24, Some(0.075)),
-    ];
-    for (nx, sx, ny, sy, known) in cells {
+    let cells =
+        [(5, 0.15, 5, 0.15), (10, 0.15, 10, 0.15), (10, 0.05, 10, 0.24), (10, 0.24, 7, 0.05), (10, 0.05, 7, 0.24)];
+    for (nx, sx, ny, sy) in cells {
         let (bx, by) = (beta(0.5, sx), beta(0.5, sy));
         let mut r = rng((nx * 100 + ny) as u64);
         let terms = Terms { higher_is_better: true, episodes: Some(EPISODES), margin: None };
-        let mut rejected = 0;
+        let (mut rejected, mut by_permutation) = (0, 0);
         for k in 0..STUDIES {
             let (x, y) = (sample(&mut r, &bx, nx), sample(&mut r, &by, ny));
-            rejected += usize::from(compare(&x, &y, terms, k as u64).p <= 0.05);
+            let p = if nx == ny { compare(&x, &y, terms, k as u64).p } else { bootstrap_p(&x, &y, 20_000, k as u64).p };
+            rejected += usize::from(p <= 0.05);
+            if nx != ny {
+                by_permutation += usize::from(permutation_p(&x, &y, Some(EPISODES), k as u64).p <= 0.05);
+            }
         }
         let size = rejected as f64 / STUDIES as f64;
-        table += &format!("size: {nx} seeds sd {sx} against {ny} seeds sd {sy}: {size:.3}\n");
-        match known {
-            None => assert!((0.04..=0.06).contains(&size), "{table}"),
-            Some(was) => assert!((size - was).abs() <= 0.0015, "now {size:.4}, was {was}\n{table}"),
+        table += &format!("size: {nx} seeds sd {sx} against {ny} seeds sd {sy}: {size:.3}");
+        if nx != ny {
+            table += &format!(" (the permutation test's: {:.3})", by_permutation as f64 / STUDIES as f64);
         }
+        table += "\n";
+        assert!((0.04..=0.06).contains(&size), "{table}");
     }
     println!("{table}");
 }
 
-/// main-3d-40's published per-seed success rates as the population: n seeds
-/// drawn with replacement from sac's 40 (and from the proposed method's for
-/// the difference), whose means are the truth. The difference holds its
-/// level (0.942 at 10 seeds, 0.936 at 20), and so does P(improvement)'s
-/// BCa interval (0.973, 0.965: conservative); one method's mean does not
-/// (0.919 and 0.912): sac's 40 seeds include a collapse to 0 and two below
-/// 0.25 that most samples miss, so a mean interval over 10 or 20 seeds of
-/// nh-center is optimistic. Held as regression bounds until the interval's
-/// method changes.
-#[test]
-fn intervals_on_a_population_resampled_from_main_3d_40() {
+/// main-3d-40's published per-seed success rates of `method`, in seed order.
+fn main_3d_40(method: &str) -> Vec<f64> {
     let path = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/results/main-3d-40/report.json");
     let report: serde_json::Value = serde_json::from_str(&std::fs::read_to_string(path).unwrap()).unwrap();
-    let of = |m: &str| -> Vec<f64> {
-        let methods = report["metrics"][0]["methods"].as_array().unwrap();
-        let s = methods.iter().find(|x| x["method"] == m).unwrap();
-        s["per_seed"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect()
-    };
-    let (sac, proposed) = (of("sac"), of("dpca-arf-per-sac"));
-    let draw = |r: &mut rand_xoshiro::Xoshiro256PlusPlus, from: &[f64], n: usize| -> Vec<f64> {
-        (0..n).map(|_| from[r.random_range(0..from.len())]).collect()
-    };
+    let methods = report["metrics"][0]["methods"].as_array().unwrap();
+    let s = methods.iter().find(|x| x["method"] == method).unwrap();
+    s["per_seed"].as_array().unwrap().iter().map(|v| v.as_f64().unwrap()).collect()
+}
+
+/// The methods that learn on nh-center (ddpg's seeds mostly never do).
+const LEARNING: [&str; 4] = ["sac", "td3", "am-sac", "dpca-arf-per-sac"];
+
+fn draw(r: &mut impl Rng, from: &[f64], n: usize) -> Vec<f64> {
+    (0..n).map(|_| from[r.random_range(0..from.len())]).collect()
+}
+
+/// The smallest width factor, in steps of 0.01 from 1, at which an
+/// interval covers its truth 95 % of the time over 2 000 studies from
+/// `seed`: `study` draws one and returns its unwidened interval, the centre
+/// it widens about, and the truth. `None` if 2 is not enough.
+fn needed_width(
+    seed: u64,
+    mut study: impl FnMut(&mut rand_xoshiro::Xoshiro256PlusPlus, u64) -> (Interval, f64, f64),
+) -> Option<f64> {
+    let kappas: Vec<f64> = (0..=100).map(|k| 1.0 + 0.01 * k as f64).collect();
+    let mut hits = vec![0usize; kappas.len()];
+    let mut r = rng(seed);
+    for k in 0..STUDIES {
+        let (i, centre, truth) = study(&mut r, k as u64);
+        for (h, &kappa) in hits.iter_mut().zip(&kappas) {
+            *h += usize::from(i.widened(centre, kappa).contains(truth));
+        }
+    }
+    hits.iter().position(|&h| h as f64 / STUDIES as f64 >= 0.95).map(|i| kappas[i])
+}
+
+/// A method's even (`half` 0) or odd seeds of main-3d-40.
+fn half_of(method: &str, half: usize) -> Vec<f64> {
+    main_3d_40(method).into_iter().skip(half).step_by(2).collect()
+}
+
+/// κ(n) recomputed as `interval::width_factor` and
+/// `compare::difference_width_factor` say they were: on the even and the
+/// odd seeds of each method that learns (for a difference, of each method
+/// against sac's same half), the smallest factor that covers 95 %, the
+/// largest over halves and methods. Each half alone would choose
+/// differently, and what one half chooses does not always hold on the
+/// other (printed); hence both.
+#[test]
+fn the_width_factors_are_calibrated_on_main_3d_40s_halves() {
+    calibrate(|n| n <= 20);
+}
+
+/// The same at 40 seeds (another minute): `cargo test --release -p
+/// uavnav-study --test comparisons_coverage -- --ignored --nocapture`.
+#[test]
+#[ignore]
+fn the_width_factors_at_40_seeds() {
+    calibrate(|n| n > 20);
+}
+
+fn calibrate(which: fn(usize) -> bool) {
+    let (mut table, mut found) = (String::new(), Vec::new());
+    let calibrated = MEAN_WIDTH.into_iter().zip(DIFFERENCE_WIDTH).filter(|((n, _), _)| which(*n));
+    for ((n, kappa), (_, kappa_d)) in calibrated {
+        let (mut worst, mut worst_d): (f64, f64) = (1.0, 1.0);
+        for half in 0..2 {
+            let sac = half_of("sac", half);
+            for m in LEARNING {
+                let pop = half_of(m, half);
+                let seed = 1000 + 10 * n as u64 + half as u64;
+                let need = needed_width(seed, |r, _| {
+                    let x = draw(r, &pop, n);
+                    (pivot_interval(&x), mean(&x), mean(&pop))
+                })
+                .expect("a factor within 2");
+                table += &format!("n {n}, {} seeds of {m}: mean {need:.2}", ["even", "odd"][half]);
+                worst = worst.max(need);
+                if m != "sac" {
+                    let need_d = needed_width(seed + 5, |r, k| {
+                        let (x, y) = (draw(r, &pop, n), draw(r, &sac, n));
+                        (Difference::pivot(&x, &y, k).interval(0.05), mean(&x) - mean(&y), mean(&pop) - mean(&sac))
+                    })
+                    .expect("a factor within 2");
+                    table += &format!(", difference from sac {need_d:.2}");
+                    worst_d = worst_d.max(need_d);
+                }
+                table += "\n";
+            }
+        }
+        found.push((n, worst, kappa, worst_d, kappa_d));
+    }
+    println!("{table}");
+    for (n, worst, kappa, worst_d, kappa_d) in found {
+        assert!((worst - kappa).abs() < 1e-9, "a mean's κ({n}) is {worst:.2}, the code says {kappa}\n{table}");
+        assert!(
+            (worst_d - kappa_d).abs() < 1e-9,
+            "a difference's κ({n}) is {worst_d:.2}, the code says {kappa_d}\n{table}"
+        );
+        assert_eq!((width_factor(n), difference_width_factor(n)), (kappa, kappa_d));
+    }
+}
+
+/// main-3d-40's published per-seed success rates as the population: n seeds
+/// drawn with replacement from each method's 40 (the difference: from the
+/// method's and from sac's), whose means are the truth. The report's mean
+/// interval (widened by κ) holds 0.93 for the four methods that learn;
+/// ddpg's (26 of 40 seeds at 0, most of the rest below 0.5) is printed:
+/// at 10 seeds a sample of it often holds no seed that learned. The
+/// difference holds its level without a factor for every method against
+/// sac (a bound of 0.92: one Monte Carlo standard error below 0.93), and
+/// P(improvement)'s BCa interval too (0.973, 0.965: conservative).
+#[test]
+fn intervals_on_a_population_resampled_from_main_3d_40() {
+    let (sac, proposed) = (main_3d_40("sac"), main_3d_40("dpca-arf-per-sac"));
     let mut table = String::new();
     for n in [10, 20] {
         let mut r = rng(40 + n as u64);
-        let one = covers((0..STUDIES).map(|_| (mean_interval(&draw(&mut r, &sac, n)), mean(&sac))));
-        let two = covers((0..STUDIES).map(|k| {
-            let (x, y) = (draw(&mut r, &proposed, n), draw(&mut r, &sac, n));
-            (difference_interval(&x, &y, k as u64), mean(&proposed) - mean(&sac))
-        }));
+        for m in ["ddpg", "sac", "td3", "am-sac", "dpca-arf-per-sac"] {
+            let pop = main_3d_40(m);
+            let one = covers((0..STUDIES).map(|_| (mean_interval(&draw(&mut r, &pop, n)), mean(&pop))));
+            table += &format!("main-3d-40 resampled, n {n}: {m}'s mean {one:.3}");
+            if m != "sac" {
+                let two = covers((0..STUDIES).map(|k| {
+                    let (x, y) = (draw(&mut r, &pop, n), draw(&mut r, &sac, n));
+                    (difference_interval(&x, &y, k as u64), mean(&pop) - mean(&sac))
+                }));
+                table += &format!(", its difference from sac {two:.3}");
+                assert!(two >= 0.92, "{table}");
+            }
+            table += "\n";
+            if m != "ddpg" {
+                assert!(one >= 0.93, "{table}");
+            }
+        }
         let truth = uavnav_study::stats::probability_of_improvement(&proposed, &sac, true);
         let three = covers((0..STUDIES).map(|k| {
             let (x, y) = (draw(&mut r, &proposed, n), draw(&mut r, &sac, n));
             (improvement_interval(&x, &y, true, k as u64), truth)
         }));
-        table +=
-            &format!("main-3d-40 resampled, n {n}: mean {one:.3}, difference {two:.3}, P(improvement) {three:.3}\n");
+        table += &format!("main-3d-40 resampled, n {n}: P(improvement) {three:.3}\n");
         assert!(three >= 0.93, "{table}");
-        let (was_one, was_two) = if n == 10 { (0.919, 0.942) } else { (0.912, 0.936) };
-        assert!((one - was_one).abs() <= 0.0015 && (two - was_two).abs() <= 0.0015, "{table}");
-        assert!(two >= 0.93, "{table}");
     }
     println!("{table}");
 }

@@ -96,6 +96,57 @@ fn numbers(v: &serde_json::Value, out: &mut Vec<f64>) {
     }
 }
 
+/// Every interval of `report.json` as (lo, hi, the numbers beside it: the
+/// mean, difference or change it belongs to).
+fn intervals(v: &serde_json::Value, out: &mut Vec<(f64, f64, Vec<f64>)>) {
+    match v {
+        serde_json::Value::Array(a) => a.iter().for_each(|x| intervals(x, out)),
+        serde_json::Value::Object(o) => {
+            let beside: Vec<f64> = o.values().filter_map(|x| x.as_f64()).collect();
+            for x in o.values() {
+                if let (Some(lo), Some(hi)) =
+                    (x.get("lo").and_then(|v| v.as_f64()), x.get("hi").and_then(|v| v.as_f64()))
+                {
+                    out.push((lo, hi, beside.clone()));
+                }
+                intervals(x, out);
+            }
+        }
+        _ => {}
+    }
+}
+
+/// A printed number (`−0.104`, `+0.13`, `0.5`) and its digits after the point.
+fn parse_number(token: &str) -> Option<Printed> {
+    let t = token.trim().replace('−', "-").replace('+', "");
+    let digits = t.split_once('.').map_or(0, |(_, d)| d.len());
+    t.parse().ok().filter(|_| digits > 0).map(|x| (x, digits))
+}
+
+/// `x` printed at `digits` decimals is `v`.
+fn prints_as(x: f64, digits: usize, v: f64) -> bool {
+    let scale = 10f64.powi(digits as i32);
+    ((v * scale).round() - x * scale).abs() < 0.5 || (v.abs() < 0.5 / scale && x == 0.0)
+}
+
+/// A number as printed: its value and its digits after the point.
+type Printed = (f64, usize);
+
+/// The intervals `[a, b]` of `text`, each with the number printed just
+/// before it, if any (`+0.005 [−0.084, 0.097]`), and as shown.
+fn quoted_intervals(text: &str) -> Vec<(Option<Printed>, Printed, Printed, String)> {
+    let mut out = Vec::new();
+    for (i, _) in text.match_indices('[') {
+        let Some(close) = text[i..].find(']') else { continue };
+        let inner = &text[i + 1..i + close];
+        let Some((a, b)) = inner.split_once(',') else { continue };
+        let (Some(a), Some(b)) = (parse_number(a), parse_number(b)) else { continue };
+        let before = text[..i].trim_end().rsplit(|c: char| c.is_whitespace() || c == '(').next().unwrap_or("");
+        out.push((parse_number(before.trim_end_matches(',')), a, b, text[i..=i + close].to_string()));
+    }
+    out
+}
+
 /// The decimal numbers of `text` (`0.632`, `−0.104`, `+0.13`), each with
 /// its digits after the point; those followed by a unit (a time, a speed,
 /// a share in per cent) or by `†` (marked as from outside the reports)
@@ -136,30 +187,47 @@ fn quoted_numbers(text: &str) -> Vec<(f64, usize, String)> {
     out
 }
 
-/// The hand-written commentary of each study's section ("What it says" to
-/// the section's end) quotes only numbers its report has — or a report of
-/// a study the section names — at the printed precision.
+/// Each published report.json, by study.
+fn reports() -> BTreeMap<String, serde_json::Value> {
+    studies()
+        .into_iter()
+        .map(|(name, dir)| {
+            let text = std::fs::read_to_string(dir.join("report.json")).unwrap();
+            (name, serde_json::from_str(&text).unwrap())
+        })
+        .collect()
+}
+
+/// Each study section's hand-written commentary ("What it says" to the
+/// section's end), with the reports it may quote: its own and those of the
+/// studies it names.
+fn commentaries<'a, T>(readme: &'a str, of: &'a BTreeMap<String, T>) -> Vec<(&'a str, &'a str, Vec<&'a T>)> {
+    let mut out = Vec::new();
+    for section in readme.split("\n## ").skip(1) {
+        let Some(name) = section.split_whitespace().next().filter(|n| of.contains_key(*n)) else { continue };
+        let Some(start) = section.find("- What it says") else { continue };
+        let text = &section[start..];
+        let cited = of.iter().filter(|(n, _)| *n == name || text.contains(n.as_str())).map(|(_, v)| v).collect();
+        out.push((name, text, cited));
+    }
+    out
+}
+
+/// The commentary quotes only numbers its reports have at the printed
+/// precision.
 #[test]
 fn the_commentary_quotes_the_reports() {
     let readme = std::fs::read_to_string(results_dir().join("README.md")).unwrap();
-    let all: BTreeMap<String, Vec<f64>> = studies()
+    let all: BTreeMap<String, Vec<f64>> = reports()
         .into_iter()
-        .map(|(name, dir)| {
-            let v: serde_json::Value =
-                serde_json::from_str(&std::fs::read_to_string(dir.join("report.json")).unwrap()).unwrap();
+        .map(|(name, v)| {
             let mut out = Vec::new();
             numbers(&v, &mut out);
             (name, out)
         })
         .collect();
-    let mut checked = 0;
-    let mut missing = Vec::new();
-    for section in readme.split("\n## ").skip(1) {
-        let Some(name) = section.split_whitespace().next().filter(|n| all.contains_key(*n)) else { continue };
-        let Some(start) = section.find("- What it says") else { continue };
-        let text = &section[start..];
-        let cited: Vec<&Vec<f64>> =
-            all.iter().filter(|(n, _)| *n == name || text.contains(n.as_str())).map(|(_, v)| v).collect();
+    let (mut checked, mut missing) = (0, Vec::new());
+    for (name, text, cited) in commentaries(&readme, &all) {
         for (x, digits, token) in quoted_numbers(text) {
             let scale = 10f64.powi(digits as i32);
             let found = cited.iter().any(|vs| vs.iter().any(|v| ((v.abs() * scale).round() - x * scale).abs() < 0.5));
@@ -171,4 +239,39 @@ fn the_commentary_quotes_the_reports() {
     }
     assert!(checked > 300, "only {checked} numbers found: did the sections' headings change?");
     assert!(missing.is_empty(), "numbers in docs/results/README.md that no report holds: {missing:?}");
+}
+
+/// Every interval the commentary prints is one interval of its reports:
+/// both ends together, and with the mean or difference printed before it,
+/// that number beside it. A number found anywhere (the test above) can be
+/// a stale end that happens to equal some other number; a pair of ends
+/// cannot, by chance, as easily.
+#[test]
+fn the_commentary_quotes_whole_intervals() {
+    let readme = std::fs::read_to_string(results_dir().join("README.md")).unwrap();
+    let all: BTreeMap<String, Vec<(f64, f64, Vec<f64>)>> = reports()
+        .into_iter()
+        .map(|(name, v)| {
+            let mut out = Vec::new();
+            intervals(&v, &mut out);
+            (name, out)
+        })
+        .collect();
+    let (mut checked, mut missing) = (0, Vec::new());
+    for (name, text, cited) in commentaries(&readme, &all) {
+        for (centre, (a, da), (b, db), shown) in quoted_intervals(text) {
+            let found = cited.iter().flat_map(|v| v.iter()).any(|(lo, hi, beside)| {
+                prints_as(a, da, *lo)
+                    && prints_as(b, db, *hi)
+                    && centre.is_none_or(|(x, dx)| beside.iter().any(|v| prints_as(x, dx, *v)))
+            });
+            checked += 1;
+            if !found {
+                let c = centre.map_or(String::new(), |(x, _)| format!("{x} "));
+                missing.push(format!("{name}: {c}{shown}"));
+            }
+        }
+    }
+    assert!(checked > 60, "only {checked} intervals found: did the sections' headings change?");
+    assert!(missing.is_empty(), "intervals in docs/results/README.md that no report holds: {missing:?}");
 }

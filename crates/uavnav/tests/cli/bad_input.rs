@@ -20,6 +20,19 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     let study = "name = \"s\"\nscenario = \"simple-avoid\"\nmethods = [\"sac\", \"per-sac\"]\nproposed = \"per-sac\"\nseeds = 1\nsteps = 500\n";
     std::fs::write(d.join("bad_reference.toml"), format!("{study}reference = \"td3\"\n")).unwrap();
     std::fs::write(d.join("bad_primary.toml"), format!("{study}primary = \"best\"\n")).unwrap();
+    // Confirmatory studies: too few seeds, then enough but no margin.
+    std::fs::write(d.join("thin_confirmatory.toml"), format!("{study}confirmatory = true\n")).unwrap();
+    std::fs::write(
+        d.join("marginless_confirmatory.toml"),
+        format!("{study}confirmatory = true\n").replace("seeds = 1", "seeds = 20"),
+    )
+    .unwrap();
+    std::fs::write(
+        d.join("confirmatory.toml"),
+        format!("{study}confirmatory = true\n[equivalence]\nmargins = {{ success_rate = 0.1 }}\n")
+            .replace("seeds = 1", "seeds = 20"),
+    )
+    .unwrap();
     let factor = "[[grid.factor]]\nname = \"kappa\"\nkey = \"per.kappa\"\nlevels = [0.6, 0.8]\n";
     std::fs::write(d.join("bad_grid_default.toml"), format!("{study}[grid]\n{factor}default = 0.7\n")).unwrap();
     std::fs::write(
@@ -251,6 +264,18 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (
             vec!["experiment".into(), p("bad_primary.toml"), "--out".into(), out.clone()],
             "primary = best is not allowed: expected one of success_rate, collision_rate",
+        ),
+        (
+            vec!["experiment".into(), p("thin_confirmatory.toml"), "--out".into(), out.clone()],
+            "seeds = 1 is not allowed in a confirmatory study: expected at least 20",
+        ),
+        (
+            vec!["experiment".into(), p("marginless_confirmatory.toml"), "--out".into(), out.clone()],
+            "a confirmatory study needs a margin on its primary metric: expected [equivalence] margins = { success_rate = ... }",
+        ),
+        (
+            vec!["experiment".into(), p("confirmatory.toml"), "--out".into(), out.clone(), "--seeds".into(), "10".into()],
+            "--seeds 10: seeds = 10 is not allowed in a confirmatory study: expected at least 20",
         ),
         (
             vec!["experiment".into(), p("bad_grid_default.toml"), "--out".into(), out.clone()],

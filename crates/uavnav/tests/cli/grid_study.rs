@@ -70,7 +70,7 @@ fn tiny_grid_study_runs_every_point_and_reports_it() {
     assert!(!std::fs::read_to_string(out.join("sac/seed0/config.toml")).unwrap().contains("start_yaw"));
 
     let report = json(&out.join("report.json"));
-    assert_eq!(report["format_version"], 4);
+    assert_eq!(report["format_version"], 5);
     let primary = &report["metrics"][0];
     let success = |arm: &str, seed: usize| {
         json(&out.join(arm).join(format!("seed{seed}")).join("test.json"))["summary"]["success_rate"].as_f64().unwrap()

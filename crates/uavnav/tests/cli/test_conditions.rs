@@ -50,7 +50,7 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
         let change = (windy[0] - nominal[0] + windy[1] - nominal[1]) / 2.0;
         // report.json and tables/conditions.csv carry the same numbers.
         let js = json(&out.join("report.json"));
-        assert_eq!(js["format_version"], 4);
+        assert_eq!(js["format_version"], 5);
         let c = js["conditions"].as_array().unwrap().iter().find(|c| c["name"] == "windy").unwrap();
         let a = c["arms"].as_array().unwrap().iter().find(|a| a["arm"] == m).unwrap();
         assert!((a["under"]["mean"].as_f64().unwrap() - mean(&windy)).abs() < 1e-12);
