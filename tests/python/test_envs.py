@@ -164,6 +164,26 @@ def test_imperfections_are_keyword_arguments_too():
         gym.make("uavnav/NHCenter-v0", tau_velocity=0.0)
 
 
+def test_the_quadrotor_is_a_keyword_and_rejects_a_steady_wind():
+    # The same hover command in a steady 3 m/s wind for 10 s: the kinematic
+    # model drifts 30 m; the quadrotor's flight controller holds the vehicle
+    # (its only drift the transient of the wind's onset, below 1.73 m for
+    # the s500, docs/vehicles.md), and its ground speed settles near 0.
+    kin = gym.make("uavnav/NHCenter-v0", wind_mean=[0.0, 3.0, 0.0]).unwrapped
+    quad = gym.make("uavnav/NHCenter-v0", wind_mean=[0.0, 3.0, 0.0], vehicle="quadrotor").unwrapped
+    hold = np.array([-1.0, 0.0, 0.0], dtype=np.float32)
+    starts = []
+    for env in (kin, quad):
+        env.reset(seed=3)
+        starts.append(np.array(env.position()))
+        for _ in range(100):
+            env.step(hold)
+    assert abs(np.array(kin.position())[1] - starts[0][1] - 30.0) < 1e-6
+    assert np.linalg.norm(np.array(quad.position()) - starts[1]) < 1.73
+    with pytest.raises(ValueError, match="unknown airframe `blimp`"):
+        gym.make("uavnav/NHCenter-v0", vehicle="quadrotor", airframe="blimp")
+
+
 def test_moving_obstacles_are_a_scenario_and_a_keyword():
     # nh-center-dynamic is nh-center with 20 movers: the same episodes as
     # nh-center with movers=20, and nh-center's own with movers=0.

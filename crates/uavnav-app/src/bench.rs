@@ -65,11 +65,12 @@ pub fn env(scenario: &str, set: &[String], steps: u64) -> Result<EnvSpeed> {
 
 /// A method's config for timing: Table 1's settings, no evaluation, long
 /// enough for `steps` after learning starts.
-fn config(method: &str, scenario: &str, steps: u64) -> Result<RunConfig> {
+fn config(method: &str, scenario: &str, set: &[String], steps: u64) -> Result<RunConfig> {
     let mut t = uavnav_rl::method::base_table(method).map_err(|e| AppError::Invalid(e.to_string()))?;
     t.insert("scenario".into(), toml::Value::String(scenario.to_string()));
     t.insert("seed".into(), toml::Value::Integer(0));
     let mut cfg = RunConfig::from_table(t, "benchmark")?;
+    cfg.env = env_options_with(&cfg.env, set)?;
     cfg.train.steps = cfg.train.learning_starts + steps + 1;
     cfg.eval.every = u64::MAX;
     Ok(cfg)
@@ -86,8 +87,8 @@ pub struct TrainSpeed {
 
 /// The whole training loop (env step and updates) in steps per second,
 /// timed over `steps` after learning starts, in a scratch run directory.
-pub fn train(method: &str, scenario: &str, steps: u64) -> Result<TrainSpeed> {
-    let run = ResolvedRun::new(config(method, scenario, steps)?)?;
+pub fn train(method: &str, scenario: &str, set: &[String], steps: u64) -> Result<TrainSpeed> {
+    let run = ResolvedRun::new(config(method, scenario, set, steps)?)?;
     let learning_starts = run.config().train.learning_starts;
     let dir = std::env::temp_dir().join(format!("uavnav-bench-{}", std::process::id()));
     let mut trainer = Trainer::create(run, &dir, true, &Backends)?;
@@ -125,7 +126,7 @@ pub struct PolicySpeed {
 /// A freshly initialised policy's microseconds per action at batch 1, as
 /// onboard inference runs it.
 pub fn policy(method: &str, scenario: &str, actions: u64) -> Result<PolicySpeed> {
-    let run = ResolvedRun::new(config(method, scenario, 1)?)?;
+    let run = ResolvedRun::new(config(method, scenario, &[], 1)?)?;
     let mut env = Backends.make(run.scenario(), 1)?.remove(0);
     let spec = env.spec().clone();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);

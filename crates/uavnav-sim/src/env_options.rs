@@ -1,15 +1,17 @@
 //! Options of the environment, a run config's `[env]` section (and the
 //! Python envs' keyword arguments): each one overrides the scenario's own
 //! setting of the same name, and each left out keeps the scenario as it is
-//! (the paper's reading). Two groups, flat in the file: the design variants
-//! (`task::variant`, `sensor::CameraRows`) and the imperfections
-//! (`imperfection`), each of those off by default.
+//! (the paper's reading). Flat in the file: the design variants
+//! (`task::variant`, `sensor::CameraRows`), the maps, the imperfections
+//! (`imperfection`), each of those off by default, and the vehicle
+//! (`vehicle`; Eq. 17's kinematics by default).
 
 use crate::imperfection::Imperfections;
 use crate::scenario::ScenarioConfig;
 use crate::scene::difficulty::Difficulty;
 use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
+use crate::vehicle::VehicleKind;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -23,6 +25,24 @@ pub struct EnvOptions {
     pub maps: Maps,
     #[serde(flatten)]
     pub imperfections: Imperfections,
+    #[serde(flatten)]
+    pub vehicle: VehicleOptions,
+}
+
+/// What flies the command (`vehicle`): each overrides the scenario's
+/// `[vehicle]` field of the same name (`vehicle` is its `kind`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct VehicleOptions {
+    /// `kinematic` (Eq. 17) or `quadrotor`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub vehicle: Option<VehicleKind>,
+    /// A built-in airframe (`s500`, `crazyflie`, `fpv5`) or a file.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airframe: Option<String>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub physics_hz: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_noise: Option<f64>,
 }
 
 /// Which maps the episodes fly in.
@@ -69,6 +89,8 @@ struct Checked {
     #[serde(flatten)]
     imperfections: Imperfections,
     #[serde(flatten)]
+    vehicle: VehicleOptions,
+    #[serde(flatten)]
     unknown: BTreeMap<String, IgnoredAny>,
 }
 
@@ -100,6 +122,10 @@ const KEYS: &[&str] = &[
     "depth_uint8",
     "obs_latency",
     "randomize",
+    "vehicle",
+    "airframe",
+    "physics_hz",
+    "velocity_noise",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -107,7 +133,12 @@ impl TryFrom<Checked> for EnvOptions {
     fn try_from(c: Checked) -> Result<Self, UnknownKey> {
         match c.unknown.into_keys().next() {
             Some(key) => Err(UnknownKey(key)),
-            None => Ok(EnvOptions { variants: c.variants, maps: c.maps, imperfections: c.imperfections }),
+            None => Ok(EnvOptions {
+                variants: c.variants,
+                maps: c.maps,
+                imperfections: c.imperfections,
+                vehicle: c.vehicle,
+            }),
         }
     }
 }
@@ -137,6 +168,11 @@ impl EnvOptions {
             cfg.map.seeds = Some(r);
         }
         cfg.imperfections = cfg.imperfections.overridden_by(&self.imperfections);
+        let (o, v) = (&self.vehicle, &mut cfg.vehicle);
+        v.kind = o.vehicle.unwrap_or(v.kind);
+        v.airframe = o.airframe.clone().or(v.airframe.take());
+        v.physics_hz = o.physics_hz.or(v.physics_hz);
+        v.velocity_noise = o.velocity_noise.or(v.velocity_noise);
         cfg
     }
 }
@@ -178,6 +214,12 @@ mod tests {
                 randomize: Some(crate::imperfection::randomize::Ranges(
                     [("gust_sigma".to_string(), [0.0, 2.0])].into_iter().collect(),
                 )),
+            },
+            vehicle: VehicleOptions {
+                vehicle: Some(VehicleKind::Quadrotor),
+                airframe: Some("s500".into()),
+                physics_hz: Some(1000.0),
+                velocity_noise: Some(0.05),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

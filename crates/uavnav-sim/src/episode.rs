@@ -96,6 +96,7 @@ impl Episode {
             outcome: self.outcome,
             perturbations: None,
             randomized: None,
+            quadrotor: None,
         }
     }
 

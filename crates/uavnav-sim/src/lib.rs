@@ -26,6 +26,7 @@ pub mod stop;
 pub mod task;
 pub mod uav_env;
 pub mod vec_env;
+pub mod vehicle;
 pub mod world;
 
 pub use env::{ActionError, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};

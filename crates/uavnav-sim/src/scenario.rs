@@ -9,6 +9,7 @@ use crate::scene::difficulty::Difficulty;
 use crate::scene::{file, nh_center, simple_avoid, traffic, Scene, SceneError};
 use crate::sensor::DepthCamera;
 use crate::task::TaskConfig;
+use crate::vehicle::VehicleConfig;
 use serde::{Deserialize, Serialize};
 use std::path::{Path, PathBuf};
 
@@ -37,6 +38,9 @@ pub struct ScenarioConfig {
     /// Flown in a running AirSim instead of our simulator (`remote`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub airsim: Option<AirSimServer>,
+    /// What flies the command: Eq. 17 (the default) or a quadrotor (`vehicle`).
+    #[serde(default, skip_serializing_if = "VehicleConfig::is_kinematic")]
+    pub vehicle: VehicleConfig,
 }
 
 /// Where the map comes from: a generator and its seed, or a scene file.
@@ -247,6 +251,28 @@ impl ScenarioConfig {
         }
         if let Some((key, value, allowed)) = self.imperfections.invalid_setting() {
             return Err(bad(&format!("imperfections.{key}"), value, &allowed));
+        }
+        if let Some((field, value, allowed)) = self.vehicle.invalid_field() {
+            return Err(bad(field, value, &allowed));
+        }
+        if !self.vehicle.is_kinematic() {
+            self.vehicle
+                .airframe()
+                .map_err(|e| ScenarioError::Parse { origin: origin.to_string(), message: e.to_string() })?;
+            if let Some(key) = self.imperfections.actuation_key() {
+                return Err(bad(
+                    &format!("imperfections.{key}"),
+                    "set".into(),
+                    "unset with vehicle.kind = quadrotor (its controller and motors are its actuation)",
+                ));
+            }
+            if self.airsim.is_some() {
+                return Err(bad(
+                    "vehicle.kind",
+                    "quadrotor".into(),
+                    "kinematic with [airsim] (a remote simulator flies its own vehicle)",
+                ));
+            }
         }
         if let Some(server) = &self.airsim {
             if let Some((field, value, allowed)) = server.invalid_field() {

@@ -4,6 +4,7 @@
 use crate::imperfection::perturber::PerturbState;
 use crate::imperfection::Imperfections;
 use crate::task::termination::Outcome;
+use crate::vehicle::quadrotor::QuadrotorState;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
@@ -60,6 +61,10 @@ pub struct UavSnapshot {
     /// With `randomize`: this episode's drawn settings and the draws' stream.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub randomized: Option<Box<Randomized>>,
+    /// With `vehicle.kind = quadrotor`: its body, motors and controller,
+    /// and the stream its velocity noise is drawn from.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub quadrotor: Option<Box<(QuadrotorState, Xoshiro256PlusPlus)>>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

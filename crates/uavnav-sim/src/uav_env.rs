@@ -17,11 +17,15 @@ use crate::scenario::{ScenarioConfig, ScenarioError};
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
 use crate::start_goal::check_world;
 use crate::task::score::{cross_track, score, Measured};
+use crate::task::state::wrap_angle;
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::Mode;
+use crate::vehicle::quadrotor::Quadrotor;
+use crate::vehicle::VehicleKind;
 use crate::world::{Scratch, View, World};
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
+use rand_distr::Distribution;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::sync::Arc;
 
@@ -44,6 +48,11 @@ pub struct UavEnv {
     image: Vec<f64>,
     /// With `randomize`: the draws' stream and this episode's settings.
     randomized: Option<Randomized>,
+    /// With `vehicle.kind = quadrotor`: the vehicle, and the stream of the
+    /// velocity noise its controller sees.
+    quadrotor: Option<(Quadrotor, Xoshiro256PlusPlus)>,
+    /// The positions after each physics substep of the last step.
+    path: Vec<DVec3>,
 }
 
 /// Environment errors at construction.
@@ -78,6 +87,19 @@ impl UavEnv {
     pub fn with_world(cfg: &ScenarioConfig, world: Arc<World>) -> Result<Self, EnvError> {
         check_world(cfg, &world)?;
         let spec = uav_spec(cfg);
+        let quadrotor = match cfg.vehicle.kind {
+            VehicleKind::Kinematic => None,
+            VehicleKind::Quadrotor => {
+                let airframe = cfg
+                    .vehicle
+                    .airframe()
+                    .map_err(|e| ScenarioError::Parse { origin: cfg.name.clone(), message: e.to_string() })?;
+                Some((
+                    Quadrotor::new(airframe, cfg.vehicle.physics_hz()),
+                    perturber::stream(0, perturber::VEHICLE_STREAM),
+                ))
+            }
+        };
         let (bands, obs_dim) = (cfg.camera.bands, spec.obs_dim);
         let mut env = UavEnv {
             cfg: cfg.clone(),
@@ -98,6 +120,8 @@ impl UavEnv {
                 Some(SensorModel::Pixel) => vec![0.0; cfg.camera.width * cfg.camera.height],
                 _ => Vec::new(),
             },
+            quadrotor,
+            path: Vec::new(),
         };
         env.reset(Some(0));
         Ok(env)
@@ -130,6 +154,7 @@ impl UavEnv {
             map_seed: self.map_seed,
             perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
             randomized: self.randomized.clone().map(Box::new),
+            quadrotor: self.quadrotor.as_ref().map(|(q, noise)| Box::new((*q.state(), noise.clone()))),
             ..self.ep.snapshot(self.rng.clone())
         }
     }
@@ -153,7 +178,77 @@ impl UavEnv {
         if let (Some(p), Some(state)) = (&mut self.perturber, &s.perturbations) {
             p.restore(state);
         }
+        if let (Some((q, noise)), Some(saved)) = (&mut self.quadrotor, &s.quadrotor) {
+            q.restore(&saved.0);
+            *noise = saved.1.clone();
+        }
         self.observe(None);
+    }
+
+    /// Flies the quadrotor for one period: its controller tracks `command`
+    /// in the wind of the imperfections (a force through the drag), on the
+    /// estimate's heading (the compass offset last told, held over the
+    /// period) and velocity (the declared noise). Returns the crash test's
+    /// clearance and whether every substep stayed inside the workspace.
+    ///
+    /// The crash test covers every substep without querying each: the
+    /// clearance is 1-Lipschitz, so if the period's start and end are both
+    /// farther than `crash_distance` plus the path's length L (2L for the
+    /// end, whose movers are swept along the chord, which a substep's point
+    /// is within 2L of), no substep came closer; otherwise each substep is
+    /// checked as a flight of its own.
+    fn fly_quadrotor(&mut self, command: dynamics::Command, dt: f64) -> (f64, bool) {
+        let task = &self.cfg.task;
+        let (wind, yaw_offset) = match &mut self.perturber {
+            Some(p) => (p.wind(dt), wrap_angle(p.told().1 - self.ep.yaw)),
+            None => (DVec3::ZERO, 0.0),
+        };
+        let Some((q, noise)) = &mut self.quadrotor else { unreachable!("called with a quadrotor") };
+        let sigma = self.cfg.vehicle.velocity_noise.unwrap_or(0.0);
+        let normal = rand_distr::Normal::new(0.0, sigma.max(f64::MIN_POSITIVE)).expect("sigma validated");
+        let mut draw = || {
+            if sigma > 0.0 {
+                DVec3::new(normal.sample(noise), normal.sample(noise), normal.sample(noise))
+            } else {
+                DVec3::ZERO
+            }
+        };
+        self.path.clear();
+        let path = &mut self.path;
+        q.fly(command, wind, yaw_offset, &mut draw, dt, |p| path.push(p));
+        let (p0, t0) = (self.ep.pos, self.ep.time);
+        let p1 = *self.path.last().expect("at least one substep");
+        self.ep.pos = p1;
+        self.ep.yaw = q.state().body.yaw();
+        self.ep.cmd = q.rates();
+        let three_d = task.mode == Mode::ThreeD;
+        let inside = self.path.iter().all(|p| self.world.scene.workspace.contains(*p, three_d));
+        let radius = task.crash_distance;
+        let mut length = 0.0;
+        let mut from = p0;
+        for &p in &self.path {
+            length += (p - from).length();
+            from = p;
+        }
+        // Queried at the widened radius, each value is exact below it and
+        // the true one is above it otherwise: `min(value, wide)` bounds the
+        // true clearance from below.
+        let wide = radius + 2.0 * length;
+        let chord = Flight { p0, p1, t0, dt };
+        let end = self.world.clearance_during(&chord, wide, &mut self.scratch).min(wide);
+        let start = self.world.clearance(p0, wide, &mut self.scratch).min(wide);
+        if start - length > radius && end - 2.0 * length > radius {
+            return (end, inside);
+        }
+        let h = dt / self.path.len() as f64;
+        let mut best = f64::INFINITY;
+        let mut from = p0;
+        for (i, &p) in self.path.iter().enumerate() {
+            let flight = Flight { p0: from, p1: p, t0: t0 + i as f64 * h, dt: h };
+            best = best.min(self.world.clearance_during(&flight, radius, &mut self.scratch));
+            from = p;
+        }
+        (best, inside)
     }
 
     /// Senses at the true pose and writes the observation from the pose
@@ -232,6 +327,12 @@ impl Env for UavEnv {
             }
         }
         self.ep = Episode::begin(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
+        if let Some((q, noise)) = &mut self.quadrotor {
+            q.reset(self.ep.pos, self.ep.yaw);
+            if let Some(s) = seed {
+                *noise = perturber::stream(s, perturber::VEHICLE_STREAM);
+            }
+        }
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {
             (Some(r), Some(ranges)) => {
                 // This episode's settings, and its perturbations' streams,
@@ -274,17 +375,26 @@ impl Env for UavEnv {
             }
             Some(p) => {
                 let dt = p.period(task.dt);
-                self.ep.cmd = p.fly(self.ep.cmd, command, dt);
+                if self.quadrotor.is_none() {
+                    self.ep.cmd = p.fly(self.ep.cmd, command, dt);
+                }
                 dt
             }
         };
-        let (mut pos, yaw) = dynamics::integrate(self.ep.pos, self.ep.yaw, self.ep.cmd, dt);
-        if let Some(p) = &mut self.perturber {
-            pos += p.wind(dt) * dt;
-        }
-        let flight = Flight { p0: self.ep.pos, p1: pos, t0: self.ep.time, dt };
-        self.ep.pos = pos;
-        self.ep.yaw = yaw;
+        let (p0, t0) = (self.ep.pos, self.ep.time);
+        let (clearance, inside) = if self.quadrotor.is_some() {
+            self.fly_quadrotor(command, dt)
+        } else {
+            let (mut pos, yaw) = dynamics::integrate(self.ep.pos, self.ep.yaw, self.ep.cmd, dt);
+            if let Some(p) = &mut self.perturber {
+                pos += p.wind(dt) * dt;
+            }
+            let flight = Flight { p0, p1: pos, t0, dt };
+            self.ep.pos = pos;
+            self.ep.yaw = yaw;
+            let clearance = self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch);
+            (clearance, self.world.scene.workspace.contains(pos, task.mode == Mode::ThreeD))
+        };
         self.ep.steps += 1;
         self.ep.time += dt;
 
@@ -296,8 +406,8 @@ impl Env for UavEnv {
             cross_track: cross_track(self.world.scene.start, self.ep.goal, self.ep.pos),
             v_z: self.ep.cmd.v_z,
             omega: self.ep.cmd.omega,
-            clearance: self.world.clearance_during(&flight, task.crash_distance, &mut self.scratch),
-            inside: self.world.scene.workspace.contains(self.ep.pos, task.mode == Mode::ThreeD),
+            clearance,
+            inside,
         };
         let (terms, outcome) = score(task, self.cfg.camera.range, self.ep.d0, self.ep.d_prev, &measured, self.ep.steps);
         self.ep.d_prev = rel.d_xy;

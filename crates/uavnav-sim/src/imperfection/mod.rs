@@ -116,6 +116,15 @@ impl Imperfections {
         *self == Imperfections::default()
     }
 
+    /// The first actuation setting in force (lags and acceleration limits,
+    /// set or randomised), which only the kinematic vehicle has.
+    pub fn actuation_key(&self) -> Option<&'static str> {
+        const KEYS: [&str; 4] = ["tau_velocity", "tau_yaw_rate", "accel_max_xy", "accel_max_z"];
+        let set = [self.tau_velocity, self.tau_yaw_rate, self.accel_max_xy, self.accel_max_z];
+        let randomized = |k: &str| self.randomize.as_ref().is_some_and(|r| r.0.contains_key(k));
+        KEYS.iter().zip(set).find(|(k, v)| v.is_some() || randomized(k)).map(|(k, _)| *k)
+    }
+
     /// `other`'s settings over these (the run's `[env]` over the scenario's).
     pub fn overridden_by(&self, other: &Imperfections) -> Imperfections {
         let pick = |a: Option<f64>, b: Option<f64>| b.or(a);

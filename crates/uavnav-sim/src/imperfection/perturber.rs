@@ -64,6 +64,8 @@ pub fn stream(seed: u64, k: usize) -> Xoshiro256PlusPlus {
 
 /// The stream the randomised settings are drawn from.
 pub const RANDOMIZE_STREAM: usize = STREAMS + 1;
+/// The stream a quadrotor's velocity noise is drawn from.
+pub const VEHICLE_STREAM: usize = STREAMS + 2;
 
 fn streams(seed: u64) -> [Xoshiro256PlusPlus; STREAMS] {
     let mut g = Xoshiro256PlusPlus::seed_from_u64(seed);

@@ -23,6 +23,9 @@ pub struct TrainBench {
     /// Steps to time after the learning_starts warm-up.
     #[arg(long, default_value_t = 20_000)]
     pub steps: u64,
+    /// An env option, e.g. --set env.vehicle="quadrotor" (repeatable; env.KEY only).
+    #[arg(long = "set", value_name = "env.KEY=VALUE")]
+    pub set: Vec<String>,
     #[arg(long)]
     pub json: bool,
 }
@@ -68,7 +71,7 @@ pub fn run(c: BenchCmd) -> Result<()> {
             }
         }
         BenchCmd::Train(b) => {
-            let r = bench::train(&b.method, &b.scenario, b.steps)?;
+            let r = bench::train(&b.method, &b.scenario, &b.set, b.steps)?;
             if b.json {
                 println!("{}", serde_json::to_string(&r)?);
             } else {

@@ -286,6 +286,16 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "arm sac@kappa=0.8: configuration: unknown field `kapa`",
         ),
         (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
+        (set("env.vehicle=\"rocket\""), "unknown variant `rocket`, expected `kinematic` or `quadrotor`"),
+        (set("env.airframe=\"s500\""), "vehicle.kind = kinematic is not allowed"),
+        (
+            train(&["--set", "env.vehicle=\"quadrotor\"", "--set", "env.airframe=\"blimp\""]),
+            "unknown airframe `blimp`: allowed are s500, crazyflie, fpv5, or a path to an airframe .toml",
+        ),
+        (
+            train(&["--set", "env.vehicle=\"quadrotor\"", "--set", "env.physics_hz=50"]),
+            "vehicle.physics_hz = 50 is not allowed: expected a rate in [500, 10000] Hz",
+        ),
         // Past its bound; then within it but refused before anything is
         // allocated or written (1e9 transitions: about 100 GB).
         (set("train.buffer_size=10000000000"), "train.buffer_size = 10000000000 is not allowed: expected a whole number in [1, 1000000000]"),

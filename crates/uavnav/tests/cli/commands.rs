@@ -192,3 +192,38 @@ fn eval_elsewhere_writes_under_transfer_and_never_over_the_run() {
     assert!(String::from_utf8_lossy(&other.stderr).contains("are not the policy's"));
     assert!(!run.join("transfer/nh-center").exists());
 }
+
+/// A published policy flown through the quadrotor by `uavnav eval --set
+/// env.vehicle=...`: the numbers `docs/vehicles.md` prints for
+/// main-3d-40's sac seed 0 (success 0.70 on the kinematic model with no
+/// wind and 0.00 in a 3 m/s wind; 0.72 and 0.58 through the quadrotor), on a copy of the
+/// run, with the vehicle recorded in the transfer's result.
+#[test]
+fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let run = tmp_dir.path().join("sac0");
+    let published = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/results/main-3d-40/sac/seed0");
+    std::fs::create_dir(&run).unwrap();
+    for f in ["config.toml", "model.safetensors", "test.json", "provenance.json"] {
+        std::fs::copy(std::path::Path::new(published).join(f), run.join(f)).unwrap();
+    }
+    let r = run.to_str().unwrap();
+    let success = |sets: &[&str]| -> f64 {
+        let mut args = vec!["eval", r, "--json"];
+        for s in sets {
+            args.extend(["--set", s]);
+        }
+        json(&uavnav(&args))["success_rate"].as_f64().unwrap()
+    };
+    let quad = "env.vehicle=\"quadrotor\"";
+    let wind = "env.wind_mean=[3.0,0.0,0.0]";
+    assert_eq!(success(&["env.wind_mean=[0.0,0.0,0.0]"]), 0.70);
+    assert_eq!(success(&[wind]), 0.00);
+    assert_eq!(success(&[quad]), 0.72);
+    assert_eq!(success(&[quad, wind]), 0.58);
+    let dir = std::fs::read_dir(run.join("transfer")).unwrap().flatten().find(|e| {
+        let t = std::fs::read_to_string(e.path().join("transfer.json")).unwrap_or_default();
+        t.contains("quadrotor") && !t.contains("wind_mean")
+    });
+    assert!(dir.is_some(), "no transfer result records the vehicle");
+}

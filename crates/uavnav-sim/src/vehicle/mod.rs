@@ -1,0 +1,86 @@
+//! What carries out the policy's command (Eq. 14–16, 18: a forward speed,
+//! a vertical speed and a yaw rate): `kinematic`, the paper's Eq. 17,
+//! which obeys it at once (`dynamics.rs`, optionally behind the
+//! imperfections' lag); or `quadrotor`, a rigid body on four motors whose
+//! flight controller tracks it as a velocity and yaw-rate setpoint
+//! (`docs/vehicles.md`).
+
+pub mod airframe;
+pub mod controller;
+pub mod mixer;
+pub mod motors;
+pub mod quadrotor;
+pub mod rigid_body;
+
+use airframe::{Airframe, AirframeError, DEFAULT_AIRFRAME};
+use serde::{Deserialize, Serialize};
+
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum VehicleKind {
+    /// Eq. 17 (the paper's, and the default).
+    #[default]
+    Kinematic,
+    /// The rigid body behind our flight controller.
+    Quadrotor,
+}
+
+/// Physics rates allowed, Hz.
+pub const PHYSICS_HZ: std::ops::RangeInclusive<f64> = 500.0..=10_000.0;
+/// The default physics rate, Hz.
+pub const DEFAULT_PHYSICS_HZ: f64 = 500.0;
+
+/// The scenario's vehicle (`[vehicle]`, or the env options `vehicle`,
+/// `airframe`, `physics_hz`, `velocity_noise`).
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct VehicleConfig {
+    #[serde(default)]
+    pub kind: VehicleKind,
+    /// A built-in airframe's name (`configs/airframes/`) or a file's path;
+    /// absent, `s500`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airframe: Option<String>,
+    /// Physics steps per second (default 500).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub physics_hz: Option<f64>,
+    /// The standard deviation of the velocity the controller sees, m/s per
+    /// axis (a GNSS receiver's velocity noise; default 0).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub velocity_noise: Option<f64>,
+}
+
+impl VehicleConfig {
+    pub fn is_kinematic(&self) -> bool {
+        self.kind == VehicleKind::Kinematic
+    }
+
+    /// The airframe flown (the named one, or the default).
+    pub fn airframe(&self) -> Result<Airframe, AirframeError> {
+        Airframe::resolve(self.airframe.as_deref().unwrap_or(DEFAULT_AIRFRAME))
+    }
+
+    pub fn physics_hz(&self) -> f64 {
+        self.physics_hz.unwrap_or(DEFAULT_PHYSICS_HZ)
+    }
+
+    /// The first setting that is not allowed: (field, value, what is allowed).
+    pub fn invalid_field(&self) -> Option<(&'static str, String, String)> {
+        if let Some(hz) = self.physics_hz.filter(|h| !PHYSICS_HZ.contains(h)) {
+            return Some(("vehicle.physics_hz", hz.to_string(), "a rate in [500, 10000] Hz".into()));
+        }
+        if let Some(s) = self.velocity_noise.filter(|s| !(s.is_finite() && *s >= 0.0 && *s <= 5.0)) {
+            return Some(("vehicle.velocity_noise", s.to_string(), "a standard deviation in [0, 5] m/s".into()));
+        }
+        if self.is_kinematic()
+            && (self.airframe.is_some() || self.physics_hz.is_some() || self.velocity_noise.is_some())
+        {
+            return Some((
+                "vehicle.kind",
+                "kinematic".into(),
+                "quadrotor with airframe, physics_hz or velocity_noise (the kinematic model has none)".into(),
+            ));
+        }
+        None
+    }
+}

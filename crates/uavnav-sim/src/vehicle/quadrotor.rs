@@ -1,0 +1,235 @@
+//! The quadrotor vehicle: the rigid body, its motors and our flight
+//! controller, flown for one control period of the policy in physics
+//! substeps of 1/`physics_hz`. The policy's command is the controller's
+//! setpoint: the world velocity (v_xy along the yaw setpoint ψ_sp, v_z)
+//! and the yaw rate ω, ψ_sp turning by ω at every substep, as Eq. 17's
+//! heading does over the period.
+
+use super::airframe::Airframe;
+use super::controller::{estimate, Controller};
+use super::motors;
+use super::rigid_body::Body;
+use crate::dynamics::Command;
+use glam::DVec3;
+use serde::{Deserialize, Serialize};
+
+/// Everything that moves: what a snapshot saves.
+#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+pub struct QuadrotorState {
+    pub body: Body,
+    /// Rotor speeds, rad/s.
+    pub omega: [f64; 4],
+    /// The last speed commands (what the replay shows).
+    pub omega_cmd: [f64; 4],
+    pub controller: Controller,
+}
+
+#[derive(Clone, Debug, PartialEq)]
+pub struct Quadrotor {
+    airframe: Airframe,
+    physics_hz: f64,
+    state: QuadrotorState,
+}
+
+impl Quadrotor {
+    pub fn new(airframe: Airframe, physics_hz: f64) -> Quadrotor {
+        let state = QuadrotorState {
+            body: Body::at_rest(DVec3::ZERO, 0.0),
+            omega: [0.0; 4],
+            omega_cmd: [0.0; 4],
+            controller: Controller::new(0.0),
+        };
+        Quadrotor { airframe, physics_hz, state }
+    }
+
+    /// Hovering at `p` with heading `yaw`, at rest: the motors at the
+    /// hover speed, the controller's integrals empty.
+    pub fn reset(&mut self, p: DVec3, yaw: f64) {
+        let h = self.airframe.hover_speed();
+        self.state = QuadrotorState {
+            body: Body::at_rest(p, yaw),
+            omega: [h; 4],
+            omega_cmd: [h; 4],
+            controller: Controller::new(yaw),
+        };
+    }
+
+    pub fn state(&self) -> &QuadrotorState {
+        &self.state
+    }
+
+    pub fn restore(&mut self, s: &QuadrotorState) {
+        self.state = *s;
+    }
+
+    pub fn airframe(&self) -> &Airframe {
+        &self.airframe
+    }
+
+    /// Substeps in a period of `dt`.
+    pub fn substeps(&self, dt: f64) -> usize {
+        ((dt * self.physics_hz).round() as usize).max(1)
+    }
+
+    /// Flies command `c` for `dt` seconds in the wind `wind` (held over the
+    /// period), the controller seeing the heading offset by `yaw_offset`
+    /// and the velocity plus `v_noise()` (drawn at every substep). Calls
+    /// `each(p)` with the position after every substep (the crash test's).
+    pub fn fly(
+        &mut self,
+        c: Command,
+        wind: DVec3,
+        yaw_offset: f64,
+        mut v_noise: impl FnMut() -> DVec3,
+        dt: f64,
+        mut each: impl FnMut(DVec3),
+    ) {
+        let n = self.substeps(dt);
+        let h = dt / n as f64;
+        let a = &self.airframe;
+        let s = &mut self.state;
+        for _ in 0..n {
+            let est = estimate(&s.body, yaw_offset, v_noise());
+            let psi = s.controller.yaw_setpoint() + c.omega * h;
+            let v_sp = DVec3::new(c.v_xy * psi.cos(), c.v_xy * psi.sin(), c.v_z);
+            s.omega_cmd = s.controller.update(a, &est, v_sp, c.omega, h);
+            motors::respond(&mut s.omega, &s.omega_cmd, a, h);
+            let (thrust, tau) = motors::wrench(&s.omega, a);
+            s.body.step(a, thrust, tau, wind, h);
+            each(s.body.p);
+        }
+    }
+
+    /// The rates flown, as the state of Eq. 9/13 reads them: the
+    /// horizontal velocity along the heading, the vertical velocity, and
+    /// the heading's rate of turn.
+    pub fn rates(&self) -> Command {
+        let b = &self.state.body;
+        let psi = b.yaw();
+        let world_w = b.q * b.w;
+        Command { v_xy: b.v.x * psi.cos() + b.v.y * psi.sin(), v_z: b.v.z, omega: world_w.z }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn hover(name: &str) -> Quadrotor {
+        let mut q = Quadrotor::new(Airframe::resolve(name).unwrap(), 500.0);
+        q.reset(DVec3::new(0.0, 0.0, 10.0), 0.0);
+        q
+    }
+
+    fn fly(q: &mut Quadrotor, c: Command, wind: DVec3, seconds: f64) {
+        for _ in 0..(seconds / 0.1).round() as usize {
+            q.fly(c, wind, 0.0, || DVec3::ZERO, 0.1, |_| {});
+        }
+    }
+
+    /// Hover: each motor's thrust is m g / 4 and the vehicle drifts less
+    /// than 0.05 m over 60 s without wind.
+    #[test]
+    fn hover_is_an_equilibrium() {
+        for name in Airframe::builtin_names() {
+            let mut q = hover(name);
+            let a = q.airframe().clone();
+            fly(&mut q, Command::default(), DVec3::ZERO, 60.0);
+            let drift = (q.state.body.p - DVec3::new(0.0, 0.0, 10.0)).length();
+            assert!(drift < 0.05, "{name}: {drift}");
+            for w in q.state.omega {
+                assert!((a.motor.k_f * w * w - a.mass * 9.81 / 4.0).abs() < 1e-6 * a.mass, "{name}");
+            }
+        }
+    }
+
+    /// In a steady 3 m/s wind the controller holds the commanded ground
+    /// velocity (its integral absorbs the drag) within 0.05 m/s, where the
+    /// kinematic model drifts by the wind.
+    #[test]
+    fn a_steady_wind_is_rejected() {
+        let mut q = hover("s500");
+        let c = Command { v_xy: 2.0, v_z: 0.0, omega: 0.0 };
+        fly(&mut q, c, DVec3::new(0.0, 3.0, 0.0), 30.0);
+        let v = q.state.body.v;
+        assert!((v - DVec3::new(2.0, 0.0, 0.0)).length() < 0.05, "{v:?}");
+    }
+
+    /// A forward-speed step, against bounds worked out from the gains: with
+    /// the inner loops much faster, the velocity loop is s² + K_v s + K_i
+    /// (K_v = 1.8/s, K_i = 0.4/s² for s500), poles −1.54 and −0.26, ζ =
+    /// K_v/(2√K_i) = 1.42: no overshoot, and the fast pole gives the 10–90 %
+    /// rise of a first-order loop, 2.2/K_v = 1.22 s (measured 1.23; the
+    /// bounds allow 10 % for the inner loops' lag); the slow pole removes
+    /// the drag's steady error (0.55 m/s under P alone at 4 m/s) within 30 s.
+    #[test]
+    fn a_velocity_step_rises_and_settles_as_the_gains_say() {
+        let mut q = hover("s500");
+        let c = Command { v_xy: 4.0, v_z: 0.0, omega: 0.0 };
+        let (mut t10, mut t90, mut peak, mut t) = (None, None, 0.0f64, 0.0);
+        for _ in 0..3000 {
+            q.fly(c, DVec3::ZERO, 0.0, || DVec3::ZERO, 0.01, |_| {});
+            t += 0.01;
+            let v = q.state.body.v.x;
+            peak = peak.max(v);
+            if t10.is_none() && v >= 0.4 {
+                t10 = Some(t);
+            }
+            if t90.is_none() && v >= 3.6 {
+                t90 = Some(t);
+            }
+        }
+        let rise = t90.unwrap() - t10.unwrap();
+        println!("rise {rise:.3} s, peak {peak:.3} m/s, final {:.4}", q.state.body.v.x);
+        assert!((1.10..=1.35).contains(&rise), "rise {rise}");
+        assert!(peak <= 4.04, "overshoot {}", peak / 4.0 - 1.0);
+        assert!((q.state.body.v.x - 4.0).abs() < 0.02);
+    }
+
+    /// A gust: the wind steps from 0 to 2 m/s at hover. Its drag is a step
+    /// of Δa = (D_x·2 + c·2²)/m in acceleration, and the velocity loop's
+    /// response to it is Δa·(e^(p₁t) − e^(p₂t))/(p₁ − p₂) (poles as above),
+    /// whose peak, at t = ln(p₂/p₁)/(p₁ − p₂) = 1.39 s, is 0.452·Δa/(1/s);
+    /// the inner loops and the drag's fall as the vehicle yields move it
+    /// a little (bounded at 15 %), and it returns.
+    #[test]
+    fn a_gust_is_a_transient_of_the_size_the_loop_allows() {
+        let mut q = hover("s500");
+        let a = q.airframe().clone();
+        let delta_a = (a.drag.rotor[0] * 2.0 + a.drag.body * 4.0) / a.mass;
+        let (p1, p2) = ((-1.8 + (1.8f64.powi(2) - 1.6).sqrt()) / 2.0, (-1.8 - (1.8f64.powi(2) - 1.6).sqrt()) / 2.0);
+        let t_peak = (p2 / p1).ln() / (p1 - p2);
+        let want = delta_a * ((p1 * t_peak).exp() - (p2 * t_peak).exp()) / (p1 - p2);
+        let mut peak = 0.0f64;
+        for _ in 0..1500 {
+            q.fly(Command::default(), DVec3::new(2.0, 0.0, 0.0), 0.0, || DVec3::ZERO, 0.01, |_| {});
+            peak = peak.max(q.state.body.v.x);
+        }
+        assert!((peak - want).abs() < 0.15 * want, "peak {peak}, worked out {want}");
+        assert!(q.state.body.v.x.abs() < 0.1 * want, "still {}", q.state.body.v.x);
+    }
+
+    /// A yaw-rate command turns the heading at that rate once settled.
+    #[test]
+    fn a_yaw_rate_command_turns_the_heading() {
+        let mut q = hover("s500");
+        let c = Command { v_xy: 0.0, v_z: 0.0, omega: 0.5 };
+        fly(&mut q, c, DVec3::ZERO, 3.0);
+        let before = q.state.body.yaw();
+        fly(&mut q, c, DVec3::ZERO, 1.0);
+        let turned = crate::task::state::wrap_angle(q.state.body.yaw() - before);
+        assert!((turned - 0.5).abs() < 0.02, "{turned}");
+        assert!((q.rates().omega - 0.5).abs() < 0.02);
+    }
+
+    /// A climb demand beyond what the motors give keeps the vehicle level.
+    #[test]
+    fn a_thrust_demand_beyond_the_motors_keeps_attitude() {
+        let mut q = hover("s500");
+        let c = Command { v_xy: 0.0, v_z: 30.0, omega: 0.0 };
+        fly(&mut q, c, DVec3::ZERO, 3.0);
+        let tilt = (q.state.body.q * DVec3::Z).angle_between(DVec3::Z);
+        assert!(tilt < 1f64.to_radians(), "tilt {}", tilt.to_degrees());
+        assert!(q.state.omega.iter().all(|&w| (w - q.airframe().motor.omega_max).abs() < 1.0));
+    }
+}

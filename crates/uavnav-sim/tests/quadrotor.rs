@@ -1,0 +1,182 @@
+//! The quadrotor vehicle through the env: wind as a force the controller
+//! rejects (where the kinematic model drifts by it), the crash test at
+//! every physics substep, a snapshot that continues exactly, the options
+//! and their refusals.
+
+use common::{make_envs, open_scene};
+use glam::{DVec2, DVec3};
+use std::sync::Arc;
+use uavnav_sim::env::{Env, Outcome};
+use uavnav_sim::geometry::{Cylinder, Primitive};
+use uavnav_sim::imperfection::Imperfections;
+use uavnav_sim::registry::EnvOptions;
+use uavnav_sim::uav_env::UavEnv;
+use uavnav_sim::vehicle::VehicleKind;
+use uavnav_sim::{ScenarioConfig, World};
+
+mod common;
+
+fn env(kind: VehicleKind, imp: Imperfections, obstacles: Vec<Primitive>) -> UavEnv {
+    let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    cfg.imperfections = imp;
+    cfg.vehicle.kind = kind;
+    let goal = DVec3::new(45.0, 0.0, 5.0);
+    UavEnv::with_world(&cfg, Arc::new(World::new(open_scene(goal, obstacles)))).unwrap()
+}
+
+fn position(env: &UavEnv) -> DVec3 {
+    DVec3::from_array(env.telemetry().unwrap().position)
+}
+
+/// Holding still (v_xy = 0, v_z = 0, ω = 0) in a steady 3 m/s wind for
+/// 10 s: the kinematic model drifts by w·t = 30 m; the quadrotor's
+/// controller holds it, its ground velocity within 0.05 m/s of zero once
+/// the integral has absorbed the drag, the gust-like transient of the
+/// wind's onset its only drift.
+#[test]
+fn a_steady_wind_drifts_the_kinematic_model_not_the_quadrotor() {
+    let wind = Imperfections { wind_mean: Some([0.0, 3.0, 0.0]), ..Default::default() };
+    let hold = [-1.0, 0.0, 0.0];
+    let mut k = env(VehicleKind::Kinematic, wind.clone(), vec![]);
+    let mut q = env(VehicleKind::Quadrotor, wind, vec![]);
+    k.reset(Some(3));
+    q.reset(Some(3));
+    let (k0, q0) = (position(&k), position(&q));
+    for _ in 0..100 {
+        k.step(&hold).unwrap();
+        q.step(&hold).unwrap();
+    }
+    assert!(((position(&k) - k0).y - 30.0).abs() < 1e-9);
+    // The onset is a step Δa = (D·w + c·w²)/m of drag; the velocity loop
+    // (poles p₁ = −0.26, p₂ = −1.54 for s500) lets the vehicle drift by
+    // Δa·(1/p₁ − 1/p₂)/(p₂ − p₁) in all, 1.73 m, most of it in 10 s.
+    let a = uavnav_sim::vehicle::airframe::Airframe::resolve("s500").unwrap();
+    let delta_a = (a.drag.rotor[1] * 3.0 + a.drag.body * 9.0) / a.mass;
+    let disc = (1.8f64.powi(2) - 4.0 * 0.4).sqrt();
+    let (p1, p2) = ((-1.8 + disc) / 2.0, (-1.8 - disc) / 2.0);
+    let limit = delta_a * (1.0 / p1 - 1.0 / p2) / (p2 - p1);
+    let drift = (position(&q) - q0).length();
+    assert!(drift < limit && drift > 0.7 * limit, "quadrotor drifted {drift} m, the loop allows {limit}");
+    let before = position(&q);
+    for _ in 0..10 {
+        q.step(&hold).unwrap();
+    }
+    let v = (position(&q) - before).length() / 1.0;
+    assert!(v < 0.05, "ground speed {v} m/s after 10 s");
+}
+
+/// A thin pole (radius 0.05 m) across the path with crash_distance 0.1 m:
+/// the band in which a crash counts is 0.3 m deep, shallower than the 0.5 m
+/// a control step flies at 5 m/s, so the ends of the control steps can all
+/// miss it. For the first pole position (searched on a 1 cm grid) where
+/// they do, the same flight recomputed outside the env, substep by substep
+/// with the exact clearance, enters the band during some step: the env
+/// reports the collision at exactly that step.
+#[test]
+fn the_crash_test_covers_every_substep() {
+    use uavnav_sim::dynamics::Command;
+    use uavnav_sim::vehicle::airframe::Airframe;
+    use uavnav_sim::vehicle::quadrotor::Quadrotor;
+    let (crash, steps) = (0.1, 40);
+    let full = Command { v_xy: 5.0, v_z: 0.0, omega: 0.0 };
+    let mut q = Quadrotor::new(Airframe::resolve("s500").unwrap(), 500.0);
+    q.reset(DVec3::new(0.0, 0.0, 5.0), 0.0);
+    let mut ends = Vec::new();
+    let mut path = Vec::new();
+    for _ in 0..steps {
+        q.fly(full, DVec3::ZERO, 0.0, || DVec3::ZERO, 0.1, |p| path.push(p));
+        ends.push(*path.last().unwrap());
+    }
+    let near = |p: &DVec3, x: f64| ((p.x - x).powi(2) + p.y.powi(2)).sqrt() - 0.05 < crash;
+    let x = (800..1200)
+        .map(|c| c as f64 / 100.0)
+        .find(|&x| !ends.iter().any(|p| near(p, x)))
+        .expect("a pole position that every step's end misses");
+    let first = path.iter().position(|p| near(p, x)).expect("the path crosses the pole") / 50;
+    let pole = Primitive::Cylinder(Cylinder { center: DVec2::new(x, 0.0), radius: 0.05, z_min: 0.0, z_max: 20.0 });
+    let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+    cfg.vehicle.kind = VehicleKind::Quadrotor;
+    cfg.task.crash_distance = crash;
+    let mut e =
+        UavEnv::with_world(&cfg, Arc::new(World::new(open_scene(DVec3::new(45.0, 0.0, 5.0), vec![pole])))).unwrap();
+    e.reset(Some(0));
+    for k in 0..steps {
+        let s = e.step(&[1.0, 0.0, 0.0]).unwrap();
+        if k < first {
+            assert_eq!(s.outcome, Outcome::Running, "step {k}");
+        } else {
+            assert_eq!(s.outcome, Outcome::Collision, "step {k}, pole at x = {x}");
+            break;
+        }
+    }
+}
+
+/// A snapshot mid-episode continues bit for bit, wind, gusts, compass
+/// drift and velocity noise included.
+#[test]
+fn a_restored_quadrotor_continues_exactly() {
+    let imp = Imperfections {
+        wind_mean: Some([1.0, -0.5, 0.0]),
+        gust_sigma: Some(0.8),
+        compass_bias_walk_deg: Some(1.0),
+        dt_jitter: Some(0.1),
+        ..Default::default()
+    };
+    let make = || {
+        let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+        cfg.imperfections = imp.clone();
+        cfg.vehicle.kind = VehicleKind::Quadrotor;
+        cfg.vehicle.velocity_noise = Some(0.1);
+        UavEnv::new(&cfg).unwrap()
+    };
+    let mut a = make();
+    a.reset(Some(11));
+    for _ in 0..7 {
+        a.step(&[0.8, 0.1, 0.2]).unwrap();
+    }
+    let snap = Env::snapshot(&a);
+    let text = serde_json::to_string(&snap).unwrap();
+    let mut b = make();
+    Env::restore(&mut b, &serde_json::from_str(&text).unwrap()).unwrap();
+    assert_eq!(a.observation(), b.observation());
+    for _ in 0..20 {
+        let (sa, sb) = (a.step(&[0.6, -0.1, 0.1]).unwrap(), b.step(&[0.6, -0.1, 0.1]).unwrap());
+        assert_eq!(sa.terms, sb.terms);
+        assert_eq!(a.observation(), b.observation());
+    }
+}
+
+/// As `[env]` options, and refused with one line naming the field.
+#[test]
+fn options_switch_it_and_refuse_what_cannot_fly() {
+    let opts: EnvOptions =
+        toml::from_str("vehicle = \"quadrotor\"\nairframe = \"crazyflie\"\nphysics_hz = 1000.0").unwrap();
+    let cfg = opts.apply(ScenarioConfig::builtin("nh-center").unwrap());
+    assert_eq!(
+        (cfg.vehicle.kind, cfg.vehicle.airframe.as_deref(), cfg.vehicle.physics_hz()),
+        (VehicleKind::Quadrotor, Some("crazyflie"), 1000.0)
+    );
+    let refused = |text: &str, want: &str| {
+        let o: EnvOptions = toml::from_str(text).unwrap();
+        let err = make_envs("nh-center", &o, 1).err().unwrap().to_string();
+        assert!(err.contains(want), "{err}");
+    };
+    refused(
+        "vehicle = \"quadrotor\"\nphysics_hz = 100.0",
+        "vehicle.physics_hz = 100 is not allowed: expected a rate in [500, 10000] Hz",
+    );
+    refused(
+        "vehicle = \"quadrotor\"\nairframe = \"blimp\"",
+        "unknown airframe `blimp`: allowed are s500, crazyflie, fpv5",
+    );
+    refused(
+        "vehicle = \"quadrotor\"\ntau_velocity = 0.3",
+        "imperfections.tau_velocity = set is not allowed: expected unset with vehicle.kind = quadrotor",
+    );
+    refused("airframe = \"s500\"", "vehicle.kind = kinematic is not allowed");
+    let dir = tempfile::tempdir().unwrap();
+    let heavy = dir.path().join("heavy.toml");
+    let text = include_str!("../../../configs/airframes/s500.toml").replace("mass = 1.5 ", "mass = 15.0 ");
+    std::fs::write(&heavy, text).unwrap();
+    refused(&format!("vehicle = \"quadrotor\"\nairframe = \"{}\"", heavy.display()), "motors that lift the mass");
+}
