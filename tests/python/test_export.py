@@ -52,6 +52,8 @@ def test_the_graph_acts_as_our_policy(runs, uavnav_bin, tmp_path, method):
     assert props["uavnav.method"] == method and props["uavnav.scenario"] == "nh-center"
     assert [c["name"] for c in json.loads(props["uavnav.observation"])] == [
         "p1", "p2", "p3", "p4", "p5", "d_xy", "dz", "dpsi", "v_xy", "v_z"]
+    interface = json.loads(props["uavnav.command_interface"])
+    assert interface["trained_on"] == "kinematic" and interface["frame"].startswith("world ENU")
     policy, s = uavnav.load_policy(runs / method), session(path)
     obs = np.random.default_rng(3).uniform(-0.25, 1.25, size=(10_000, 10)).astype(np.float32)
     np.testing.assert_allclose(s.run(None, {"observation": obs})[0], policy(obs), rtol=0, atol=TOL)

@@ -190,6 +190,16 @@ fn properties(scenario: Option<&ScenarioConfig>, opts: ExportOptions, origin: &O
         });
         p.push(("uavnav.task", task.to_string()));
         p.push(("uavnav.control_period_s", s.task.dt.to_string()));
+        let interface = serde_json::json!({
+            "setpoint": "velocity and yaw rate, for an autopilot's velocity controller (docs/vehicles.md)",
+            "v_xy": "m/s, horizontal speed along the current heading",
+            "v_z": "m/s, vertical speed, up positive",
+            "omega": "rad/s, yaw rate about the vertical, counter-clockwise seen from above positive",
+            "frame": "world ENU (x east, y north, z up), heading psi from x toward y; in PX4's NED: north = y, east = x, down = -z, heading pi/2 - psi, yaw rate negated",
+            "trained_on": s.vehicle.kind,
+            "airframe": s.vehicle.airframe.clone().filter(|_| !s.vehicle.is_kinematic()),
+        });
+        p.push(("uavnav.command_interface", interface.to_string()));
     }
     p.into_iter().map(|(k, v)| (k.to_string(), v)).collect()
 }
