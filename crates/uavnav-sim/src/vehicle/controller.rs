@@ -21,6 +21,7 @@
 use super::airframe::{Airframe, GRAVITY};
 use super::mixer::mix;
 use super::rigid_body::Body;
+use crate::dynamics::Command;
 use glam::{DMat3, DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
@@ -49,14 +50,17 @@ impl Controller {
         Controller { yaw_sp: yaw, ..Controller::default() }
     }
 
-    pub fn yaw_setpoint(&self) -> f64 {
-        self.yaw_sp
-    }
-
     /// One control update of `dt`: the rotor speed commands that track the
-    /// world velocity `v_sp` and the yaw rate `yaw_rate`.
-    pub fn update(&mut self, a: &Airframe, est: &Estimate, v_sp: DVec3, yaw_rate: f64, dt: f64) -> [f64; 4] {
+    /// policy's command `c` — the yaw setpoint turned by its ω, the world
+    /// velocity setpoint (v_xy along the new yaw setpoint, v_z) — with the
+    /// tilt limit's tangent `tan_tilt`.
+    pub fn update(&mut self, a: &Airframe, est: &Estimate, c: Command, tan_tilt: f64, dt: f64) -> [f64; 4] {
         let g = &a.gains;
+        let yaw_rate = c.omega;
+        self.yaw_sp = crate::task::state::wrap_angle(self.yaw_sp + yaw_rate * dt);
+        let (sin, cos) = self.yaw_sp.sin_cos();
+        let heading = DVec3::new(cos, sin, 0.0);
+        let v_sp = DVec3::new(c.v_xy * cos, c.v_xy * sin, c.v_z);
         // 1. Velocity PID, anti-windup by conditional integration.
         let e = v_sp - est.v;
         let k_p = DVec3::new(g.vel_p_xy, g.vel_p_xy, g.vel_p_z);
@@ -72,11 +76,10 @@ impl Controller {
         // 2. Thrust vector, tilt-limited with the vertical kept.
         let mut f = a.mass * (acc + DVec3::new(0.0, 0.0, GRAVITY));
         f.z = f.z.max(0.1 * a.mass * GRAVITY);
-        let tan_max = g.tilt_max_deg.to_radians().tan();
         let fh = f.truncate().length();
-        let cut_tilt = fh > f.z * tan_max;
+        let cut_tilt = fh > f.z * tan_tilt;
         if cut_tilt {
-            let k = f.z * tan_max / fh;
+            let k = f.z * tan_tilt / fh;
             f.x *= k;
             f.y *= k;
         }
@@ -87,9 +90,7 @@ impl Controller {
         let body_z = est.q * DVec3::Z;
         let thrust = f.dot(body_z).max(0.0);
         // 3. Attitude: z along f, heading at ψ_sp.
-        self.yaw_sp = crate::task::state::wrap_angle(self.yaw_sp + yaw_rate * dt);
         let z_sp = f.normalize();
-        let heading = DVec3::new(self.yaw_sp.cos(), self.yaw_sp.sin(), 0.0);
         let y_sp = z_sp.cross(heading).normalize();
         let x_sp = y_sp.cross(z_sp);
         let q_sp = DQuat::from_mat3(&DMat3::from_cols(x_sp, y_sp, z_sp));
@@ -110,8 +111,9 @@ impl Controller {
     }
 }
 
-/// The estimate a controller gets from the true body, its heading offset
-/// by `yaw_offset` (the compass's error) and its velocity by `v_noise`.
-pub fn estimate(body: &Body, yaw_offset: f64, v_noise: DVec3) -> Estimate {
-    Estimate { v: body.v + v_noise, q: DQuat::from_rotation_z(yaw_offset) * body.q, w: body.w }
+/// The estimate a controller gets from the true body, its heading turned
+/// by `compass` (the rotation by the compass's error) and its velocity
+/// offset by `v_noise`.
+pub fn estimate(body: &Body, compass: DQuat, v_noise: DVec3) -> Estimate {
+    Estimate { v: body.v + v_noise, q: compass * body.q, w: body.w }
 }

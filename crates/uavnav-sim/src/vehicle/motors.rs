@@ -14,10 +14,15 @@ pub const POSITIONS: [[f64; 2]; 4] = [[1.0, -1.0], [-1.0, 1.0], [1.0, 1.0], [-1.
 /// sᵢ: +1 counter-clockwise seen from above.
 pub const SPIN: [f64; 4] = [1.0, 1.0, -1.0, -1.0];
 
-/// One step of the speeds toward their commands.
-pub fn respond(omega: &mut [f64; 4], command: &[f64; 4], a: &Airframe, dt: f64) {
+/// The lag's factor over a step of `dt`: e^(−dt/τ).
+pub fn decay(a: &Airframe, dt: f64) -> f64 {
+    (-dt / a.motor.tau).exp()
+}
+
+/// One step of the speeds toward their commands, `decay` the lag's
+/// factor over it (`decay`).
+pub fn respond(omega: &mut [f64; 4], command: &[f64; 4], a: &Airframe, decay: f64) {
     let m = &a.motor;
-    let decay = (-dt / m.tau).exp();
     for (w, &c) in omega.iter_mut().zip(command) {
         let c = c.clamp(m.omega_min, m.omega_max);
         *w = c + (*w - c) * decay;
@@ -74,7 +79,7 @@ mod tests {
         let a = Airframe::resolve("s500").unwrap();
         let mut w = [0.0; 4];
         for k in 1..=100 {
-            respond(&mut w, &[400.0, 400.0, 400.0, 5000.0], &a, 1e-3);
+            respond(&mut w, &[400.0, 400.0, 400.0, 5000.0], &a, decay(&a, 1e-3));
             let t = k as f64 * 1e-3;
             assert!((w[0] - 400.0 * (1.0 - (-t / a.motor.tau).exp())).abs() < 1e-9);
             assert!(w[3] <= a.motor.omega_max);

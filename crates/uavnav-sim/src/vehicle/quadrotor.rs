@@ -10,7 +10,7 @@ use super::controller::{estimate, Controller};
 use super::motors;
 use super::rigid_body::Body;
 use crate::dynamics::Command;
-use glam::DVec3;
+use glam::{DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
 /// Everything that moves: what a snapshot saves.
@@ -88,12 +88,12 @@ impl Quadrotor {
         let h = dt / n as f64;
         let a = &self.airframe;
         let s = &mut self.state;
+        let (compass, decay) = (DQuat::from_rotation_z(yaw_offset), motors::decay(a, h));
+        let tan_tilt = a.gains.tilt_max_deg.to_radians().tan();
         for _ in 0..n {
-            let est = estimate(&s.body, yaw_offset, v_noise());
-            let psi = s.controller.yaw_setpoint() + c.omega * h;
-            let v_sp = DVec3::new(c.v_xy * psi.cos(), c.v_xy * psi.sin(), c.v_z);
-            s.omega_cmd = s.controller.update(a, &est, v_sp, c.omega, h);
-            motors::respond(&mut s.omega, &s.omega_cmd, a, h);
+            let est = estimate(&s.body, compass, v_noise());
+            s.omega_cmd = s.controller.update(a, &est, c, tan_tilt, h);
+            motors::respond(&mut s.omega, &s.omega_cmd, a, decay);
             let (thrust, tau) = motors::wrench(&s.omega, a);
             s.body.step(a, thrust, tau, wind, h);
             each(s.body.p);
