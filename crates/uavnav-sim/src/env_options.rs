@@ -11,6 +11,7 @@ use crate::scenario::ScenarioConfig;
 use crate::scene::difficulty::Difficulty;
 use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
+use crate::vehicle::randomize::AirframeRanges;
 use crate::vehicle::VehicleKind;
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
@@ -43,6 +44,8 @@ pub struct VehicleOptions {
     pub physics_hz: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub velocity_noise: Option<f64>,
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airframe_ranges: Option<AirframeRanges>,
 }
 
 /// Which maps the episodes fly in.
@@ -126,6 +129,7 @@ const KEYS: &[&str] = &[
     "airframe",
     "physics_hz",
     "velocity_noise",
+    "airframe_ranges",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -173,6 +177,7 @@ impl EnvOptions {
         v.airframe = o.airframe.clone().or(v.airframe.take());
         v.physics_hz = o.physics_hz.or(v.physics_hz);
         v.velocity_noise = o.velocity_noise.or(v.velocity_noise);
+        v.airframe_ranges = o.airframe_ranges.clone().or(v.airframe_ranges.take());
         cfg
     }
 }
@@ -220,6 +225,7 @@ mod tests {
                 airframe: Some("s500".into()),
                 physics_hz: Some(1000.0),
                 velocity_noise: Some(0.05),
+                airframe_ranges: Some(AirframeRanges([("mass".to_string(), [0.8, 1.2])].into_iter().collect())),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

@@ -256,9 +256,15 @@ impl ScenarioConfig {
             return Err(bad(field, value, &allowed));
         }
         if !self.vehicle.is_kinematic() {
-            self.vehicle
+            let airframe = self
+                .vehicle
                 .airframe()
                 .map_err(|e| ScenarioError::Parse { origin: origin.to_string(), message: e.to_string() })?;
+            if let Some((field, value, allowed)) =
+                self.vehicle.airframe_ranges.as_ref().and_then(|r| r.invalid_field(&airframe))
+            {
+                return Err(bad(&field, value, &allowed));
+            }
             if let Some(key) = self.imperfections.actuation_key() {
                 return Err(bad(
                     &format!("imperfections.{key}"),

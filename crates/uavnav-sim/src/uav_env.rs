@@ -328,10 +328,11 @@ impl Env for UavEnv {
         }
         self.ep = Episode::begin(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
         if let Some((q, noise)) = &mut self.quadrotor {
-            q.reset(self.ep.pos, self.ep.yaw);
             if let Some(s) = seed {
                 *noise = perturber::stream(s, perturber::VEHICLE_STREAM);
             }
+            let factors = self.cfg.vehicle.airframe_ranges.as_ref().map(|r| r.draw(noise)).unwrap_or_default();
+            q.reset(self.ep.pos, self.ep.yaw, factors);
         }
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {
             (Some(r), Some(ranges)) => {

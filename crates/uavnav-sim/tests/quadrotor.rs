@@ -80,7 +80,7 @@ fn the_crash_test_covers_every_substep() {
     let (crash, steps) = (0.1, 40);
     let full = Command { v_xy: 5.0, v_z: 0.0, omega: 0.0 };
     let mut q = Quadrotor::new(Airframe::resolve("s500").unwrap(), 500.0);
-    q.reset(DVec3::new(0.0, 0.0, 5.0), 0.0);
+    q.reset(DVec3::new(0.0, 0.0, 5.0), 0.0, Default::default());
     let mut ends = Vec::new();
     let mut path = Vec::new();
     for _ in 0..steps {
@@ -127,6 +127,7 @@ fn a_restored_quadrotor_continues_exactly() {
         cfg.imperfections = imp.clone();
         cfg.vehicle.kind = VehicleKind::Quadrotor;
         cfg.vehicle.velocity_noise = Some(0.1);
+        cfg.vehicle.airframe_ranges = Some(toml::from_str("mass = [0.8, 1.2]\nmotor_tau = [0.5, 2.0]").unwrap());
         UavEnv::new(&cfg).unwrap()
     };
     let mut a = make();
@@ -135,6 +136,14 @@ fn a_restored_quadrotor_continues_exactly() {
         a.step(&[0.8, 0.1, 0.2]).unwrap();
     }
     let snap = Env::snapshot(&a);
+    // This episode's airframe factors were drawn from their ranges, and a
+    // different episode seed draws others.
+    let factors = |e: &UavEnv| e.snapshot().quadrotor.unwrap().0.factors.0;
+    let f = factors(&a);
+    assert!((0.8..1.2).contains(&f[0]) && (0.5..2.0).contains(&f[3]) && f[1] == 1.0, "{f:?}");
+    let mut other = make();
+    other.reset(Some(12));
+    assert_ne!(factors(&other), f);
     let text = serde_json::to_string(&snap).unwrap();
     let mut b = make();
     Env::restore(&mut b, &serde_json::from_str(&text).unwrap()).unwrap();
@@ -174,6 +183,11 @@ fn options_switch_it_and_refuse_what_cannot_fly() {
         "imperfections.tau_velocity = set is not allowed: expected unset with vehicle.kind = quadrotor",
     );
     refused("airframe = \"s500\"", "vehicle.kind = kinematic is not allowed");
+    refused(
+        "vehicle = \"quadrotor\"\nairframe_ranges = { mass = [1.0, 2.0] }",
+        "vehicle.airframe_ranges = [2.0, 1.0, 1.0, 1.0, 1.0] is not allowed: expected ranges at whose every corner the airframe flies",
+    );
+    refused("vehicle = \"quadrotor\"\nairframe_ranges = { weight = [1.0, 1.1] }", "vehicle.airframe_ranges.weight");
     let dir = tempfile::tempdir().unwrap();
     let heavy = dir.path().join("heavy.toml");
     let text = include_str!("../../../configs/airframes/s500.toml").replace("mass = 1.5 ", "mass = 15.0 ");

@@ -10,9 +10,11 @@ pub mod controller;
 pub mod mixer;
 pub mod motors;
 pub mod quadrotor;
+pub mod randomize;
 pub mod rigid_body;
 
 use airframe::{Airframe, AirframeError, DEFAULT_AIRFRAME};
+use randomize::AirframeRanges;
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
@@ -48,6 +50,10 @@ pub struct VehicleConfig {
     /// axis (a GNSS receiver's velocity noise; default 0).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub velocity_noise: Option<f64>,
+    /// Factors the airframe's mass, inertia, k_f, motor_tau and drag are
+    /// scaled by, drawn at each episode's start (`randomize.rs`).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub airframe_ranges: Option<AirframeRanges>,
 }
 
 impl VehicleConfig {
@@ -72,13 +78,16 @@ impl VehicleConfig {
         if let Some(s) = self.velocity_noise.filter(|s| !(s.is_finite() && *s >= 0.0 && *s <= 5.0)) {
             return Some(("vehicle.velocity_noise", s.to_string(), "a standard deviation in [0, 5] m/s".into()));
         }
-        if self.is_kinematic()
-            && (self.airframe.is_some() || self.physics_hz.is_some() || self.velocity_noise.is_some())
-        {
+        let quadrotor_only = self.airframe.is_some()
+            || self.physics_hz.is_some()
+            || self.velocity_noise.is_some()
+            || self.airframe_ranges.is_some();
+        if self.is_kinematic() && quadrotor_only {
             return Some((
                 "vehicle.kind",
                 "kinematic".into(),
-                "quadrotor with airframe, physics_hz or velocity_noise (the kinematic model has none)".into(),
+                "quadrotor with airframe, physics_hz, velocity_noise or airframe_ranges (the kinematic model has none)"
+                    .into(),
             ));
         }
         None

@@ -8,6 +8,7 @@
 use super::airframe::Airframe;
 use super::controller::{estimate, Controller};
 use super::motors;
+use super::randomize::Factors;
 use super::rigid_body::Body;
 use crate::dynamics::Command;
 use glam::{DQuat, DVec3};
@@ -22,10 +23,16 @@ pub struct QuadrotorState {
     /// The last speed commands (what the replay shows).
     pub omega_cmd: [f64; 4],
     pub controller: Controller,
+    /// This episode's airframe factors (`randomize.rs`; all 1 without ranges).
+    #[serde(default)]
+    pub factors: Factors,
 }
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct Quadrotor {
+    /// The airframe as its file gives it (the controller's gains come from here).
+    nominal: Airframe,
+    /// The one flown this episode: the nominal one scaled by `state.factors`.
     airframe: Airframe,
     physics_hz: f64,
     state: QuadrotorState,
@@ -38,19 +45,23 @@ impl Quadrotor {
             omega: [0.0; 4],
             omega_cmd: [0.0; 4],
             controller: Controller::new(0.0),
+            factors: Factors::default(),
         };
-        Quadrotor { airframe, physics_hz, state }
+        Quadrotor { nominal: airframe.clone(), airframe, physics_hz, state }
     }
 
-    /// Hovering at `p` with heading `yaw`, at rest: the motors at the
-    /// hover speed, the controller's integrals empty.
-    pub fn reset(&mut self, p: DVec3, yaw: f64) {
+    /// Hovering at `p` with heading `yaw`, at rest, on the nominal airframe
+    /// scaled by `factors`: the motors at its hover speed, the
+    /// controller's integrals empty.
+    pub fn reset(&mut self, p: DVec3, yaw: f64, factors: Factors) {
+        self.airframe = factors.apply(&self.nominal);
         let h = self.airframe.hover_speed();
         self.state = QuadrotorState {
             body: Body::at_rest(p, yaw),
             omega: [h; 4],
             omega_cmd: [h; 4],
             controller: Controller::new(yaw),
+            factors,
         };
     }
 
@@ -59,6 +70,7 @@ impl Quadrotor {
     }
 
     pub fn restore(&mut self, s: &QuadrotorState) {
+        self.airframe = s.factors.apply(&self.nominal);
         self.state = *s;
     }
 
@@ -86,13 +98,15 @@ impl Quadrotor {
     ) {
         let n = self.substeps(dt);
         let h = dt / n as f64;
-        let a = &self.airframe;
+        // The controller's model is the nominal airframe; the body, the
+        // motors and the drag are this episode's.
+        let (a, model) = (&self.airframe, &self.nominal);
         let s = &mut self.state;
         let (compass, decay) = (DQuat::from_rotation_z(yaw_offset), motors::decay(a, h));
-        let tan_tilt = a.gains.tilt_max_deg.to_radians().tan();
+        let tan_tilt = model.gains.tilt_max_deg.to_radians().tan();
         for _ in 0..n {
             let est = estimate(&s.body, compass, v_noise());
-            s.omega_cmd = s.controller.update(a, &est, c, tan_tilt, h);
+            s.omega_cmd = s.controller.update(model, &est, c, tan_tilt, h);
             motors::respond(&mut s.omega, &s.omega_cmd, a, decay);
             let (thrust, tau) = motors::wrench(&s.omega, a);
             s.body.step(a, thrust, tau, wind, h);
@@ -117,7 +131,7 @@ mod tests {
 
     fn hover(name: &str) -> Quadrotor {
         let mut q = Quadrotor::new(Airframe::resolve(name).unwrap(), 500.0);
-        q.reset(DVec3::new(0.0, 0.0, 10.0), 0.0);
+        q.reset(DVec3::new(0.0, 0.0, 10.0), 0.0, Factors::default());
         q
     }
 
@@ -207,6 +221,25 @@ mod tests {
         }
         assert!((peak - want).abs() < 0.15 * want, "peak {peak}, worked out {want}");
         assert!(q.state.body.v.x.abs() < 0.1 * want, "still {}", q.state.body.v.x);
+    }
+
+    /// A vehicle M = 1.2 times heavier with motors K = 0.8 times weaker than
+    /// the airframe the controller believes in: the true vertical
+    /// acceleration is (K/M)(a_sp + g) − g, so hovering needs a_sp =
+    /// g (M/K − 1) = 4.905 m/s², which the vertical integral builds; its
+    /// state is then a_sp/K_i = ∫(0 − v_z) dt, the height lost: 2.45 m
+    /// (a velocity loop holds no height). The rotors settle where the true
+    /// airframe hovers, √(M/K) times the nominal hover speed.
+    #[test]
+    fn the_controller_flies_an_airframe_it_was_not_tuned_for() {
+        let mut q = hover("s500");
+        q.reset(DVec3::new(0.0, 0.0, 10.0), 0.0, Factors([1.2, 1.0, 0.8, 1.0, 1.0]));
+        fly(&mut q, Command::default(), DVec3::ZERO, 30.0);
+        let lost = 9.81 * (1.2 / 0.8 - 1.0) / q.nominal.gains.vel_i_z;
+        assert!((10.0 - q.state.body.p.z - lost).abs() < 1e-3, "lost {} m, worked out {lost}", 10.0 - q.state.body.p.z);
+        assert!(q.state.body.v.length() < 1e-4);
+        let want = q.nominal.hover_speed() * (1.2f64 / 0.8).sqrt();
+        assert!(q.state.omega.iter().all(|w| (w - want).abs() < 1e-3 * want), "{:?} vs {want}", q.state.omega);
     }
 
     /// A yaw-rate command turns the heading at that rate once settled.
