@@ -189,14 +189,8 @@ impl UavEnv {
     /// in the wind of the imperfections (a force through the drag), on the
     /// estimate's heading (the compass offset last told, held over the
     /// period) and velocity (the declared noise). Returns the crash test's
-    /// clearance and whether every substep stayed inside the workspace.
-    ///
-    /// The crash test covers every substep without querying each: the
-    /// clearance is 1-Lipschitz, so if the period's start and end are both
-    /// farther than `crash_distance` plus the path's length L (2L for the
-    /// end, whose movers are swept along the chord, which a substep's point
-    /// is within 2L of), no substep came closer; otherwise each substep is
-    /// checked as a flight of its own.
+    /// clearance over every substep (`World::clearance_along`) and whether
+    /// every substep stayed inside the workspace.
     fn fly_quadrotor(&mut self, command: dynamics::Command, dt: f64) -> (f64, bool) {
         let task = &self.cfg.task;
         let (wind, yaw_offset) = match &mut self.perturber {
@@ -223,32 +217,8 @@ impl UavEnv {
         self.ep.cmd = q.rates();
         let three_d = task.mode == Mode::ThreeD;
         let inside = self.path.iter().all(|p| self.world.scene.workspace.contains(*p, three_d));
-        let radius = task.crash_distance;
-        let mut length = 0.0;
-        let mut from = p0;
-        for &p in &self.path {
-            length += (p - from).length();
-            from = p;
-        }
-        // Queried at the widened radius, each value is exact below it and
-        // the true one is above it otherwise: `min(value, wide)` bounds the
-        // true clearance from below.
-        let wide = radius + 2.0 * length;
-        let chord = Flight { p0, p1, t0, dt };
-        let end = self.world.clearance_during(&chord, wide, &mut self.scratch).min(wide);
-        let start = self.world.clearance(p0, wide, &mut self.scratch).min(wide);
-        if start - length > radius && end - 2.0 * length > radius {
-            return (end, inside);
-        }
-        let h = dt / self.path.len() as f64;
-        let mut best = f64::INFINITY;
-        let mut from = p0;
-        for (i, &p) in self.path.iter().enumerate() {
-            let flight = Flight { p0: from, p1: p, t0: t0 + i as f64 * h, dt: h };
-            best = best.min(self.world.clearance_during(&flight, radius, &mut self.scratch));
-            from = p;
-        }
-        (best, inside)
+        let clearance = self.world.clearance_along(p0, &self.path, t0, dt, task.crash_distance, &mut self.scratch);
+        (clearance, inside)
     }
 
     /// Senses at the true pose and writes the observation from the pose

@@ -79,6 +79,50 @@ impl World {
         best
     }
 
+    /// The crash test's distance over a period of `dt` from `p0` flown as
+    /// the polyline `path` (one point per equal substep, from time `t0`):
+    /// exact when below `radius`, as [`World::clearance_during`] of each
+    /// substep. It does not query each: the clearance is 1-Lipschitz, so if
+    /// the start and the end are both farther than `radius` plus the path's
+    /// length L (2L for the end, whose movers are swept along the chord,
+    /// which a substep's point is within 2L of), no substep came closer.
+    pub fn clearance_along(
+        &self,
+        p0: DVec3,
+        path: &[DVec3],
+        t0: f64,
+        dt: f64,
+        radius: f64,
+        scratch: &mut Scratch,
+    ) -> f64 {
+        let Some(&p1) = path.last() else { return self.clearance(p0, radius, scratch) };
+        let mut length = 0.0;
+        let mut from = p0;
+        for &p in path {
+            length += (p - from).length();
+            from = p;
+        }
+        // Queried at the widened radius, each value is exact below it and
+        // the true one is above it otherwise: `min(value, wide)` bounds the
+        // true clearance from below.
+        let wide = radius + 2.0 * length;
+        let chord = Flight { p0, p1, t0, dt };
+        let end = self.clearance_during(&chord, wide, scratch).min(wide);
+        let start = self.clearance(p0, wide, scratch).min(wide);
+        if start - length > radius && end - 2.0 * length > radius {
+            return end;
+        }
+        let h = dt / path.len() as f64;
+        let mut best = f64::INFINITY;
+        let mut from = p0;
+        for (i, &p) in path.iter().enumerate() {
+            let flight = Flight { p0: from, p1: p, t0: t0 + i as f64 * h, dt: h };
+            best = best.min(self.clearance_during(&flight, radius, scratch));
+            from = p;
+        }
+        best
+    }
+
     /// Exact distance to the nearest obstacle surface or ground at episode
     /// time `t` (movers placed at `t`), by checking every obstacle (for
     /// validation and tests, not the hot path).
