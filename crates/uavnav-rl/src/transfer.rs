@@ -88,7 +88,8 @@ impl Target {
             None => {
                 let stem =
                     Path::new(scenario).file_stem().map_or(scenario.into(), |s| s.to_string_lossy().into_owned());
-                let sets = self.set.iter().map(|s| s.trim_start_matches("env.").replace([' ', '[', ']', '"'], ""));
+                let sets =
+                    self.set.iter().map(|s| s.trim_start_matches("env.").replace([' ', '[', ']', '{', '}', '"'], ""));
                 std::iter::once(stem).chain(sets).collect::<Vec<_>>().join(",")
             }
         };
@@ -217,5 +218,26 @@ impl TransferResult {
             ));
         }
         Ok(r)
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// The default name is the scenario and the settings with spaces,
+    /// brackets, braces and quotes dropped, so a table or list value names
+    /// a directory too.
+    #[test]
+    fn default_names_take_any_setting() {
+        let t = |set: &[&str]| Target {
+            scenario: None,
+            set: set.iter().map(|s| s.to_string()).collect(),
+            name: None,
+            episodes: 50,
+        };
+        let name = t(&["env.vehicle=\"kinematic\"", "env.airframe_ranges={ mass = [0.8, 1.2] }"]).dir_name("nh-center");
+        assert_eq!(name.unwrap(), "nh-center,vehicle=kinematic,airframe_ranges=mass=0.8,1.2");
+        assert_eq!(t(&["env.wind_mean=[1.5, 0.0, 0.0]"]).dir_name("a/b.toml").unwrap(), "b,wind_mean=1.5,0.0,0.0");
     }
 }

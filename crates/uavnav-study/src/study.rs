@@ -22,6 +22,7 @@ const STUDIES: &[(&str, &str)] = &[
     ("robustness-3d", include_str!("../../../configs/experiments/robustness-3d.toml")),
     ("generalization-3d", include_str!("../../../configs/experiments/generalization-3d.toml")),
     ("dynamic-3d", include_str!("../../../configs/experiments/dynamic-3d.toml")),
+    ("flight-3d", include_str!("../../../configs/experiments/flight-3d.toml")),
 ];
 
 /// Fewest seeds a confirmatory study may declare: at 10, a mean's interval

@@ -12,6 +12,8 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     // robustness-3d: 3 methods × {nominal, randomized} = 6.
     // generalization-3d: 3 methods × 2 map sets × 3 difficulties (factorial) = 18.
     // dynamic-3d: 3 methods.
+    // flight-3d: 2 defaults (quadrotor) + vehicle 1 other level + airframe
+    // 1 other level, × 2 methods = 6.
     let want = [
         ("ablation-2d", 5),
         ("main-3d", 5),
@@ -21,6 +23,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
         ("robustness-3d", 6),
         ("generalization-3d", 18),
         ("dynamic-3d", 3),
+        ("flight-3d", 6),
     ];
     assert_eq!(builtin_names(), want.map(|(n, _)| n));
     for (name, arms) in want {
@@ -42,6 +45,9 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     assert!(r.arms().iter().any(|a| a.label == "td3@training=randomized"));
     assert_eq!(r.tests.len(), 12);
     assert_eq!(r.controllers, ["straight", "apf"]);
+    let f = Study::resolve("flight-3d").unwrap();
+    assert!(f.confirmatory && f.seeds >= 20 && f.tests.len() == 6);
+    assert!(f.arms().iter().any(|a| a.label == "sac@vehicle=kinematic"));
     let g = Study::resolve("generalization-3d").unwrap();
     assert!(g.arms().iter().any(|a| a.label == "sac@maps=random,difficulty=hard"));
 }

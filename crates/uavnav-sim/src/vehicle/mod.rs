@@ -81,7 +81,7 @@ impl VehicleConfig {
         let quadrotor_only = self.airframe.is_some()
             || self.physics_hz.is_some()
             || self.velocity_noise.is_some()
-            || self.airframe_ranges.is_some();
+            || self.airframe_ranges.as_ref().is_some_and(|r| !r.0.is_empty());
         if self.is_kinematic() && quadrotor_only {
             return Some((
                 "vehicle.kind",
