@@ -61,10 +61,10 @@ pub struct UavSnapshot {
     /// With `randomize`: this episode's drawn settings and the draws' stream.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub randomized: Option<Box<Randomized>>,
-    /// With `vehicle.kind = quadrotor`: its body, motors and controller,
-    /// and the stream its velocity noise is drawn from.
+    /// With `vehicle.kind = quadrotor`: its body, motors, controller,
+    /// airframe factors and noise stream.
     #[serde(default, skip_serializing_if = "Option::is_none")]
-    pub quadrotor: Option<Box<(QuadrotorState, Xoshiro256PlusPlus)>>,
+    pub quadrotor: Option<Box<QuadrotorState>>,
 }
 
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]

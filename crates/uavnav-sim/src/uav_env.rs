@@ -5,6 +5,8 @@
 //! module (the episode's own state in `episode`); this file is the one
 //! place that wires them into an episode's reset and step (and its
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
+//! Its length (about 400 lines) is that wiring for two vehicles and the
+//! imperfections; every model it calls lives in its own module.
 
 use crate::dynamics;
 use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
@@ -25,7 +27,6 @@ use crate::vehicle::VehicleKind;
 use crate::world::{Scratch, View, World};
 use glam::DVec3;
 use rand::{RngExt, SeedableRng};
-use rand_distr::Distribution;
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::sync::Arc;
 
@@ -48,9 +49,8 @@ pub struct UavEnv {
     image: Vec<f64>,
     /// With `randomize`: the draws' stream and this episode's settings.
     randomized: Option<Randomized>,
-    /// With `vehicle.kind = quadrotor`: the vehicle, and the stream of the
-    /// velocity noise its controller sees.
-    quadrotor: Option<(Quadrotor, Xoshiro256PlusPlus)>,
+    /// With `vehicle.kind = quadrotor`: the vehicle.
+    quadrotor: Option<Quadrotor>,
     /// The positions after each physics substep of the last step.
     path: Vec<DVec3>,
 }
@@ -94,10 +94,8 @@ impl UavEnv {
                     .vehicle
                     .airframe()
                     .map_err(|e| ScenarioError::Parse { origin: cfg.name.clone(), message: e.to_string() })?;
-                Some((
-                    Quadrotor::new(airframe, cfg.vehicle.physics_hz()),
-                    perturber::stream(0, perturber::VEHICLE_STREAM),
-                ))
+                let (hz, sigma) = (cfg.vehicle.physics_hz(), cfg.vehicle.velocity_noise.unwrap_or(0.0));
+                Some(Quadrotor::new(airframe, hz, sigma, perturber::stream(0, perturber::VEHICLE_STREAM)))
             }
         };
         let (bands, obs_dim) = (cfg.camera.bands, spec.obs_dim);
@@ -154,7 +152,7 @@ impl UavEnv {
             map_seed: self.map_seed,
             perturbations: self.perturber.as_ref().map(|p| Box::new(p.state().clone())),
             randomized: self.randomized.clone().map(Box::new),
-            quadrotor: self.quadrotor.as_ref().map(|(q, noise)| Box::new((*q.state(), noise.clone()))),
+            quadrotor: self.quadrotor.as_ref().map(|q| Box::new(q.state().clone())),
             ..self.ep.snapshot(self.rng.clone())
         }
     }
@@ -178,9 +176,8 @@ impl UavEnv {
         if let (Some(p), Some(state)) = (&mut self.perturber, &s.perturbations) {
             p.restore(state);
         }
-        if let (Some((q, noise)), Some(saved)) = (&mut self.quadrotor, &s.quadrotor) {
-            q.restore(&saved.0);
-            *noise = saved.1.clone();
+        if let (Some(q), Some(saved)) = (&mut self.quadrotor, &s.quadrotor) {
+            q.restore(saved);
         }
         self.observe(None);
     }
@@ -197,19 +194,10 @@ impl UavEnv {
             Some(p) => (p.wind(dt), wrap_angle(p.told().1 - self.ep.yaw)),
             None => (DVec3::ZERO, 0.0),
         };
-        let Some((q, noise)) = &mut self.quadrotor else { unreachable!("called with a quadrotor") };
-        let sigma = self.cfg.vehicle.velocity_noise.unwrap_or(0.0);
-        let normal = rand_distr::Normal::new(0.0, sigma.max(f64::MIN_POSITIVE)).expect("sigma validated");
-        let mut draw = || {
-            if sigma > 0.0 {
-                DVec3::new(normal.sample(noise), normal.sample(noise), normal.sample(noise))
-            } else {
-                DVec3::ZERO
-            }
-        };
+        let Some(q) = &mut self.quadrotor else { unreachable!("called with a quadrotor") };
         self.path.clear();
         let path = &mut self.path;
-        q.fly(command, wind, yaw_offset, &mut draw, dt, |p| path.push(p));
+        q.fly(command, wind, yaw_offset, dt, |p| path.push(p));
         let (p0, t0) = (self.ep.pos, self.ep.time);
         let p1 = *self.path.last().expect("at least one substep");
         self.ep.pos = p1;
@@ -297,11 +285,11 @@ impl Env for UavEnv {
             }
         }
         self.ep = Episode::begin(&self.world, &self.cfg, &mut self.rng, &mut self.scratch);
-        if let Some((q, noise)) = &mut self.quadrotor {
+        if let Some(q) = &mut self.quadrotor {
             if let Some(s) = seed {
-                *noise = perturber::stream(s, perturber::VEHICLE_STREAM);
+                q.reseed(perturber::stream(s, perturber::VEHICLE_STREAM));
             }
-            let factors = self.cfg.vehicle.airframe_ranges.as_ref().map(|r| r.draw(noise)).unwrap_or_default();
+            let factors = q.draw_factors(self.cfg.vehicle.airframe_ranges.as_ref());
             q.reset(self.ep.pos, self.ep.yaw, factors);
         }
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {

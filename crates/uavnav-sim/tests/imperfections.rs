@@ -183,12 +183,7 @@ fn a_restored_env_continues_exactly() {
     let snap = Env::snapshot(&a);
     let mut b = env_with(imp);
     Env::restore(&mut b, &snap).unwrap();
-    assert_eq!(a.observation(), b.observation());
-    for _ in 0..20 {
-        let (sa, sb) = (a.step(&[0.6, -0.1, 0.1]).unwrap(), b.step(&[0.6, -0.1, 0.1]).unwrap());
-        assert_eq!(sa.terms, sb.terms);
-        assert_eq!(a.observation(), b.observation());
-    }
+    common::step_alike(&mut a, &mut b, 20);
 }
 
 /// As options: flat keys of `[env]`, over the scenario's; bad values and

@@ -79,12 +79,13 @@ fn the_crash_test_covers_every_substep() {
     use uavnav_sim::vehicle::quadrotor::Quadrotor;
     let (crash, steps) = (0.1, 40);
     let full = Command { v_xy: 5.0, v_z: 0.0, omega: 0.0 };
-    let mut q = Quadrotor::new(Airframe::resolve("s500").unwrap(), 500.0);
+    let noise = rand::SeedableRng::seed_from_u64(0);
+    let mut q = Quadrotor::new(Airframe::resolve("s500").unwrap(), 500.0, 0.0, noise);
     q.reset(DVec3::new(0.0, 0.0, 5.0), 0.0, Default::default());
     let mut ends = Vec::new();
     let mut path = Vec::new();
     for _ in 0..steps {
-        q.fly(full, DVec3::ZERO, 0.0, || DVec3::ZERO, 0.1, |p| path.push(p));
+        q.fly(full, DVec3::ZERO, 0.0, 0.1, |p| path.push(p));
         ends.push(*path.last().unwrap());
     }
     let near = |p: &DVec3, x: f64| ((p.x - x).powi(2) + p.y.powi(2)).sqrt() - 0.05 < crash;
@@ -138,7 +139,7 @@ fn a_restored_quadrotor_continues_exactly() {
     let snap = Env::snapshot(&a);
     // This episode's airframe factors were drawn from their ranges, and a
     // different episode seed draws others.
-    let factors = |e: &UavEnv| e.snapshot().quadrotor.unwrap().0.factors.0;
+    let factors = |e: &UavEnv| e.snapshot().quadrotor.unwrap().factors.0;
     let f = factors(&a);
     assert!((0.8..1.2).contains(&f[0]) && (0.5..2.0).contains(&f[3]) && f[1] == 1.0, "{f:?}");
     let mut other = make();
@@ -147,12 +148,7 @@ fn a_restored_quadrotor_continues_exactly() {
     let text = serde_json::to_string(&snap).unwrap();
     let mut b = make();
     Env::restore(&mut b, &serde_json::from_str(&text).unwrap()).unwrap();
-    assert_eq!(a.observation(), b.observation());
-    for _ in 0..20 {
-        let (sa, sb) = (a.step(&[0.6, -0.1, 0.1]).unwrap(), b.step(&[0.6, -0.1, 0.1]).unwrap());
-        assert_eq!(sa.terms, sb.terms);
-        assert_eq!(a.observation(), b.observation());
-    }
+    common::step_alike(&mut a, &mut b, 20);
 }
 
 /// As `[env]` options, and refused with one line naming the field.

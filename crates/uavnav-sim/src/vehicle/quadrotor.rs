@@ -8,14 +8,16 @@
 use super::airframe::Airframe;
 use super::controller::{estimate, Controller};
 use super::motors;
-use super::randomize::Factors;
+use super::randomize::{AirframeRanges, Factors};
 use super::rigid_body::Body;
 use crate::dynamics::Command;
 use glam::{DQuat, DVec3};
+use rand_distr::{Distribution, Normal};
+use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
 
 /// Everything that moves: what a snapshot saves.
-#[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
+#[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 pub struct QuadrotorState {
     pub body: Body,
     /// Rotor speeds, rad/s.
@@ -26,6 +28,8 @@ pub struct QuadrotorState {
     /// This episode's airframe factors (`randomize.rs`; all 1 without ranges).
     #[serde(default)]
     pub factors: Factors,
+    /// The stream the velocity noise and the factors are drawn from.
+    pub noise: Xoshiro256PlusPlus,
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -35,34 +39,45 @@ pub struct Quadrotor {
     /// The one flown this episode: the nominal one scaled by `state.factors`.
     airframe: Airframe,
     physics_hz: f64,
+    /// The standard deviation of the velocity the controller sees, m/s per axis.
+    velocity_noise: f64,
     state: QuadrotorState,
 }
 
 impl Quadrotor {
-    pub fn new(airframe: Airframe, physics_hz: f64) -> Quadrotor {
+    /// At rest at the origin; `noise` is the stream the velocity noise
+    /// (standard deviation `velocity_noise`) and the factors are drawn from.
+    pub fn new(airframe: Airframe, physics_hz: f64, velocity_noise: f64, noise: Xoshiro256PlusPlus) -> Quadrotor {
         let state = QuadrotorState {
             body: Body::at_rest(DVec3::ZERO, 0.0),
             omega: [0.0; 4],
             omega_cmd: [0.0; 4],
             controller: Controller::new(0.0),
             factors: Factors::default(),
+            noise,
         };
-        Quadrotor { nominal: airframe.clone(), airframe, physics_hz, state }
+        Quadrotor { nominal: airframe.clone(), airframe, physics_hz, velocity_noise, state }
+    }
+
+    /// The noise stream from here on (an episode seed's).
+    pub fn reseed(&mut self, noise: Xoshiro256PlusPlus) {
+        self.state.noise = noise;
+    }
+
+    /// Factors drawn from `ranges` on the noise stream (all 1 without ranges).
+    pub fn draw_factors(&mut self, ranges: Option<&AirframeRanges>) -> Factors {
+        ranges.map(|r| r.draw(&mut self.state.noise)).unwrap_or_default()
     }
 
     /// Hovering at `p` with heading `yaw`, at rest, on the nominal airframe
     /// scaled by `factors`: the motors at its hover speed, the
-    /// controller's integrals empty.
+    /// controller's integrals empty; the noise stream goes on.
     pub fn reset(&mut self, p: DVec3, yaw: f64, factors: Factors) {
         self.airframe = factors.apply(&self.nominal);
         let h = self.airframe.hover_speed();
-        self.state = QuadrotorState {
-            body: Body::at_rest(p, yaw),
-            omega: [h; 4],
-            omega_cmd: [h; 4],
-            controller: Controller::new(yaw),
-            factors,
-        };
+        let s = &mut self.state;
+        (s.body, s.omega, s.omega_cmd) = (Body::at_rest(p, yaw), [h; 4], [h; 4]);
+        (s.controller, s.factors) = (Controller::new(yaw), factors);
     }
 
     pub fn state(&self) -> &QuadrotorState {
@@ -71,7 +86,7 @@ impl Quadrotor {
 
     pub fn restore(&mut self, s: &QuadrotorState) {
         self.airframe = s.factors.apply(&self.nominal);
-        self.state = *s;
+        self.state = s.clone();
     }
 
     pub fn airframe(&self) -> &Airframe {
@@ -85,17 +100,9 @@ impl Quadrotor {
 
     /// Flies command `c` for `dt` seconds in the wind `wind` (held over the
     /// period), the controller seeing the heading offset by `yaw_offset`
-    /// and the velocity plus `v_noise()` (drawn at every substep). Calls
+    /// and the velocity with its noise (drawn at every substep). Calls
     /// `each(p)` with the position after every substep (the crash test's).
-    pub fn fly(
-        &mut self,
-        c: Command,
-        wind: DVec3,
-        yaw_offset: f64,
-        mut v_noise: impl FnMut() -> DVec3,
-        dt: f64,
-        mut each: impl FnMut(DVec3),
-    ) {
+    pub fn fly(&mut self, c: Command, wind: DVec3, yaw_offset: f64, dt: f64, mut each: impl FnMut(DVec3)) {
         let n = self.substeps(dt);
         let h = dt / n as f64;
         // The controller's model is the nominal airframe; the body, the
@@ -104,8 +111,13 @@ impl Quadrotor {
         let s = &mut self.state;
         let (compass, decay) = (DQuat::from_rotation_z(yaw_offset), motors::decay(a, h));
         let tan_tilt = model.gains.tilt_max_deg.to_radians().tan();
+        let normal = (self.velocity_noise > 0.0).then(|| Normal::new(0.0, self.velocity_noise).expect("validated"));
         for _ in 0..n {
-            let est = estimate(&s.body, compass, v_noise());
+            let v_noise = match &normal {
+                Some(d) => DVec3::new(d.sample(&mut s.noise), d.sample(&mut s.noise), d.sample(&mut s.noise)),
+                None => DVec3::ZERO,
+            };
+            let est = estimate(&s.body, compass, v_noise);
             s.omega_cmd = s.controller.update(model, &est, c, tan_tilt, h);
             motors::respond(&mut s.omega, &s.omega_cmd, a, decay);
             let (thrust, tau) = motors::wrench(&s.omega, a);
@@ -128,16 +140,18 @@ impl Quadrotor {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use rand::SeedableRng;
 
     fn hover(name: &str) -> Quadrotor {
-        let mut q = Quadrotor::new(Airframe::resolve(name).unwrap(), 500.0);
+        let noise = Xoshiro256PlusPlus::seed_from_u64(0);
+        let mut q = Quadrotor::new(Airframe::resolve(name).unwrap(), 500.0, 0.0, noise);
         q.reset(DVec3::new(0.0, 0.0, 10.0), 0.0, Factors::default());
         q
     }
 
     fn fly(q: &mut Quadrotor, c: Command, wind: DVec3, seconds: f64) {
         for _ in 0..(seconds / 0.1).round() as usize {
-            q.fly(c, wind, 0.0, || DVec3::ZERO, 0.1, |_| {});
+            q.fly(c, wind, 0.0, 0.1, |_| {});
         }
     }
 
@@ -182,7 +196,7 @@ mod tests {
         let c = Command { v_xy: 4.0, v_z: 0.0, omega: 0.0 };
         let (mut t10, mut t90, mut peak, mut t) = (None, None, 0.0f64, 0.0);
         for _ in 0..3000 {
-            q.fly(c, DVec3::ZERO, 0.0, || DVec3::ZERO, 0.01, |_| {});
+            q.fly(c, DVec3::ZERO, 0.0, 0.01, |_| {});
             t += 0.01;
             let v = q.state.body.v.x;
             peak = peak.max(v);
@@ -216,7 +230,7 @@ mod tests {
         let want = delta_a * ((p1 * t_peak).exp() - (p2 * t_peak).exp()) / (p1 - p2);
         let mut peak = 0.0f64;
         for _ in 0..1500 {
-            q.fly(Command::default(), DVec3::new(2.0, 0.0, 0.0), 0.0, || DVec3::ZERO, 0.01, |_| {});
+            q.fly(Command::default(), DVec3::new(2.0, 0.0, 0.0), 0.0, 0.01, |_| {});
             peak = peak.max(q.state.body.v.x);
         }
         assert!((peak - want).abs() < 0.15 * want, "peak {peak}, worked out {want}");

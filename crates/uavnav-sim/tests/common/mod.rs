@@ -30,3 +30,15 @@ pub fn open_scene(goal: DVec3, extra: Vec<Primitive>) -> Scene {
 pub fn make_envs(name: &str, options: &EnvOptions, n: usize) -> Result<Vec<Box<dyn Env>>, EnvError> {
     Simulator.make(&Scenario::resolve(name, options)?, n)
 }
+
+/// Steps two envs alike `steps` times, from equal observations, asserting
+/// equal reward terms and observations at every step (a restored env
+/// against the one it was taken from).
+pub fn step_alike(a: &mut dyn Env, b: &mut dyn Env, steps: usize) {
+    assert_eq!(a.observation(), b.observation());
+    for _ in 0..steps {
+        let (sa, sb) = (a.step(&[0.6, -0.1, 0.1]).unwrap(), b.step(&[0.6, -0.1, 0.1]).unwrap());
+        assert_eq!(sa.terms, sb.terms);
+        assert_eq!(a.observation(), b.observation());
+    }
+}
