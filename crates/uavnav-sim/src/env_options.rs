@@ -12,7 +12,7 @@ use crate::scene::difficulty::Difficulty;
 use crate::sensor::CameraRows;
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use crate::vehicle::randomize::AirframeRanges;
-use crate::vehicle::VehicleKind;
+use crate::vehicle::{CameraMount, VehicleKind};
 use serde::de::IgnoredAny;
 use serde::{Deserialize, Serialize};
 use std::collections::BTreeMap;
@@ -46,6 +46,9 @@ pub struct VehicleOptions {
     pub velocity_noise: Option<f64>,
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub airframe_ranges: Option<AirframeRanges>,
+    /// `gimballed` (default) or `body`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera_mount: Option<CameraMount>,
 }
 
 /// Which maps the episodes fly in.
@@ -130,6 +133,7 @@ const KEYS: &[&str] = &[
     "physics_hz",
     "velocity_noise",
     "airframe_ranges",
+    "camera_mount",
 ];
 
 impl TryFrom<Checked> for EnvOptions {
@@ -178,6 +182,7 @@ impl EnvOptions {
         v.physics_hz = o.physics_hz.or(v.physics_hz);
         v.velocity_noise = o.velocity_noise.or(v.velocity_noise);
         v.airframe_ranges = o.airframe_ranges.clone().or(v.airframe_ranges.take());
+        v.camera_mount = o.camera_mount.or(v.camera_mount);
         cfg
     }
 }
@@ -226,6 +231,7 @@ mod tests {
                 physics_hz: Some(1000.0),
                 velocity_noise: Some(0.05),
                 airframe_ranges: Some(AirframeRanges([("mass".to_string(), [0.8, 1.2])].into_iter().collect())),
+                camera_mount: Some(CameraMount::Body),
             },
         };
         let table: toml::Table = toml::from_str(&toml::to_string(&all).unwrap()).unwrap();

@@ -45,7 +45,8 @@ pub struct UavEnv {
     map_seed: Option<u64>,
     /// The imperfections, when any is on (`imperfection`).
     perturber: Option<Perturber>,
-    /// The depth image, with the `pixel` sensor model (empty otherwise).
+    /// The depth image, with the `pixel` sensor model or a body-fixed
+    /// camera (empty otherwise).
     image: Vec<f64>,
     /// With `randomize`: the draws' stream and this episode's settings.
     randomized: Option<Randomized>,
@@ -114,9 +115,9 @@ impl UavEnv {
                 rng: perturber::stream(0, perturber::RANDOMIZE_STREAM),
                 imperfections: Imperfections::default(),
             }),
-            image: match cfg.imperfections.sensor_model {
-                Some(SensorModel::Pixel) => vec![0.0; cfg.camera.width * cfg.camera.height],
-                _ => Vec::new(),
+            image: match cfg.imperfections.sensor_model == Some(SensorModel::Pixel) || cfg.vehicle.body_fixed_camera() {
+                true => vec![0.0; cfg.camera.width * cfg.camera.height],
+                false => Vec::new(),
             },
             quadrotor,
             path: Vec::new(),
@@ -213,12 +214,22 @@ impl UavEnv {
     /// the policy is told (the estimate, after `dt` more seconds of bias
     /// drift; `None`: the one last told, as after a restore). Returns the
     /// true geometry, which the reward and termination use.
+    /// The camera's attitude when it is fixed to the quadrotor's body
+    /// (`None`: gimballed level at the heading).
+    fn body_fixed_camera(&self) -> Option<glam::DQuat> {
+        let q = self.quadrotor.as_ref().filter(|_| self.cfg.vehicle.body_fixed_camera());
+        q.map(|q| q.state().body.q)
+    }
+
     fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.ep.pos, self.ep.yaw, self.ep.goal);
         let cam = &self.cfg.camera;
         let view = View { pos: self.ep.pos, yaw: self.ep.yaw, t: self.ep.time };
         // The true risks (the reward's and the telemetry's).
-        if self.image.is_empty() {
+        if let Some(q) = self.body_fixed_camera() {
+            self.world.mounted_depth_image(cam, view, q, &mut self.scratch, &mut self.image);
+            cam.band_risks_of_image(&self.image, &mut self.risks);
+        } else if self.image.is_empty() {
             self.world.band_risks(cam, view, &mut self.scratch, &mut self.risks);
         } else {
             self.world.depth_image(cam, view, &mut self.scratch, &mut self.image);
@@ -386,7 +397,10 @@ impl Env for UavEnv {
         let cam = &self.cfg.camera;
         let mut depth = vec![0.0; cam.width * cam.height];
         let view = View { pos: self.ep.pos, yaw: self.ep.yaw, t: self.ep.time };
-        self.world.depth_image(cam, view, &mut Scratch::default(), &mut depth);
+        match self.body_fixed_camera() {
+            Some(q) => self.world.mounted_depth_image(cam, view, q, &mut Scratch::default(), &mut depth),
+            None => self.world.depth_image(cam, view, &mut Scratch::default(), &mut depth),
+        }
         Some(DepthImage { width: cam.width, height: cam.height, depth })
     }
 

@@ -6,8 +6,8 @@ use crate::geometry::index::Visited;
 use crate::geometry::sweep::{self, Flight};
 use crate::geometry::{query, GridIndex, Primitive};
 use crate::scene::Scene;
-use crate::sensor::{DepthCamera, PixelScratch, SensorScratch, Solid, Solids};
-use glam::{DVec2, DVec3};
+use crate::sensor::{DepthCamera, MountedScratch, Obstacles, PixelScratch, SensorScratch, Solid, Solids};
+use glam::{DQuat, DVec2, DVec3};
 
 /// Grid cell side in metres: a few obstacles per cell in nh-center.
 const CELL: f64 = 8.0;
@@ -33,9 +33,12 @@ pub struct View {
 pub struct Scratch {
     pub sensor: SensorScratch,
     pub pixel: PixelScratch,
+    pub mounted: MountedScratch,
     visited: Visited,
-    /// The movers placed at the instant of the current query.
+    /// The movers placed at the instant of the current query, as the
+    /// level camera's solids and as primitives.
     moving: Vec<Solid>,
+    placed: Vec<Primitive>,
     /// A shuttle's turns within a period (`sweep`).
     turns: Vec<f64>,
 }
@@ -154,6 +157,22 @@ impl World {
         let moving = self.movers_at(view.t, &mut scratch.moving);
         let solids = Solids { fixed: &self.solids, index: &self.index, moving };
         camera.depth_image(solids, view.pos, view.yaw, &mut scratch.pixel, out);
+    }
+
+    /// The depth image of a camera fixed to the body, at `view.pos` with
+    /// attitude `q` (camera FLU → world; `sensor::mounted`), into `out`.
+    pub fn mounted_depth_image(
+        &self,
+        camera: &DepthCamera,
+        view: View,
+        q: DQuat,
+        scratch: &mut Scratch,
+        out: &mut [f64],
+    ) {
+        scratch.placed.clear();
+        scratch.placed.extend(self.scene.movers.iter().map(|m| m.at(view.t)));
+        let obstacles = Obstacles { fixed: &self.scene.obstacles, index: &self.index, moving: &scratch.placed };
+        camera.mounted_depth_image(obstacles, view.pos, q, &mut scratch.mounted, out);
     }
 
     /// Band risks seen from `pos` with heading `yaw` at episode time `t`.

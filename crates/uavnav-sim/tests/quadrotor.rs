@@ -190,3 +190,59 @@ fn options_switch_it_and_refuse_what_cannot_fly() {
     std::fs::write(&heavy, text).unwrap();
     refused(&format!("vehicle = \"quadrotor\"\nairframe = \"{}\"", heavy.display()), "motors that lift the mass");
 }
+
+/// A camera fixed to the body: hovering level, it observes what the
+/// gimballed camera does; accelerating forward from rest at full speed the
+/// vehicle pitches nose down by more than 10° (and less than its
+/// acceleration limit allows), and the bands it reports are
+/// those of the tilted camera (the world's mounted image at the body's
+/// attitude), not the level camera's.
+#[test]
+fn a_body_fixed_camera_pitches_with_the_vehicle() {
+    use uavnav_sim::vehicle::CameraMount;
+    use uavnav_sim::world::{Scratch, View};
+    let wall = Primitive::Cylinder(Cylinder { center: DVec2::new(9.0, 0.0), radius: 2.0, z_min: 0.0, z_max: 30.0 });
+    let make = |mount| {
+        let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+        cfg.vehicle.kind = VehicleKind::Quadrotor;
+        cfg.vehicle.camera_mount = mount;
+        let world = Arc::new(World::new(open_scene(DVec3::new(45.0, 0.0, 5.0), vec![wall])));
+        (UavEnv::with_world(&cfg, world.clone()).unwrap(), world, cfg)
+    };
+    let (mut level, _, _) = make(None);
+    let (mut body, world, cfg) = make(Some(CameraMount::Body));
+    let hover = [-1.0, 0.0, 0.0];
+    level.reset(Some(1));
+    body.reset(Some(1));
+    for _ in 0..3 {
+        level.step(&hover).unwrap();
+        body.step(&hover).unwrap();
+        let (a, b) = (level.observation(), body.observation());
+        let diff: f32 = a.iter().zip(b).map(|(x, y)| (x - y).abs()).fold(0.0, f32::max);
+        assert!(diff < 1e-6, "hovering, the two cameras differ by {diff}");
+    }
+    // Full speed ahead: the pitch grows towards the acceleration limit's
+    // tilt, atan(accel_max_xy/g) = 27.0° for s500, and never beyond it.
+    let full = [1.0, 0.0, 0.0];
+    let pitch_of = |env: &UavEnv| {
+        let q = env.snapshot().quadrotor.unwrap().body.q;
+        (q * DVec3::X).z.asin().to_degrees()
+    };
+    let mut pitch = 0.0f64;
+    for _ in 0..3 {
+        level.step(&full).unwrap();
+        body.step(&full).unwrap();
+        pitch = pitch.min(pitch_of(&body));
+    }
+    assert!(pitch < -10.0 && pitch > -(5.0f64 / 9.81).atan().to_degrees() - 0.5, "pitch {pitch}°");
+    let s = body.snapshot();
+    let q = s.quadrotor.as_ref().unwrap().body.q;
+    let mut image = vec![0.0; cfg.camera.width * cfg.camera.height];
+    let view = View { pos: DVec3::from_array(s.pos), yaw: s.yaw, t: s.time };
+    world.mounted_depth_image(&cfg.camera, view, q, &mut Scratch::default(), &mut image);
+    let mut risks = vec![0.0; cfg.camera.bands];
+    cfg.camera.band_risks_of_image(&image, &mut risks);
+    let told = &body.telemetry().unwrap().risks;
+    assert!(told.iter().zip(&risks).all(|(x, y)| (x - y).abs() < 1e-12), "{told:?} vs {risks:?}");
+    assert!(told != &level.telemetry().unwrap().risks, "the tilted camera reports what the level one does");
+}

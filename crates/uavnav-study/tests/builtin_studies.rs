@@ -46,7 +46,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     assert_eq!(r.tests.len(), 12);
     assert_eq!(r.controllers, ["straight", "apf"]);
     let f = Study::resolve("flight-3d").unwrap();
-    assert!(f.confirmatory && f.seeds >= 20 && f.tests.len() == 6);
+    assert!(f.confirmatory && f.seeds >= 20 && f.tests.len() == 7);
     assert!(f.arms().iter().any(|a| a.label == "sac@vehicle=kinematic"));
     let g = Study::resolve("generalization-3d").unwrap();
     assert!(g.arms().iter().any(|a| a.label == "sac@maps=random,difficulty=hard"));

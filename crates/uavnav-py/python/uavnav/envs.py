@@ -47,7 +47,8 @@ class UavNavEnv(gym.Env):
     ``camera_rows`` ("all", "above_horizon"), the imperfections, e.g.
     ``tau_velocity=0.3``, ``wind_mean=[2.0, 0.0, 0.0]``, ``gnss_sigma=0.5``,
     and the vehicle (docs/vehicles.md): ``vehicle="quadrotor"``,
-    ``airframe="s500"``, ``physics_hz=500.0``, ``velocity_noise=0.05``.
+    ``airframe="s500"``, ``physics_hz=500.0``, ``velocity_noise=0.05``,
+    ``camera_mount="body"``.
     """
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 10}

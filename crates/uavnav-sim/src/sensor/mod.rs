@@ -1,9 +1,11 @@
 //! The UAV's perception: a forward depth camera reduced to five band risks.
 pub mod camera;
 pub mod depth;
+pub mod mounted;
 pub mod pixel;
 pub mod solid;
 pub use camera::{CameraRows, DepthCamera};
 pub use depth::SensorScratch;
+pub use mounted::{MountedScratch, Obstacles};
 pub use pixel::PixelScratch;
 pub use solid::{Solid, Solids};

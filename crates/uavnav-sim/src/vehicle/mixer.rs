@@ -16,16 +16,14 @@ use glam::DVec3;
 pub fn mix(thrust: f64, tau: DVec3, a: &Airframe) -> [f64; 4] {
     let m = &a.motor;
     let d = a.arm / std::f64::consts::SQRT_2;
-    let kappa = m.k_m / m.k_f;
+    let (k_rp, k_yaw_t) = (0.25 / d, 0.25 * m.k_f / m.k_m);
     let (t_min, t_max) = (m.k_f * m.omega_min * m.omega_min, m.k_f * m.omega_max * m.omega_max);
-    let mut rp = [0.0; 4];
-    let mut yaw = [0.0; 4];
+    let (mut rp, mut yaw) = ([0.0; 4], [0.0; 4]);
     for i in 0..4 {
         let [x, y] = POSITIONS[i];
-        rp[i] = y * tau.x / (4.0 * d) - x * tau.y / (4.0 * d);
-        yaw[i] = -SPIN[i] * tau.z / (4.0 * kappa);
+        rp[i] = (y * tau.x - x * tau.y) * k_rp;
+        yaw[i] = -SPIN[i] * tau.z * k_yaw_t;
     }
-    // Roll and pitch: scaled only if their spread alone exceeds the range.
     let (lo, hi) = rp.iter().fold((f64::INFINITY, f64::NEG_INFINITY), |(l, h), &v| (l.min(v), h.max(v)));
     let spread = hi - lo;
     if spread > t_max - t_min {
@@ -45,10 +43,10 @@ pub fn mix(thrust: f64, tau: DVec3, a: &Airframe) -> [f64; 4] {
             k_yaw = k_yaw.min(((t_min - t) / yaw[i]).max(0.0));
         }
     }
-    let mut out = [0.0; 4];
+    let (mut out, inv_k_f) = ([0.0; 4], 1.0 / m.k_f);
     for i in 0..4 {
         let t = (base + rp[i] + k_yaw * yaw[i]).clamp(t_min, t_max);
-        out[i] = (t / m.k_f).sqrt();
+        out[i] = (t * inv_k_f).sqrt();
     }
     out
 }

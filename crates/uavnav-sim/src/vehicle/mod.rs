@@ -27,13 +27,27 @@ pub enum VehicleKind {
     Quadrotor,
 }
 
+/// Where the depth camera is mounted on a quadrotor.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "lowercase")]
+pub enum CameraMount {
+    /// On a gimbal that holds it level at the vehicle's heading: the bands
+    /// mean what they mean on the kinematic vehicle (the default).
+    #[default]
+    Gimballed,
+    /// Fixed to the body: it rolls and pitches with the vehicle
+    /// (`sensor::mounted`).
+    Body,
+}
+
 /// Physics rates allowed, Hz.
 pub const PHYSICS_HZ: std::ops::RangeInclusive<f64> = 500.0..=10_000.0;
 /// The default physics rate, Hz.
 pub const DEFAULT_PHYSICS_HZ: f64 = 500.0;
 
 /// The scenario's vehicle (`[vehicle]`, or the env options `vehicle`,
-/// `airframe`, `physics_hz`, `velocity_noise`).
+/// `airframe`, `physics_hz`, `velocity_noise`, `airframe_ranges`,
+/// `camera_mount`).
 #[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
 pub struct VehicleConfig {
@@ -54,6 +68,9 @@ pub struct VehicleConfig {
     /// scaled by, drawn at each episode's start (`randomize.rs`).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub airframe_ranges: Option<AirframeRanges>,
+    /// `gimballed` (default) or `body`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub camera_mount: Option<CameraMount>,
 }
 
 impl VehicleConfig {
@@ -64,6 +81,11 @@ impl VehicleConfig {
     /// The airframe flown (the named one, or the default).
     pub fn airframe(&self) -> Result<Airframe, AirframeError> {
         Airframe::resolve(self.airframe.as_deref().unwrap_or(DEFAULT_AIRFRAME))
+    }
+
+    /// Whether the camera rolls and pitches with the body.
+    pub fn body_fixed_camera(&self) -> bool {
+        self.camera_mount == Some(CameraMount::Body)
     }
 
     pub fn physics_hz(&self) -> f64 {
@@ -81,12 +103,13 @@ impl VehicleConfig {
         let quadrotor_only = self.airframe.is_some()
             || self.physics_hz.is_some()
             || self.velocity_noise.is_some()
+            || self.camera_mount.is_some()
             || self.airframe_ranges.as_ref().is_some_and(|r| !r.0.is_empty());
         if self.is_kinematic() && quadrotor_only {
             return Some((
                 "vehicle.kind",
                 "kinematic".into(),
-                "quadrotor with airframe, physics_hz, velocity_noise or airframe_ranges (the kinematic model has none)"
+                "quadrotor with airframe, physics_hz, velocity_noise, airframe_ranges or camera_mount (the kinematic model has none)"
                     .into(),
             ));
         }

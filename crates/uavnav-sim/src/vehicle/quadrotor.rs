@@ -6,7 +6,7 @@
 //! heading does over the period.
 
 use super::airframe::Airframe;
-use super::controller::{estimate, Controller};
+use super::controller::{Controller, Schedule, Setpoint};
 use super::motors;
 use super::randomize::{AirframeRanges, Factors};
 use super::rigid_body::Body;
@@ -28,7 +28,8 @@ pub struct QuadrotorState {
     /// This episode's airframe factors (`randomize.rs`; all 1 without ranges).
     #[serde(default)]
     pub factors: Factors,
-    /// The stream the velocity noise and the factors are drawn from.
+    /// The stream the velocity noise (drawn at each velocity-loop update)
+    /// and the factors are drawn from.
     pub noise: Xoshiro256PlusPlus,
 }
 
@@ -100,7 +101,7 @@ impl Quadrotor {
 
     /// Flies command `c` for `dt` seconds in the wind `wind` (held over the
     /// period), the controller seeing the heading offset by `yaw_offset`
-    /// and the velocity with its noise (drawn at every substep). Calls
+    /// and the velocity with its noise (drawn at each velocity-loop update). Calls
     /// `each(p)` with the position after every substep (the crash test's).
     pub fn fly(&mut self, c: Command, wind: DVec3, yaw_offset: f64, dt: f64, mut each: impl FnMut(DVec3)) {
         let n = self.substeps(dt);
@@ -112,13 +113,15 @@ impl Quadrotor {
         let (compass, decay) = (DQuat::from_rotation_z(yaw_offset), motors::decay(a, h));
         let tan_tilt = model.gains.tilt_max_deg.to_radians().tan();
         let normal = (self.velocity_noise > 0.0).then(|| Normal::new(0.0, self.velocity_noise).expect("validated"));
+        let schedule = Schedule::at(self.physics_hz);
+        let sp = Setpoint::new(c, schedule, h);
         for _ in 0..n {
-            let v_noise = match &normal {
-                Some(d) => DVec3::new(d.sample(&mut s.noise), d.sample(&mut s.noise), d.sample(&mut s.noise)),
-                None => DVec3::ZERO,
+            let (v, noise) = (s.body.v, &mut s.noise);
+            let v_hat = || match &normal {
+                Some(d) => v + DVec3::new(d.sample(noise), d.sample(noise), d.sample(noise)),
+                None => v,
             };
-            let est = estimate(&s.body, compass, v_noise);
-            s.omega_cmd = s.controller.update(model, &est, c, tan_tilt, h);
+            s.omega_cmd = s.controller.update(model, schedule, &s.body, compass, v_hat, &sp, tan_tilt, h);
             motors::respond(&mut s.omega, &s.omega_cmd, a, decay);
             let (thrust, tau) = motors::wrench(&s.omega, a);
             s.body.step(a, thrust, tau, wind, h);
@@ -187,7 +190,7 @@ mod tests {
     /// the inner loops much faster, the velocity loop is s² + K_v s + K_i
     /// (K_v = 1.8/s, K_i = 0.4/s² for s500), poles −1.54 and −0.26, ζ =
     /// K_v/(2√K_i) = 1.42: no overshoot, and the fast pole gives the 10–90 %
-    /// rise of a first-order loop, 2.2/K_v = 1.22 s (measured 1.23; the
+    /// rise of a first-order loop, 2.2/K_v = 1.22 s (measured 1.22; the
     /// bounds allow 10 % for the inner loops' lag); the slow pole removes
     /// the drag's steady error (0.55 m/s under P alone at 4 m/s) within 30 s.
     #[test]

@@ -5,12 +5,12 @@
 //!   J ω̇ = τ − ω × Jω,                                                      q̇ = ½ q ⊗ (0, ω)
 //!
 //! integrated semi-implicitly (symplectic Euler: v, then p with the new v;
-//! ω, then q by the exact rotation of ω over the step), which at the
+//! ω, then q by the exact rotation of ω over the step, `rotation`), which at the
 //! physics rates used here (500 Hz and more) keeps hover and free fall
 //! exact to rounding and the attitude a unit quaternion.
 
 use super::airframe::{Airframe, GRAVITY};
-use glam::{DQuat, DVec3};
+use glam::{DMat3, DQuat, DVec3};
 use serde::{Deserialize, Serialize};
 
 #[derive(Clone, Copy, Debug, PartialEq, Serialize, Deserialize)]
@@ -37,20 +37,38 @@ impl Body {
     /// z), the body torque `tau` (N·m) and the wind `wind` (m/s, world).
     pub fn step(&mut self, a: &Airframe, thrust: f64, tau: DVec3, wind: DVec3, dt: f64) {
         let v_air = self.v - wind;
-        let rotor_drag = self.q * (DVec3::from(a.drag.rotor) * (self.q.inverse() * v_air));
-        let force = self.q * DVec3::new(0.0, 0.0, thrust)
+        let r = DMat3::from_quat(self.q);
+        let rotor_drag = r * (DVec3::from(a.drag.rotor) * (r.transpose() * v_air));
+        let force = r.z_axis * thrust
             - DVec3::new(0.0, 0.0, a.mass * GRAVITY)
             - rotor_drag
             - a.drag.body * v_air.length() * v_air;
-        self.v += force / a.mass * dt;
+        self.v += force * (dt / a.mass);
         self.p += self.v * dt;
         let j = DVec3::from(a.inertia);
-        let w_dot = (tau - self.w.cross(j * self.w)) / j;
+        let w_dot = (tau - self.w.cross(j * self.w)) * j.recip();
         self.w += w_dot * dt;
-        let angle = self.w.length() * dt;
-        if angle > 0.0 {
-            self.q = (self.q * DQuat::from_axis_angle(self.w / self.w.length(), angle)).normalize();
-        }
+        self.q = (self.q * rotation(self.w, dt)).normalize();
+    }
+}
+
+/// exp(½ ω dt), the rotation by ω held over `dt`: (ω̂ sin(θ/2), cos(θ/2))
+/// with θ = |ω| dt. Below θ/2 = 0.1 (ω < 100 rad/s at 500 Hz) by the
+/// series of sin(x)/x and cos x to x⁸, whose next terms are below 3·10⁻¹⁷
+/// (no square root, no sincos); above it, exactly.
+fn rotation(w: DVec3, dt: f64) -> DQuat {
+    let half = 0.5 * dt;
+    let x2 = w.length_squared() * half * half;
+    if x2 < 0.01 {
+        // Horner's form, each 1/n a constant (a division would not fold).
+        let f = |n: f64| x2 * (1.0 / n);
+        let sinc = 1.0 - f(6.0) * (1.0 - f(20.0) * (1.0 - f(42.0) * (1.0 - f(72.0))));
+        let cos = 1.0 - f(2.0) * (1.0 - f(12.0) * (1.0 - f(30.0) * (1.0 - f(56.0))));
+        let v = w * (half * sinc);
+        DQuat::from_xyzw(v.x, v.y, v.z, cos)
+    } else {
+        let angle = w.length() * dt;
+        DQuat::from_axis_angle(w / w.length(), angle)
     }
 }
 
@@ -65,6 +83,19 @@ mod tests {
     /// Motors off and no drag: free fall, v = −g t and z = z₀ − g t²/2
     /// (the symplectic step's position error is g·dt·t/2, below 3 mm at
     /// 1 kHz over 2 s).
+    /// The series rotation equals glam's axis-angle one to rounding, on
+    /// both sides of where it switches.
+    #[test]
+    fn the_series_rotation_is_the_exact_one() {
+        for &(w, dt) in &[(1e-9, 0.002), (0.3, 0.002), (40.0, 0.002), (99.9, 0.002), (100.1, 0.002), (3.0, 0.1)] {
+            let axis = DVec3::new(0.3, -0.5, 0.8).normalize();
+            let got = rotation(axis * w, dt);
+            let want = DQuat::from_axis_angle(axis, w * dt);
+            assert!((got - want).length() < 4e-16, "{w} rad/s: {got:?} vs {want:?}");
+        }
+        assert_eq!(rotation(DVec3::ZERO, 0.002), DQuat::IDENTITY);
+    }
+
     #[test]
     fn free_fall_is_g_t_squared_over_two() {
         let mut a = s500();

@@ -288,6 +288,11 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
         (set("env.vehicle=\"rocket\""), "unknown variant `rocket`, expected `kinematic` or `quadrotor`"),
         (set("env.airframe=\"s500\""), "vehicle.kind = kinematic is not allowed"),
+        (set("env.camera_mount=\"body\""), "vehicle.kind = kinematic is not allowed"),
+        (
+            train(&["--set", "env.vehicle=\"quadrotor\"", "--set", "env.camera_mount=\"tilted\""]),
+            "unknown variant `tilted`, expected `gimballed` or `body`",
+        ),
         (
             train(&["--set", "env.vehicle=\"quadrotor\"", "--set", "env.airframe=\"blimp\""]),
             "unknown airframe `blimp`: allowed are s500, crazyflie, fpv5, or a path to an airframe .toml",

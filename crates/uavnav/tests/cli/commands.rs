@@ -196,7 +196,7 @@ fn eval_elsewhere_writes_under_transfer_and_never_over_the_run() {
 /// A published policy flown through the quadrotor by `uavnav eval --set
 /// env.vehicle=...`: the numbers `docs/vehicles.md` prints for
 /// main-3d-40's sac seed 0 (success 0.70 on the kinematic model with no
-/// wind and 0.00 in a 3 m/s wind; 0.72 and 0.58 through the quadrotor), on a copy of the
+/// wind and 0.00 in a 3 m/s wind; 0.60 and 0.68 through the quadrotor), on a copy of the
 /// run, with the vehicle recorded in the transfer's result.
 #[test]
 fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
@@ -219,8 +219,8 @@ fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
     let wind = "env.wind_mean=[3.0,0.0,0.0]";
     assert_eq!(success(&["env.wind_mean=[0.0,0.0,0.0]"]), 0.70);
     assert_eq!(success(&[wind]), 0.00);
-    assert_eq!(success(&[quad]), 0.72);
-    assert_eq!(success(&[quad, wind]), 0.58);
+    assert_eq!(success(&[quad]), 0.60);
+    assert_eq!(success(&[quad, wind]), 0.68);
     let dir = std::fs::read_dir(run.join("transfer")).unwrap().flatten().find(|e| {
         let t = std::fs::read_to_string(e.path().join("transfer.json")).unwrap_or_default();
         t.contains("quadrotor") && !t.contains("wind_mean")
