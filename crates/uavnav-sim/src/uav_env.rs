@@ -210,10 +210,6 @@ impl UavEnv {
         (clearance, inside)
     }
 
-    /// Senses at the true pose and writes the observation from the pose
-    /// the policy is told (the estimate, after `dt` more seconds of bias
-    /// drift; `None`: the one last told, as after a restore). Returns the
-    /// true geometry, which the reward and termination use.
     /// The camera's attitude when it is fixed to the quadrotor's body
     /// (`None`: gimballed level at the heading).
     fn body_fixed_camera(&self) -> Option<glam::DQuat> {
@@ -221,6 +217,10 @@ impl UavEnv {
         q.map(|q| q.state().body.q)
     }
 
+    /// Senses at the true pose and writes the observation from the pose
+    /// the policy is told (the estimate, after `dt` more seconds of bias
+    /// drift; `None`: the one last told, as after a restore). Returns the
+    /// true geometry, which the reward and termination use.
     fn observe(&mut self, dt: Option<f64>) -> Relative {
         let rel = Relative::new(self.ep.pos, self.ep.yaw, self.ep.goal);
         let cam = &self.cfg.camera;
