@@ -7,35 +7,17 @@ use glam::{DQuat, DVec2, DVec3, EulerRot};
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use std::f64::consts::PI;
-use uavnav_sim::geometry::query::{ray_hit, ray_hit_ground};
 use uavnav_sim::geometry::{OrientedBox, Primitive};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
 use uavnav_sim::sensor::DepthCamera;
 use uavnav_sim::world::{Scratch, View, World};
 use uavnav_sim::ScenarioConfig;
 
-/// Every pixel's ray (the pinhole written out, turned by `q`) against
-/// everything; planar depth capped at the range.
+mod common;
+
+/// The brute force (`common::reference_image`) from a camera turned by `q`.
 fn reference_image(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, q: DQuat) -> Vec<f64> {
-    let tan_h = (cam.hfov_deg.to_radians() / 2.0).tan();
-    let tan_v = tan_h * cam.height as f64 / cam.width as f64;
-    let mut image = vec![0.0; cam.width * cam.height];
-    for row in 0..cam.height {
-        for col in 0..cam.width {
-            let u = tan_h * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
-            let v = tan_v * (1.0 - (2 * row + 1) as f64 / cam.height as f64);
-            // Forward 1, right u (FLU: left −u), up v, in the camera's frame.
-            let dir = q * DVec3::X + q * DVec3::NEG_Y * u + q * DVec3::Z * v;
-            let mut depth = ray_hit_ground(pos, dir).unwrap_or(f64::INFINITY);
-            for o in obstacles {
-                if let Some(t) = ray_hit(pos, dir, o) {
-                    depth = depth.min(t);
-                }
-            }
-            image[row * cam.width + col] = depth.min(cam.range);
-        }
-    }
-    image
+    common::reference_image(cam, obstacles, pos, [q * DVec3::X, q * DVec3::NEG_Y, q * DVec3::Z])
 }
 
 fn mounted(world: &World, cam: &DepthCamera, pos: DVec3, q: DQuat, t: f64) -> Vec<f64> {

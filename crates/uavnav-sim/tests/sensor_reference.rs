@@ -5,37 +5,19 @@
 use glam::{DVec2, DVec3};
 use rand::{RngExt, SeedableRng};
 use rand_xoshiro::Xoshiro256PlusPlus;
-use uavnav_sim::geometry::query::{ray_hit, ray_hit_ground};
 use uavnav_sim::geometry::{Cylinder, OrientedBox, Primitive, Sphere};
 use uavnav_sim::scene::{GoalSpec, Scene, Workspace};
 use uavnav_sim::sensor::{CameraRows, DepthCamera};
 use uavnav_sim::world::{Scratch, View, World};
 use uavnav_sim::ScenarioConfig;
 
-/// The reference: 5400 rays, each against everything; planar depth per
-/// pixel (row-major, capped at the range), and the rows the camera reads.
+mod common;
+
+/// The reference (`common::reference_image`): 5400 rays, each against
+/// everything, from a level camera at heading `yaw`.
 fn reference_image(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: f64) -> Vec<f64> {
     let (s, c) = yaw.sin_cos();
-    let fwd = DVec3::new(c, s, 0.0);
-    let right = DVec3::new(s, -c, 0.0);
-    let mut image = vec![cam.range; cam.width * cam.height];
-    for col in 0..cam.width {
-        for row in 0..cam.height {
-            // Independent of the sensor's own helpers: the pinhole model written out.
-            let u = (cam.hfov_deg.to_radians() / 2.0).tan() * ((2 * col + 1) as f64 / cam.width as f64 - 1.0);
-            let v = (cam.hfov_deg.to_radians() / 2.0).tan() * cam.height as f64 / cam.width as f64
-                * (1.0 - (2 * row + 1) as f64 / cam.height as f64);
-            let dir = fwd + right * u + DVec3::Z * v; // forward component 1: t is planar depth
-            let mut depth = ray_hit_ground(pos, dir).unwrap_or(f64::INFINITY);
-            for o in obstacles {
-                if let Some(t) = ray_hit(pos, dir, o) {
-                    depth = depth.min(t);
-                }
-            }
-            image[row * cam.width + col] = depth.min(cam.range);
-        }
-    }
-    image
+    common::reference_image(cam, obstacles, pos, [DVec3::new(c, s, 0.0), DVec3::new(s, -c, 0.0), DVec3::Z])
 }
 
 fn reference_risks(cam: &DepthCamera, obstacles: &[Primitive], pos: DVec3, yaw: f64) -> Vec<f64> {
