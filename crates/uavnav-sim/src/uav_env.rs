@@ -5,8 +5,9 @@
 //! module (the episode's own state in `episode`); this file is the one
 //! place that wires them into an episode's reset and step (and its
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
-//! Its length (about 400 lines) is that wiring for two vehicles and the
-//! imperfections; every model it calls lives in its own module.
+//! Its length (about 420 lines) is that wiring for two vehicles, two
+//! camera mounts and the imperfections; every model it calls (the
+//! quadrotor, the level and the body-fixed sensors) lives in its own module.
 
 use crate::dynamics;
 use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
