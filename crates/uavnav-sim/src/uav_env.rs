@@ -23,6 +23,7 @@ use crate::task::score::{cross_track, score, Measured};
 use crate::task::state::wrap_angle;
 use crate::task::state::{state_names, write_state, Relative};
 use crate::task::Mode;
+use crate::vehicle::pilot::{Pilot, PilotError};
 use crate::vehicle::quadrotor::Quadrotor;
 use crate::vehicle::VehicleKind;
 use crate::world::{Scratch, View, World};
@@ -32,7 +33,7 @@ use rand_xoshiro::Xoshiro256PlusPlus;
 use std::sync::Arc;
 
 /// The paper's navigation MDP on one world.
-#[derive(Clone, Debug)]
+#[derive(Debug)]
 pub struct UavEnv {
     cfg: ScenarioConfig,
     spec: EnvSpec,
@@ -51,8 +52,12 @@ pub struct UavEnv {
     image: Vec<f64>,
     /// With `randomize`: the draws' stream and this episode's settings.
     randomized: Option<Randomized>,
-    /// With `vehicle.kind = quadrotor`: the vehicle.
+    /// With `vehicle.kind = quadrotor` or `betaflight`: the vehicle.
     quadrotor: Option<Quadrotor>,
+    /// With `betaflight`: the flight controller in its process, and what
+    /// went wrong with it at the last reset (the next step reports it).
+    pilot: Option<Box<dyn Pilot>>,
+    pilot_error: Option<PilotError>,
     /// The positions after each physics substep of the last step.
     path: Vec<DVec3>,
 }
@@ -87,11 +92,28 @@ impl UavEnv {
 
     /// An env on a world built elsewhere (so that many envs share one).
     pub fn with_world(cfg: &ScenarioConfig, world: Arc<World>) -> Result<Self, EnvError> {
+        Self::build(cfg, world, None)
+    }
+
+    /// An env whose quadrotor `pilot` flies (`vehicle.kind = betaflight`).
+    pub fn with_pilot(cfg: &ScenarioConfig, pilot: Box<dyn Pilot>) -> Result<Self, EnvError> {
+        Self::build(cfg, Arc::new(World::new(cfg.scene(cfg.map.seed)?)), Some(pilot))
+    }
+
+    fn build(cfg: &ScenarioConfig, world: Arc<World>, pilot: Option<Box<dyn Pilot>>) -> Result<Self, EnvError> {
         check_world(cfg, &world)?;
+        if (cfg.vehicle.kind == VehicleKind::Betaflight) != pilot.is_some() {
+            return Err(ScenarioError::Invalid {
+                origin: cfg.name.clone(),
+                field: "vehicle.kind".into(),
+                value: format!("{:?}", cfg.vehicle.kind).to_lowercase(),
+                allowed: "betaflight exactly when a pilot flies it (uavnav-envs starts Betaflight's SITL)".into(),
+            });
+        }
         let spec = uav_spec(cfg);
         let quadrotor = match cfg.vehicle.kind {
             VehicleKind::Kinematic => None,
-            VehicleKind::Quadrotor => {
+            VehicleKind::Quadrotor | VehicleKind::Betaflight => {
                 let airframe = cfg
                     .vehicle
                     .airframe()
@@ -121,6 +143,8 @@ impl UavEnv {
                 false => Vec::new(),
             },
             quadrotor,
+            pilot,
+            pilot_error: None,
             path: Vec::new(),
         };
         env.reset(Some(0));
@@ -190,7 +214,7 @@ impl UavEnv {
     /// period) and velocity (the declared noise). Returns the crash test's
     /// clearance over every substep (`World::clearance_along`) and whether
     /// every substep stayed inside the workspace.
-    fn fly_quadrotor(&mut self, command: dynamics::Command, dt: f64) -> (f64, bool) {
+    fn fly_quadrotor(&mut self, command: dynamics::Command, dt: f64) -> Result<(f64, bool), PilotError> {
         let task = &self.cfg.task;
         let (wind, yaw_offset) = match &mut self.perturber {
             Some(p) => (p.wind(dt), wrap_angle(p.told().1 - self.ep.yaw)),
@@ -199,7 +223,10 @@ impl UavEnv {
         let Some(q) = &mut self.quadrotor else { unreachable!("called with a quadrotor") };
         self.path.clear();
         let path = &mut self.path;
-        q.fly(command, wind, yaw_offset, dt, |p| path.push(p));
+        match &mut self.pilot {
+            Some(pilot) => q.fly_piloted(pilot.as_mut(), command, wind, dt, |p| path.push(p))?,
+            None => q.fly(command, wind, yaw_offset, dt, |p| path.push(p)),
+        }
         let (p0, t0) = (self.ep.pos, self.ep.time);
         let p1 = *self.path.last().expect("at least one substep");
         self.ep.pos = p1;
@@ -208,7 +235,7 @@ impl UavEnv {
         let three_d = task.mode == Mode::ThreeD;
         let inside = self.path.iter().all(|p| self.world.scene.workspace.contains(*p, three_d));
         let clearance = self.world.clearance_along(p0, &self.path, t0, dt, task.crash_distance, &mut self.scratch);
-        (clearance, inside)
+        Ok((clearance, inside))
     }
 
     /// The camera's attitude when it is fixed to the quadrotor's body
@@ -303,6 +330,9 @@ impl Env for UavEnv {
             }
             let factors = q.draw_factors(self.cfg.vehicle.airframe_ranges.as_ref());
             q.reset(self.ep.pos, self.ep.yaw, factors);
+            if let Some(pilot) = &mut self.pilot {
+                self.pilot_error = pilot.begin(&q.state().body, q.airframe()).err();
+            }
         }
         match (&mut self.randomized, &self.cfg.imperfections.randomize) {
             (Some(r), Some(ranges)) => {
@@ -332,6 +362,9 @@ impl Env for UavEnv {
         if self.ep.outcome != Outcome::Running {
             return Err(ActionError::EpisodeOver(self.ep.outcome.as_str()));
         }
+        if let Some(e) = self.pilot_error.take() {
+            return Err(ActionError::Simulator(e.to_string()));
+        }
         let n = self.spec.act_dim;
         let a = clip_action(action, n)?;
         let task = &self.cfg.task;
@@ -354,7 +387,7 @@ impl Env for UavEnv {
         };
         let (p0, t0) = (self.ep.pos, self.ep.time);
         let (clearance, inside) = if self.quadrotor.is_some() {
-            self.fly_quadrotor(command, dt)
+            self.fly_quadrotor(command, dt).map_err(|e| ActionError::Simulator(e.to_string()))?
         } else {
             let (mut pos, yaw) = dynamics::integrate(self.ep.pos, self.ep.yaw, self.ep.cmd, dt);
             if let Some(p) = &mut self.perturber {

@@ -25,13 +25,14 @@ use uavnav_rl::run_dir::RunDir;
 use uavnav_rl::transfer::{self, TransferResult};
 use uavnav_sim::{EnvFactory, Stop};
 
-/// Flies a finished run under every condition it has not been flown under
-/// yet, on as many test episodes as its own test had; `false` if `stop`
-/// cut that short (the conditions flown stay, the one under way is dropped).
-pub fn fly(study: &Study, run: &Path, envs: &dyn EnvFactory, stop: &Stop) -> Result<bool> {
+/// Flies the finished run of `seed` under every condition that flies its
+/// seed and has not flown it yet, on as many test episodes as its own test
+/// had (or the condition's first `episodes`); `false` if `stop` cut that
+/// short (the conditions flown stay, the one under way is dropped).
+pub fn fly(study: &Study, run: &Path, seed: u64, envs: &dyn EnvFactory, stop: &Stop) -> Result<bool> {
     let Some(test) = RunDir::new(run).read_test()? else { return Ok(true) };
     let episodes = (test.seeds[1] - test.seeds[0] + 1) as usize;
-    for c in &study.tests {
+    for c in study.tests.iter().filter(|c| c.flies_seed(seed)) {
         if run.join(transfer::DIR).join(&c.name).join(transfer::RESULT).exists() {
             continue;
         }
@@ -99,6 +100,8 @@ pub struct ConditionSummary {
     pub name: String,
     pub scenario: Option<String>,
     pub set: Vec<String>,
+    /// The condition its change is measured against (`None`: the run's own test).
+    pub against: Option<String>,
     pub metric: &'static str,
     pub arms: Vec<ArmUnder>,
     /// Each grid point against its method at the defaults, both under
@@ -124,13 +127,20 @@ pub fn summarize(
             name: c.name.clone(),
             scenario: c.scenario.clone(),
             set: c.set.clone(),
+            against: c.against.clone(),
             metric: primary.key,
             arms: study
                 .arms()
                 .iter()
                 .enumerate()
                 .map(|(ai, arm)| {
-                    let nominal = results.per_seed(ai, primary);
+                    // The baseline: the run's own test, or the condition it is
+                    // paired with (validated to exist, on the same episodes).
+                    let nominal: Vec<Option<f64>> =
+                        match c.against.as_ref().and_then(|n| study.tests.iter().position(|d| &d.name == n)) {
+                            Some(di) => tested[di][ai].iter().map(|r| r.as_ref().and_then(primary.read)).collect(),
+                            None => results.per_seed(ai, primary),
+                        };
                     let there = tested[ci][ai].iter().map(|r| r.as_ref().and_then(primary.read));
                     let pairs: Vec<(f64, f64)> =
                         nominal.iter().zip(there).filter_map(|(a, b)| Some(((*a)?, b?))).collect();
@@ -167,7 +177,7 @@ pub fn write(conditions: &[ConditionSummary], primary: &Metric, family: usize, m
         return;
     }
     let _ = writeln!(md, "## Tested elsewhere ({}, primary)\n", primary.title);
-    let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
+    let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test, or, for a condition flown on fewer episodes or seeds, the condition it names on the same ones. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
     for c in conditions {
         let what = c
             .scenario
@@ -176,9 +186,10 @@ pub fn write(conditions: &[ConditionSummary], primary: &Metric, family: usize, m
             .chain(c.set.iter().map(|s| format!("`{s}`")))
             .collect::<Vec<_>>();
         let _ = writeln!(md, "### `{}` ({})\n", c.name, what.join(", "));
+        let baseline = c.against.as_ref().map_or("nominal".to_string(), |n| format!("under `{n}`"));
         let _ = writeln!(
             md,
-            "| arm | nominal [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
+            "| arm | {baseline} [95% CI] | under `{}` [95% CI] | change [95% CI] | seeds |\n|---|---|---|---|---|",
             c.name
         );
         let cell = |m: &Option<MeanCi>| match m {

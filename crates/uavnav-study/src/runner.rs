@@ -82,7 +82,7 @@ pub fn run_job(plan: &Plan, job: &Job, cx: Context) -> Result<Done> {
 
 /// The conditions of a finished run; `done` unless a stop cut them short.
 fn fly_conditions(plan: &Plan, job: &Job, cx: Context, done: Done) -> Result<Done> {
-    let flown = crate::conditions::fly(plan.study(), &job.dir, cx.envs, cx.stop)?;
+    let flown = crate::conditions::fly(plan.study(), &job.dir, job.seed, cx.envs, cx.stop)?;
     Ok(if flown { done } else { Done::Interrupted })
 }
 

@@ -46,7 +46,10 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     assert_eq!(r.tests.len(), 12);
     assert_eq!(r.controllers, ["straight", "apf"]);
     let f = Study::resolve("flight-3d").unwrap();
-    assert!(f.confirmatory && f.seeds >= 20 && f.tests.len() == 7);
+    assert!(f.confirmatory && f.seeds >= 20 && f.tests.len() == 9);
+    // Betaflight on seeds 0-2 and 5 episodes, against our controller on the same.
+    let bf = f.tests.iter().find(|t| t.name == "betaflight-first-5").unwrap();
+    assert_eq!((bf.seeds, bf.episodes, bf.against.as_deref()), (Some([0, 2]), Some(5), Some("quadrotor-first-5")));
     assert!(f.arms().iter().any(|a| a.label == "sac@vehicle=kinematic"));
     let g = Study::resolve("generalization-3d").unwrap();
     assert!(g.arms().iter().any(|a| a.label == "sac@maps=random,difficulty=hard"));

@@ -125,6 +125,15 @@ impl RunConfig {
         {
             return bad("train.hidden", format!("{:?}", t.hidden), "a list of 1 to 16 layer widths, each in [1, 4096]");
         }
+        // Betaflight's SITL runs at wall-clock time, one process on fixed
+        // ports: it flies evaluations of trained policies, never training.
+        if self.env.vehicle.vehicle == Some(uavnav_sim::vehicle::VehicleKind::Betaflight) {
+            return bad(
+                "env.vehicle",
+                "betaflight".into(),
+                "kinematic or quadrotor to train (Betaflight flies evaluations only: uavnav eval RUN --set env.vehicle=\"betaflight\")",
+            );
+        }
         // Checked whether or not this method uses ARF: a bad value is bad input.
         if let Some(s) = self.arf.scale.filter(|s| !(s.is_finite() && *s > 0.0)) {
             return bad("arf.scale", s.to_string(), "a finite number > 0");

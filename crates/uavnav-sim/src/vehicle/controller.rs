@@ -135,6 +135,30 @@ impl Controller {
         mix(self.thrust, tau, a)
     }
 
+    /// The velocity loop alone, at its rate, with v_xy along `heading` (cos
+    /// ψ, sin ψ) — the body's own, for a flight controller that flies yaw
+    /// as a rate (Betaflight's ANGLE mode), so that the vehicle moves where
+    /// it points, as in Eq. 17: the thrust vector f (N, world). Our yaw
+    /// setpoint plays no part.
+    #[allow(clippy::too_many_arguments)]
+    pub fn velocity(
+        &mut self,
+        a: &Airframe,
+        s: Schedule,
+        v_hat: impl FnOnce() -> DVec3,
+        c: Command,
+        heading: [f64; 2],
+        tan_tilt: f64,
+        h: f64,
+    ) -> DVec3 {
+        if self.tick.is_multiple_of(s.velocity) {
+            self.heading = heading;
+            self.f_sp = self.velocity_loop(a, v_hat(), c, tan_tilt, s.periods(h).0);
+        }
+        self.tick += 1;
+        self.f_sp
+    }
+
     /// ψ_sp ← ψ_sp + ω·Δt_att, as a rotation of the unit heading by
     /// `turn` (and one Newton step back to unit length against rounding).
     fn turn(&mut self, [c, s]: [f64; 2]) {

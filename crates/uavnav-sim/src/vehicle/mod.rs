@@ -9,6 +9,7 @@ pub mod airframe;
 pub mod controller;
 pub mod mixer;
 pub mod motors;
+pub mod pilot;
 pub mod quadrotor;
 pub mod randomize;
 pub mod rigid_body;
@@ -25,6 +26,10 @@ pub enum VehicleKind {
     Kinematic,
     /// The rigid body behind our flight controller.
     Quadrotor,
+    /// The rigid body behind Betaflight's firmware in its SITL, our
+    /// velocity loop sending it RC sticks in ANGLE mode (evaluation only;
+    /// `uavnav-betaflight`, built by `uavnav-envs`).
+    Betaflight,
 }
 
 /// Where the depth camera is mounted on a quadrotor.
@@ -44,6 +49,8 @@ pub enum CameraMount {
 pub const PHYSICS_HZ: std::ops::RangeInclusive<f64> = 500.0..=10_000.0;
 /// The default physics rate, Hz.
 pub const DEFAULT_PHYSICS_HZ: f64 = 500.0;
+/// Betaflight's: its PID loop at 1 kHz, one loop per physics step.
+pub const BETAFLIGHT_PHYSICS_HZ: f64 = 1000.0;
 
 /// The scenario's vehicle (`[vehicle]`, or the env options `vehicle`,
 /// `airframe`, `physics_hz`, `velocity_noise`, `airframe_ranges`,
@@ -89,13 +96,25 @@ impl VehicleConfig {
     }
 
     pub fn physics_hz(&self) -> f64 {
-        self.physics_hz.unwrap_or(DEFAULT_PHYSICS_HZ)
+        match self.kind {
+            VehicleKind::Betaflight => BETAFLIGHT_PHYSICS_HZ,
+            _ => self.physics_hz.unwrap_or(DEFAULT_PHYSICS_HZ),
+        }
     }
 
     /// The first setting that is not allowed: (field, value, what is allowed).
     pub fn invalid_field(&self) -> Option<(&'static str, String, String)> {
         if let Some(hz) = self.physics_hz.filter(|h| !PHYSICS_HZ.contains(h)) {
             return Some(("vehicle.physics_hz", hz.to_string(), "a rate in [500, 10000] Hz".into()));
+        }
+        if let Some(hz) =
+            self.physics_hz.filter(|h| self.kind == VehicleKind::Betaflight && *h != BETAFLIGHT_PHYSICS_HZ)
+        {
+            return Some((
+                "vehicle.physics_hz",
+                hz.to_string(),
+                "1000 Hz with betaflight (its PID loop's rate)".into(),
+            ));
         }
         if let Some(s) = self.velocity_noise.filter(|s| !(s.is_finite() && *s >= 0.0 && *s <= 5.0)) {
             return Some(("vehicle.velocity_noise", s.to_string(), "a standard deviation in [0, 5] m/s".into()));

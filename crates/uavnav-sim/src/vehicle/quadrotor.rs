@@ -8,6 +8,7 @@
 use super::airframe::Airframe;
 use super::controller::{Controller, Schedule, Setpoint};
 use super::motors;
+use super::pilot::{Pilot, PilotError, Sensed};
 use super::randomize::{AirframeRanges, Factors};
 use super::rigid_body::Body;
 use crate::dynamics::Command;
@@ -127,6 +128,32 @@ impl Quadrotor {
             s.body.step(a, thrust, tau, wind, h);
             each(s.body.p);
         }
+    }
+
+    /// Flies command `c` for `dt` seconds in the wind `wind` with `pilot`
+    /// as the flight controller (it sees the true body; its motor commands
+    /// go through our motors), calling `each(p)` after every substep.
+    pub fn fly_piloted(
+        &mut self,
+        pilot: &mut dyn Pilot,
+        c: Command,
+        wind: DVec3,
+        dt: f64,
+        mut each: impl FnMut(DVec3),
+    ) -> Result<(), PilotError> {
+        let n = self.substeps(dt);
+        let h = dt / n as f64;
+        let (a, s) = (&self.airframe, &mut self.state);
+        let decay = motors::decay(a, h);
+        for _ in 0..n {
+            let specific_force = s.body.specific_force(a, motors::wrench(&s.omega, a).0, wind);
+            s.omega_cmd = pilot.step(Sensed { body: &s.body, specific_force, command: c, h })?;
+            motors::respond(&mut s.omega, &s.omega_cmd, a, decay);
+            let (thrust, tau) = motors::wrench(&s.omega, a);
+            s.body.step(a, thrust, tau, wind, h);
+            each(s.body.p);
+        }
+        Ok(())
     }
 
     /// The rates flown, as the state of Eq. 9/13 reads them: the

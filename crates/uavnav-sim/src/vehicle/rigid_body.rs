@@ -33,16 +33,24 @@ impl Body {
         x.y.atan2(x.x)
     }
 
-    /// One step of `dt` under the rotor thrusts' sum `thrust` (N, along body
-    /// z), the body torque `tau` (N·m) and the wind `wind` (m/s, world).
-    pub fn step(&mut self, a: &Airframe, thrust: f64, tau: DVec3, wind: DVec3, dt: f64) {
+    /// The force other than gravity per unit mass, world frame (m/s²): the
+    /// thrust along body z and the drag — what an accelerometer measures.
+    pub fn specific_force(&self, a: &Airframe, thrust: f64, wind: DVec3) -> DVec3 {
+        self.force(a, thrust, wind) * (1.0 / a.mass) + DVec3::new(0.0, 0.0, GRAVITY)
+    }
+
+    /// The total force, N (world): m v̇ above.
+    fn force(&self, a: &Airframe, thrust: f64, wind: DVec3) -> DVec3 {
         let v_air = self.v - wind;
         let r = DMat3::from_quat(self.q);
         let rotor_drag = r * (DVec3::from(a.drag.rotor) * (r.transpose() * v_air));
-        let force = r.z_axis * thrust
-            - DVec3::new(0.0, 0.0, a.mass * GRAVITY)
-            - rotor_drag
-            - a.drag.body * v_air.length() * v_air;
+        r.z_axis * thrust - DVec3::new(0.0, 0.0, a.mass * GRAVITY) - rotor_drag - a.drag.body * v_air.length() * v_air
+    }
+
+    /// One step of `dt` under the rotor thrusts' sum `thrust` (N, along body
+    /// z), the body torque `tau` (N·m) and the wind `wind` (m/s, world).
+    pub fn step(&mut self, a: &Airframe, thrust: f64, tau: DVec3, wind: DVec3, dt: f64) {
+        let force = self.force(a, thrust, wind);
         self.v += force * (dt / a.mass);
         self.p += self.v * dt;
         let j = DVec3::from(a.inertia);

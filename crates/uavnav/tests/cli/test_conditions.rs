@@ -74,7 +74,7 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
     // With it, the classical controllers (declared later too: analysis, not runs).
     let with_controllers = STUDY.replacen("\n[[test]]", "controllers = [\"straight\", \"apf\"]\n\n[[test]]", 1);
     let more = format!("{with_controllers}\n[[test]]\nname = \"hard\"\nset = [\"env.difficulty=\\\"hard\\\"\"]\n");
-    std::fs::write(&study, more).unwrap();
+    std::fs::write(&study, &more).unwrap();
     let again = uavnav(&["experiment", s, "--out", o, "--jobs", "2"]);
     assert!(again.status.success(), "{}", String::from_utf8_lossy(&again.stderr));
     assert_eq!(std::fs::read(out.join("sac/seed0/model.safetensors")).unwrap(), model);
@@ -119,4 +119,60 @@ fn runs_are_flown_under_every_condition_and_reported_paired() {
         String::from_utf8_lossy(&bad.stderr)
     );
     assert!(!tmp.path().join("other").exists());
+    for (extra, says) in [
+        ("seeds = [2, 1]", "seeds = [2, 1] is not allowed"),
+        ("episodes = 0", "episodes = 0 is not allowed"),
+        ("against = \"nowhere\"", "against = \"nowhere\" is not allowed"),
+        ("episodes = 3\nagainst = \"windy\"", "expected a condition on the same seeds and episodes"),
+    ] {
+        std::fs::write(
+            &study,
+            format!("{STUDY}\n[[test]]\nname = \"sub\"\nset = [\"env.wind_mean=[1.0, 0.0, 0.0]\"]\n{extra}\n"),
+        )
+        .unwrap();
+        let bad = uavnav(&["experiment", s, "--out", tmp.path().join("other").to_str().unwrap()]);
+        assert_eq!(bad.status.code(), Some(2), "{extra}");
+        let err = String::from_utf8_lossy(&bad.stderr);
+        assert!(err.contains(says) && err.lines().count() == 1, "{extra}: {err}");
+        assert!(!tmp.path().join("other").exists());
+    }
+}
+
+/// A condition on a subset (seed 1, the first 3 episodes) is measured
+/// against one on the same subset, never against the whole test; the
+/// metric a return, so that the two baselines differ.
+#[test]
+fn a_condition_on_a_subset_is_paired_with_one_on_the_same_subset() {
+    let tmp = tempfile::tempdir().unwrap();
+    let study = tmp.path().join("tiny-subset.toml");
+    let subset = "seeds = [1, 1]\nepisodes = 3";
+    let text = STUDY.replace("name = \"tiny-tests\"", "name = \"tiny-subset\"\nprimary = \"normalized_return\"")
+        + &format!(
+            "\n[[test]]\nname = \"calm-3\"\nset = [\"env.wind_mean=[0.0, 0.0, 0.0]\"]\n{subset}\n\n[[test]]\nname = \"windy-3\"\nset = [\"env.wind_mean=[2.0, 0.0, 0.0]\"]\n{subset}\nagainst = \"calm-3\"\n"
+        );
+    std::fs::write(&study, text).unwrap();
+    let out = tmp.path().join("exp");
+    let run = uavnav(&["experiment", study.to_str().unwrap(), "--out", out.to_str().unwrap(), "--jobs", "2"]);
+    assert!(run.status.success(), "{}", String::from_utf8_lossy(&run.stderr));
+    let report = std::fs::read_to_string(out.join("report.md")).unwrap();
+    let js = json(&out.join("report.json"));
+    for m in ["sac", "per-sac"] {
+        assert!(!out.join(m).join("seed0/transfer/windy-3").exists(), "seed 0 is not in the condition's seeds");
+        let run = out.join(m).join("seed1");
+        let (calm, windy) =
+            (json(&run.join("transfer/calm-3/transfer.json")), json(&run.join("transfer/windy-3/transfer.json")));
+        let first = json(&run.join("test.json"))["seeds"][0].as_u64().unwrap();
+        assert_eq!(windy["seeds"], serde_json::json!([first, first + 2]), "the first 3 test episodes");
+        assert_eq!(calm["seeds"], windy["seeds"]);
+        let read = |t: &serde_json::Value| t["summary"]["normalized_return"].as_f64().unwrap();
+        let (c, w, own) = (read(&calm), read(&windy), read(&json(&run.join("test.json"))));
+        assert_ne!(c, own, "the subset's baseline differs from the whole test's");
+        let cond = js["conditions"].as_array().unwrap().iter().find(|c| c["name"] == "windy-3").unwrap();
+        assert_eq!(cond["against"], "calm-3");
+        let a = cond["arms"].as_array().unwrap().iter().find(|a| a["arm"] == m).unwrap();
+        assert_eq!(a["seeds"], 1);
+        assert!((a["nominal"]["mean"].as_f64().unwrap() - c).abs() < 1e-12);
+        assert!((a["change"]["mean"].as_f64().unwrap() - (w - c)).abs() < 1e-12);
+    }
+    assert!(report.contains("| arm | under `calm-3` [95% CI] | under `windy-3` [95% CI] |"), "{report}");
 }
