@@ -185,19 +185,10 @@ impl Sitl {
     /// Asks `MSP_STATUS_EX` while `idle` keeps the main loop turning (MSP
     /// is served by it).
     pub fn status(&mut self, mut idle: impl FnMut(&mut Sitl) -> Result<(), PilotError>) -> Result<Status, PilotError> {
-        self.uart.write_all(&msp::request(msp::STATUS_EX)).map_err(|e| err("MSP", e))?;
-        let (start, mut got) = (Instant::now(), Vec::new());
-        let mut buf = [0u8; 512];
-        while start.elapsed() < Duration::from_secs(5) {
-            idle(self)?;
-            if let Ok(n) = self.uart.read(&mut buf) {
-                got.extend_from_slice(&buf[..n]);
-                if let Some((status, _)) = msp::parse_status(&got) {
-                    return Ok(status);
-                }
-            }
-        }
-        Err(err("MSP_STATUS_EX", "no answer within 5 s"))
+        let request = msp::request(msp::STATUS_EX);
+        self.ask(&request, "MSP_STATUS_EX", Duration::from_secs(5), &mut idle, |got| {
+            msp::parse_status(got).map(|(status, _)| status)
+        })
     }
 
     /// Runs CLI `commands` on UART1 while `idle` keeps the main loop
@@ -234,20 +225,36 @@ impl Sitl {
         until: &str,
         idle: &mut impl FnMut(&mut Sitl) -> Result<(), PilotError>,
     ) -> Result<String, PilotError> {
-        self.uart.write_all(text.as_bytes()).map_err(|e| err("CLI", e))?;
+        let what = format!("CLI `{}`", text.trim());
+        self.ask(text.as_bytes(), &what, Duration::from_secs(10), idle, |got| {
+            let s = String::from_utf8_lossy(got);
+            s.contains(until).then(|| s.into_owned())
+        })
+    }
+
+    /// Writes `request` to UART1 and reads, turning the loop with `idle`,
+    /// until `answer` finds what it waits for in all that came back.
+    fn ask<T>(
+        &mut self,
+        request: &[u8],
+        what: &str,
+        wait: Duration,
+        idle: &mut impl FnMut(&mut Sitl) -> Result<(), PilotError>,
+        answer: impl Fn(&[u8]) -> Option<T>,
+    ) -> Result<T, PilotError> {
+        self.uart.write_all(request).map_err(|e| err(what, e))?;
         let (start, mut got) = (Instant::now(), Vec::new());
         let mut buf = [0u8; 4096];
-        while start.elapsed() < Duration::from_secs(10) {
+        while start.elapsed() < wait {
             idle(self)?;
             if let Ok(n) = self.uart.read(&mut buf) {
                 got.extend_from_slice(&buf[..n]);
-                let s = String::from_utf8_lossy(&got);
-                if s.contains(until) {
-                    return Ok(s.into_owned());
+                if let Some(t) = answer(&got) {
+                    return Ok(t);
                 }
             }
         }
-        Err(err(&format!("CLI `{}`", text.trim()), "no answer within 10 s"))
+        Err(err(what, format!("no answer within {wait:?}")))
     }
 }
 

@@ -122,3 +122,94 @@ fn betaflight_flies_what_our_controller_flies() {
     assert!(worst_height < 0.05, "height off by {worst_height} m");
     assert!((b1 - u1).length() < 0.5, "{} m apart", (b1 - u1).length());
 }
+
+/// A square of velocity setpoints flown by the vehicle alone, no world
+/// around it: four legs of 4 s at 2 m/s, each followed by a quarter turn
+/// on the spot (3 s at π/6 rad/s). Through Betaflight under our velocity
+/// loop each side is 8 m long within 5 % (corner to corner, the ramp up
+/// and down included; ours is 8.04), each turn a quarter within 3° (its yaw loop falls about
+/// 1.5° short; with no heading loop of ours the shortfall adds up over the
+/// turns), and the square closes within 1 m.
+#[test]
+fn betaflight_flies_a_square() {
+    use rand_xoshiro::rand_core::SeedableRng;
+    use uavnav_sim::dynamics::Command;
+    use uavnav_sim::vehicle::airframe::Airframe;
+    use uavnav_sim::vehicle::pilot::Pilot;
+    use uavnav_sim::vehicle::quadrotor::Quadrotor;
+    if !namespaced("betaflight_flies_a_square") {
+        return;
+    }
+    let s500 = Airframe::resolve("s500").unwrap();
+    let hz = uavnav_betaflight::pilot::PHYSICS_HZ;
+    let mut bf = Quadrotor::new(s500, hz, 0.0, rand_xoshiro::Xoshiro256PlusPlus::seed_from_u64(0));
+    let start = DVec3::new(0.0, 0.0, 5.0);
+    bf.reset(start, 0.0, Default::default());
+    let mut pilot = uavnav_betaflight::pilot::Betaflight::new(uavnav_betaflight::sitl::binary().unwrap()).unwrap();
+    pilot.begin(&bf.state().body, bf.airframe()).unwrap();
+    let quarter = std::f64::consts::FRAC_PI_2;
+    let mut fly = |c: Command, steps: usize| {
+        let before = bf.state().body;
+        for _ in 0..steps {
+            bf.fly_piloted(&mut pilot, c, DVec3::ZERO, 0.1, |_| {}).unwrap();
+        }
+        let after = bf.state().body;
+        (after.p, uavnav_sim::task::state::wrap_angle(after.yaw() - before.yaw()))
+    };
+    let mut corner = start;
+    for side in 1..=4 {
+        fly(Command { v_xy: 2.0, v_z: 0.0, omega: 0.0 }, 40);
+        let (next, turn) = fly(Command { v_xy: 0.0, v_z: 0.0, omega: quarter / 3.0 }, 30);
+        // The side: corner to corner, the slowing down in the turn included.
+        let leg = (next - corner).length();
+        corner = next;
+        println!("side {side}: leg {leg:.2} m, turn {:.1}°", turn.to_degrees());
+        assert!((leg - 8.0).abs() < 0.4, "side {side}: leg {leg} m");
+        assert!((turn - quarter).abs() < 3f64.to_radians(), "side {side}: turn {} °", turn.to_degrees());
+    }
+    let closed = (corner - start).length();
+    println!("closes within {closed:.2} m");
+    assert!(closed < 1.0, "the square closes {closed} m off");
+}
+
+/// The frames and the motor order, through the firmware: armed at rest
+/// (level, at hover throttle), a body rate about each axis makes it answer
+/// with the torque that opposes it, on the rotors that give that torque —
+/// a roll to the right (FLU +x) with the right rotors (0 front right, 3
+/// back right) faster, a pitch nose down (FLU +y) with the front ones (0,
+/// 2), a turn counter-clockwise (FLU +z) with the counter-clockwise ones
+/// (0, 1), whose reaction turns the body clockwise.
+#[test]
+fn betaflight_opposes_each_body_rate_with_the_right_rotors() {
+    use uavnav_sim::dynamics::Command;
+    use uavnav_sim::vehicle::airframe::Airframe;
+    use uavnav_sim::vehicle::pilot::{Pilot, Sensed};
+    use uavnav_sim::vehicle::rigid_body::Body;
+    if !namespaced("betaflight_opposes_each_body_rate_with_the_right_rotors") {
+        return;
+    }
+    let s500 = Airframe::resolve("s500").unwrap();
+    let rest = Body::at_rest(DVec3::new(0.0, 0.0, 5.0), 0.0);
+    let mut pilot = uavnav_betaflight::pilot::Betaflight::new(uavnav_betaflight::sitl::binary().unwrap()).unwrap();
+    pilot.begin(&rest, &s500).unwrap();
+    let hover = Command { v_xy: 0.0, v_z: 0.0, omega: 0.0 };
+    let g = DVec3::new(0.0, 0.0, 9.81);
+    for (w, faster, name) in [
+        (DVec3::new(0.5, 0.0, 0.0), [0, 3], "roll right"),
+        (DVec3::new(0.0, 0.5, 0.0), [0, 2], "pitch nose down"),
+        (DVec3::new(0.0, 0.0, 0.5), [0, 1], "yaw counter-clockwise"),
+    ] {
+        let spinning = Body { w, ..rest };
+        let mut u = [0.0; 4];
+        for _ in 0..20 {
+            u = pilot.step(Sensed { body: &spinning, specific_force: g, command: hover, h: 0.001 }).unwrap();
+        }
+        let others: Vec<usize> = (0..4).filter(|i| !faster.contains(i)).collect();
+        let (up, down) = (u[faster[0]] + u[faster[1]], u[others[0]] + u[others[1]]);
+        println!("{name}: rotor speeds {u:.1?}");
+        assert!(up > down + 1.0, "{name}: rotors {faster:?} at {up:.1} against {others:?} at {down:.1}");
+        for _ in 0..300 {
+            pilot.step(Sensed { body: &rest, specific_force: g, command: hover, h: 0.001 }).unwrap();
+        }
+    }
+}

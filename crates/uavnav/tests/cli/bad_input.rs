@@ -286,7 +286,11 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "arm sac@kappa=0.8: configuration: unknown field `kapa`",
         ),
         (set("arf.scale=0"), "arf.scale = 0 is not allowed: expected a finite number > 0"),
-        (set("env.vehicle=\"rocket\""), "unknown variant `rocket`, expected `kinematic` or `quadrotor`"),
+        (set("env.vehicle=\"rocket\""), "unknown variant `rocket`, expected one of `kinematic`, `quadrotor`, `betaflight`"),
+        (
+            set("env.vehicle=\"betaflight\""),
+            "env.vehicle = betaflight is not allowed: expected kinematic or quadrotor to train (Betaflight flies evaluations only",
+        ),
         (set("env.airframe=\"s500\""), "vehicle.kind = kinematic is not allowed"),
         (set("env.camera_mount=\"body\""), "vehicle.kind = kinematic is not allowed"),
         (

@@ -6,6 +6,7 @@ mod common;
 
 mod airsim;
 mod bad_input;
+mod betaflight;
 mod commands;
 mod damaged;
 mod divergence;
