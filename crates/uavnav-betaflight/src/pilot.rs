@@ -43,6 +43,10 @@ const ARMED_WITHIN: Duration = Duration::from_secs(2);
 const READY_WITHIN: Duration = Duration::from_secs(30);
 /// How long the throttle rests at hover after arming, sim time.
 const HOVER_SETTLE: Duration = Duration::from_millis(500);
+/// Answered state packets after boot before anything is said on UART1.
+const RUNNING: usize = 100;
+/// Boots tried before a SITL that never answers is an error.
+const BOOT_TRIES: usize = 3;
 /// How long a state packet at rest waits for its answer.
 const RESTING: Duration = Duration::from_millis(2);
 /// The accelerometer at rest: +g up.
@@ -145,9 +149,9 @@ impl Betaflight {
     /// recovery, the power-on grace and the gyro calibration do, for about
     /// 8 s of sim time.
     fn boot(&mut self, rest: &Body, a: &Airframe, ch: &[u16; CHANNELS]) -> Result<(), PilotError> {
-        Sitl::start(&self.binary, self.dir.path())?
-            .configure(&setup(a), |s| s.exchange(rest, G_UP, ch, RESTING).map(|_| ()))?;
-        self.sitl = Some(Sitl::start(&self.binary, self.dir.path())?);
+        let first = self.start_running(rest, ch)?;
+        first.configure(&setup(a), |s| s.exchange(rest, G_UP, ch, RESTING).map(|_| ()))?;
+        self.sitl = Some(self.start_running(rest, ch)?);
         let poll = (0.1 * PHYSICS_HZ) as usize;
         let mut status = self.rest(rest, ch, poll)?;
         for _ in 0..(READY_WITHIN.as_secs_f64() / 0.1) as usize {
@@ -160,6 +164,24 @@ impl Betaflight {
             "Betaflight SITL: arming still held off after {READY_WITHIN:?} of sim time at rest: {}",
             status.reasons()
         )))
+    }
+}
+
+impl Betaflight {
+    /// A SITL whose main loop answers. On a loaded machine one boot in a
+    /// few dozen never answers its state packets (seen in CI and beside a
+    /// study; its log shows nothing wrong): it is killed and started again,
+    /// up to `BOOT_TRIES` times.
+    fn start_running(&self, rest: &Body, ch: &[u16; CHANNELS]) -> Result<Sitl, PilotError> {
+        let mut last = None;
+        for _ in 0..BOOT_TRIES {
+            let mut sitl = Sitl::start(&self.binary, self.dir.path())?;
+            match sitl.until_running(rest, G_UP, ch, RUNNING) {
+                Ok(()) => return Ok(sitl),
+                Err(e) => last = Some(e),
+            }
+        }
+        Err(last.unwrap_or_else(|| PilotError("Betaflight SITL: no boot tried".into())))
     }
 }
 

@@ -28,6 +28,9 @@ pub const ANSWER_TIMEOUT: Duration = Duration::from_secs(2);
 /// controller, once per packet (one physics step), and a flight runs at
 /// real time.
 const STAMP_STEP: f64 = 0.025;
+/// How long a started SITL may take to answer its first packets, wall
+/// time (a healthy one answers a hundred within a second).
+const RUNNING_WITHIN: Duration = Duration::from_secs(5);
 /// How long booting may take, wall time.
 const BOOT_TIMEOUT: Duration = Duration::from_secs(20);
 
@@ -173,6 +176,38 @@ impl Sitl {
         })
     }
 
+    /// Streams `body` at rest until the main loop has answered `n` packets:
+    /// its init is over and its serial tasks run. A request on UART1 before
+    /// that can be lost (seen on a loaded machine: the first MSP request
+    /// after boot went unanswered), so nothing is said to it before.
+    pub fn until_running(
+        &mut self,
+        body: &Body,
+        specific_force: glam::DVec3,
+        channels: &[u16; CHANNELS],
+        n: usize,
+    ) -> Result<(), PilotError> {
+        let (start, mut answered) = (Instant::now(), 0);
+        while answered < n {
+            if self.exchange(body, specific_force, channels, Duration::from_millis(2))?.is_some() {
+                answered += 1;
+            }
+            if start.elapsed() > RUNNING_WITHIN {
+                // What it printed, but its eeprom writes.
+                let log = std::fs::read_to_string(&self.log).unwrap_or_default();
+                let said: Vec<&str> = log.lines().filter(|l| !l.starts_with("[FLASH")).collect();
+                return Err(err(
+                    "boot",
+                    format!(
+                        "{answered} of its first {n} state packets answered within {RUNNING_WITHIN:?} (it said: {})",
+                        said.join(" | ")
+                    ),
+                ));
+            }
+        }
+        Ok(())
+    }
+
     /// Motor packets that came after their step (a late answer): dropped.
     fn drain(&mut self) {
         let mut buf = [0u8; 64];
@@ -186,7 +221,7 @@ impl Sitl {
     /// is served by it).
     pub fn status(&mut self, mut idle: impl FnMut(&mut Sitl) -> Result<(), PilotError>) -> Result<Status, PilotError> {
         let request = msp::request(msp::STATUS_EX);
-        self.ask(&request, "MSP_STATUS_EX", Duration::from_secs(5), &mut idle, |got| {
+        self.ask(&request, "MSP_STATUS_EX", Some(Duration::from_secs(1)), &mut idle, |got| {
             msp::parse_status(got).map(|(status, _)| status)
         })
     }
@@ -226,26 +261,31 @@ impl Sitl {
         idle: &mut impl FnMut(&mut Sitl) -> Result<(), PilotError>,
     ) -> Result<String, PilotError> {
         let what = format!("CLI `{}`", text.trim());
-        self.ask(text.as_bytes(), &what, Duration::from_secs(10), idle, |got| {
+        self.ask(text.as_bytes(), &what, None, idle, |got| {
             let s = String::from_utf8_lossy(got);
             s.contains(until).then(|| s.into_owned())
         })
     }
 
     /// Writes `request` to UART1 and reads, turning the loop with `idle`,
-    /// until `answer` finds what it waits for in all that came back.
+    /// until `answer` finds what it waits for in all that came back, for up
+    /// to 10 s; an idempotent request (MSP's) is written again each `resend`.
     fn ask<T>(
         &mut self,
         request: &[u8],
         what: &str,
-        wait: Duration,
+        resend: Option<Duration>,
         idle: &mut impl FnMut(&mut Sitl) -> Result<(), PilotError>,
         answer: impl Fn(&[u8]) -> Option<T>,
     ) -> Result<T, PilotError> {
-        self.uart.write_all(request).map_err(|e| err(what, e))?;
-        let (start, mut got) = (Instant::now(), Vec::new());
+        const WAIT: Duration = Duration::from_secs(10);
+        let (start, mut sent, mut got) = (Instant::now(), None::<Instant>, Vec::new());
         let mut buf = [0u8; 4096];
-        while start.elapsed() < wait {
+        while start.elapsed() < WAIT {
+            if sent.is_none() || resend.is_some_and(|r| sent.is_some_and(|t| t.elapsed() > r)) {
+                self.uart.write_all(request).map_err(|e| err(what, e))?;
+                sent = Some(Instant::now());
+            }
             idle(self)?;
             if let Ok(n) = self.uart.read(&mut buf) {
                 got.extend_from_slice(&buf[..n]);
@@ -254,7 +294,7 @@ impl Sitl {
                 }
             }
         }
-        Err(err(what, format!("no answer within {wait:?}")))
+        Err(err(what, format!("no answer within {WAIT:?}")))
     }
 }
 
