@@ -185,11 +185,9 @@ impl Betaflight {
     }
 }
 
-impl Pilot for Betaflight {
-    /// Disarmed (the switch off: Betaflight resets its PID state), then
-    /// armed again at rest at the flight's start, checked over MSP (armed
-    /// and in ANGLE mode); the first flight boots the SITL.
-    fn begin(&mut self, body: &Body, a: &Airframe) -> Result<(), PilotError> {
+impl Betaflight {
+    /// One try of `begin`.
+    fn arm(&mut self, body: &Body, a: &Airframe) -> Result<(), PilotError> {
         let rest = Body { v: DVec3::ZERO, w: DVec3::ZERO, ..*body };
         let mut ch = [1000u16; CHANNELS];
         (ch[0], ch[1], ch[3], ch[5]) = (1500, 1500, 1500, 2000);
@@ -221,6 +219,20 @@ impl Pilot for Betaflight {
             status.reasons(),
             self.dir.path().join("sitl.log").display()
         )))
+    }
+}
+
+impl Pilot for Betaflight {
+    /// Disarmed (the switch off: Betaflight resets its PID state), then
+    /// armed again at rest at the flight's start, checked over MSP (armed
+    /// and in ANGLE mode); the first flight boots the SITL. A SITL that
+    /// will not arm (once in 18 boots beside a study it said BOOTGRACE
+    /// after its flags had cleared) is booted again, once.
+    fn begin(&mut self, body: &Body, a: &Airframe) -> Result<(), PilotError> {
+        self.arm(body, a).or_else(|_| {
+            self.sitl = None;
+            self.arm(body, a)
+        })
     }
 
     fn step(&mut self, s: Sensed) -> Result<[f64; 4], PilotError> {
