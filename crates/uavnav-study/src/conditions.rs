@@ -101,6 +101,7 @@ pub struct ConditionSummary {
     pub scenario: Option<String>,
     pub set: Vec<String>,
     /// The condition its change is measured against (`None`: the run's own test).
+    #[serde(skip_serializing_if = "Option::is_none")]
     pub against: Option<String>,
     pub metric: &'static str,
     pub arms: Vec<ArmUnder>,
@@ -177,7 +178,10 @@ pub fn write(conditions: &[ConditionSummary], primary: &Metric, family: usize, m
         return;
     }
     let _ = writeln!(md, "## Tested elsewhere ({}, primary)\n", primary.title);
-    let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test, or, for a condition flown on fewer episodes or seeds, the condition it names on the same ones. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
+    let _ = writeln!(md, "Each finished run's policy flown again on the same test episodes under each condition the study declared (`[[test]]`, results in `METHOD/seedS/transfer/NAME/`). Nominal is the run's own test. The change is paired (the same policy and episode seeds): its interval is that of the mean of the per-seed changes, over the seeds with both results.\n");
+    if conditions.iter().any(|c| c.against.is_some()) {
+        let _ = writeln!(md, "A condition flown on fewer seeds or episodes is measured against the condition it names, flown on the same ones, never against the whole test.\n");
+    }
     for c in conditions {
         let what = c
             .scenario
