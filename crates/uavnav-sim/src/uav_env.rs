@@ -5,9 +5,11 @@
 //! module (the episode's own state in `episode`); this file is the one
 //! place that wires them into an episode's reset and step (and its
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
-//! Its length (about 420 lines) is that wiring for two vehicles, two
-//! camera mounts and the imperfections; every model it calls (the
-//! quadrotor, the level and the body-fixed sensors) lives in its own module.
+//! Its length (about 460 lines) is that wiring for three vehicles (the
+//! kinematic one, the quadrotor behind our controller, the quadrotor
+//! behind an external pilot), two camera mounts and the imperfections;
+//! every model it calls (the quadrotor, the pilot, the level and the
+//! body-fixed sensors) lives in its own module.
 
 use crate::dynamics;
 use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
