@@ -8,6 +8,7 @@ import json
 import math
 import shutil
 import subprocess
+import tomllib
 from pathlib import Path
 
 import numpy as np
@@ -86,6 +87,37 @@ def test_the_page_draws_the_chosen_episodes_and_scrubs_to_the_recorded_pose(uavn
     html = dom(page, f"#run=0&episode=2&step=37")
     risks = recorded[2]["steps"]["risks"][37]
     assert f"{risks[0]:.3f}" in html and "band risks" in html and "reward terms, step 37" in html
+
+
+@pytest.mark.parametrize("mount", ["gimbal", "body"])
+def test_a_quadrotor_page_shows_its_attitude_motors_and_camera(uavnav_bin, tmp_path, mount):
+    sets = [*SETS, 'env.vehicle="quadrotor"'] + (['env.camera_mount="body"'] if mount == "body" else [])
+    run = tmp_path / mount
+    uavnav.train(method="sac", scenario="nh-center", steps=1000, seed=2, out=run, set=sets)
+    page = tmp_path / "quad.html"
+    view(uavnav_bin, "view", run, "--episodes", "1", "--out", page)
+    ep = episodes(run)[1]
+    s = ep["steps"]
+    assert len(s["roll"]) == len(s["pitch"]) == len(s["motors"]) == ep["length"] + 1
+    # At the start the vehicle hovers level: every motor at √(m·g / 4k_f) / ω_max.
+    frame = tomllib.loads((ROOT / "configs" / "airframes" / "s500.toml").read_text())
+    m = frame["motor"]
+    hover = math.sqrt(frame["mass"] * 9.81 / (4 * m["k_f"])) / m["omega_max"]
+    np.testing.assert_allclose(s["motors"][0], [hover] * 4, atol=1e-3)
+    k = max(range(ep["length"] + 1), key=lambda i: abs(s["pitch"][i]) + abs(s["roll"][i]))
+    (side,) = report(page, f"#run=0&episode=1&step={k}")["sides"]
+    p = side["pose"]
+    phi, theta, psi = s["roll"][k], s["pitch"][k], s["yaw"][k]
+    assert abs(theta) + abs(phi) > 0.05, "the episode never tilts: nothing to check"
+    assert [p["roll"], p["pitch"], p["yaw"]] == pytest.approx([phi, theta, psi], abs=1e-4)
+    # The frustum looks along the body's x axis R_z(ψ)·R_y(θ)·R_x(φ)·x when
+    # the camera is fixed to the body, else level along the heading.
+    body_x = [math.cos(psi) * math.cos(theta), math.sin(psi) * math.cos(theta), -math.sin(theta)]
+    level = [math.cos(psi), math.sin(psi), 0.0]
+    np.testing.assert_allclose(p["camera"], body_x if mount == "body" else level, atol=1e-4)
+    html = dom(page, f"#run=0&episode=1&step={k}")
+    assert "attitude and motors at step" in html and "front right" in html
+    assert f"{s['motors'][k][0]:.3f}" in html and f"{math.degrees(theta):.1f}°" in html
 
 
 def test_a_study_page_switches_runs_and_compares_two_on_one_episode(uavnav_bin, tmp_path):

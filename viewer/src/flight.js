@@ -5,6 +5,12 @@
 import * as THREE from 'three';
 import { OUTCOME_COLOURS, moverMeshes, placement } from './scene.js';
 
+/** Roll φ and pitch θ at step k (a rigid-body vehicle's), else level. */
+export function attitudeAt(ep, k) {
+  const s = ep.steps;
+  return s && s.roll && s.roll.length ? [s.roll[k], s.pitch[k]] : [0, 0];
+}
+
 /** ψ at step k: recorded, or (older runs) the track's heading. */
 export function yawAt(ep, k) {
   if (ep.steps) return ep.steps.yaw[k];
@@ -53,9 +59,15 @@ export class Flight {
       this.group.add(l);
       return l;
     });
+    // The UAV turns by its whole attitude (Z-Y-X: ψ, then θ, then φ); the
+    // camera's frustum with it when the camera is fixed to the body, else
+    // gimballed level at the heading.
     this.uav = uavModel();
-    this.uav.add(frustum(view.camera, Math.min(view.camera.range, 15)));
+    this.uav.rotation.order = 'ZYX';
     this.group.add(this.uav);
+    this.camera = frustum(view.camera, Math.min(view.camera.range, 15));
+    this.camera.rotation.order = 'ZYX';
+    this.group.add(this.camera);
     this.goal = new THREE.Mesh(new THREE.SphereGeometry(1, 20, 14),
       new THREE.MeshLambertMaterial({ color: 0x1e963c, transparent: true, opacity: 0.35 }));
     this.group.add(this.goal);
@@ -92,8 +104,13 @@ export class Flight {
     const ep = this.episode;
     const s = Math.max(0, Math.min(k, ep.trajectory.length - 1));
     this.step = s;
+    const [roll, pitch] = attitudeAt(ep, s);
+    const yaw = yawAt(ep, s);
     this.uav.position.set(...ep.trajectory[s]);
-    this.uav.rotation.set(0, 0, yawAt(ep, s));
+    this.uav.rotation.set(roll, pitch, yaw);
+    this.camera.position.copy(this.uav.position);
+    if (this.view.camera_on_body) this.camera.rotation.set(roll, pitch, yaw);
+    else this.camera.rotation.set(0, 0, yaw);
     this.movers.forEach((m, j) => {
       const d = ep.movers.length ? ep.movers[Math.min(s, ep.movers.length - 1)][j] : [0, 0, 0];
       m.mesh.matrix.copy(placement(m.shape, d));
@@ -106,9 +123,12 @@ export class Flight {
     return [e[12], e[13], e[14]];
   }
 
-  /** What the page reports for tests: the UAV object's pose as drawn. */
+  /** What the page reports for tests: the UAV object's pose as drawn, and
+   * where its camera's frustum looks (the direction of its x axis). */
   pose() {
     const p = this.uav.position;
-    return { x: p.x, y: p.y, z: p.z, yaw: this.uav.rotation.z };
+    const r = this.uav.rotation;
+    const look = new THREE.Vector3(1, 0, 0).applyEuler(this.camera.rotation);
+    return { x: p.x, y: p.y, z: p.z, roll: r.x, pitch: r.y, yaw: r.z, camera: [look.x, look.y, look.z] };
   }
 }

@@ -1,12 +1,15 @@
 // The side panel: for the selected episode at step k, the pose, the band
 // risks p1..pn (Eq. 7) as bars, the action taken at k and the reward terms
-// of Eq. 20-24 for the step k -> k+1 — each column of the page data's
-// `steps` record (rollout.rs, StepLog).
+// of Eq. 20-24 for the step k -> k+1, and on a quadrotor its attitude and
+// motor commands — each column of the page data's `steps` record
+// (rollout.rs, StepLog).
 import { OUTCOME_COLOURS } from './scene.js';
-import { yawAt } from './flight.js';
+import { attitudeAt, yawAt } from './flight.js';
 
 const TERMS = ['goal', 'obstacle', 'altitude', 'heading', 'terminal'];
 const ACTIONS = { 3: ['v_xy', 'v_z', 'ω'], 2: ['v', 'ω'] };
+// The motors' order (crates/uavnav-sim/src/vehicle/motors.rs, PX4's quad X).
+const MOTORS = ['1 front right', '2 back left', '3 front left', '4 back right'];
 
 function esc(s) {
   return String(s).replace(/[&<>]/g, (c) => ({ '&': '&amp;', '<': '&lt;', '>': '&gt;' })[c]);
@@ -53,6 +56,14 @@ export function column(flight, dt) {
     return h;
   }
   const s = ep.steps;
+  if (s.roll && s.roll.length) {
+    const [roll, pitch] = attitudeAt(ep, k);
+    const deg = (x) => fmt((x * 180) / Math.PI, 1);
+    h += `<h2>attitude and motors at step ${k}</h2>`;
+    h += `<div>roll φ ${deg(roll)}°, pitch θ ${deg(pitch)}° (positive θ: nose down)</div>`;
+    h += '<div class="note">the last speed command of each motor in the period, as a fraction of ω_max</div>';
+    s.motors[k].forEach((m, i) => { h += bar(MOTORS[i], m, false); });
+  }
   h += '<h2>band risks p₁…p' + s.risks[k].length + ' (Eq. 7)</h2>';
   s.risks[k].forEach((r, i) => { h += bar(`p${i + 1}`, r, false); });
   if (k < ep.length) {

@@ -13,6 +13,7 @@ pub mod checkpoint;
 pub mod config;
 pub mod evaluate;
 pub mod file_error;
+pub mod flight_journal;
 pub mod jsonl;
 pub mod lock;
 pub mod method;

@@ -6,11 +6,15 @@
 //! ```text
 //! RUN_DIR/transfer/NAME/transfer.json        the TransferResult (where, what, the summary)
 //!                       test_episodes.jsonl  the episodes, with trajectories
+//!                       episodes.partial.jsonl  while flying: the episodes so far
 //! ```
+//!
+//! A flight stopped part-way resumes at its next episode (`flight_journal.rs`).
 
 use crate::config::env_options_with;
 use crate::evaluate;
 use crate::file_error::{err, FileError};
+use crate::flight_journal::{self, Flown, Journal};
 use crate::jsonl;
 use crate::records::canonical_pretty;
 use crate::trainer::{load_policy, TrainError};
@@ -105,7 +109,8 @@ impl Target {
 
 /// Flies the run's policy on the target's test episodes and writes the
 /// results under `RUN_DIR/transfer/NAME/`; returns that directory and the
-/// result, or `None` (nothing written) if `stop` was requested first. A
+/// result, or `None` if `stop` was requested first (the episodes ended so
+/// far stay in its journal: the next call resumes after them). A
 /// scenario whose observation or action does not match the policy's is
 /// refused before anything is flown or written.
 pub fn run(
@@ -133,23 +138,21 @@ pub fn run(
     }
     let name = target.dir_name(there.source())?;
     let mut env = envs.make(&there, 1).map_err(TrainError::from)?.remove(0);
-    let seeds = (0..target.episodes as u64).map(|i| TEST_SEED_BASE + i);
-    let Some(flown) = evaluate::evaluate(&mut agent, env.as_mut(), seeds, true, stop)
-        .map_err(|e| TransferError::Invalid(format!("{}: {e}", dir.display())))?
-    else {
-        return Ok(None);
-    };
-    let result = result(cfg.method.clone(), cfg.seed, cfg.scenario.clone(), &there, &flown.episodes);
     let out = dir.join(DIR).join(&name);
-    write(&out, &result, &flown.episodes)?;
-    Ok(Some((out, result)))
+    let done = |e: &[Episode]| result(cfg.method.clone(), cfg.seed, cfg.scenario.clone(), &there, e);
+    let result = fly(&out, flown(&cfg.method, cfg.seed, &there), target.episodes, stop, done, |seed| {
+        let e = evaluate::evaluate(&mut agent, env.as_mut(), [seed], true, stop)
+            .map_err(|e| TransferError::Invalid(format!("{}: {e}", dir.display())))?;
+        Ok(e.map(|e| e.episodes))
+    })?;
+    Ok(result.map(|r| (out, r)))
 }
 
 /// A classical controller (`uavnav_sim::heuristics`) flown as [`run`] flies
 /// a policy: on the target's scenario (`scenario` when it names none) with
 /// its settings over `env`, written into `out` (`transfer.json`, `method`
 /// the controller's name, seed 0, `trained_on` "-": nothing was trained);
-/// `None` (nothing written) if `stop` was requested first.
+/// `None` if `stop` was requested first (resumed as [`run`] is).
 pub fn run_controller(
     controller: &str,
     scenario: &str,
@@ -172,14 +175,47 @@ pub fn run_controller(
         )));
     };
     let mut env = envs.make(&there, 1).map_err(TrainError::from)?.remove(0);
-    let seeds = (0..target.episodes as u64).map(|i| TEST_SEED_BASE + i);
-    let Some(episodes) = rollout::evaluate(env.as_mut(), policy.as_mut(), seeds, true, stop)
-        .map_err(|e| TransferError::Invalid(format!("{controller} on {}: {e}", there.source())))?
-    else {
-        return Ok(None);
-    };
-    let result = result(controller.to_string(), 0, "-".into(), &there, &episodes);
-    write(out, &result, &episodes)?;
+    let done = |e: &[Episode]| result(controller.to_string(), 0, "-".into(), &there, e);
+    fly(out, flown(controller, 0, &there), target.episodes, stop, done, |seed| {
+        rollout::evaluate(env.as_mut(), policy.as_mut(), [seed], true, stop)
+            .map_err(|e| TransferError::Invalid(format!("{controller} on {}: {e}", there.source())))
+    })
+}
+
+fn flown(method: &str, seed: u64, there: &Scenario) -> Flown {
+    Flown {
+        format_version: flight_journal::FORMAT_VERSION,
+        method: method.to_string(),
+        seed,
+        scenario: there.source().to_string(),
+        env: there.options().clone(),
+    }
+}
+
+/// The test episodes `0..n` into `out`: those its journal holds, then each
+/// of the others flown by `one(seed)` (`None`: stopped) and journaled as
+/// it ends; at the end the episodes and `done(episodes)` are written, then
+/// the journal removed.
+fn fly(
+    out: &Path,
+    flown: Flown,
+    n: usize,
+    stop: &Stop,
+    done: impl FnOnce(&[Episode]) -> TransferResult,
+    mut one: impl FnMut(u64) -> Result<Option<Vec<Episode>>, TransferError>,
+) -> Result<Option<TransferResult>, TransferError> {
+    let mut journal = Journal::open(out, &flown)?;
+    for i in journal.episodes().len()..n {
+        if stop.requested() {
+            return Ok(None);
+        }
+        let Some(e) = one(TEST_SEED_BASE + i as u64)? else { return Ok(None) };
+        e.into_iter().try_for_each(|e| journal.append(e))?;
+    }
+    let episodes = &journal.episodes()[..n];
+    let result = done(episodes);
+    write(out, &result, episodes)?;
+    journal.finish()?;
     Ok(Some(result))
 }
 

@@ -8,6 +8,7 @@ use crate::render::Image;
 pub use crate::snapshot::{EnvSnapshot, SnapshotError};
 use crate::task::reward::RewardTerms;
 pub use crate::task::termination::Outcome;
+pub use crate::vehicle::quadrotor::BodyTelemetry;
 
 /// Dimensions and bounds of an environment.
 #[derive(Clone, Debug, PartialEq)]
@@ -91,6 +92,8 @@ pub struct Telemetry {
     /// The velocity command in force: v_xy, v_z (m/s), ω (rad/s), as the
     /// state of Eq. 9/13 reads it.
     pub command: [f64; 3],
+    /// A rigid-body vehicle's attitude and motors (`None` on the kinematic one).
+    pub body: Option<BodyTelemetry>,
 }
 
 /// The camera's true per-pixel planar depth (metres, capped at the range),

@@ -72,6 +72,7 @@ impl Episode {
             start: start.to_array(),
             goal: self.goal.to_array(),
             command: [self.cmd.v_xy, self.cmd.v_z, self.cmd.omega],
+            body: None,
         }
     }
 

@@ -29,7 +29,7 @@ pub mod vec_env;
 pub mod vehicle;
 pub mod world;
 
-pub use env::{ActionError, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
+pub use env::{ActionError, BodyTelemetry, DepthImage, Env, EnvSnapshot, EnvSpec, Outcome, Step, Telemetry};
 pub use registry::{EnvFactory, Scenario, Simulator};
 pub use scenario::{ScenarioConfig, ScenarioError};
 pub use stop::Stop;

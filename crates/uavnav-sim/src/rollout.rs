@@ -62,12 +62,27 @@ pub struct StepLog {
     /// The unweighted reward terms of Eq. 20–24:
     /// `[goal, obstacle, altitude, heading, terminal]`.
     pub terms: Vec<[f64; 5]>,
+    /// A rigid-body vehicle's roll φ and pitch θ in radians and its motor
+    /// commands as fractions of ω_max (`BodyTelemetry`), at the start and
+    /// after each step like `yaw`; empty on the kinematic vehicle and in
+    /// runs recorded before them.
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub roll: Vec<f32>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub pitch: Vec<f32>,
+    #[serde(default, skip_serializing_if = "Vec::is_empty")]
+    pub motors: Vec<[f32; 4]>,
 }
 
 impl StepLog {
     fn state(&mut self, t: &Telemetry) {
         self.yaw.push(t.yaw);
         self.risks.push(t.risks.iter().map(|&r| r as f32).collect());
+        if let Some(b) = &t.body {
+            self.roll.push(b.roll as f32);
+            self.pitch.push(b.pitch as f32);
+            self.motors.push(b.motors.map(|m| m as f32));
+        }
     }
 }
 

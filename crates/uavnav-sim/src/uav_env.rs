@@ -426,7 +426,8 @@ impl Env for UavEnv {
     }
 
     fn telemetry(&self) -> Option<Telemetry> {
-        Some(self.ep.telemetry(&self.risks, self.world.scene.start))
+        let body = self.quadrotor.as_ref().map(Quadrotor::telemetry);
+        Some(Telemetry { body, ..self.ep.telemetry(&self.risks, self.world.scene.start) })
     }
 
     fn depth_image(&self) -> Option<DepthImage> {

@@ -246,3 +246,47 @@ fn a_body_fixed_camera_pitches_with_the_vehicle() {
     assert!(told.iter().zip(&risks).all(|(x, y)| (x - y).abs() < 1e-12), "{told:?} vs {risks:?}");
     assert!(told != &level.telemetry().unwrap().risks, "the tilted camera reports what the level one does");
 }
+
+/// What a replay shows of the quadrotor (`Telemetry::body`), against values
+/// worked out by hand: hovering, every motor commanded at the hover speed
+/// √(m·g / 4k_f) as a fraction of ω_max; at full speed ahead, θ is the
+/// nose-down angle of the body's x axis; in a steady left turn at speed v
+/// and rate ω, the bank that gives the centripetal acceleration v·ω
+/// without drag is φ = −atan(v·ω·cos θ / g) (FLU: a left bank is a
+/// negative roll). The kinematic vehicle has none.
+#[test]
+fn telemetry_reports_the_attitude_and_motors() {
+    use uavnav_sim::vehicle::airframe::Airframe;
+    let a = Airframe::resolve("s500").unwrap();
+    let mut q = env(VehicleKind::Quadrotor, Imperfections::default(), vec![]);
+    q.reset(Some(4));
+    q.step(&[-1.0, 0.0, 0.0]).unwrap();
+    let body = q.telemetry().unwrap().body.unwrap();
+    let hover = (a.mass * 9.81 / (4.0 * a.motor.k_f)).sqrt() / a.motor.omega_max;
+    for m in body.motors {
+        assert!((m - hover).abs() < 0.01, "hovering, motor command {m} against {hover}");
+    }
+    assert!(body.roll.abs() < 1e-3 && body.pitch.abs() < 1e-3, "{body:?}");
+    for _ in 0..3 {
+        q.step(&[1.0, 0.0, 0.0]).unwrap();
+    }
+    let body = q.telemetry().unwrap().body.unwrap();
+    let nose = q.snapshot().quadrotor.unwrap().body.q * DVec3::X;
+    assert!((body.pitch - (-nose.z).asin()).abs() < 1e-9 && body.pitch > 10f64.to_radians(), "{body:?}");
+    assert!(body.motors.iter().all(|m| (0.0..=1.0).contains(m)), "{body:?}");
+    for _ in 0..60 {
+        q.step(&[0.0, 0.0, 1.0]).unwrap();
+    }
+    let t = q.telemetry().unwrap();
+    let ([v, _, w], b) = (t.command, t.body.unwrap());
+    let r = q.snapshot().quadrotor.unwrap().body.q;
+    // φ = atan2(R₃₂, R₃₃) of R = R_z(ψ)·R_y(θ)·R_x(φ).
+    assert!((b.roll - (r * DVec3::Y).z.atan2((r * DVec3::Z).z)).abs() < 1e-9, "{b:?}");
+    // The rotor drag of a velocity lagging the heading pulls inwards too,
+    // so the bank is a little less than the drag-free one, never more.
+    let bank = -(v * w * b.pitch.cos() / 9.81).atan();
+    assert!(w > 0.0 && b.roll < 0.8 * bank && b.roll > bank, "roll {} against {bank} (v {v}, ω {w})", b.roll);
+    let mut k = env(VehicleKind::Kinematic, Imperfections::default(), vec![]);
+    k.reset(Some(4));
+    assert_eq!(k.telemetry().unwrap().body, None);
+}

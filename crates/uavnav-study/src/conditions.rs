@@ -28,7 +28,8 @@ use uavnav_sim::{EnvFactory, Stop};
 /// Flies the finished run of `seed` under every condition that flies its
 /// seed and has not flown it yet, on as many test episodes as its own test
 /// had (or the condition's first `episodes`); `false` if `stop` cut that
-/// short (the conditions flown stay, the one under way is dropped).
+/// short (the conditions flown stay; the one under way keeps the episodes
+/// it ended and resumes after them, `uavnav_rl::flight_journal`).
 pub fn fly(study: &Study, run: &Path, seed: u64, envs: &dyn EnvFactory, stop: &Stop) -> Result<bool> {
     let Some(test) = RunDir::new(run).read_test()? else { return Ok(true) };
     let episodes = (test.seeds[1] - test.seeds[0] + 1) as usize;

@@ -7,7 +7,7 @@
 //! config by resetting its env with the episode's seed, as the test did;
 //! the trajectory and the per-step records are the run's
 //! `test_episodes.jsonl`, unchanged but for rounding (millimetres; 1e-4 for
-//! angles, risks, actions and reward terms), which keeps a page with many
+//! angles, risks, actions, reward terms and motor commands), which keeps a page with many
 //! episodes a few megabytes. A test episode whose trajectory or per-step
 //! records the run does not keep (published runs keep a few trajectories)
 //! is flown again: the run's policy on the same seed in our simulator,
@@ -66,11 +66,13 @@ pub struct Replay {
 }
 
 /// A map with what drawing it needs beyond the scene file: the camera (for
-/// the frustum), the goal's acceptance radius, and whether altitude counts.
+/// the frustum) and whether it is fixed to the body (else gimballed level),
+/// the goal's acceptance radius, and whether altitude counts.
 #[derive(Clone, Debug, PartialEq, Serialize)]
 struct SceneView {
     scene: Scene,
     camera: DepthCamera,
+    camera_on_body: bool,
     accept_radius: f64,
     three_d: bool,
     dt: f64,
@@ -289,6 +291,7 @@ fn scene_view(scene: Scene, scenario: &uavnav_sim::ScenarioConfig) -> SceneView 
     SceneView {
         scene,
         camera: scenario.camera,
+        camera_on_body: scenario.vehicle.body_fixed_camera(),
         accept_radius: scenario.task.accept_radius,
         three_d: scenario.task.mode == uavnav_sim::task::Mode::ThreeD,
         dt: scenario.task.dt,
@@ -331,5 +334,8 @@ fn rounded(s: &StepLog) -> StepLog {
         risks: s.risks.iter().map(|v| v.iter().map(r4f).collect()).collect(),
         action: s.action.iter().map(|v| v.iter().map(r4f).collect()).collect(),
         terms: s.terms.iter().map(|t| t.map(r4)).collect(),
+        roll: s.roll.iter().map(r4f).collect(),
+        pitch: s.pitch.iter().map(r4f).collect(),
+        motors: s.motors.iter().map(|m| m.each_ref().map(r4f)).collect(),
     }
 }

@@ -12,7 +12,7 @@ use super::pilot::{Pilot, PilotError, Sensed};
 use super::randomize::{AirframeRanges, Factors};
 use super::rigid_body::Body;
 use crate::dynamics::Command;
-use glam::{DQuat, DVec3};
+use glam::{DQuat, DVec3, EulerRot};
 use rand_distr::{Distribution, Normal};
 use rand_xoshiro::Xoshiro256PlusPlus;
 use serde::{Deserialize, Serialize};
@@ -32,6 +32,20 @@ pub struct QuadrotorState {
     /// The stream the velocity noise (drawn at each velocity-loop update)
     /// and the factors are drawn from.
     pub noise: Xoshiro256PlusPlus,
+}
+
+/// The quadrotor's attitude beyond ψ and its motor commands, whichever
+/// flight controller flies it (ours or Betaflight's), for replays.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct BodyTelemetry {
+    /// Roll φ and pitch θ in radians: the body's Z-Y-X Euler angles after ψ
+    /// (x forward, y left, z up, so a positive θ is nose down).
+    pub roll: f64,
+    pub pitch: f64,
+    /// The last rotor-speed commands of the period as fractions of ω_max,
+    /// in the motors' order (`vehicle/motors.rs`: front right, back left,
+    /// front left, back right).
+    pub motors: [f64; 4],
 }
 
 #[derive(Clone, Debug, PartialEq)]
@@ -154,6 +168,13 @@ impl Quadrotor {
             each(s.body.p);
         }
         Ok(())
+    }
+
+    /// Its attitude and motor commands, for replays.
+    pub fn telemetry(&self) -> BodyTelemetry {
+        let (_, pitch, roll) = self.state.body.q.to_euler(EulerRot::ZYX);
+        let motors = self.state.omega_cmd.map(|w| w / self.airframe.motor.omega_max);
+        BodyTelemetry { roll, pitch, motors }
     }
 
     /// The rates flown, as the state of Eq. 9/13 reads them: the

@@ -193,6 +193,54 @@ fn eval_elsewhere_writes_under_transfer_and_never_over_the_run() {
     assert!(!run.join("transfer/nh-center").exists());
 }
 
+/// A flight cut short resumes at its next episode (`flight_journal.rs`):
+/// a journal holding the first two episodes of a straight flight (the
+/// first marked by a changed return, so that one flown again would show)
+/// and half of the third, as a kill leaves it, ends as the straight flight
+/// did but for the mark; a journal of other settings is refused, kept.
+#[test]
+fn an_interrupted_flight_resumes_at_its_next_episode() {
+    let tmp_dir = tempfile::tempdir().unwrap();
+    let run = tmp_dir.path().join("run");
+    json(&small_train(&run, 1000, &["--json"]));
+    let r = run.to_str().unwrap();
+    let windy = ["eval", r, "--set", "env.wind_mean=[3.0,0.0,0.0]", "--episodes", "6", "--name", "windy"];
+    assert!(uavnav(&windy).status.success());
+    let dir = run.join("transfer/windy");
+    let straight = std::fs::read_to_string(dir.join("test_episodes.jsonl")).unwrap();
+    let result: serde_json::Value =
+        serde_json::from_str(&std::fs::read_to_string(dir.join("transfer.json")).unwrap()).unwrap();
+    // The journal's first line names the flight: what transfer.json records of it.
+    let mut first = serde_json::json!({"format_version": 1});
+    for k in ["method", "seed", "scenario", "env"] {
+        first[k] = result[k].clone();
+    }
+    let lines: Vec<&str> = straight.lines().collect();
+    let mut marked: serde_json::Value = serde_json::from_str(lines[0]).unwrap();
+    marked["reference_return"] = serde_json::json!(marked["reference_return"].as_f64().unwrap() + 1000.0);
+    let journal = format!("{first}\n{marked}\n{}\n{}", lines[1], &lines[2][..lines[2].len() / 2]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).unwrap();
+    std::fs::write(dir.join("episodes.partial.jsonl"), &journal).unwrap();
+    let o = uavnav(&windy);
+    assert!(o.status.success(), "{}", String::from_utf8_lossy(&o.stderr));
+    let resumed = std::fs::read_to_string(dir.join("test_episodes.jsonl")).unwrap();
+    let got: Vec<serde_json::Value> = resumed.lines().map(|l| serde_json::from_str(l).unwrap()).collect();
+    assert_eq!(got.len(), 6);
+    assert_eq!(got[0], marked, "the journaled episode was flown again");
+    assert_eq!(resumed.lines().skip(1).collect::<Vec<_>>(), lines[1..].to_vec());
+    assert!(!dir.join("episodes.partial.jsonl").exists());
+    // Another wind in the journal's first line: refused, one line, kept.
+    first["env"]["wind_mean"] = serde_json::json!([1.0, 0.0, 0.0]);
+    std::fs::remove_dir_all(&dir).unwrap();
+    std::fs::create_dir_all(&dir).unwrap();
+    let other = format!("{first}\n{}\n", lines[0]);
+    std::fs::write(dir.join("episodes.partial.jsonl"), &other).unwrap();
+    one_line_exit_2(&uavnav(&windy), "holds episodes flown with other settings");
+    assert_eq!(std::fs::read_to_string(dir.join("episodes.partial.jsonl")).unwrap(), other);
+    assert!(!dir.join("transfer.json").exists());
+}
+
 /// A published policy flown through the quadrotor by `uavnav eval --set
 /// env.vehicle=...`: the numbers `docs/vehicles.md` prints for
 /// main-3d-40's sac seed 0 (success 0.70 on the kinematic model with no
