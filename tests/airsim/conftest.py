@@ -1,6 +1,7 @@
 import os
 import socket
 import subprocess
+import tempfile
 import time
 from pathlib import Path
 
@@ -21,13 +22,16 @@ def uavnav_binary() -> str:
     return os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
 
 
-@pytest.fixture
-def server():
-    """A fresh `uavnav airsim-server` on nh-center; yields its port."""
+def start_server(*flags: str) -> tuple[subprocess.Popen, int]:
+    """Starts `uavnav airsim-server` on nh-center with `flags`; returns the
+    process and its port once it accepts connections. Its log goes to a
+    file (`proc.log`), which a full pipe cannot stop."""
     binary = uavnav_binary()
     port = free_port()
-    proc = subprocess.Popen([binary, "airsim-server", "--scenario", "nh-center", "--port", str(port)],
-                            stderr=subprocess.PIPE, text=True)
+    log = tempfile.TemporaryFile(mode="w+")
+    proc = subprocess.Popen([binary, "airsim-server", "--scenario", "nh-center", "--port", str(port), *flags],
+                            stderr=log, text=True)
+    proc.log = log
     deadline = time.time() + 20
     while time.time() < deadline:
         try:
@@ -35,6 +39,13 @@ def server():
             break
         except OSError:
             time.sleep(0.05)
+    return proc, port
+
+
+@pytest.fixture
+def server():
+    """A fresh `uavnav airsim-server` on nh-center; yields its port."""
+    proc, port = start_server()
     yield port
     proc.terminate()
     proc.wait(timeout=10)

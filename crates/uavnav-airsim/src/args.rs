@@ -32,9 +32,10 @@ pub fn finite(what: &str, x: f64) -> Result<f64, String> {
     }
 }
 
+/// A `move*` duration or timeout, cut to what one call may run.
 pub fn duration(x: f64) -> Result<f64, String> {
     if x >= 0.0 && !x.is_nan() {
-        Ok(x.min(3600.0))
+        Ok(x.min(crate::limits::MAX_SECONDS))
     } else {
         Err(format!("duration = {x} is not allowed: expected a number >= 0 (seconds)"))
     }

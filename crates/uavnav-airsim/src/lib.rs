@@ -10,6 +10,8 @@
 //! - `vehicle`: one multirotor under AirSim's command semantics over a
 //!   `World`, on a simulated clock.
 //! - `scene_image`: the shaded `Scene` image and PNG encoding.
+//! - `limits`: what one request may ask (bytes, images, seconds, finite
+//!   numbers), so hostile clients are refused, not served.
 //! - `server`: the calls, and the TCP server.
 //! - `client`: our msgpack-RPC client of an AirSim server.
 //! - `airsim_env`: the paper's task flown in a running AirSim (the `airsim`
@@ -21,6 +23,7 @@ pub mod airsim_env;
 pub mod args;
 pub mod client;
 pub mod frames;
+pub mod limits;
 pub mod rpc;
 pub mod scene_image;
 pub mod server;

@@ -36,6 +36,9 @@ pub enum RpcError {
     Timeout,
     #[error("cannot read a msgpack message: {0}")]
     Decode(String),
+    /// A message longer than the reader's limit (`limits.rs`).
+    #[error("a message is longer than {0} bytes, the limit (--max-request-bytes)")]
+    TooLong(u64),
     #[error("not a msgpack-RPC message: {0}")]
     Malformed(String),
     #[error("cannot write: {0}")]
@@ -44,7 +47,18 @@ pub enum RpcError {
 
 /// Reads the next message; `Closed` at a clean end of stream.
 pub fn read(r: &mut impl Read) -> Result<Incoming, RpcError> {
-    let v = match rmpv::decode::read_value(r) {
+    read_at_most(r, u64::MAX)
+}
+
+/// Reads the next message of at most `max_bytes` bytes, counted as they
+/// arrive (a length header only says how much is to come); `TooLong` past it.
+pub fn read_at_most(r: &mut impl Read, max_bytes: u64) -> Result<Incoming, RpcError> {
+    let mut counted = r.take(max_bytes);
+    let decoded = rmpv::decode::read_value(&mut counted);
+    if decoded.is_err() && counted.limit() == 0 {
+        return Err(RpcError::TooLong(max_bytes));
+    }
+    let v = match decoded {
         Ok(v) => v,
         Err(rmpv::decode::Error::InvalidMarkerRead(e)) if e.kind() == std::io::ErrorKind::UnexpectedEof => {
             return Err(RpcError::Closed)

@@ -10,6 +10,7 @@
 
 use crate::args::{arg, arg_or, duration, finite, positive, record};
 use crate::frames::{from_ned, to_ned, yaw_of, yaw_quaternion};
+use crate::limits::{self, Limits};
 use crate::rpc::{self, Incoming};
 use crate::scene_image::{png_rgb, scene_rgb, swap_rb};
 use crate::types::*;
@@ -46,6 +47,7 @@ pub struct Sim {
     armed: bool,
     pending: Vec<Pending>,
     depth: Vec<f64>,
+    limits: Limits,
 }
 
 /// What a call gives back: an answer now, or later when a command ends.
@@ -56,7 +58,13 @@ enum Answer {
 
 impl Sim {
     pub fn new(vehicle: Vehicle, camera: DepthCamera) -> Self {
-        Sim { vehicle, camera, paused: false, api_control: false, armed: false, pending: Vec::new(), depth: Vec::new() }
+        let (pending, depth, limits) = (Vec::new(), Vec::new(), Limits::default());
+        Sim { vehicle, camera, paused: false, api_control: false, armed: false, pending, depth, limits }
+    }
+
+    /// The same, answering within `limits` (`limits.rs`).
+    pub fn with_limits(self, limits: Limits) -> Self {
+        Sim { limits, ..self }
     }
 
     /// The vehicle at the start of a scenario's map (of `seed`, or its own).
@@ -68,8 +76,12 @@ impl Sim {
         Ok(Sim::new(vehicle, cfg.camera))
     }
 
-    /// One call by name with its msgpack arguments.
+    /// One call by name with its msgpack arguments; one with a number that
+    /// is not finite anywhere in them is refused before it is looked at.
     fn call(&mut self, method: &str, p: &[Value]) -> Result<Answer, String> {
+        if let Some((at, x)) = limits::non_finite(p) {
+            return Err(format!("{method}: {at} = {x} is not allowed: every number must be finite"));
+        }
         let now = |v: Value| Ok(Answer::Now(v));
         let v = &mut self.vehicle;
         match method {
@@ -97,7 +109,12 @@ impl Sim {
             "simIsPaused" => now(self.paused.into()),
             "simContinueForTime" => {
                 let dt: f64 = arg(p, 0)?;
-                finite("seconds", dt)?;
+                if finite("seconds", dt)? > limits::MAX_SECONDS {
+                    return Err(format!(
+                        "simContinueForTime: seconds = {dt} is not allowed: one call runs at most {} s",
+                        limits::MAX_SECONDS
+                    ));
+                }
                 v.advance(dt);
                 now(Value::Nil)
             }
@@ -181,6 +198,13 @@ impl Sim {
                 now(true.into())
             }
             "simGetImages" => {
+                let asked = p.first().and_then(Value::as_array).map_or(0, Vec::len);
+                if asked > self.limits.max_images {
+                    return Err(format!(
+                        "simGetImages: {asked} images in one call is more than the limit, {} (--max-images)",
+                        self.limits.max_images
+                    ));
+                }
                 let requests: Vec<ImageRequest> = arg(p, 0)?;
                 let responses: Result<Vec<Value>, String> =
                     requests.iter().map(|r| self.image(r).and_then(ImageResponse::into_value)).collect();
@@ -207,7 +231,8 @@ impl Sim {
             }
             "simPrintLogMessage" => {
                 let (msg, param): (String, String) = (arg(p, 0)?, arg_or(p, 1, String::new())?);
-                eprintln!("airsim log: {msg}{param}");
+                let line: String = format!("{msg}{param}").chars().take(500).collect();
+                eprintln!("airsim log: {line}");
                 now(Value::Nil)
             }
             "simListSceneObjects" => {
@@ -343,13 +368,15 @@ fn value<T: serde::Serialize>(x: &T) -> Result<Answer, String> {
     record(x).map(Answer::Now)
 }
 
-/// Serves one connection until it closes.
+/// Serves one connection until it closes (or sends what is not a message,
+/// or one past the size limit: that ends this connection only).
 fn serve(sim: &Mutex<Sim>, stream: TcpStream) -> Result<(), rpc::RpcError> {
     let _ = stream.set_nodelay(true);
+    let max_bytes = sim.lock().unwrap_or_else(|e| e.into_inner()).limits.max_request_bytes;
     let mut input = BufReader::new(stream.try_clone()?);
     let out: Writer = Arc::new(Mutex::new(BufWriter::new(stream)));
     loop {
-        let (msgid, method, params) = match rpc::read(&mut input)? {
+        let (msgid, method, params) = match rpc::read_at_most(&mut input, max_bytes)? {
             Incoming::Request { msgid, method, params } => (Some(msgid), method, params),
             Incoming::Notification { method, params } => (None, method, params),
             // A client does not answer the server; nothing to do with it.

@@ -26,7 +26,7 @@ pub const TAKEOFF_SPEED: f64 = 1.0;
 /// A position command ends within this distance of its target, metres.
 const ARRIVED: f64 = 0.01;
 /// The longest a command without a duration may run, seconds.
-const MAX_COMMAND: f64 = 3600.0;
+const MAX_COMMAND: f64 = crate::limits::MAX_SECONDS;
 
 /// How the heading moves while a command runs.
 #[derive(Clone, Copy, Debug, PartialEq)]

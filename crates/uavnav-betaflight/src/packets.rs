@@ -133,5 +133,11 @@ mod tests {
         }
         assert_eq!(servo(&s).unwrap().map(|u| (u * 10.0).round()), [1.0, 2.0, 3.0, 4.0]);
         assert!(servo(&s[..12]).is_none());
+        // Hostile packets: too long, or a motor output that is not finite.
+        assert!(servo(&[s.as_slice(), &[0u8; 4]].concat()).is_none());
+        for bad in [f32::NAN, f32::INFINITY] {
+            s[4..8].copy_from_slice(&bad.to_le_bytes());
+            assert!(servo(&s).is_none(), "{bad} was taken");
+        }
     }
 }

@@ -63,6 +63,8 @@ pub struct Sitl {
     log: PathBuf,
     /// Packets sent; their timestamps count them (`STAMP_STEP`).
     sent: u64,
+    /// Packets on the motor port that were not motor outputs, dropped.
+    dropped: u64,
 }
 
 fn err(what: &str, e: impl std::fmt::Display) -> PilotError {
@@ -121,7 +123,7 @@ impl Sitl {
             std::thread::sleep(Duration::from_millis(5));
         };
         uart.set_read_timeout(Some(Duration::from_millis(1))).map_err(|e| err("UART1", e))?;
-        Ok(Sitl { child, state, servo, uart, log: dir.join("sitl.log"), sent: 0 })
+        Ok(Sitl { child, state, servo, uart, log: dir.join("sitl.log"), sent: 0, dropped: 0 })
     }
 
     /// One lockstep exchange: the state of `body` (its
@@ -147,11 +149,10 @@ impl Sitl {
         let start = Instant::now();
         while start.elapsed() < wait {
             match self.servo.recv_from(&mut buf) {
-                Ok((n, _)) => {
-                    if let Some(u) = packets::servo(&buf[..n]) {
-                        return Ok(Some(u));
-                    }
-                }
+                Ok((n, from)) => match packets::servo(&buf[..n]) {
+                    Some(u) => return Ok(Some(u)),
+                    None => self.drop_packet(n, from),
+                },
                 Err(_) => break,
             }
         }
@@ -162,6 +163,20 @@ impl Sitl {
             ));
         }
         Ok(None)
+    }
+
+    /// A packet on the motor port that is not four finite floats (from
+    /// anyone: the port is UDP): dropped, never flown, with a line on
+    /// stderr at the 1st, 2nd, 4th, 8th... so that a flood cannot fill a log.
+    fn drop_packet(&mut self, n: usize, from: SocketAddr) {
+        self.dropped += 1;
+        if self.dropped.is_power_of_two() {
+            eprintln!(
+                "Betaflight SITL: dropped a packet of {n} bytes from {from} on the motor port \
+                 (expected 16: four finite floats); {} so far",
+                self.dropped
+            );
+        }
     }
 
     /// As `exchange`, a missing answer within `ANSWER_TIMEOUT` an error.

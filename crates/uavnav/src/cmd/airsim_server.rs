@@ -3,6 +3,7 @@
 
 use anyhow::Result;
 use clap::Args;
+use uavnav_app::airsim::Limits;
 
 #[derive(Args)]
 pub struct AirSimArgs {
@@ -18,8 +19,15 @@ pub struct AirSimArgs {
     /// Address to listen on.
     #[arg(long, default_value = "127.0.0.1")]
     pub bind: String,
+    /// The longest request in bytes; a longer one ends its connection.
+    #[arg(long, default_value_t = Limits::default().max_request_bytes)]
+    pub max_request_bytes: u64,
+    /// The most images one simGetImages call may ask for.
+    #[arg(long, default_value_t = Limits::default().max_images)]
+    pub max_images: usize,
 }
 
 pub fn run(a: AirSimArgs) -> Result<()> {
-    Ok(uavnav_app::airsim::serve(&a.scenario, a.seed, &a.bind, a.port, |line| eprintln!("{line}"))?)
+    let limits = Limits { max_request_bytes: a.max_request_bytes, max_images: a.max_images };
+    Ok(uavnav_app::airsim::serve(&a.scenario, a.seed, &a.bind, a.port, limits, |line| eprintln!("{line}"))?)
 }

@@ -239,6 +239,8 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "imperfections = set is not allowed: expected none with [airsim]",
         ),
         (vec!["airsim-server".into(), "--bind".into(), "no.such.host.invalid".into()], "cannot listen on no.such.host.invalid:41451"),
+        (vec!["airsim-server".into(), "--max-images".into(), "0".into()], "--max-images = 0 is not allowed: expected at least 1"),
+        (vec!["airsim-server".into(), "--max-request-bytes".into(), "10".into()], "--max-request-bytes = 10 is not allowed: expected at least 1024"),
         (
             vec!["view".into(), published.clone(), "--episodes".into(), "3,50".into(), "--out".into(), p("x.html")],
             "--episodes 50: ",
