@@ -14,6 +14,8 @@ pub mod error;
 pub mod evaluate;
 pub mod export;
 pub mod policy;
+#[cfg(feature = "ros2")]
+pub mod ros2;
 pub mod scene;
 pub mod study;
 pub mod train;

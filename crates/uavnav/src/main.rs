@@ -35,6 +35,9 @@ enum Command {
     View(cmd::view::ViewArgs),
     /// Serve AirSim's RPC protocol over our simulator (port 41451).
     AirsimServer(cmd::airsim_server::AirSimArgs),
+    /// Fly a trained policy as a ROS 2 node (no ROS installation needed).
+    #[command(subcommand)]
+    Ros2(cmd::ros2::Ros2Cmd),
     /// Build the statistical report of an experiment directory.
     Report(cmd::report::ReportArgs),
     /// Measure speed.
@@ -62,6 +65,7 @@ fn main() -> ExitCode {
         Command::Export(a) => done(cmd::export::run(a)),
         Command::View(a) => done(cmd::view::run(a)),
         Command::AirsimServer(a) => done(cmd::airsim_server::run(a)),
+        Command::Ros2(c) => done(stop_on_signals().and_then(|stop| cmd::ros2::run(c, &stop))),
         Command::Report(a) => done(cmd::report::run(a)),
         Command::Bench(c) => done(cmd::bench::run(c)),
     };

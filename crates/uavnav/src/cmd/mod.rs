@@ -5,6 +5,7 @@ pub mod eval;
 pub mod experiment;
 pub mod export;
 pub mod report;
+pub mod ros2;
 pub mod scene;
 pub mod train;
 pub mod view;

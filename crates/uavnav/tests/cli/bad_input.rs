@@ -12,6 +12,9 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
     // A published study (in the repository) and one of its runs, read only.
     let study_dir = concat!(env!("CARGO_MANIFEST_DIR"), "/../../docs/results/main-3d").to_string();
     let published = format!("{study_dir}/sac/seed0");
+    let ros2_node = |flags: &[&str]| -> Vec<String> {
+        ["ros2", "node", published.as_str()].iter().chain(flags).map(|s| s.to_string()).collect()
+    };
     std::fs::write(d.join("lr0.toml"), "[train]\nlr = 0.0\n").unwrap();
     std::fs::write(d.join("junk.toml"), "this is not toml").unwrap();
     std::fs::write(d.join("trunc.json"), "{\"version\":1").unwrap();
@@ -240,6 +243,10 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
         ),
         (vec!["airsim-server".into(), "--bind".into(), "no.such.host.invalid".into()], "cannot listen on no.such.host.invalid:41451"),
         (vec!["airsim-server".into(), "--max-images".into(), "0".into()], "--max-images = 0 is not allowed: expected at least 1"),
+        (vec!["ros2".into(), "node".into(), "/nonexistent".into()], "/nonexistent/config.toml: cannot read"),
+        (ros2_node(&["--max-age", "0"]), "--max-age = 0 is not allowed: expected seconds > 0"),
+        (ros2_node(&["--period=-1"]), "--period = -1 is not allowed: expected seconds in [0, 10]"),
+        (ros2_node(&["--domain-id", "300"]), "--domain-id = 300 is not allowed: expected 0 to 232"),
         (vec!["airsim-server".into(), "--max-request-bytes".into(), "10".into()], "--max-request-bytes = 10 is not allowed: expected at least 1024"),
         (
             vec!["view".into(), published.clone(), "--episodes".into(), "3,50".into(), "--out".into(), p("x.html")],

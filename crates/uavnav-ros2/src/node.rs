@@ -1,0 +1,309 @@
+//! `uavnav ros2 node`: the loop. It subscribes to the depth image, its
+//! camera info, the odometry and the goal; checks and keeps the latest of
+//! each (`inputs.rs`, `depth_image.rs`); on a new image, at most once a
+//! control period Δt (the rate the policy was trained at), runs a control
+//! step (`control.rs`) and publishes its setpoint (`setpoint.rs`) stamped
+//! with the image's stamp — and PX4's offboard pair with it, if asked.
+//! The watchdog: when no setpoint has gone out for a period because an
+//! input is missing or older than the limit (its age is the time since it
+//! arrived), a hover setpoint goes out and a warning (at most one a
+//! second). The first camera info decides whether the camera can stand in
+//! for the trained one; one that cannot ends the node with the reason.
+
+use crate::camera::{CameraError, Intrinsics};
+use crate::control::{Act, Control};
+use crate::depth_image;
+use crate::front_end::FrontEnd;
+use crate::inputs::{self, Odom};
+use crate::msgs::builtin::Time;
+use crate::msgs::geometry::{PoseStamped, TwistStamped};
+use crate::msgs::nav::Odometry;
+use crate::msgs::px4::{OffboardControlMode, TrajectorySetpoint};
+use crate::msgs::sensor::{CameraInfo, Image};
+use crate::msgs::Message;
+use crate::setpoint;
+use crate::topics::{self, Topics};
+use mio::{Events, Poll, PollOpt, Ready, Token};
+use ros2_client::{
+    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher, Subscription,
+};
+use rustdds::QosPolicies;
+use std::time::{Duration, Instant, SystemTime};
+use uavnav_sim::dynamics::Command;
+use uavnav_sim::rollout::Policy;
+use uavnav_sim::sensor::DepthCamera;
+use uavnav_sim::task::TaskConfig;
+use uavnav_sim::Stop;
+
+#[derive(Debug, thiserror::Error)]
+pub enum NodeError {
+    #[error("ROS 2: {0}")]
+    Dds(String),
+    #[error(transparent)]
+    Camera(#[from] CameraError),
+}
+
+/// The node's settings (`uavnav ros2 node` flags).
+#[derive(Clone, Debug, PartialEq)]
+pub struct NodeConfig {
+    pub topics: Topics,
+    /// The oldest an image or odometry may be, seconds.
+    pub max_age: f64,
+    /// The control period, seconds (the trained Δt by default).
+    pub period: f64,
+    /// Also publish PX4's offboard pair.
+    pub px4: bool,
+    /// Publish setpoints reliably (a world that waits on each one).
+    pub reliable: bool,
+    pub domain_id: u16,
+}
+
+/// What the node did, for its last line.
+#[derive(Clone, Copy, Debug, Default, PartialEq)]
+pub struct Report {
+    pub setpoints: u64,
+    pub hovers: u64,
+    pub dropped: u64,
+}
+
+/// What the policy was trained on: the task (Δt, limits), the camera, the
+/// observation and action sizes.
+pub struct Trained<'a> {
+    pub task: &'a TaskConfig,
+    pub camera: &'a DepthCamera,
+    pub obs_dim: usize,
+    pub act_dim: usize,
+}
+
+fn dds(e: impl std::fmt::Display) -> NodeError {
+    NodeError::Dds(e.to_string())
+}
+
+fn topic<M: Message>(node: &mut Node, name: &str, qos: &QosPolicies) -> Result<rustdds::Topic, NodeError> {
+    let n = Name::parse(name).map_err(|e| NodeError::Dds(format!("topic name {name:?}: {e:?}")))?;
+    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos).map_err(dds)
+}
+
+fn subscribe<M: Message>(node: &mut Node, name: &str) -> Result<Subscription<M>, NodeError> {
+    let t = topic::<M>(node, name, &topics::sensor_data())?;
+    node.create_subscription::<M>(&t, None).map_err(dds)
+}
+
+fn publisher<M: Message>(node: &mut Node, name: &str, qos: &QosPolicies) -> Result<Publisher<M>, NodeError> {
+    let t = topic::<M>(node, name, qos)?;
+    node.create_publisher::<M>(&t, None).map_err(dds)
+}
+
+/// The latest messages of a subscription (at most `MAX_TAKE` a wake, so
+/// one flooded topic cannot starve the others); undecodable samples are
+/// counted as dropped.
+fn drain<M: Message>(s: &Subscription<M>, dropped: &mut u64, log: &mut dyn FnMut(&str)) -> Option<M> {
+    const MAX_TAKE: usize = 64;
+    let mut last = None;
+    for _ in 0..MAX_TAKE {
+        match s.take() {
+            Ok(Some((m, _))) => last = Some(m),
+            Ok(None) => break,
+            Err(e) => {
+                *dropped += 1;
+                log(&format!("{}/{} dropped: cannot decode: {e:?}", M::PACKAGE, M::NAME));
+            }
+        }
+    }
+    last
+}
+
+struct Outputs {
+    setpoint: Publisher<TwistStamped>,
+    px4: Option<(Publisher<OffboardControlMode>, Publisher<TrajectorySetpoint>)>,
+}
+
+impl Outputs {
+    fn send(&self, c: Command, yaw: f64, stamp: Time, frame: &str) -> Result<(), NodeError> {
+        self.setpoint.publish(setpoint::twist(c, yaw, stamp, frame)).map_err(dds)?;
+        if let Some((mode, sp)) = &self.px4 {
+            let micros = SystemTime::now().duration_since(SystemTime::UNIX_EPOCH).map_or(0, |d| d.as_micros() as u64);
+            let (m, s) = setpoint::px4(c, yaw, micros);
+            mode.publish(m).map_err(dds)?;
+            sp.publish(s).map_err(dds)?;
+        }
+        Ok(())
+    }
+}
+
+/// Runs the node until `stop` is requested; a hover setpoint goes out last.
+pub fn run(
+    trained: Trained,
+    policy: &mut dyn Policy,
+    cfg: &NodeConfig,
+    stop: &Stop,
+    log: &mut dyn FnMut(&str),
+) -> Result<Report, NodeError> {
+    let ctx = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id)).map_err(dds)?;
+    let name = NodeName::new("/", "uavnav_policy").map_err(|e| NodeError::Dds(format!("{e:?}")))?;
+    let mut node = ctx.new_node(name, NodeOptions::new().enable_rosout(false)).map_err(dds)?;
+    let t = &cfg.topics;
+    let images = subscribe::<Image>(&mut node, &t.image)?;
+    let infos = subscribe::<CameraInfo>(&mut node, &t.camera_info)?;
+    let odoms = subscribe::<Odometry>(&mut node, &t.odometry)?;
+    let goals = subscribe::<PoseStamped>(&mut node, &t.goal)?;
+    let qos = if cfg.reliable { topics::reliable(10) } else { topics::sensor_data() };
+    let out = Outputs {
+        setpoint: publisher(&mut node, &t.setpoint, &qos)?,
+        px4: match cfg.px4 {
+            true => Some((
+                publisher(&mut node, &t.px4_mode, &topics::reliable(10))?,
+                publisher(&mut node, &t.px4_setpoint, &topics::reliable(10))?,
+            )),
+            false => None,
+        },
+    };
+    let poll = Poll::new().map_err(dds)?;
+    poll.register(&images, Token(0), Ready::readable(), PollOpt::edge()).map_err(dds)?;
+    poll.register(&infos, Token(1), Ready::readable(), PollOpt::edge()).map_err(dds)?;
+    poll.register(&odoms, Token(2), Ready::readable(), PollOpt::edge()).map_err(dds)?;
+    poll.register(&goals, Token(3), Ready::readable(), PollOpt::edge()).map_err(dds)?;
+    log(&format!(
+        "ros2 node: listening on {}, {}, {}, {}; setpoints on {}{} every {:.3} s",
+        t.image,
+        t.camera_info,
+        t.odometry,
+        t.goal,
+        t.setpoint,
+        if cfg.px4 { format!(" and PX4's {}, {}", t.px4_mode, t.px4_setpoint) } else { String::new() },
+        cfg.period
+    ));
+
+    let (period, max_age) = (Duration::from_secs_f64(cfg.period), Duration::from_secs_f64(cfg.max_age));
+    let mut control = Control::new(trained.task, trained.obs_dim, trained.act_dim);
+    let mut latest = Latest::default();
+    let (mut last_sent, mut last_warned) = (None::<Instant>, None::<Instant>);
+    let mut events = Events::with_capacity(16);
+    // The watchdog's period: the control period, or 0.1 s when every image is stepped on.
+    let watch = if period.is_zero() { Duration::from_millis(100) } else { period };
+    let tick = watch.min(Duration::from_millis(50)) / 2;
+    while !stop.requested() {
+        poll.poll(&mut events, Some(tick)).map_err(dds)?;
+        let now = Instant::now();
+        if let Some(info) = drain(&infos, &mut latest.report.dropped, log) {
+            latest.camera(&trained, &info, log)?;
+        }
+        if let Some(m) = drain(&odoms, &mut latest.report.dropped, log) {
+            match inputs::odometry(&m) {
+                Ok(o) => latest.odom = Some((o, now)),
+                Err(e) => latest.dropped(e.to_string(), log),
+            }
+        }
+        if let Some(m) = drain(&goals, &mut latest.report.dropped, log) {
+            match latest.odom.as_ref().map(|(o, _)| inputs::goal(&m, &o.frame_id)) {
+                Some(Ok(g)) => {
+                    control.set_goal(g);
+                    log(&format!("ros2 node: goal ({:.2}, {:.2}, {:.2})", g.x, g.y, g.z));
+                }
+                Some(Err(e)) => latest.dropped(e.to_string(), log),
+                None => latest.dropped("goal dropped: no odometry yet, so its frame cannot be checked".into(), log),
+            }
+        }
+        if let Some(m) = drain(&images, &mut latest.report.dropped, log) {
+            match latest.front.as_ref().map(|f| depth_image::check(&m, f.camera())) {
+                Some(Ok(_)) => latest.image = Some((m, now)),
+                Some(Err(e)) => latest.dropped(e.to_string(), log),
+                None => latest.dropped("image dropped: no camera info yet".into(), log),
+            }
+        }
+        let since_sent = last_sent.map(|t| now - t);
+        let act = match latest.not_ready(now, max_age) {
+            // A fresh image, at most once a period: a control step on it.
+            None if since_sent.is_none_or(|d| d >= period.mul_f64(0.9)) => latest.step(&mut control, policy),
+            // The watchdog: nothing has gone out for a period.
+            Some(why) if since_sent.is_none_or(|d| d >= watch) => Some(latest.hover(&mut control, why)),
+            _ => None,
+        };
+        let Some((act, stamp)) = act else { continue };
+        let c = match act {
+            Act::Fly(c) => c,
+            Act::Hover(why) => {
+                latest.report.hovers += 1;
+                if last_warned.is_none_or(|t| now - t >= Duration::from_secs(1)) {
+                    log(&format!("ros2 node: hover: {why}"));
+                    last_warned = Some(now);
+                }
+                Command::default()
+            }
+        };
+        let (yaw, frame) = latest.heading();
+        out.send(c, yaw, stamp, &frame)?;
+        latest.report.setpoints += 1;
+        last_sent = Some(now);
+    }
+    let (yaw, frame) = latest.heading();
+    out.send(Command::default(), yaw, Time::default(), &frame)?;
+    Ok(latest.report)
+}
+
+/// The latest inputs, each with when it arrived, and the counts so far.
+#[derive(Default)]
+struct Latest {
+    front: Option<FrontEnd>,
+    image: Option<(Image, Instant)>,
+    odom: Option<(Odom, Instant)>,
+    /// The image a control step last used (its arrival), so each is used once.
+    used: Option<Instant>,
+    report: Report,
+}
+
+impl Latest {
+    fn dropped(&mut self, why: String, log: &mut dyn FnMut(&str)) {
+        self.report.dropped += 1;
+        log(&why);
+    }
+
+    /// A camera info: the front end for it, unless it is the one in use.
+    fn camera(&mut self, trained: &Trained, info: &CameraInfo, log: &mut dyn FnMut(&str)) -> Result<(), NodeError> {
+        let same =
+            self.front.as_ref().is_some_and(|f| Intrinsics::from_camera_info(info).is_ok_and(|i| i == *f.camera()));
+        if !same {
+            let f = FrontEnd::new(trained.task, trained.camera, info)?;
+            log(&format!("ros2 node: camera {:?}", f.camera()));
+            self.front = Some(f);
+        }
+        Ok(())
+    }
+
+    /// Why no control step can run now, if one cannot: an input missing
+    /// or older than `max_age`.
+    fn not_ready(&self, now: Instant, max_age: Duration) -> Option<String> {
+        let stale = |what: &str, at: Option<Instant>| match at {
+            None => Some(format!("no {what} yet")),
+            Some(t) if now - t > max_age => {
+                Some(format!("{what} is {:.2} s old (limit {:.2} s)", (now - t).as_secs_f64(), max_age.as_secs_f64()))
+            }
+            Some(_) => None,
+        };
+        stale("image", self.image.as_ref().map(|i| i.1))
+            .or_else(|| stale("odometry", self.odom.as_ref().map(|o| o.1)))
+            .or_else(|| self.front.is_none().then(|| "no camera info yet".to_string()))
+    }
+
+    /// A control step on the latest image, if no step has used it yet;
+    /// its setpoint carries the image's stamp.
+    fn step(&mut self, control: &mut Control, policy: &mut dyn Policy) -> Option<(Act, Time)> {
+        let (Some((img, at)), Some((o, _)), Some(f)) = (&self.image, &self.odom, &mut self.front) else {
+            return None;
+        };
+        if self.used == Some(*at) {
+            return None;
+        }
+        self.used = Some(*at);
+        Some((control.step(f, img, o, policy), img.header.stamp))
+    }
+
+    fn hover(&mut self, control: &mut Control, why: String) -> (Act, Time) {
+        (control.hover(why), Time::default())
+    }
+
+    /// The heading and world frame a setpoint is expressed in.
+    fn heading(&self) -> (f64, String) {
+        self.odom.as_ref().map_or((0.0, String::new()), |(o, _)| (o.yaw, o.frame_id.clone()))
+    }
+}
