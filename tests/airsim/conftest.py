@@ -49,3 +49,19 @@ def server():
     yield port
     proc.terminate()
     proc.wait(timeout=10)
+
+
+def client(port):
+    """The official client, connected."""
+    import airsim
+
+    c = airsim.MultirotorClient(port=port)
+    c.confirmConnection()
+    return c
+
+
+def ned(p):
+    """An AirSim Vector3r as a NumPy array (NED)."""
+    import numpy as np
+
+    return np.array([p.x_val, p.y_val, p.z_val])

@@ -16,7 +16,7 @@ import msgpackrpc
 import numpy as np
 import pytest
 
-from conftest import start_server
+from conftest import client, ned, start_server
 
 START = np.array([0.0, 0.0, -5.0])  # nh-center's start, NED
 
@@ -30,14 +30,6 @@ def limited():
     proc.wait(timeout=10)
 
 
-def client(port):
-    c = airsim.MultirotorClient(port=port)
-    c.confirmConnection()
-    return c
-
-
-def ned(p):
-    return np.array([p.x_val, p.y_val, p.z_val])
 
 
 def rss_kib(pid: int) -> int:

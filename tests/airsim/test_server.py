@@ -10,18 +10,11 @@ import airsim
 import msgpackrpc
 import numpy as np
 import pytest
+from conftest import client, ned
 
 START = np.array([0.0, 0.0, -5.0])  # nh-center's start, NED
 
 
-def client(port):
-    c = airsim.MultirotorClient(port=port)
-    c.confirmConnection()
-    return c
-
-
-def ned(p):
-    return np.array([p.x_val, p.y_val, p.z_val])
 
 
 def ned_yaw(q):

@@ -232,3 +232,67 @@ def test_a_camera_narrower_than_the_trained_one_is_refused_at_start(node_factory
     assert node.proc.wait(timeout=20) == 2
     lines = [l for l in node.text().splitlines() if l.startswith("error:")]
     assert len(lines) == 1 and "narrower than the policy's camera" in lines[0], node.text()
+
+
+def rss_kib(pid: int) -> int:
+    with open(f"/proc/{pid}/status") as f:
+        return next(int(line.split()[1]) for line in f if line.startswith("VmRSS:"))
+
+
+def test_ten_thousand_hostile_messages_are_dropped_with_bounded_memory(model, node_factory):
+    node = node_factory(RUN, "--period", "0", "--max-age", "5")
+    node.wait_for("ros2 node: listening")
+    world = World()
+    world.wait_matched()
+    pos, yaw = (0.0, 0.0, 5.0), 0.0
+    for _ in range(3):
+        world.info.write(camera_info())
+        world.odom.write(odometry(pos, yaw))
+        time.sleep(0.1)
+    world.goal.write(goal((30.0, 0.0, 5.0)))
+    node.wait_for("ros2 node: goal (30.00, 0.00, 5.00)")
+    world.image.write(image(depth_mm(0), 1))
+    world.setpoint((1, 500))
+    before = rss_kib(node.proc.pid)
+    bad_image = image(depth_mm(1), 2)
+    bad_image.data = bad_image.data[:1000]  # says 848x480, carries 1000 bytes
+    liar = ros.Image(header=ros.Header(), height=480, width=848, encoding="16UC1", step=1696, data=b"")
+    odd = ros.Image(header=ros.Header(), height=480, width=848, encoding="rgb8", step=2544, data=b"\0" * 16)
+    nan_odom = odometry((math.nan, 0.0, 5.0), yaw)
+    bad_quat = odometry(pos, yaw)
+    bad_quat.pose.pose.orientation = ros.Quaternion(0.0, 0.0, 0.0, 0.0)
+    narrow = camera_info(fx=600.0)
+    hostile = [
+        (world.image, bad_image), (world.image, liar), (world.image, odd),
+        (world.odom, nan_odom), (world.odom, bad_quat),
+        (world.goal, goal((math.inf, 0.0, 5.0))), (world.goal, goal((1.0, 2.0, 3.0), frame="elsewhere")),
+        (world.info, narrow),
+    ]
+    # Each kind once, apart, so each is the latest of its topic when taken: its line.
+    for w, m in hostile:
+        w.write(m)
+        time.sleep(0.15)
+    for needle in ["image dropped: 1000 bytes of data", "image dropped: 0 bytes of data",
+                   'encoding "rgb8" is not a depth image', "odometry dropped: pose holds NaN",
+                   "is not a unit quaternion", "goal dropped: position holds inf",
+                   'frame_id "elsewhere"', "camera info dropped (the camera in use stays)"]:
+        node.wait_for(needle, timeout=5)
+    # Then a flood of them.
+    for k in range(10_000):
+        w, m = hostile[k % len(hostile)]
+        w.write(m)
+        if k % 200 == 0:
+            time.sleep(0.02)  # let best-effort readers keep up
+    time.sleep(1.0)
+    grown = (rss_kib(node.proc.pid) - before) / 1024
+    assert grown <= 50, f"the node grew by {grown:.1f} MiB over 10 000 hostile messages"
+    # It still flies, with the camera and the goal it had.
+    world.odom.write(odometry(pos, yaw))
+    world.image.write(image(depth_mm(2), 3))
+    s = world.setpoint((3, 500))
+    assert np.abs(twist(s)).max() > 0
+    assert node.stop() == 0
+    text = node.text()
+    # A flood is said in a few lines a second, not one a message.
+    assert len(text.splitlines()) < 400, len(text.splitlines())
+    assert "more messages dropped in the last second" in text

@@ -96,21 +96,47 @@ fn publisher<M: Message>(node: &mut Node, name: &str, qos: &QosPolicies) -> Resu
 
 /// The latest messages of a subscription (at most `MAX_TAKE` a wake, so
 /// one flooded topic cannot starve the others); undecodable samples are
-/// counted as dropped.
-fn drain<M: Message>(s: &Subscription<M>, dropped: &mut u64, log: &mut dyn FnMut(&str)) -> Option<M> {
+/// dropped.
+fn drain<M: Message>(s: &Subscription<M>, latest: &mut Latest, log: &mut dyn FnMut(&str)) -> Option<M> {
     const MAX_TAKE: usize = 64;
     let mut last = None;
     for _ in 0..MAX_TAKE {
         match s.take() {
             Ok(Some((m, _))) => last = Some(m),
             Ok(None) => break,
-            Err(e) => {
-                *dropped += 1;
-                log(&format!("{}/{} dropped: cannot decode: {e:?}", M::PACKAGE, M::NAME));
-            }
+            Err(e) => latest.dropped(format!("{}/{} dropped: cannot decode: {e:?}", M::PACKAGE, M::NAME), log),
         }
     }
     last
+}
+
+/// Lines about dropped messages: at most `LINES` a second, then how many
+/// more were dropped in it, so that a flood cannot fill a log.
+#[derive(Default)]
+struct DropLog {
+    second: Option<Instant>,
+    lines: u32,
+    silenced: u64,
+}
+
+impl DropLog {
+    const LINES: u32 = 10;
+
+    fn say(&mut self, why: String, log: &mut dyn FnMut(&str)) {
+        let now = Instant::now();
+        if self.second.is_none_or(|t| now - t >= Duration::from_secs(1)) {
+            if self.silenced > 0 {
+                log(&format!("ros2 node: {} more messages dropped in the last second", self.silenced));
+            }
+            (self.second, self.lines, self.silenced) = (Some(now), 0, 0);
+        }
+        if self.lines < Self::LINES {
+            self.lines += 1;
+            log(&why);
+        } else {
+            self.silenced += 1;
+        }
+    }
 }
 
 struct Outputs {
@@ -185,16 +211,16 @@ pub fn run(
     while !stop.requested() {
         poll.poll(&mut events, Some(tick)).map_err(dds)?;
         let now = Instant::now();
-        if let Some(info) = drain(&infos, &mut latest.report.dropped, log) {
+        if let Some(info) = drain(&infos, &mut latest, log) {
             latest.camera(&trained, &info, log)?;
         }
-        if let Some(m) = drain(&odoms, &mut latest.report.dropped, log) {
+        if let Some(m) = drain(&odoms, &mut latest, log) {
             match inputs::odometry(&m) {
                 Ok(o) => latest.odom = Some((o, now)),
                 Err(e) => latest.dropped(e.to_string(), log),
             }
         }
-        if let Some(m) = drain(&goals, &mut latest.report.dropped, log) {
+        if let Some(m) = drain(&goals, &mut latest, log) {
             match latest.odom.as_ref().map(|(o, _)| inputs::goal(&m, &o.frame_id)) {
                 Some(Ok(g)) => {
                     control.set_goal(g);
@@ -204,7 +230,7 @@ pub fn run(
                 None => latest.dropped("goal dropped: no odometry yet, so its frame cannot be checked".into(), log),
             }
         }
-        if let Some(m) = drain(&images, &mut latest.report.dropped, log) {
+        if let Some(m) = drain(&images, &mut latest, log) {
             match latest.front.as_ref().map(|f| depth_image::check(&m, f.camera())) {
                 Some(Ok(_)) => latest.image = Some((m, now)),
                 Some(Err(e)) => latest.dropped(e.to_string(), log),
@@ -250,22 +276,32 @@ struct Latest {
     /// The image a control step last used (its arrival), so each is used once.
     used: Option<Instant>,
     report: Report,
+    drops: DropLog,
 }
 
 impl Latest {
     fn dropped(&mut self, why: String, log: &mut dyn FnMut(&str)) {
         self.report.dropped += 1;
-        log(&why);
+        self.drops.say(why, log);
     }
 
     /// A camera info: the front end for it, unless it is the one in use.
+    /// The first one that cannot stand in for the trained camera ends the
+    /// node (there is nothing to fly with); a later one is dropped, and
+    /// the camera in use stays.
     fn camera(&mut self, trained: &Trained, info: &CameraInfo, log: &mut dyn FnMut(&str)) -> Result<(), NodeError> {
         let same =
             self.front.as_ref().is_some_and(|f| Intrinsics::from_camera_info(info).is_ok_and(|i| i == *f.camera()));
-        if !same {
-            let f = FrontEnd::new(trained.task, trained.camera, info)?;
-            log(&format!("ros2 node: camera {:?}", f.camera()));
-            self.front = Some(f);
+        if same {
+            return Ok(());
+        }
+        match (FrontEnd::new(trained.task, trained.camera, info), &self.front) {
+            (Ok(f), _) => {
+                log(&format!("ros2 node: camera {:?}", f.camera()));
+                self.front = Some(f);
+            }
+            (Err(e), None) => return Err(e.into()),
+            (Err(e), Some(_)) => self.dropped(format!("camera info dropped (the camera in use stays): {e}"), log),
         }
         Ok(())
     }

@@ -1,8 +1,9 @@
-//! Our messages' bytes against an independent CDR encoder: each vector
-//! below is what Eclipse Cyclone DDS's Python binding (`cyclonedds`
-//! 11.0.1, `IdlStruct.serialize`) writes for the same values, with ROS 2's
-//! type layouts (tests/ros2/ros_types.py). Ours must write the same bytes
-//! and read them back as the same values.
+//! Our messages' bytes against independent CDR encoders: each vector in
+//! `cdr_vectors.json` is what Eclipse Cyclone DDS's Python binding writes
+//! for the values built here (tests/ros2/cdr_values.py has them as data),
+//! and tests/ros2/test_cdr.py checks that Cyclone and the `rosbags`
+//! serializer still write it. Ours must write the same bytes and read them
+//! back as the same values.
 
 use uavnav_ros2::msgs::builtin::{Header, Time};
 use uavnav_ros2::msgs::geometry::*;
@@ -11,12 +12,17 @@ use uavnav_ros2::msgs::px4::{OffboardControlMode, TrajectorySetpoint};
 use uavnav_ros2::msgs::sensor::{CameraInfo, Image, RegionOfInterest};
 use uavnav_ros2::msgs::{from_cdr, to_cdr, Message};
 
-fn hex(s: &str) -> Vec<u8> {
+/// The bytes of vector `name`, checked to be of `M`'s type.
+fn vector<M: Message>(name: &str) -> Vec<u8> {
+    let all: serde_json::Value = serde_json::from_str(include_str!("cdr_vectors.json")).unwrap();
+    let v = &all["vectors"][name];
+    assert_eq!(v["type"].as_str().unwrap(), format!("{}/msg/{}", M::PACKAGE, M::NAME));
+    let s = v["hex"].as_str().unwrap();
     (0..s.len()).step_by(2).map(|i| u8::from_str_radix(&s[i..i + 2], 16).unwrap()).collect()
 }
 
-fn same<M: Message + PartialEq + std::fmt::Debug>(m: &M, cyclone: &str) {
-    let bytes = hex(cyclone);
+fn same<M: Message + PartialEq + std::fmt::Debug>(m: &M, name: &str) {
+    let bytes = vector::<M>(name);
     assert_eq!(to_cdr(m), bytes, "{}/{}: our bytes", M::PACKAGE, M::NAME);
     assert_eq!(&from_cdr::<M>(&bytes).unwrap(), m, "{}/{}: read back", M::PACKAGE, M::NAME);
 }
@@ -36,10 +42,7 @@ fn sensor_messages_are_cyclones_bytes() {
         step: 6,
         data: vec![1, 2, 3, 4, 5, 6],
     };
-    same(
-        &image,
-        "0001000009000000010000000400000063616d0001000000030000000600000031365543310000000600000006000000010203040506",
-    );
+    same(&image, "image");
     let info = CameraInfo {
         header: header(),
         height: 480,
@@ -53,18 +56,7 @@ fn sensor_messages_are_cyclones_bytes() {
         binning_y: 1,
         roi: RegionOfInterest { x_offset: 1, y_offset: 2, height: 3, width: 4, do_rectify: true },
     };
-    same(
-        &info,
-        concat!(
-            "000100000c00000035a49a14050000006f646f6d00000000e0010000500300000a000000706c756d625f626f6200000003000000",
-            "0000000000000000000000000000e03f00000000000000000000000000c0824000000000000000000000000000887a40000000",
-            "00000000000000000000c882400000000000f06d4000000000000000000000000000000000000000000000f03f000000000000",
-            "f03f000000000000000000000000000000000000000000000000000000000000f03f0000000000000000000000000000000000",
-            "00000000000000000000000000f03f0000000000c0824000000000000000000000000000887a400000000000000000000000",
-            "00000000000000000000c882400000000000f06d400000000000000000000000000000000000000000000000000000000000",
-            "00f03f000000000000000000000000010000000100000002000000030000000400000001"
-        ),
-    );
+    same(&info, "camera_info");
 }
 
 #[test]
@@ -90,40 +82,23 @@ fn geometry_and_odometry_are_cyclones_bytes() {
             covariance: twist_cov,
         },
     };
-    let want = concat!(
-        "000100000c00000035a49a14050000006f646f6d000000000a000000626173655f6c696e6b00000000000000000000000000",
-        "f83f00000000000002c00000000000001440000000000000000000000000000000009a9999999999c93f4a68dbec7c5aef3f",
-        "0000000000000000000000000000f03f00000000000000400000000000000840000000000000104000000000000014400000",
-        "0000000018400000000000001c40000000000000204000000000000022400000000000002440000000000000264000000000",
-        "000028400000000000002a400000000000002c400000000000002e4000000000000030400000000000003140000000000000",
-        "3240000000000000334000000000000034400000000000003540000000000000364000000000000037400000000000003840",
-        "00000000000039400000000000003a400000000000003b400000000000003c400000000000003d400000000000003e400000",
-        "000000003f400000000000004040000000000080404000000000000041400000000000804140000000000000e03f00000000",
-        "000000009a9999999999b93f00000000000000000000000000000000333333333333d3bf0000000000000000000000000000",
-        "e03f000000000000f03f000000000000f83f0000000000000040000000000000044000000000000008400000000000000c40",
-        "000000000000104000000000000012400000000000001440000000000000164000000000000018400000000000001a400000",
-        "000000001c400000000000001e40000000000000204000000000000021400000000000002240000000000000234000000000",
-        "0000244000000000000025400000000000002640000000000000274000000000000028400000000000002940000000000000",
-        "2a400000000000002b400000000000002c400000000000002d400000000000002e400000000000002f400000000000003040",
-        "000000000080304000000000000031400000000000803140",
-    );
-    same(&odom, want);
+    same(&odom, "odometry");
     let goal = PoseStamped {
         header: header(),
         pose: Pose { position: Point { x: 40.0, y: 6.0, z: 6.5 }, orientation: Quaternion::default() },
     };
-    same(&goal, "000100000c00000035a49a14050000006f646f6d0000000000000000000000000000444000000000000018400000000000001a40000000000000000000000000000000000000000000000000000000000000f03f");
+    same(&goal, "pose_stamped");
     let sp = TwistStamped {
         header: Header { stamp: Time { sec: 100, nanosec: 500 }, frame_id: "odom".into() },
         twist: Twist { linear: Vector3 { x: 1.25, y: -0.5, z: 0.25 }, angular: Vector3 { x: 0.0, y: 0.0, z: 0.125 } },
     };
-    same(&sp, "0001000064000000f4010000050000006f646f6d0000000000000000000000000000f43f000000000000e0bf000000000000d03f00000000000000000000000000000000000000000000c03f");
+    same(&sp, "twist_stamped");
 }
 
 #[test]
 fn px4_messages_are_cyclones_bytes() {
     let mode = OffboardControlMode { timestamp: 1_234_567_890_123, velocity: true, ..OffboardControlMode::default() };
-    same(&mode, "00010000cb04fb711f01000000010000000000");
+    same(&mode, "offboard_control_mode");
     let nan = [f32::NAN; 3];
     let sp = TrajectorySetpoint {
         timestamp: 42,
@@ -135,7 +110,7 @@ fn px4_messages_are_cyclones_bytes() {
         yawspeed: -0.25,
     };
     // NaN is not equal to itself: the bytes, and the fields that are numbers.
-    let bytes = hex("000100002a000000000000000000c07f0000c07f0000c07f0000803f00000040000000bf0000c07f0000c07f0000c07f0000c07f0000c07f0000c07f0000c07f000080be");
+    let bytes = vector::<TrajectorySetpoint>("trajectory_setpoint");
     assert_eq!(to_cdr(&sp), bytes);
     let back: TrajectorySetpoint = from_cdr(&bytes).unwrap();
     assert_eq!((back.timestamp, back.velocity, back.yawspeed), (42, [1.0, 2.0, -0.5], -0.25));
