@@ -1,16 +1,19 @@
-"""Image in -> setpoint out through `uavnav ros2 node`, as a ROS 2 user
-sees it: Eclipse Cyclone DDS publishes a 848x480 16UC1 depth image
-(814 KB, fragmented) and waits for the node's setpoint stamped with it;
-the time between the write and the setpoint's arrival, over N images.
-The node runs pinned to one core (taskset), stepping on every image
-(--period 0). Run inside a network namespace as scripts/test-ros2 sets it
+"""Image in -> setpoint out through `uavnav ros2 node`: Eclipse Cyclone
+DDS publishes a 848x480 16UC1 depth image (814 KB, fragmented) and waits
+for the node's setpoint stamped with it, N times. Two numbers: the node's
+own (its report: from the wake at which the image was taken from DDS,
+its fragments reassembled, to the setpoint's publication), and the round
+trip seen from Cyclone's Python binding (the write, its serialisation and
+fragments included, to the setpoint's arrival). The node runs pinned to
+one core (taskset), stepping on every image (--period 0). Run inside a network namespace as scripts/test-ros2 sets it
 up (bench/ros2-latency does), with the suite's virtualenv:
 
     bench/ros2-latency [N]
 """
 
-import statistics
+import math
 import subprocess
+import tempfile
 import sys
 import time
 from pathlib import Path
@@ -22,8 +25,9 @@ from conftest import RUN, uavnav_binary  # noqa: E402
 
 
 def main(n: int) -> None:
+    log = tempfile.NamedTemporaryFile(mode="w+", suffix=".log")
     node = subprocess.Popen(["taskset", "-c", "0", uavnav_binary(), "ros2", "node", str(RUN), "--period", "0",
-                             "--max-age", "5"], stderr=subprocess.DEVNULL)
+                             "--max-age", "5"], stderr=log)
     try:
         world = t.World()
         world.wait_matched()
@@ -45,13 +49,19 @@ def main(n: int) -> None:
             if k >= 20:  # the first ones warm the caches
                 ms.append(1e3 * (time.perf_counter() - t0))
             time.sleep(0.02)
-        ms.sort()
-        p99 = ms[min(len(ms) - 1, int(0.99 * len(ms)))]
-        print(f"{len(ms)} images 848x480 16UC1: median {statistics.median(ms):.2f} ms, p99 {p99:.2f} ms, "
-              f"min {ms[0]:.2f} ms, max {ms[-1]:.2f} ms")
     finally:
         node.terminate()
         node.wait(timeout=20)
+    log.seek(0)
+    last = [line for line in log.read().splitlines() if "image in to setpoint out" in line]
+    print("node:", last[-1].split("image in to setpoint out: ")[1] if last else "(no report)")
+    print(f"round trip from Cyclone, {len(ms)} images 848x480 16UC1: median {quantile(ms, 0.5):.2f} ms, "
+          f"p99 {quantile(ms, 0.99):.2f} ms")
+
+
+def quantile(xs, q):
+    v = sorted(xs)
+    return v[max(1, math.ceil(q * len(v))) - 1]
 
 
 if __name__ == "__main__":

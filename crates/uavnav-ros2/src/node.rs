@@ -59,11 +59,31 @@ pub struct NodeConfig {
 }
 
 /// What the node did, for its last line.
-#[derive(Clone, Copy, Debug, Default, PartialEq)]
+#[derive(Clone, Debug, Default, PartialEq)]
 pub struct Report {
     pub setpoints: u64,
     pub hovers: u64,
     pub dropped: u64,
+    /// Image in → setpoint out of each control step that flew, ms: from
+    /// the wake at which the image was taken from DDS (its fragments
+    /// reassembled) to the setpoint's publication; the first `MAX_TIMED`.
+    pub latencies_ms: Vec<f64>,
+}
+
+/// How many control steps' latencies a report keeps (a 3-hour flight at 10 Hz).
+pub const MAX_TIMED: usize = 100_000;
+
+impl Report {
+    /// The median and the 99th percentile of the latencies, ms.
+    pub fn latency(&self) -> Option<(f64, f64)> {
+        let mut v = self.latencies_ms.clone();
+        if v.is_empty() {
+            return None;
+        }
+        v.sort_by(f64::total_cmp);
+        let at = |q: f64| v[((q * v.len() as f64).ceil() as usize).clamp(1, v.len()) - 1];
+        Some((at(0.5), at(0.99)))
+    }
 }
 
 /// What the policy was trained on: the task (Δt, limits), the camera, the
@@ -245,7 +265,7 @@ pub fn run(
             Some(why) if since_sent.is_none_or(|d| d >= watch) => Some(latest.hover(&mut control, why)),
             _ => None,
         };
-        let Some((act, stamp)) = act else { continue };
+        let Some((act, stamp, arrived)) = act else { continue };
         let c = match act {
             Act::Fly(c) => c,
             Act::Hover(why) => {
@@ -260,6 +280,9 @@ pub fn run(
         let (yaw, frame) = latest.heading();
         out.send(c, yaw, stamp, &frame)?;
         latest.report.setpoints += 1;
+        if let (Some(t), true) = (arrived, latest.report.latencies_ms.len() < MAX_TIMED) {
+            latest.report.latencies_ms.push(1e3 * t.elapsed().as_secs_f64());
+        }
         last_sent = Some(now);
     }
     let (yaw, frame) = latest.heading();
@@ -323,7 +346,8 @@ impl Latest {
 
     /// A control step on the latest image, if no step has used it yet;
     /// its setpoint carries the image's stamp.
-    fn step(&mut self, control: &mut Control, policy: &mut dyn Policy) -> Option<(Act, Time)> {
+    /// Also when the image arrived, for the latency.
+    fn step(&mut self, control: &mut Control, policy: &mut dyn Policy) -> Option<(Act, Time, Option<Instant>)> {
         let (Some((img, at)), Some((o, _)), Some(f)) = (&self.image, &self.odom, &mut self.front) else {
             return None;
         };
@@ -331,15 +355,28 @@ impl Latest {
             return None;
         }
         self.used = Some(*at);
-        Some((control.step(f, img, o, policy), img.header.stamp))
+        Some((control.step(f, img, o, policy), img.header.stamp, Some(*at)))
     }
 
-    fn hover(&mut self, control: &mut Control, why: String) -> (Act, Time) {
-        (control.hover(why), Time::default())
+    fn hover(&mut self, control: &mut Control, why: String) -> (Act, Time, Option<Instant>) {
+        (control.hover(why), Time::default(), None)
     }
 
     /// The heading and world frame a setpoint is expressed in.
     fn heading(&self) -> (f64, String) {
         self.odom.as_ref().map_or((0.0, String::new()), |(o, _)| (o.yaw, o.frame_id.clone()))
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// By hand: of 1..=100 ms the median is the 50th, the 99th percentile the 99th.
+    #[test]
+    fn latency_quantiles() {
+        let r = Report { latencies_ms: (1..=100).rev().map(f64::from).collect(), ..Report::default() };
+        assert_eq!(r.latency(), Some((50.0, 99.0)));
+        assert_eq!(Report::default().latency(), None);
     }
 }

@@ -62,8 +62,14 @@ pub fn run(c: Ros2Cmd, stop: &Stop) -> Result<()> {
         domain_id: a.domain_id,
     };
     let r = uavnav_app::ros2::node(&a.run_dir, &s, stop, &mut |line| eprintln!("{line}"))?;
+    let latency = r.latency().map_or(String::new(), |(median, p99)| {
+        format!(
+            "; image in to setpoint out: median {median:.2} ms, p99 {p99:.2} ms over {} steps",
+            r.latencies_ms.len()
+        )
+    });
     eprintln!(
-        "ros2 node: stopped after {} setpoints ({} of them hovers), {} messages dropped",
+        "ros2 node: stopped after {} setpoints ({} of them hovers), {} messages dropped{latency}",
         r.setpoints, r.hovers, r.dropped
     );
     Ok(())
