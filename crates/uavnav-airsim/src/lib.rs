@@ -10,6 +10,7 @@
 //! - `vehicle`: one multirotor under AirSim's command semantics over a
 //!   `World`, on a simulated clock.
 //! - `scene_image`: the shaded `Scene` image and PNG encoding.
+//! - `images`: the images `simGetImages` answers.
 //! - `limits`: what one request may ask (bytes, images, seconds, finite
 //!   numbers), so hostile clients are refused, not served.
 //! - `server`: the calls, and the TCP server.
@@ -23,6 +24,7 @@ pub mod airsim_env;
 pub mod args;
 pub mod client;
 pub mod frames;
+pub mod images;
 pub mod limits;
 pub mod rpc;
 pub mod scene_image;
