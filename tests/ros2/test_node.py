@@ -143,18 +143,23 @@ def twist(s: ros.TwistStamped) -> np.ndarray:
     return np.array([s.twist.linear.x, s.twist.linear.y, s.twist.linear.z, s.twist.angular.z])
 
 
+def start_flying(node, world, pos, yaw, goal_p, needle):
+    """The camera info and odometry a few times (best effort), then the goal, until the node has it."""
+    for _ in range(3):
+        world.info.write(camera_info())
+        world.odom.write(odometry(pos, yaw))
+        time.sleep(0.1)
+    world.goal.write(goal(goal_p))
+    node.wait_for(needle)
+
+
 def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, node_factory):
     node = node_factory(RUN, "--period", "0", "--max-age", "5", "--px4")
     node.wait_for("ros2 node: listening")
     world = World()
     world.wait_matched()
     pos, yaw, goal_p = (1.0, -2.0, 5.0), 0.3, (40.0, 6.0, 6.5)
-    for _ in range(3):
-        world.info.write(camera_info())
-        world.odom.write(odometry(pos, yaw))
-        time.sleep(0.1)
-    world.goal.write(goal(goal_p))
-    node.wait_for("ros2 node: goal (40.00, 6.00, 6.50)")
+    start_flying(node, world, pos, yaw, goal_p, "ros2 node: goal (40.00, 6.00, 6.50)")
     d0 = math.hypot(goal_p[0] - pos[0], goal_p[1] - pos[1])
     command = (0.0, 0.0)
     for k in range(4):
@@ -245,12 +250,7 @@ def test_ten_thousand_hostile_messages_are_dropped_with_bounded_memory(model, no
     world = World()
     world.wait_matched()
     pos, yaw = (0.0, 0.0, 5.0), 0.0
-    for _ in range(3):
-        world.info.write(camera_info())
-        world.odom.write(odometry(pos, yaw))
-        time.sleep(0.1)
-    world.goal.write(goal((30.0, 0.0, 5.0)))
-    node.wait_for("ros2 node: goal (30.00, 0.00, 5.00)")
+    start_flying(node, world, pos, yaw, (30.0, 0.0, 5.0), "ros2 node: goal (30.00, 0.00, 5.00)")
     world.image.write(image(depth_mm(0), 1))
     world.setpoint((1, 500))
     before = rss_kib(node.proc.pid)
