@@ -51,14 +51,17 @@ impl Journal {
         std::fs::create_dir_all(dir).map_err(|e| err(dir, format!("cannot create: {e}")))?;
         let episodes = match std::fs::read_to_string(&path) {
             Ok(text) => Self::resume(&path, &text, flown)?,
-            Err(e) if e.kind() == std::io::ErrorKind::NotFound => {
-                let first = serde_json::to_string(flown).expect("plain data serialises") + "\n";
-                std::fs::write(&path, first).map_err(|e| err(&path, format!("cannot write: {e}")))?;
-                Vec::new()
-            }
+            Err(e) if e.kind() == std::io::ErrorKind::NotFound => Self::start(&path, flown)?,
             Err(e) => return Err(err(&path, format!("cannot read: {e}"))),
         };
         Ok(Journal { path, episodes })
+    }
+
+    /// A new journal of `flown`: its first line, no episodes.
+    fn start(path: &Path, flown: &Flown) -> Result<Vec<Episode>, FileError> {
+        let first = serde_json::to_string(flown).expect("plain data serialises") + "\n";
+        std::fs::write(path, first).map_err(|e| err(path, format!("cannot write: {e}")))?;
+        Ok(Vec::new())
     }
 
     /// The episodes of `text`, a journal of `flown`; a last line cut short
@@ -74,11 +77,7 @@ impl Journal {
             line: Some(i + 1),
             message: format!("damaged ({e})"),
         };
-        let Some((i, first)) = lines.next() else {
-            let first = serde_json::to_string(flown).expect("plain data serialises") + "\n";
-            std::fs::write(path, first).map_err(|e| err(path, format!("cannot write: {e}")))?;
-            return Ok(Vec::new());
-        };
+        let Some((i, first)) = lines.next() else { return Self::start(path, flown) };
         let was: Flown = serde_json::from_str(first).map_err(|e| damaged(i, e))?;
         if was != *flown {
             return Err(err(
