@@ -35,4 +35,6 @@ VALUES = {
     "trajectory_setpoint": ("px4_msgs/msg/TrajectorySetpoint", {
         "timestamp": 42, "position": NAN3, "velocity": [1.0, 2.0, -0.5], "acceleration": NAN3, "jerk": NAN3,
         "yaw": math.nan, "yawspeed": -0.25}),
+    "empty": ("std_msgs/msg/Empty", {"structure_needs_at_least_one_member": 0}),
+    "clock": ("rosgraph_msgs/msg/Clock", {"clock": {"sec": 7, "nanosec": 250000000}}),
 }

@@ -14,12 +14,14 @@ def uavnav_binary() -> str:
     return os.environ.get("UAVNAV_BIN") or str(ROOT / "target" / "debug" / "uavnav")
 
 
-class Node:
-    """`uavnav ros2 node` as a process, its log in a file."""
+class Uavnav:
+    """`uavnav ros2 COMMAND` as a process, its log (stderr) and output in files."""
 
-    def __init__(self, *args: str):
+    def __init__(self, command: str, *args: str):
         self.log = tempfile.NamedTemporaryFile(mode="w+", suffix=".log", delete=False)
-        self.proc = subprocess.Popen([uavnav_binary(), "ros2", "node", *map(str, args)], stderr=self.log, text=True)
+        self.out = tempfile.NamedTemporaryFile(mode="w+", suffix=".out", delete=False)
+        self.proc = subprocess.Popen([uavnav_binary(), "ros2", command, *map(str, args)],
+                                     stdout=self.out, stderr=self.log, text=True)
 
     def text(self) -> str:
         self.log.flush()
@@ -33,11 +35,18 @@ class Node:
             if self.proc.poll() is not None:
                 break
             time.sleep(0.05)
-        raise AssertionError(f"the node never said {needle!r}: {self.text()}")
+        raise AssertionError(f"`uavnav ros2` never said {needle!r}: {self.text()}")
 
     def stop(self) -> int:
         self.proc.terminate()
         return self.proc.wait(timeout=20)
+
+
+class Node(Uavnav):
+    """`uavnav ros2 node`."""
+
+    def __init__(self, *args: str):
+        super().__init__("node", *args)
 
 
 @pytest.fixture

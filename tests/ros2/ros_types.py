@@ -143,3 +143,13 @@ class TrajectorySetpoint(IdlStruct, typename="px4_msgs::msg::dds_::TrajectorySet
     jerk: array[float32, 3] = field(default_factory=lambda: [0.0] * 3)
     yaw: float32 = 0.0
     yawspeed: float32 = 0.0
+
+
+@dataclass
+class Empty(IdlStruct, typename="std_msgs::msg::dds_::Empty_"):
+    structure_needs_at_least_one_member: uint8 = 0
+
+
+@dataclass
+class Clock(IdlStruct, typename="rosgraph_msgs::msg::dds_::Clock_"):
+    clock: Time = field(default_factory=Time)

@@ -55,7 +55,8 @@ def cyclone_message(typename: str, value):
            "nav_msgs/msg/Odometry": ros.Odometry, "geometry_msgs/msg/PoseStamped": ros.PoseStamped,
            "geometry_msgs/msg/TwistStamped": ros.TwistStamped,
            "px4_msgs/msg/OffboardControlMode": ros.OffboardControlMode,
-           "px4_msgs/msg/TrajectorySetpoint": ros.TrajectorySetpoint}[typename]
+           "px4_msgs/msg/TrajectorySetpoint": ros.TrajectorySetpoint,
+           "std_msgs/msg/Empty": ros.Empty, "rosgraph_msgs/msg/Clock": ros.Clock}[typename]
     return build(cls, value)
 
 

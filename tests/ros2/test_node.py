@@ -35,12 +35,17 @@ RELIABLE = Qos(Policy.Reliability.Reliable(1_000_000_000), Policy.History.KeepLa
 
 
 @pytest.fixture(scope="module")
-def model(tmp_path_factory):
+def onnx_file(tmp_path_factory):
     out = tmp_path_factory.mktemp("onnx") / "policy.onnx"
     res = subprocess.run([uavnav_binary(), "export", RUN, "--out", out, "--physical-units"],
                          capture_output=True, text=True)
     assert res.returncode == 0, res.stderr
-    session = ort.InferenceSession(str(out))
+    return out
+
+
+@pytest.fixture(scope="module")
+def model(onnx_file):
+    session = ort.InferenceSession(str(onnx_file))
     meta = session.get_modelmeta().custom_metadata_map
     return session, FrontEnd.from_metadata(meta), json.loads(meta["uavnav.camera"])
 
@@ -153,8 +158,10 @@ def start_flying(node, world, pos, yaw, goal_p, needle):
     node.wait_for(needle)
 
 
-def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, node_factory):
-    node = node_factory(RUN, "--period", "0", "--max-age", "5", "--px4")
+@pytest.mark.parametrize("source", ["run", "onnx"])
+def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, onnx_file, node_factory, source):
+    """The node flying the run's policy, or the exported file itself (run by tract)."""
+    node = node_factory(RUN if source == "run" else onnx_file, "--period", "0", "--max-age", "5", "--px4")
     node.wait_for("ros2 node: listening")
     world = World()
     world.wait_matched()
@@ -180,6 +187,16 @@ def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, node_factory):
     assert all(math.isnan(x) for x in [*sp.position, *sp.acceleration, sp.yaw])
     assert node.stop() == 0
     assert "stopped after" in node.text()
+    assert ("run by tract" in node.text()) == (source == "onnx")
+
+
+def test_a_model_exported_with_its_front_end_is_refused_in_one_line(tmp_path):
+    out = tmp_path / "front.onnx"
+    res = subprocess.run([uavnav_binary(), "export", RUN, "--out", out, "--front-end"], capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    res = subprocess.run([uavnav_binary(), "ros2", "node", out], capture_output=True, text=True, timeout=60)
+    assert res.returncode == 2 and "exported with --front-end" in res.stderr, res.stderr
+    assert len(res.stderr.strip().splitlines()) == 1, res.stderr
 
 
 def test_the_watchdog_hovers_when_inputs_stop_and_bad_messages_are_dropped(model, node_factory):

@@ -2,7 +2,8 @@
 //! the deterministic actor of any method as one graph from the observation
 //! to the action (`actor.rs`), optionally in physical units (Eq. 36) and
 //! optionally behind the observation front end (`front_end.rs`), with the
-//! metadata a flight stack needs (`metadata.rs`). The protobuf types are the
+//! metadata a flight stack needs (`metadata.rs`); with the `tract` feature,
+//! an exported policy read back and run (`runtime.rs`). The protobuf types are the
 //! `onnx-protobuf` crate's; `graph.rs` is the one place that builds them.
 
 #![deny(clippy::unwrap_used)]
@@ -11,6 +12,8 @@ mod actor;
 mod front_end;
 mod graph;
 pub mod metadata;
+#[cfg(feature = "tract")]
+pub mod runtime;
 
 use graph::{Dim, Graph, OPSET};
 use onnx_protobuf::{Message, ModelProto, OperatorSetIdProto, StringStringEntryProto};
@@ -189,6 +192,8 @@ fn properties(scenario: Option<&ScenarioConfig>, opts: ExportOptions, origin: &O
             "v_z_max": t.v_z_max, "yaw_rate_max_deg": t.yaw_rate_max_deg,
         });
         p.push(("uavnav.task", task.to_string()));
+        // The whole task, for a reader that rebuilds it (`runtime.rs`).
+        p.push(("uavnav.task_config", json(&s.task)));
         p.push(("uavnav.control_period_s", s.task.dt.to_string()));
         let interface = serde_json::json!({
             "setpoint": "velocity and yaw rate, for an autopilot's velocity controller (docs/vehicles.md)",

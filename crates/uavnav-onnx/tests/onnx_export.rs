@@ -159,3 +159,36 @@ fn the_front_end_reads_images_and_poses_as_the_env_does() {
     // Moving obstacles are in the image like any other.
     front_end_matches("nh-center-dynamic", "", "am-sac");
 }
+
+/// An exported file read back (`runtime::load`, as `uavnav ros2 node
+/// POLICY.onnx` does): the scenario's own task and camera, and, in
+/// normalised or physical units, our actor's actions on random observations.
+#[cfg(feature = "tract")]
+#[test]
+fn an_exported_file_reads_back_as_its_task_camera_and_actor() {
+    use uavnav_sim::rollout::Policy;
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+    let cfg = config("dpca-arf-per-sac", "nh-center");
+    let scenario = Scenario::resolve("nh-center", &EnvOptions::default()).unwrap();
+    let (d, k) = (scenario.spec().obs_dim, scenario.spec().act_dim);
+    let mut a = agent(&cfg, d, k, &mut rng);
+    let dir = tempfile::tempdir().unwrap();
+    for physical_units in [false, true] {
+        let path = dir.path().join(format!("p{physical_units}.onnx"));
+        std::fs::write(&path, exported(&a, &cfg, ExportOptions { physical_units, front_end: false })).unwrap();
+        let (e, mut policy) = uavnav_onnx::runtime::load(&path).unwrap();
+        let uav = scenario.uav().unwrap();
+        assert_eq!((&e.task, &e.camera, e.obs_dim, e.act_dim), (&uav.task, &uav.camera, d, k));
+        for _ in 0..200 {
+            let obs: Vec<f32> = (0..d).map(|_| rng.random_range(0.0f32..1.0)).collect();
+            let (mut ours, mut theirs) = (Vec::new(), vec![0.0; k]);
+            a.act_greedy(1, &obs, &mut ours);
+            policy.act(&obs, &mut theirs);
+            assert!(max_diff(&ours, &theirs) <= TOL, "physical {physical_units}: {ours:?} {theirs:?}");
+        }
+    }
+    let front = dir.path().join("front.onnx");
+    std::fs::write(&front, exported(&a, &cfg, ExportOptions { physical_units: false, front_end: true })).unwrap();
+    let err = uavnav_onnx::runtime::load(&front).err().unwrap().to_string();
+    assert!(err.contains("exported with --front-end"), "{err}");
+}

@@ -4,14 +4,23 @@
 //! control period Δt (the rate the policy was trained at), runs a control
 //! step (`control.rs`) and publishes its setpoint (`setpoint.rs`) stamped
 //! with the image's stamp — and PX4's offboard pair with it, if asked.
+//! Each goal it accepts is echoed on `goal_accepted`.
 //! The watchdog: when no setpoint has gone out for a period because an
 //! input is missing or older than the limit (its age is the time since it
 //! arrived), a hover setpoint goes out and a warning (at most one a
 //! second). The first camera info decides whether the camera can stand in
 //! for the trained one; one that cannot ends the node with the reason.
+//!
+//! In lockstep (a world that waits on each setpoint, `uavnav ros2 sim
+//! --lockstep`) every topic is reliable, and a control step runs on each
+//! image once the odometry of the same stamp has arrived: one world step,
+//! one setpoint. An image of a stamp already answered (the world sent it
+//! again) gets the same setpoint again; there is no watchdog, since the
+//! world's time stands still while it waits.
 
 use crate::camera::{CameraError, Intrinsics};
 use crate::control::{Act, Control};
+use crate::dds::{self, dds, DdsError, Drops};
 use crate::depth_image;
 use crate::front_end::FrontEnd;
 use crate::inputs::{self, Odom};
@@ -20,14 +29,10 @@ use crate::msgs::geometry::{PoseStamped, TwistStamped};
 use crate::msgs::nav::Odometry;
 use crate::msgs::px4::{OffboardControlMode, TrajectorySetpoint};
 use crate::msgs::sensor::{CameraInfo, Image};
-use crate::msgs::Message;
 use crate::setpoint;
 use crate::topics::{self, Topics};
 use mio::{Events, Poll, PollOpt, Ready, Token};
-use ros2_client::{
-    Context, ContextOptions, MessageTypeName, Name, Node, NodeName, NodeOptions, Publisher, Subscription,
-};
-use rustdds::QosPolicies;
+use ros2_client::Publisher;
 use std::time::{Duration, Instant, SystemTime};
 use uavnav_sim::dynamics::Command;
 use uavnav_sim::rollout::Policy;
@@ -37,8 +42,8 @@ use uavnav_sim::Stop;
 
 #[derive(Debug, thiserror::Error)]
 pub enum NodeError {
-    #[error("ROS 2: {0}")]
-    Dds(String),
+    #[error(transparent)]
+    Dds(#[from] DdsError),
     #[error(transparent)]
     Camera(#[from] CameraError),
 }
@@ -53,8 +58,8 @@ pub struct NodeConfig {
     pub period: f64,
     /// Also publish PX4's offboard pair.
     pub px4: bool,
-    /// Publish setpoints reliably (a world that waits on each one).
-    pub reliable: bool,
+    /// Step with a world that waits on each setpoint (the module's header).
+    pub lockstep: bool,
     pub domain_id: u16,
 }
 
@@ -95,72 +100,9 @@ pub struct Trained<'a> {
     pub act_dim: usize,
 }
 
-fn dds(e: impl std::fmt::Display) -> NodeError {
-    NodeError::Dds(e.to_string())
-}
-
-fn topic<M: Message>(node: &mut Node, name: &str, qos: &QosPolicies) -> Result<rustdds::Topic, NodeError> {
-    let n = Name::parse(name).map_err(|e| NodeError::Dds(format!("topic name {name:?}: {e:?}")))?;
-    node.create_topic(&n, MessageTypeName::new(M::PACKAGE, M::NAME), qos).map_err(dds)
-}
-
-fn subscribe<M: Message>(node: &mut Node, name: &str) -> Result<Subscription<M>, NodeError> {
-    let t = topic::<M>(node, name, &topics::sensor_data())?;
-    node.create_subscription::<M>(&t, None).map_err(dds)
-}
-
-fn publisher<M: Message>(node: &mut Node, name: &str, qos: &QosPolicies) -> Result<Publisher<M>, NodeError> {
-    let t = topic::<M>(node, name, qos)?;
-    node.create_publisher::<M>(&t, None).map_err(dds)
-}
-
-/// The latest messages of a subscription (at most `MAX_TAKE` a wake, so
-/// one flooded topic cannot starve the others); undecodable samples are
-/// dropped.
-fn drain<M: Message>(s: &Subscription<M>, latest: &mut Latest, log: &mut dyn FnMut(&str)) -> Option<M> {
-    const MAX_TAKE: usize = 64;
-    let mut last = None;
-    for _ in 0..MAX_TAKE {
-        match s.take() {
-            Ok(Some((m, _))) => last = Some(m),
-            Ok(None) => break,
-            Err(e) => latest.dropped(format!("{}/{} dropped: cannot decode: {e:?}", M::PACKAGE, M::NAME), log),
-        }
-    }
-    last
-}
-
-/// Lines about dropped messages: at most `LINES` a second, then how many
-/// more were dropped in it, so that a flood cannot fill a log.
-#[derive(Default)]
-struct DropLog {
-    second: Option<Instant>,
-    lines: u32,
-    silenced: u64,
-}
-
-impl DropLog {
-    const LINES: u32 = 10;
-
-    fn say(&mut self, why: String, log: &mut dyn FnMut(&str)) {
-        let now = Instant::now();
-        if self.second.is_none_or(|t| now - t >= Duration::from_secs(1)) {
-            if self.silenced > 0 {
-                log(&format!("ros2 node: {} more messages dropped in the last second", self.silenced));
-            }
-            (self.second, self.lines, self.silenced) = (Some(now), 0, 0);
-        }
-        if self.lines < Self::LINES {
-            self.lines += 1;
-            log(&why);
-        } else {
-            self.silenced += 1;
-        }
-    }
-}
-
 struct Outputs {
     setpoint: Publisher<TwistStamped>,
+    goal_accepted: Publisher<PoseStamped>,
     px4: Option<(Publisher<OffboardControlMode>, Publisher<TrajectorySetpoint>)>,
 }
 
@@ -185,21 +127,21 @@ pub fn run(
     stop: &Stop,
     log: &mut dyn FnMut(&str),
 ) -> Result<Report, NodeError> {
-    let ctx = Context::with_options(ContextOptions::new().domain_id(cfg.domain_id)).map_err(dds)?;
-    let name = NodeName::new("/", "uavnav_policy").map_err(|e| NodeError::Dds(format!("{e:?}")))?;
-    let mut node = ctx.new_node(name, NodeOptions::new().enable_rosout(false)).map_err(dds)?;
+    let mut node = dds::node("uavnav_policy", cfg.domain_id)?;
     let t = &cfg.topics;
-    let images = subscribe::<Image>(&mut node, &t.image)?;
-    let infos = subscribe::<CameraInfo>(&mut node, &t.camera_info)?;
-    let odoms = subscribe::<Odometry>(&mut node, &t.odometry)?;
-    let goals = subscribe::<PoseStamped>(&mut node, &t.goal)?;
-    let qos = if cfg.reliable { topics::reliable(10) } else { topics::sensor_data() };
+    let input = if cfg.lockstep { topics::reliable(10) } else { topics::sensor_data() };
+    let images = dds::subscribe::<Image>(&mut node, &t.image, &input)?;
+    let infos = dds::subscribe::<CameraInfo>(&mut node, &t.camera_info, &input)?;
+    let odoms = dds::subscribe::<Odometry>(&mut node, &t.odometry, &input)?;
+    let goals = dds::subscribe::<PoseStamped>(&mut node, &t.goal, &topics::reliable(10))?;
+    let qos = if cfg.lockstep { topics::reliable(10) } else { topics::sensor_data() };
     let out = Outputs {
-        setpoint: publisher(&mut node, &t.setpoint, &qos)?,
+        setpoint: dds::publisher(&mut node, &t.setpoint, &qos)?,
+        goal_accepted: dds::publisher(&mut node, &t.goal_accepted, &topics::reliable(10))?,
         px4: match cfg.px4 {
             true => Some((
-                publisher(&mut node, &t.px4_mode, &topics::reliable(10))?,
-                publisher(&mut node, &t.px4_setpoint, &topics::reliable(10))?,
+                dds::publisher(&mut node, &t.px4_mode, &topics::reliable(10))?,
+                dds::publisher(&mut node, &t.px4_setpoint, &topics::reliable(10))?,
             )),
             false => None,
         },
@@ -210,19 +152,19 @@ pub fn run(
     poll.register(&odoms, Token(2), Ready::readable(), PollOpt::edge()).map_err(dds)?;
     poll.register(&goals, Token(3), Ready::readable(), PollOpt::edge()).map_err(dds)?;
     log(&format!(
-        "ros2 node: listening on {}, {}, {}, {}; setpoints on {}{} every {:.3} s",
+        "ros2 node: listening on {}, {}, {}, {}; setpoints on {}{} {}",
         t.image,
         t.camera_info,
         t.odometry,
         t.goal,
         t.setpoint,
         if cfg.px4 { format!(" and PX4's {}, {}", t.px4_mode, t.px4_setpoint) } else { String::new() },
-        cfg.period
+        if cfg.lockstep { "in lockstep, one per world step".to_string() } else { format!("every {:.3} s", cfg.period) }
     ));
 
     let (period, max_age) = (Duration::from_secs_f64(cfg.period), Duration::from_secs_f64(cfg.max_age));
     let mut control = Control::new(trained.task, trained.obs_dim, trained.act_dim);
-    let mut latest = Latest::default();
+    let mut latest = Latest::new();
     let (mut last_sent, mut last_warned) = (None::<Instant>, None::<Instant>);
     let mut events = Events::with_capacity(16);
     // The watchdog's period: the control period, or 0.1 s when every image is stepped on.
@@ -231,39 +173,39 @@ pub fn run(
     while !stop.requested() {
         poll.poll(&mut events, Some(tick)).map_err(dds)?;
         let now = Instant::now();
-        if let Some(info) = drain(&infos, &mut latest, log) {
+        if let Some(info) = dds::latest(&infos, &mut latest.drops, log) {
             latest.camera(&trained, &info, log)?;
         }
-        if let Some(m) = drain(&odoms, &mut latest, log) {
+        if let Some(m) = dds::latest(&odoms, &mut latest.drops, log) {
             match inputs::odometry(&m) {
                 Ok(o) => latest.odom = Some((o, now)),
-                Err(e) => latest.dropped(e.to_string(), log),
+                Err(e) => latest.drops.dropped(e.to_string(), log),
             }
         }
-        if let Some(m) = drain(&goals, &mut latest, log) {
-            match latest.odom.as_ref().map(|(o, _)| inputs::goal(&m, &o.frame_id)) {
-                Some(Ok(g)) => {
-                    control.set_goal(g);
-                    log(&format!("ros2 node: goal ({:.2}, {:.2}, {:.2})", g.x, g.y, g.z));
-                }
-                Some(Err(e)) => latest.dropped(e.to_string(), log),
-                None => latest.dropped("goal dropped: no odometry yet, so its frame cannot be checked".into(), log),
+        for m in dds::take(&goals, &mut latest.drops, log) {
+            latest.goal(&m, &mut control, log);
+            if latest.goal.as_ref() == Some(&m) {
+                out.goal_accepted.publish(m).map_err(dds)?;
             }
         }
-        if let Some(m) = drain(&images, &mut latest, log) {
+        if let Some(m) = dds::latest(&images, &mut latest.drops, log) {
             match latest.front.as_ref().map(|f| depth_image::check(&m, f.camera())) {
                 Some(Ok(_)) => latest.image = Some((m, now)),
-                Some(Err(e)) => latest.dropped(e.to_string(), log),
-                None => latest.dropped("image dropped: no camera info yet".into(), log),
+                Some(Err(e)) => latest.drops.dropped(e.to_string(), log),
+                None => latest.drops.dropped("image dropped: no camera info yet".into(), log),
             }
         }
-        let since_sent = last_sent.map(|t| now - t);
-        let act = match latest.not_ready(now, max_age) {
-            // A fresh image, at most once a period: a control step on it.
-            None if since_sent.is_none_or(|d| d >= period.mul_f64(0.9)) => latest.step(&mut control, policy),
-            // The watchdog: nothing has gone out for a period.
-            Some(why) if since_sent.is_none_or(|d| d >= watch) => Some(latest.hover(&mut control, why)),
-            _ => None,
+        let act = if cfg.lockstep {
+            latest.lockstep(&mut control, policy)
+        } else {
+            let since_sent = last_sent.map(|t| now - t);
+            match latest.not_ready(now, max_age) {
+                // A fresh image, at most once a period: a control step on it.
+                None if since_sent.is_none_or(|d| d >= period.mul_f64(0.9)) => latest.step(&mut control, policy),
+                // The watchdog: nothing has gone out for a period.
+                Some(why) if since_sent.is_none_or(|d| d >= watch) => Some((control.hover(why), Time::default(), None)),
+                _ => None,
+            }
         };
         let Some((act, stamp, arrived)) = act else { continue };
         let c = match act {
@@ -279,6 +221,7 @@ pub fn run(
         };
         let (yaw, frame) = latest.heading();
         out.send(c, yaw, stamp, &frame)?;
+        latest.answered = Some((stamp, c));
         latest.report.setpoints += 1;
         if let (Some(t), true) = (arrived, latest.report.latencies_ms.len() < MAX_TIMED) {
             latest.report.latencies_ms.push(1e3 * t.elapsed().as_secs_f64());
@@ -287,25 +230,37 @@ pub fn run(
     }
     let (yaw, frame) = latest.heading();
     out.send(Command::default(), yaw, Time::default(), &frame)?;
+    latest.report.dropped = latest.drops.count();
     Ok(latest.report)
 }
 
 /// The latest inputs, each with when it arrived, and the counts so far.
-#[derive(Default)]
 struct Latest {
     front: Option<FrontEnd>,
     image: Option<(Image, Instant)>,
     odom: Option<(Odom, Instant)>,
+    /// The goal message of the flight in progress.
+    goal: Option<PoseStamped>,
     /// The image a control step last used (its arrival), so each is used once.
     used: Option<Instant>,
+    /// The last setpoint's stamp and command (lockstep answers a repeated image with it).
+    answered: Option<(Time, Command)>,
     report: Report,
-    drops: DropLog,
+    drops: Drops,
 }
 
 impl Latest {
-    fn dropped(&mut self, why: String, log: &mut dyn FnMut(&str)) {
-        self.report.dropped += 1;
-        self.drops.say(why, log);
+    fn new() -> Latest {
+        Latest {
+            front: None,
+            image: None,
+            odom: None,
+            goal: None,
+            used: None,
+            answered: None,
+            report: Report::default(),
+            drops: Drops::new("ros2 node"),
+        }
     }
 
     /// A camera info: the front end for it, unless it is the one in use.
@@ -324,9 +279,26 @@ impl Latest {
                 self.front = Some(f);
             }
             (Err(e), None) => return Err(e.into()),
-            (Err(e), Some(_)) => self.dropped(format!("camera info dropped (the camera in use stays): {e}"), log),
+            (Err(e), Some(_)) => self.drops.dropped(format!("camera info dropped (the camera in use stays): {e}"), log),
         }
         Ok(())
+    }
+
+    /// A goal message: a new flight, if it is valid in the odometry's
+    /// frame and not the flight's own goal message again.
+    fn goal(&mut self, m: &PoseStamped, control: &mut Control, log: &mut dyn FnMut(&str)) {
+        if self.goal.as_ref() == Some(m) {
+            return;
+        }
+        match self.odom.as_ref().map(|(o, _)| inputs::goal(m, &o.frame_id)) {
+            Some(Ok(g)) => {
+                control.set_goal(g);
+                self.goal = Some(m.clone());
+                log(&format!("ros2 node: goal ({:.2}, {:.2}, {:.2})", g.x, g.y, g.z));
+            }
+            Some(Err(e)) => self.drops.dropped(e.to_string(), log),
+            None => self.drops.dropped("goal dropped: no odometry yet, so its frame cannot be checked".into(), log),
+        }
     }
 
     /// Why no control step can run now, if one cannot: an input missing
@@ -358,8 +330,21 @@ impl Latest {
         Some((control.step(f, img, o, policy), img.header.stamp, Some(*at)))
     }
 
-    fn hover(&mut self, control: &mut Control, why: String) -> (Act, Time, Option<Instant>) {
-        (control.hover(why), Time::default(), None)
+    /// Lockstep: a control step on the latest image once the odometry of
+    /// its stamp is here; the same setpoint again for a stamp answered.
+    fn lockstep(&mut self, control: &mut Control, policy: &mut dyn Policy) -> Option<(Act, Time, Option<Instant>)> {
+        let (Some((img, at)), Some((o, _))) = (&self.image, &self.odom) else { return None };
+        let stamp = img.header.stamp;
+        if self.used == Some(*at) || o.stamp != stamp {
+            return None;
+        }
+        match self.answered {
+            Some((t, c)) if t == stamp => {
+                self.used = Some(*at);
+                Some((Act::Fly(c), stamp, None))
+            }
+            _ => self.step(control, policy),
+        }
     }
 
     /// The heading and world frame a setpoint is expressed in.

@@ -1,8 +1,8 @@
 //! The node's topics and their quality of service: inputs as ROS 2's
 //! sensor-data profile (best effort, the last few samples, volatile) so a
 //! late sample is dropped rather than waited for; the goal reliable (it is
-//! sent once); setpoints best effort for live flight, or reliable where the
-//! world waits on each one (lockstep).
+//! sent once); setpoints best effort for live flight. In lockstep, where
+//! the world waits on each setpoint, everything is reliable.
 
 use rustdds::{policy, QosPolicies, QosPolicyBuilder};
 
@@ -14,8 +14,13 @@ pub struct Topics {
     pub odometry: String,
     pub goal: String,
     pub setpoint: String,
+    /// Where the node echoes each goal it accepts.
+    pub goal_accepted: String,
     pub px4_mode: String,
     pub px4_setpoint: String,
+    /// The world's simulated time and its reset requests (`uavnav ros2 sim`).
+    pub clock: String,
+    pub reset: String,
 }
 
 impl Default for Topics {
@@ -27,8 +32,11 @@ impl Default for Topics {
             odometry: "/odom".into(),
             goal: "/goal_pose".into(),
             setpoint: "/uavnav/setpoint".into(),
+            goal_accepted: "/uavnav/goal_accepted".into(),
             px4_mode: "/fmu/in/offboard_control_mode".into(),
             px4_setpoint: "/fmu/in/trajectory_setpoint".into(),
+            clock: "/clock".into(),
+            reset: "/uavnav/reset".into(),
         }
     }
 }
@@ -47,6 +55,15 @@ pub fn reliable(depth: i32) -> QosPolicies {
     QosPolicyBuilder::new()
         .reliability(policy::Reliability::Reliable { max_blocking_time: rustdds::Duration::from_millis(100) })
         .history(policy::History::KeepLast { depth })
+        .durability(policy::Durability::Volatile)
+        .build()
+}
+
+/// `/clock`: best effort, the last sample only (rclcpp's `ClockQoS`).
+pub fn clock() -> QosPolicies {
+    QosPolicyBuilder::new()
+        .reliability(policy::Reliability::BestEffort)
+        .history(policy::History::KeepLast { depth: 1 })
         .durability(policy::Durability::Volatile)
         .build()
 }

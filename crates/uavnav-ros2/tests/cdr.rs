@@ -116,3 +116,10 @@ fn px4_messages_are_cyclones_bytes() {
     assert_eq!((back.timestamp, back.velocity, back.yawspeed), (42, [1.0, 2.0, -0.5], -0.25));
     assert!(back.position.iter().chain(&back.jerk).all(|x| x.is_nan()) && back.yaw.is_nan());
 }
+
+#[test]
+fn the_worlds_clock_and_reset_are_cyclones_bytes() {
+    use uavnav_ros2::msgs::builtin::{Clock, Empty};
+    same(&Empty::default(), "empty");
+    same(&Clock { clock: Time { sec: 7, nanosec: 250_000_000 } }, "clock");
+}

@@ -2,7 +2,7 @@
 //! controllers here and the learned actors of `uavnav-rl`, the fixed seed
 //! sets, and the summary metrics every evaluation reports.
 
-use crate::env::{Env, Outcome, Telemetry};
+use crate::env::{Env, Outcome, Step, Telemetry};
 use crate::stop::Stop;
 use crate::task::reward::RewardWeights;
 use serde::{Deserialize, Serialize};
@@ -96,6 +96,84 @@ pub struct BadAction {
     pub error: crate::env::ActionError,
 }
 
+/// An episode's record as it is flown: the metres flown, the return, and
+/// (if asked) the trajectory and the per-step log. `run_episode` keeps one;
+/// so does a world whose policy acts from outside (`uavnav ros2 sim`).
+pub struct Recorder {
+    seed: u64,
+    record: bool,
+    trajectory: Vec<[f64; 3]>,
+    steps: StepLog,
+    last: Option<[f64; 3]>,
+    flown: f64,
+    straight: Option<f64>,
+    ret: f64,
+    length: usize,
+}
+
+impl Recorder {
+    /// The record of the episode `env` has just begun from `seed`.
+    pub fn begin(env: &dyn Env, seed: u64, record: bool) -> Recorder {
+        let mut r = Recorder {
+            seed,
+            record,
+            trajectory: Vec::new(),
+            steps: StepLog::default(),
+            last: None,
+            flown: 0.0,
+            straight: None,
+            ret: 0.0,
+            length: 0,
+        };
+        r.state(env);
+        r
+    }
+
+    fn state(&mut self, env: &dyn Env) {
+        let Some(t) = env.telemetry() else { return };
+        if let Some(p) = self.last {
+            self.flown += distance(p, t.position);
+        }
+        self.last = Some(t.position);
+        self.straight.get_or_insert(distance(t.start, t.goal));
+        if self.record {
+            self.trajectory.push(t.position);
+            self.steps.state(&t);
+        }
+    }
+
+    /// The steps so far.
+    pub fn length(&self) -> usize {
+        self.length
+    }
+
+    /// `env` has taken `action` and returned `step`: the episode, if it is over.
+    pub fn step(&mut self, env: &dyn Env, action: &[f32], step: &Step) -> Option<Episode> {
+        self.length += 1;
+        self.ret += step.terms.total(&RewardWeights::REFERENCE);
+        self.state(env);
+        if self.record && !self.steps.yaw.is_empty() {
+            let t = &step.terms;
+            self.steps.action.push(action.to_vec());
+            self.steps.terms.push([t.goal, t.obstacle, t.altitude, t.heading, t.terminal]);
+        }
+        if !(step.terminated || step.truncated) {
+            return None;
+        }
+        Some(Episode {
+            seed: self.seed,
+            outcome: step.outcome,
+            length: self.length,
+            reference_return: self.ret,
+            normalized_return: env.spec().normalize(self.ret),
+            path_length: self.last.map(|_| self.flown),
+            straight_line: self.straight,
+            trajectory: std::mem::take(&mut self.trajectory),
+            steps: (!self.steps.yaw.is_empty()).then(|| std::mem::take(&mut self.steps)),
+        })
+    }
+}
+
 /// Runs one episode from `seed` to its end; `None` if `stop` was requested
 /// first (checked before every step: an episode flown in a remote
 /// simulator can last minutes).
@@ -106,54 +184,18 @@ pub fn run_episode(
     record: bool,
     stop: &Stop,
 ) -> Result<Option<Episode>, BadAction> {
-    let k = env.spec().act_dim;
     let mut obs = env.reset(Some(seed)).to_vec();
     policy.reset();
-    let mut action = vec![0.0f32; k];
-    let mut trajectory = Vec::new();
-    let mut steps = StepLog::default();
-    let (mut last, mut flown, mut straight) = (None::<[f64; 3]>, 0.0, None);
-    let mut record_state = |env: &dyn Env, steps: &mut StepLog| {
-        let Some(t) = env.telemetry() else { return };
-        if let Some(p) = last {
-            flown += distance(p, t.position);
-        }
-        last = Some(t.position);
-        straight.get_or_insert(distance(t.start, t.goal));
-        if record {
-            trajectory.push(t.position);
-            steps.state(&t);
-        }
-    };
-    record_state(env, &mut steps);
-    let mut ret = 0.0;
-    let mut length = 0;
+    let mut action = vec![0.0f32; env.spec().act_dim];
+    let mut rec = Recorder::begin(env, seed, record);
     loop {
         if stop.requested() {
             return Ok(None);
         }
         policy.act(&obs, &mut action);
-        let step = env.step(&action).map_err(|error| BadAction { seed, step: length, error })?;
-        length += 1;
-        ret += step.terms.total(&RewardWeights::REFERENCE);
-        record_state(env, &mut steps);
-        if record && !steps.yaw.is_empty() {
-            let t = &step.terms;
-            steps.action.push(action.clone());
-            steps.terms.push([t.goal, t.obstacle, t.altitude, t.heading, t.terminal]);
-        }
-        if step.terminated || step.truncated {
-            return Ok(Some(Episode {
-                seed,
-                outcome: step.outcome,
-                length,
-                reference_return: ret,
-                normalized_return: env.spec().normalize(ret),
-                path_length: last.map(|_| flown),
-                straight_line: straight,
-                trajectory,
-                steps: (!steps.yaw.is_empty()).then_some(steps),
-            }));
+        let step = env.step(&action).map_err(|error| BadAction { seed, step: rec.length(), error })?;
+        if let Some(episode) = rec.step(env, &action, &step) {
+            return Ok(Some(episode));
         }
         obs.clear();
         obs.extend_from_slice(env.observation());

@@ -1,4 +1,5 @@
-//! `builtin_interfaces/Time`, `std_msgs/Header`, `rosgraph_msgs/Clock`.
+//! `builtin_interfaces/Time`, `std_msgs/Header`, `rosgraph_msgs/Clock`,
+//! `std_msgs/Empty`.
 
 use super::Message;
 use serde::{Deserialize, Serialize};
@@ -42,4 +43,16 @@ pub struct Clock {
 impl Message for Clock {
     const PACKAGE: &'static str = "rosgraph_msgs";
     const NAME: &'static str = "Clock";
+}
+
+/// `std_msgs/Empty`: rosidl gives an empty message one byte (its IDL's
+/// `structure_needs_at_least_one_member`), which is what DDS carries.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Serialize, Deserialize)]
+pub struct Empty {
+    pub structure_needs_at_least_one_member: u8,
+}
+
+impl Message for Empty {
+    const PACKAGE: &'static str = "std_msgs";
+    const NAME: &'static str = "Empty";
 }

@@ -8,6 +8,7 @@
 //! between them); PX4's are `px4_msgs` release/1.15.
 
 pub mod builtin;
+pub mod definitions;
 pub mod geometry;
 pub mod nav;
 pub mod px4;

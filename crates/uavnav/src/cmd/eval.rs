@@ -39,7 +39,8 @@ pub struct EvalArgs {
     pub json: bool,
 }
 
-fn report(label: &str, scenario: &str, s: &Summary, json: bool) -> Result<()> {
+/// The metrics of flown episodes, as a table or (`json`) one line.
+pub fn report(label: &str, scenario: &str, s: &Summary, json: bool) -> Result<()> {
     if json {
         println!("{}", serde_json::to_string(s)?);
     } else {
