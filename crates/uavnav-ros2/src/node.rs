@@ -133,7 +133,8 @@ pub fn run(
     let images = dds::subscribe::<Image>(&mut node, &t.image, &input)?;
     let infos = dds::subscribe::<CameraInfo>(&mut node, &t.camera_info, &input)?;
     let odoms = dds::subscribe::<Odometry>(&mut node, &t.odometry, &input)?;
-    let goals = dds::subscribe::<PoseStamped>(&mut node, &t.goal, &topics::reliable(10))?;
+    // Best effort matches publishers of either reliability (RViz's is reliable).
+    let goals = dds::subscribe::<PoseStamped>(&mut node, &t.goal, &input)?;
     let qos = if cfg.lockstep { topics::reliable(10) } else { topics::sensor_data() };
     let out = Outputs {
         setpoint: dds::publisher(&mut node, &t.setpoint, &qos)?,

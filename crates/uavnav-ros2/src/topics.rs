@@ -1,8 +1,9 @@
 //! The node's topics and their quality of service: inputs as ROS 2's
 //! sensor-data profile (best effort, the last few samples, volatile) so a
-//! late sample is dropped rather than waited for; the goal reliable (it is
-//! sent once); setpoints best effort for live flight. In lockstep, where
-//! the world waits on each setpoint, everything is reliable.
+//! late sample is dropped rather than waited for (a best-effort reader
+//! matches writers of either kind); setpoints best effort for live flight;
+//! the goal echo and PX4's pair reliable. In lockstep, where the world
+//! waits on each setpoint, everything is reliable.
 
 use rustdds::{policy, QosPolicies, QosPolicyBuilder};
 

@@ -6,7 +6,7 @@ use crate::geometry::index::Visited;
 use crate::geometry::sweep::{self, Flight};
 use crate::geometry::{query, GridIndex, Primitive};
 use crate::scene::Scene;
-use crate::sensor::{DepthCamera, MountedScratch, Obstacles, PixelScratch, SensorScratch, Solid, Solids};
+use crate::sensor::{CellScratch, DepthCamera, MountedScratch, Obstacles, PixelScratch, SensorScratch, Solid, Solids};
 use glam::{DQuat, DVec2, DVec3};
 
 /// Grid cell side in metres: a few obstacles per cell in nh-center.
@@ -34,6 +34,7 @@ pub struct Scratch {
     pub sensor: SensorScratch,
     pub pixel: PixelScratch,
     pub mounted: MountedScratch,
+    pub cells: CellScratch,
     visited: Visited,
     /// The movers placed at the instant of the current query, as the
     /// level camera's solids and as primitives.
@@ -180,6 +181,21 @@ impl World {
         let moving = self.movers_at(view.t, &mut scratch.moving);
         let solids = Solids { fixed: &self.solids, index: &self.index, moving };
         camera.band_risks(solids, view.pos, view.yaw, &mut scratch.sensor, out);
+    }
+
+    /// The nearest depth in each cell of a `rows × cols` grid over the
+    /// level camera's image at `view` (`sensor::cells`), row-major into `out`.
+    pub fn cell_minima(
+        &self,
+        camera: &DepthCamera,
+        view: View,
+        (rows, cols): (usize, usize),
+        scratch: &mut Scratch,
+        out: &mut [f64],
+    ) {
+        let moving = self.movers_at(view.t, &mut scratch.moving);
+        let solids = Solids { fixed: &self.solids, index: &self.index, moving };
+        camera.cell_minima(solids, view.pos, view.yaw, rows, cols, &mut scratch.cells, out);
     }
 
     /// The movers as the camera sees them at time `t`, placed in `buf`.

@@ -53,7 +53,7 @@ impl Frame {
     }
 
     /// World xy point to (forward, right) camera coordinates.
-    fn to_cam(&self, p: DVec2) -> (f64, f64) {
+    pub(super) fn to_cam(&self, p: DVec2) -> (f64, f64) {
         let d = p - self.pos.truncate();
         (d.dot(self.fwd), d.dot(self.right))
     }
