@@ -147,6 +147,24 @@ def test_env_options_are_keyword_arguments_of_make():
         gym.make("uavnav/NHCenter-v0", wind=3.0)
 
 
+def test_a_grid_observation_is_the_cells_then_the_same_state():
+    # 5 x 5 cells, each its nearest depth over the range in 256 levels, then
+    # the band env's own d_xy, dz, dpsi, v_xy, v_z; a 3 x 4 grid has 12.
+    bands, _ = gym.make("uavnav/NHCenter-v0").reset(seed=3)
+    env = gym.make("uavnav/NHCenter-v0", observation="grid")
+    assert env.observation_space.shape == (30,)
+    grid, _ = env.reset(seed=3)
+    levels = grid[:25] * 255
+    assert np.allclose(levels, np.round(levels), atol=1e-4) and np.all((grid[:25] >= 0) & (grid[:25] <= 1))
+    # The bottom row's cells meet the ground 5 / (2/3) = 7.5 m ahead, if nothing sooner.
+    assert np.all(grid[20:25] <= 128 / 255 + 1e-7)
+    assert np.array_equal(grid[25:], bands[5:])
+    small, _ = gym.make("uavnav/NHCenter-v0", observation="grid", cells=[3, 4]).reset(seed=3)
+    assert small.shape == (17,)
+    with pytest.raises(ValueError, match=r"cells = \[0, 4\]: a grid needs 1 to 60 rows"):
+        gym.make("uavnav/NHCenter-v0", observation="grid", cells=[0, 4])
+
+
 def test_imperfections_are_keyword_arguments_too():
     # Hovering (v_xy = 0, v_z = 0, omega = 0) in a steady wind of (1, -0.5, 0) m/s
     # drifts 0.1 s x wind per step; without the keyword the UAV stays put.

@@ -70,6 +70,9 @@ pub fn controller(name: &str, scenario: &str, episodes: usize, stop: &Stop) -> R
     let Some(cfg) = resolved.uav() else {
         return Err(AppError::Invalid(format!("--scenario {scenario}: the controllers fly the UAV scenarios")));
     };
+    if let Some(why) = heuristics::unfit(name, cfg) {
+        return Err(AppError::Invalid(format!("--policy {name} on {scenario}: {why}")));
+    }
     let Some(mut policy) = heuristics::by_name(name, cfg) else {
         return Err(AppError::Invalid(format!(
             "--policy = {name}: unknown controller; allowed are {}",

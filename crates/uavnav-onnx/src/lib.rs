@@ -97,6 +97,11 @@ fn scenario_of(run: &ResolvedRun, opts: ExportOptions) -> Result<Option<Scenario
             run.config().scenario
         )));
     }
+    if opts.front_end && uav.is_some_and(|s| s.camera.observation != uavnav_sim::sensor::Observation::Bands) {
+        return Err(ExportError::Invalid(
+            "--front-end computes band risks; this run's policy sees a grid: export it without --front-end".into(),
+        ));
+    }
     Ok(uav.cloned())
 }
 

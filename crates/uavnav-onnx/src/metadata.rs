@@ -4,7 +4,7 @@
 //! components with their bounds, and where the policy came from.
 
 use serde::Serialize;
-use uavnav_sim::sensor::DepthCamera;
+use uavnav_sim::sensor::{DepthCamera, Observation};
 use uavnav_sim::task::{Mode, TaskConfig};
 
 /// One component of the observation or the action.
@@ -35,17 +35,36 @@ pub fn observation(camera: &DepthCamera, task: &TaskConfig) -> Vec<Component> {
     } else {
         format!("rows 0..{}", camera.rows_read())
     };
-    let mut v: Vec<Component> = (1..=camera.bands)
-        .map(|b| {
-            let meaning = format!(
-                "band risk (Eq. 7): 1 - min(d, {r})/{r} over the planar depths d of band {b}'s columns ({w} of {W}, left to right), {rows}; clip to [0, 1]",
-                r = camera.range,
-                w = camera.width / camera.bands,
-                W = camera.width,
-            );
-            c(&format!("p{b}"), meaning, "1")
-        })
-        .collect();
+    let mut v: Vec<Component> = match camera.observation {
+        Observation::Bands => (1..=camera.bands)
+            .map(|b| {
+                let meaning = format!(
+                    "band risk (Eq. 7): 1 - min(d, {r})/{r} over the planar depths d of band {b}'s columns ({w} of {W}, left to right), {rows}; clip to [0, 1]",
+                    r = camera.range,
+                    w = camera.width / camera.bands,
+                    W = camera.width,
+                );
+                c(&format!("p{b}"), meaning, "1")
+            })
+            .collect(),
+        Observation::Grid => {
+            let (n_rows, n_cols) = camera.grid();
+            camera
+                .feature_names()
+                .into_iter()
+                .enumerate()
+                .map(|(k, name)| {
+                    let meaning = format!(
+                        "cell (row {}, column {}) of a {n_rows} x {n_cols} grid over the image ({rows}, equal slopes, row 0 at the top): its nearest planar depth d over the cell's solid angle, min(d, {r})/{r}, quantised to round(255 x)/255",
+                        k / n_cols,
+                        k % n_cols,
+                        r = camera.range,
+                    );
+                    c(&name, meaning, "1")
+                })
+                .collect()
+        }
+    };
     v.push(c("d_xy", "horizontal distance to the goal over d_0 (Eq. 10), clip to [0, 1]".into(), "m"));
     if task.mode == Mode::ThreeD {
         v.push(c("dz", format!("(z - z_goal)/(2*{}) + 0.5 (Eq. 11), clip to [0, 1]", task.dz_scale), "m"));

@@ -65,7 +65,7 @@ pub fn load(path: &Path) -> Result<(Exported, OnnxPolicy), LoadError> {
         "normalized" => None,
         u => return Err(bad(format!("uavnav.action_units = {u:?}: expected physical or normalized"))),
     };
-    let (obs_dim, act_dim) = (task.obs_dim(camera.bands), task.act_dim());
+    let (obs_dim, act_dim) = (task.obs_dim(camera.features()), task.act_dim());
     let plan = tract_onnx::onnx()
         .model_for_read(&mut &bytes[..])
         .and_then(|m| m.with_input_fact(0, f32::fact([1, obs_dim]).into()))

@@ -168,6 +168,9 @@ pub fn run_controller(
             "controller {controller:?} flies the UAV scenarios, not {scenario}"
         )));
     };
+    if let Some(why) = heuristics::unfit(controller, cfg) {
+        return Err(TransferError::Invalid(format!("controller {controller:?} on {scenario}: {why}")));
+    }
     let Some(mut policy) = heuristics::by_name(controller, cfg) else {
         return Err(TransferError::Invalid(format!(
             "controller {controller:?} is unknown: allowed are {}",

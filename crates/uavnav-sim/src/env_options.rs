@@ -9,7 +9,7 @@
 use crate::imperfection::Imperfections;
 use crate::scenario::ScenarioConfig;
 use crate::scene::difficulty::Difficulty;
-use crate::sensor::CameraRows;
+use crate::sensor::{CameraRows, Observation};
 use crate::task::variant::{RewardForm, StartYaw, SuccessDistance};
 use crate::vehicle::randomize::AirframeRanges;
 use crate::vehicle::{CameraMount, VehicleKind};
@@ -82,6 +82,12 @@ pub struct Variants {
     /// `all` (the ground is seen) or `above_horizon`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera_rows: Option<CameraRows>,
+    /// What the policy sees of the image: `bands` (Eq. 7) or `grid`.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub observation: Option<Observation>,
+    /// The grid's cells, `[rows, columns]` (5 × 5 by default).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cells: Option<[usize; 2]>,
 }
 
 /// What the file holds, before unknown keys are refused: serde's `flatten`
@@ -106,6 +112,8 @@ const KEYS: &[&str] = &[
     "success",
     "start_yaw",
     "camera_rows",
+    "observation",
+    "cells",
     "map_seeds",
     "difficulty",
     "movers",
@@ -169,6 +177,8 @@ impl EnvOptions {
         task.success = v.success.unwrap_or(task.success);
         task.start_yaw = v.start_yaw.unwrap_or(task.start_yaw);
         cfg.camera.rows = v.camera_rows.unwrap_or(cfg.camera.rows);
+        cfg.camera.observation = v.observation.unwrap_or(cfg.camera.observation);
+        cfg.camera.cells = v.cells.or(cfg.camera.cells);
         cfg.map.difficulty = self.maps.difficulty.unwrap_or(cfg.map.difficulty);
         cfg.map.movers = self.maps.movers.unwrap_or(cfg.map.movers);
         if let Some(r) = self.maps.map_seeds {
@@ -200,6 +210,8 @@ mod tests {
                 success: Some(SuccessDistance::Horizontal),
                 start_yaw: Some(StartYaw::Fixed),
                 camera_rows: Some(CameraRows::All),
+                observation: Some(Observation::Grid),
+                cells: Some([5, 5]),
             },
             maps: Maps { map_seeds: Some([0, 9]), difficulty: Some(Difficulty::Hard), movers: Some(20) },
             imperfections: Imperfections {

@@ -15,6 +15,13 @@ use std::f64::consts::PI;
 pub const NAMES: [&str; 3] = ["straight", "straight-high", "apf"];
 
 /// The controller called `name`, or `None`.
+/// Why controller `name` cannot fly `cfg`, if it cannot: APF pushes away
+/// from band risks, which a grid observation does not carry.
+pub fn unfit(name: &str, cfg: &ScenarioConfig) -> Option<String> {
+    (name == "apf" && cfg.camera.observation != crate::sensor::Observation::Bands)
+        .then(|| "apf reads band risks: fly it with camera.observation = bands".to_string())
+}
+
 pub fn by_name(name: &str, cfg: &ScenarioConfig) -> Option<Box<dyn Policy>> {
     let obs = ObsLayout::of(cfg);
     let task = cfg.task.clone();
@@ -48,7 +55,7 @@ struct ObsLayout {
 
 impl ObsLayout {
     fn of(cfg: &ScenarioConfig) -> Self {
-        let b = cfg.camera.bands;
+        let b = cfg.camera.features();
         match cfg.task.mode {
             Mode::TwoD => ObsLayout { bands: b, dz: None, dpsi: b + 1, dz_scale: cfg.task.dz_scale },
             Mode::ThreeD => ObsLayout { bands: b, dz: Some(b + 1), dpsi: b + 2, dz_scale: cfg.task.dz_scale },

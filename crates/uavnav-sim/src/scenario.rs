@@ -7,7 +7,7 @@ use crate::imperfection::Imperfections;
 use crate::remote::AirSimServer;
 use crate::scene::difficulty::Difficulty;
 use crate::scene::{file, nh_center, simple_avoid, traffic, Scene, SceneError};
-use crate::sensor::DepthCamera;
+use crate::sensor::{DepthCamera, Observation};
 use crate::task::TaskConfig;
 use crate::vehicle::VehicleConfig;
 use serde::{Deserialize, Serialize};
@@ -251,6 +251,22 @@ impl ScenarioConfig {
         }
         if let Some((key, value, allowed)) = self.imperfections.invalid_setting() {
             return Err(bad(&format!("imperfections.{key}"), value, &allowed));
+        }
+        if self.camera.observation == Observation::Grid {
+            // The cells are a level camera's seen by our simulator, without the camera's errors (for now).
+            if let Some(key) = self.imperfections.sensor_key() {
+                let allowed =
+                    "unset with camera.observation = grid (the camera's errors act on bands and pixels, not on cells)";
+                return Err(bad(&format!("imperfections.{key}"), "set".into(), allowed));
+            }
+            if self.vehicle.body_fixed_camera() {
+                let allowed = "gimballed with camera.observation = grid (the cells are a level camera's)";
+                return Err(bad("vehicle.camera_mount", "body".into(), allowed));
+            }
+            if self.airsim.is_some() {
+                let allowed = "bands with [airsim] (a remote simulator's images give band risks)";
+                return Err(bad("camera.observation", "grid".into(), allowed));
+            }
         }
         if let Some((field, value, allowed)) = self.vehicle.invalid_field() {
             return Err(bad(field, value, &allowed));

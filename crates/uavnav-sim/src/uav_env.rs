@@ -5,7 +5,7 @@
 //! module (the episode's own state in `episode`); this file is the one
 //! place that wires them into an episode's reset and step (and its
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
-//! Its length (about 460 lines) is that wiring for three vehicles (the
+//! Its length (about 470 lines) is that wiring for three vehicles (the
 //! kinematic one, the quadrotor behind our controller, the quadrotor
 //! behind an external pilot), two camera mounts and the imperfections;
 //! every model it calls (the quadrotor, the pilot, the level and the
@@ -19,6 +19,7 @@ use crate::imperfection::perturber::{self, Perturber};
 use crate::imperfection::{Imperfections, SensorModel};
 use crate::render::Image;
 use crate::scenario::{ScenarioConfig, ScenarioError};
+use crate::sensor::Observation;
 use crate::snapshot::{EnvSnapshot, Randomized, SnapshotError, UavSnapshot};
 use crate::start_goal::check_world;
 use crate::task::score::{cross_track, score, Measured};
@@ -44,6 +45,10 @@ pub struct UavEnv {
     scratch: Scratch,
     ep: Episode,
     risks: Vec<f64>,
+    /// With `camera.observation = grid`: its cells' nearest depths, and
+    /// what the policy sees of them (`DepthCamera::grid_features`).
+    cells: Vec<f64>,
+    features: Vec<f64>,
     obs: Vec<f32>,
     /// The seed of the current map when maps are randomised.
     map_seed: Option<u64>,
@@ -69,8 +74,7 @@ pub type EnvError = ScenarioError;
 
 /// The spec of a scenario's env, from its config alone (no world is built).
 pub fn uav_spec(cfg: &ScenarioConfig) -> EnvSpec {
-    let bands = cfg.camera.bands;
-    let obs_dim = cfg.task.obs_dim(bands);
+    let obs_dim = cfg.task.obs_dim(cfg.camera.features());
     let act_dim = cfg.task.act_dim();
     EnvSpec {
         name: cfg.name.clone(),
@@ -81,7 +85,7 @@ pub fn uav_spec(cfg: &ScenarioConfig) -> EnvSpec {
         act_low: vec![-1.0; act_dim],
         act_high: vec![1.0; act_dim],
         max_steps: cfg.task.max_steps,
-        obs_names: state_names(cfg.task.mode, bands),
+        obs_names: state_names(cfg.task.mode, cfg.camera.feature_names()),
         return_scale: Some(cfg.task.reward.r_goal + cfg.task.reward.c_g_total),
     }
 }
@@ -133,6 +137,8 @@ impl UavEnv {
             scratch: Scratch::default(),
             ep: Episode::default(),
             risks: vec![0.0; bands],
+            cells: vec![0.0; cfg.camera.grid().0 * cfg.camera.grid().1],
+            features: vec![0.0; cfg.camera.grid().0 * cfg.camera.grid().1],
             obs: vec![0.0; obs_dim],
             map_seed: None,
             perturber: Perturber::new(&cfg.imperfections),
@@ -265,16 +271,14 @@ impl UavEnv {
             self.world.depth_image(cam, view, &mut self.scratch, &mut self.image);
             cam.band_risks_of_image(&self.image, &mut self.risks);
         }
+        let grid = cam.observation == Observation::Grid;
+        if grid {
+            self.world.cell_minima(cam, view, cam.grid(), &mut self.scratch, &mut self.cells);
+            cam.grid_features(&self.cells, &mut self.features);
+        }
         let Some(p) = &mut self.perturber else {
-            write_state(
-                &self.cfg.task,
-                &self.risks,
-                &rel,
-                self.ep.d0,
-                self.ep.cmd.v_xy,
-                self.ep.cmd.v_z,
-                &mut self.obs,
-            );
+            let visual = if grid { &self.features } else { &self.risks };
+            write_state(&self.cfg.task, visual, &rel, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
             return rel;
         };
         // What the policy is told: the camera's errors, its latency, the estimate.
@@ -300,7 +304,9 @@ impl UavEnv {
                 (Relative::new(pos, yaw, self.ep.goal), p.told_risks())
             }
         };
-        write_state(&self.cfg.task, risks, &told, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
+        // A grid sees the truth (the camera's errors are refused with it, `ScenarioConfig::validate`).
+        let visual = if grid { &self.features } else { risks };
+        write_state(&self.cfg.task, visual, &told, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
         rel
     }
 }

@@ -221,3 +221,48 @@ fn a_near_cylinder_is_met_where_the_cells_edge_enters_it() {
     let want = (5.2 - (5.2f64 * 5.2 - 4.0 * 1.04 * 3.54).sqrt()) / 2.08;
     assert!((got[12] - want).abs() < 1e-9, "{} vs {want}", got[12]);
 }
+
+/// The grid observation in the env (`camera.observation = "grid"`): the 25
+/// cells, then Eq. 13's five components; each cell is the world's cell
+/// minimum at the env's pose over the range in 256 levels, the rest is the
+/// band env's state along the same flight (what the policy sees does not
+/// change the task), and the names say which is which.
+#[test]
+fn the_grid_observation_is_the_cells_then_the_state() {
+    use uavnav_sim::env::Env;
+    use uavnav_sim::sensor::Observation;
+    use uavnav_sim::uav_env::UavEnv;
+    let bands_cfg = uavnav_sim::ScenarioConfig::builtin("nh-center").unwrap();
+    let mut grid_cfg = bands_cfg.clone();
+    grid_cfg.camera.observation = Observation::Grid;
+    let (mut bands, mut grid) = (UavEnv::new(&bands_cfg).unwrap(), UavEnv::new(&grid_cfg).unwrap());
+    assert_eq!((bands.spec().obs_dim, grid.spec().obs_dim), (10, 30));
+    assert_eq!(&grid.spec().obs_names[..2], ["d_r0_c0", "d_r0_c1"]);
+    assert_eq!(&grid.spec().obs_names[24..], ["d_r4_c4", "d_xy", "dz", "dpsi", "v_xy", "v_z"]);
+    let cam = grid_cfg.camera;
+    let mut seen_near = false;
+    for seed in 0..3u64 {
+        bands.reset(Some(seed));
+        grid.reset(Some(seed));
+        for k in 0..60 {
+            let (pos, yaw) = grid.pose();
+            let mut cells = vec![0.0; 25];
+            let view = View { pos, yaw, t: grid.time() };
+            grid.world().cell_minima(&cam, view, (5, 5), &mut Scratch::default(), &mut cells);
+            let obs = grid.observation();
+            for (i, d) in cells.iter().enumerate() {
+                let want = ((255.0 * d.min(cam.range) / cam.range).round() / 255.0) as f32;
+                assert_eq!(obs[i], want, "seed {seed}, step {k}, cell {i}");
+                seen_near |= *d < 0.5 * cam.range;
+            }
+            assert_eq!(&obs[25..], &bands.observation()[5..], "seed {seed}, step {k}");
+            let action = [0.4, 0.1 * (k % 3) as f32 - 0.1, 0.3];
+            let (a, b) = (bands.step(&action).unwrap(), grid.step(&action).unwrap());
+            assert_eq!(a.terms, b.terms);
+            if a.terminated || a.truncated {
+                break;
+            }
+        }
+    }
+    assert!(seen_near, "the flights never came near anything: a weak test");
+}

@@ -44,7 +44,8 @@ class UavNavEnv(gym.Env):
     section has them (docs/architecture.md, "Design variants" and
     "Imperfections"): ``reward_form`` ("paper", "code_base"), ``success``
     ("horizontal", "3d"), ``start_yaw`` ("fixed", "uniform"),
-    ``camera_rows`` ("all", "above_horizon"), the imperfections, e.g.
+    ``camera_rows`` ("all", "above_horizon"), ``observation`` ("bands",
+    "grid") with ``cells=[rows, columns]``, the imperfections, e.g.
     ``tau_velocity=0.3``, ``wind_mean=[2.0, 0.0, 0.0]``, ``gnss_sigma=0.5``,
     and the vehicle (docs/vehicles.md): ``vehicle="quadrotor"``,
     ``airframe="s500"``, ``physics_hz=500.0``, ``velocity_noise=0.05``,

@@ -125,6 +125,24 @@ impl Imperfections {
         KEYS.iter().zip(set).find(|(k, v)| v.is_some() || randomized(k)).map(|(k, _)| *k)
     }
 
+    /// The first setting of the camera's errors in force (the sensor model,
+    /// depth noise, dropout, quantisation, latency; set or randomised),
+    /// which act on band risks and pixels, not on a grid's cells.
+    pub fn sensor_key(&self) -> Option<&'static str> {
+        const KEYS: [&str; 6] =
+            ["sensor_model", "depth_noise_a", "depth_noise_b", "depth_dropout", "depth_uint8", "obs_latency"];
+        let set = [
+            self.sensor_model.is_some_and(|m| m == SensorModel::Pixel),
+            self.depth_noise_a.is_some(),
+            self.depth_noise_b.is_some(),
+            self.depth_dropout.is_some(),
+            self.depth_uint8.is_some(),
+            self.obs_latency.is_some(),
+        ];
+        let randomized = |k: &str| self.randomize.as_ref().is_some_and(|r| r.0.contains_key(k));
+        KEYS.iter().zip(set).find(|(k, v)| *v || randomized(k)).map(|(k, _)| *k)
+    }
+
     /// `other`'s settings over these (the run's `[env]` over the scenario's).
     pub fn overridden_by(&self, other: &Imperfections) -> Imperfections {
         let pick = |a: Option<f64>, b: Option<f64>| b.or(a);

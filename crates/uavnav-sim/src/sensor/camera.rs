@@ -25,6 +25,32 @@ pub struct DepthCamera {
     /// the rows above the horizon only, where the ground never appears.
     #[serde(default, skip_serializing_if = "CameraRows::is_all")]
     pub rows: CameraRows,
+    /// What the policy sees of the image: the band risks (Eq. 7, the
+    /// paper's) or the nearest depth in each cell of a grid (`cells.rs`).
+    #[serde(default, skip_serializing_if = "Observation::is_bands")]
+    pub observation: Observation,
+    /// The grid's cells, rows × columns, over the rows read (5 × 5 when
+    /// not given, as heleidsn's No_CNN pools its image).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub cells: Option<[usize; 2]>,
+}
+
+/// What the policy sees of the depth image.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum Observation {
+    /// The band risks p₁..p_n of Eq. 7.
+    #[default]
+    Bands,
+    /// Each grid cell's nearest planar depth over the range, exact over the
+    /// cell's solid angle and quantised to 8 bits (`DepthCamera::grid_features`).
+    Grid,
+}
+
+impl Observation {
+    pub fn is_bands(&self) -> bool {
+        *self == Observation::Bands
+    }
 }
 
 /// The image rows the band risks read.
@@ -47,7 +73,16 @@ impl CameraRows {
 
 impl Default for DepthCamera {
     fn default() -> Self {
-        DepthCamera { width: 90, height: 60, hfov_deg: 90.0, range: 15.0, bands: 5, rows: CameraRows::All }
+        DepthCamera {
+            width: 90,
+            height: 60,
+            hfov_deg: 90.0,
+            range: 15.0,
+            bands: 5,
+            rows: CameraRows::All,
+            observation: Observation::Bands,
+            cells: None,
+        }
     }
 }
 
@@ -105,6 +140,41 @@ impl DepthCamera {
         (0..self.width).filter(|&c| self.band_of(c) == b).count() * self.rows_read()
     }
 
+    /// The grid's rows and columns (`cells`, 5 × 5 by default).
+    pub fn grid(&self) -> (usize, usize) {
+        let [r, c] = self.cells.unwrap_or([5, 5]);
+        (r, c)
+    }
+
+    /// How many numbers of the state the image gives: the bands, or the cells.
+    pub fn features(&self) -> usize {
+        match self.observation {
+            Observation::Bands => self.bands,
+            Observation::Grid => self.grid().0 * self.grid().1,
+        }
+    }
+
+    /// The names of those numbers in the state: `p1`..`pn` (the bands), or
+    /// `d_r{row}_c{col}` (the cells, row-major from the top left).
+    pub fn feature_names(&self) -> Vec<String> {
+        match self.observation {
+            Observation::Bands => (1..=self.bands).map(|i| format!("p{i}")).collect(),
+            Observation::Grid => {
+                let (rows, cols) = self.grid();
+                (0..rows * cols).map(|k| format!("d_r{}_c{}", k / cols, k % cols)).collect()
+            }
+        }
+    }
+
+    /// A grid's features from its cells' nearest depths: d / range in
+    /// [0, 1], quantised to 8 bits (k/255) once, so that the policy acts on
+    /// the input it trained on whatever carries it.
+    pub fn grid_features(&self, depths: &[f64], out: &mut [f64]) {
+        for (o, d) in out.iter_mut().zip(depths) {
+            *o = (255.0 * (d / self.range).clamp(0.0, 1.0)).round() / 255.0;
+        }
+    }
+
     /// What is wrong with these parameters, if anything (an image's size
     /// is bounded: the pixel sensor holds one of f64 depths).
     pub fn invalid_reason(&self) -> Option<String> {
@@ -131,6 +201,14 @@ impl DepthCamera {
         }
         if self.rows_read() == 0 {
             return Some(format!("rows = \"above_horizon\" needs a height of at least 2, got {}", self.height));
+        }
+        let (r, c) = self.grid();
+        if r == 0 || c == 0 || r > self.rows_read() || c > self.width {
+            return Some(format!(
+                "cells = [{r}, {c}]: a grid needs 1 to {} rows (the rows read) and 1 to {} columns (the width)",
+                self.rows_read(),
+                self.width
+            ));
         }
         None
     }

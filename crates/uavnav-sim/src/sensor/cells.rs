@@ -97,8 +97,13 @@ impl DepthCamera {
         solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
         let fixed = candidates.iter().map(|&k| &solids.fixed[k as usize]);
         for solid in fixed.chain(solids.moving) {
+            let seen = Seen::of(solid, &frame);
+            // Nothing of it is nearer than `near`: then it can lower no cell.
+            if seen.near() >= out.iter().copied().fold(0.0, f64::max) {
+                continue;
+            }
             for (d, cell) in out.iter_mut().zip(&cells) {
-                if let Some(f) = solid_min(solid, &frame, cell) {
+                if let Some(f) = seen.min_in(cell) {
                     *d = d.min(f);
                 }
             }
@@ -117,31 +122,61 @@ fn ground_min(zc: f64, cell: &Cell) -> f64 {
     }
 }
 
-/// The least planar depth of `solid` in `cell` of the camera at `frame`,
-/// if the solid reaches into it.
-pub(super) fn solid_min(solid: &Solid, frame: &Frame, cell: &Cell) -> Option<f64> {
-    let zc = frame.pos.z;
-    match solid {
-        Solid::Extrusion(e) => {
-            let (f_lo, f_hi) = match &e.footprint {
-                Footprint::Disc { center, radius } => {
-                    let (f, r) = frame.to_cam(*center);
-                    disc_in_wedge(f, r, *radius, cell.u0, cell.u1)?
+/// A solid in the camera's coordinates (forward f, right r, up h from
+/// the camera), for the cells of one frame.
+#[derive(Clone, Copy, Debug)]
+pub(super) enum Seen {
+    Disc { f: f64, r: f64, radius: f64, below: f64, above: f64 },
+    Rect { corners: [(f64, f64); 4], below: f64, above: f64 },
+    Ball { c: DVec3, radius: f64 },
+}
+
+impl Seen {
+    pub(super) fn of(solid: &Solid, frame: &Frame) -> Seen {
+        let zc = frame.pos.z;
+        match solid {
+            Solid::Extrusion(e) => {
+                let (below, above) = (e.z_min - zc, e.z_max - zc);
+                match &e.footprint {
+                    Footprint::Disc { center, radius } => {
+                        let (f, r) = frame.to_cam(*center);
+                        Seen::Disc { f, r, radius: *radius, below, above }
+                    }
+                    Footprint::Rect { center, ax, ay, hx, hy } => {
+                        let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
+                            .map(|(sx, sy)| frame.to_cam(*center + *ax * (sx * hx) + *ay * (sy * hy)));
+                        Seen::Rect { corners, below, above }
+                    }
                 }
-                Footprint::Rect { center, ax, ay, hx, hy } => {
-                    let corners = [(-1.0, -1.0), (1.0, -1.0), (1.0, 1.0), (-1.0, 1.0)]
-                        .map(|(sx, sy)| frame.to_cam(*center + *ax * (sx * hx) + *ay * (sy * hy)));
-                    polygon_in_wedge(&corners, cell.u0, cell.u1)?
-                }
-            };
-            let (h_lo, h_hi) = heights_allow(e.z_min - zc, e.z_max - zc, cell)?;
-            let (lo, hi) = (f_lo.max(h_lo), f_hi.min(h_hi));
-            (lo <= hi).then_some(lo)
+            }
+            Solid::Ball { center, radius } => {
+                let (f, r) = frame.to_cam(center.truncate());
+                Seen::Ball { c: DVec3::new(f, r, center.z - zc), radius: *radius }
+            }
         }
-        Solid::Ball { center, radius } => {
-            let (f, r) = frame.to_cam(center.truncate());
-            ball_in_pyramid(DVec3::new(f, r, center.z - zc), *radius, cell)
+    }
+
+    /// A lower bound of f over all of it.
+    fn near(&self) -> f64 {
+        match self {
+            Seen::Disc { f, radius, .. } => f - radius,
+            Seen::Rect { corners, .. } => corners.iter().map(|c| c.0).fold(f64::INFINITY, f64::min),
+            Seen::Ball { c, radius } => c.x - radius,
         }
+    }
+
+    /// Its least planar depth in `cell`, if it reaches into it.
+    pub(super) fn min_in(&self, cell: &Cell) -> Option<f64> {
+        let (f_range, below, above) = match self {
+            Seen::Ball { c, radius } => return ball_in_pyramid(*c, *radius, cell),
+            Seen::Disc { f, r, radius, below, above } => {
+                (disc_in_wedge(*f, *r, *radius, cell.u0, cell.u1)?, below, above)
+            }
+            Seen::Rect { corners, below, above } => (polygon_in_wedge(corners, cell.u0, cell.u1)?, below, above),
+        };
+        let (h_lo, h_hi) = heights_allow(*below, *above, cell)?;
+        let (lo, hi) = (f_range.0.max(h_lo), f_range.1.min(h_hi));
+        (lo <= hi).then_some(lo)
     }
 }
 
@@ -203,25 +238,33 @@ pub(super) fn disc_in_wedge(ca: f64, cb: f64, radius: f64, k0: f64, k1: f64) -> 
 /// The range [min, max] of `a` over the convex polygon `corners` (in order)
 /// clipped to the wedge `k₀a ≤ b ≤ k₁a`, if anything is left.
 pub(super) fn polygon_in_wedge(corners: &[(f64, f64)], k0: f64, k1: f64) -> Option<(f64, f64)> {
-    let clip = |poly: Vec<DVec2>, side: &dyn Fn(DVec2) -> f64| -> Vec<DVec2> {
-        let mut out = Vec::with_capacity(poly.len() + 1);
+    // Clipping a quadrilateral by two half-planes leaves at most 6 corners.
+    const MAX: usize = 8;
+    fn clip(poly: &[DVec2], side: impl Fn(DVec2) -> f64, out: &mut [DVec2; MAX]) -> usize {
+        let mut n = 0;
         for (i, &p) in poly.iter().enumerate() {
             let q = poly[(i + 1) % poly.len()];
             let (sp, sq) = (side(p), side(q));
-            if sp >= 0.0 {
-                out.push(p);
+            if sp >= 0.0 && n < MAX {
+                out[n] = p;
+                n += 1;
             }
-            if (sp >= 0.0) != (sq >= 0.0) {
-                out.push(p + (q - p) * (sp / (sp - sq)));
+            if (sp >= 0.0) != (sq >= 0.0) && n < MAX {
+                out[n] = p + (q - p) * (sp / (sp - sq));
+                n += 1;
             }
         }
-        out
-    };
-    let poly: Vec<DVec2> = corners.iter().map(|&(a, b)| DVec2::new(a, b)).collect();
-    let poly = clip(poly, &|p| p.y - k0 * p.x);
-    let poly = clip(poly, &|p| k1 * p.x - p.y);
-    let lo = poly.iter().map(|p| p.x).fold(f64::INFINITY, f64::min);
-    let hi = poly.iter().map(|p| p.x).fold(f64::NEG_INFINITY, f64::max);
+        n
+    }
+    let mut poly = [DVec2::ZERO; MAX];
+    for (p, &(a, b)) in poly.iter_mut().zip(corners) {
+        *p = DVec2::new(a, b);
+    }
+    let mut once = [DVec2::ZERO; MAX];
+    let n = clip(&poly[..corners.len().min(MAX)], |p| p.y - k0 * p.x, &mut once);
+    let n = clip(&once[..n], |p| k1 * p.x - p.y, &mut poly);
+    let lo = poly[..n].iter().map(|p| p.x).fold(f64::INFINITY, f64::min);
+    let hi = poly[..n].iter().map(|p| p.x).fold(f64::NEG_INFINITY, f64::max);
     (lo <= hi).then_some((lo, hi))
 }
 

@@ -6,7 +6,7 @@ pub mod depth;
 pub mod mounted;
 pub mod pixel;
 pub mod solid;
-pub use camera::{CameraRows, DepthCamera};
+pub use camera::{CameraRows, DepthCamera, Observation};
 pub use cells::{Cell, CellScratch};
 pub use depth::SensorScratch;
 pub use mounted::{MountedScratch, Obstacles};

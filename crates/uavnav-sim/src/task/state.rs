@@ -55,8 +55,10 @@ pub fn write_state(cfg: &TaskConfig, risks: &[f64], rel: &Relative, d0: f64, v_x
 }
 
 /// Names of the state components, in order (for logs and the gate display).
-pub fn state_names(mode: Mode, bands: usize) -> Vec<String> {
-    let mut names: Vec<String> = (1..=bands).map(|i| format!("p{i}")).collect();
+/// The state's components' names: the image's (`visual`, e.g. p1..p5),
+/// then Eq. 9/13's others.
+pub fn state_names(mode: Mode, visual: Vec<String>) -> Vec<String> {
+    let mut names = visual;
     let rest: &[&str] = match mode {
         Mode::TwoD => &["d_xy", "dpsi", "v_xy"],
         Mode::ThreeD => &["d_xy", "dz", "dpsi", "v_xy", "v_z"],

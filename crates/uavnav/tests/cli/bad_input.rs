@@ -330,6 +330,16 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "not enough memory: 2 × the largest run of main-3d at once needs",
         ),
         (set("env.camera_rows=\"below\""), "unknown variant `below`, expected `all` or `above_horizon`"),
+        (set("env.observation=\"pixels\""), "unknown variant `pixels`, expected `bands` or `grid`"),
+        (set("env.cells=[0,5]"), "cells = [0, 5]: a grid needs 1 to 60 rows (the rows read) and 1 to 90 columns (the width)"),
+        (
+            train(&["--set", "env.observation=\"grid\"", "--set", "env.cells=[5,91]"]),
+            "cells = [5, 91]: a grid needs 1 to 60 rows",
+        ),
+        (
+            train(&["--set", "env.observation=\"grid\"", "--set", "env.depth_noise_a=0.05"]),
+            "imperfections.depth_noise_a = set is not allowed: expected unset with camera.observation = grid",
+        ),
         (set("env.wind_speed=3.0"), "unknown field `wind_speed`, expected one of `reward_form`"),
         (set("env.dt_jitter=1.5"), "imperfections.dt_jitter = 1.5 is not allowed: expected a number in [0, 1)"),
         (
