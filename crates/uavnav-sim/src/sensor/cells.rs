@@ -87,11 +87,7 @@ impl DepthCamera {
             *d = ground_min(pos.z, cell).min(range);
         }
         // Everything whose footprint box meets the view wedge's box to the range.
-        let tu = frame.lens.tan_half_h();
-        let o = pos.truncate();
-        let far_l = o + frame.fwd * range - frame.right * (range * tu);
-        let far_r = o + frame.fwd * range + frame.right * (range * tu);
-        let (lo, hi) = (o.min(far_l).min(far_r), o.max(far_l).max(far_r));
+        let (lo, hi) = frame.view_box(range);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
         solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));

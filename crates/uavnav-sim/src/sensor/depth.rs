@@ -52,6 +52,15 @@ impl Frame {
         Frame { pos, fwd: DVec2::new(c, s), right: DVec2::new(s, -c), lens: camera.pinhole() }
     }
 
+    /// The box around the view wedge out to `reach` ahead: everything the
+    /// camera can see within that depth has its footprint box meet it.
+    pub(super) fn view_box(&self, reach: f64) -> (DVec2, DVec2) {
+        let (o, tu) = (self.pos.truncate(), self.lens.tan_half_h());
+        let far_l = o + self.fwd * reach - self.right * (reach * tu);
+        let far_r = o + self.fwd * reach + self.right * (reach * tu);
+        (o.min(far_l).min(far_r), o.max(far_l).max(far_r))
+    }
+
     /// World xy point to (forward, right) camera coordinates.
     pub(super) fn to_cam(&self, p: DVec2) -> (f64, f64) {
         let d = p - self.pos.truncate();
@@ -66,7 +75,6 @@ impl DepthCamera {
     pub fn band_risks(&self, solids: Solids, pos: DVec3, yaw: f64, scratch: &mut SensorScratch, out: &mut [f64]) {
         let (w, range) = (self.width, self.range);
         let frame = Frame::new(self, pos, yaw);
-        let tu = frame.lens.tan_half_h();
         let v_top = frame.lens.row_v(0);
 
         // Ground: the steepest row (the bottom one) meets it first, in every
@@ -83,11 +91,7 @@ impl DepthCamera {
         // the view wedge only needs to reach that far (7.6 m at 5 m altitude).
         let reach_f = ground.min(range);
         // Candidates: everything whose footprint box meets the view wedge's box.
-        let o = pos.truncate();
-        let far_l = o + frame.fwd * reach_f - frame.right * (reach_f * tu);
-        let far_r = o + frame.fwd * reach_f + frame.right * (reach_f * tu);
-        let lo = o.min(far_l).min(far_r);
-        let hi = o.max(far_l).max(far_r);
+        let (lo, hi) = frame.view_box(reach_f);
         let mut candidates = std::mem::take(&mut scratch.candidates);
         candidates.clear();
         solids.index.for_each_in_rect(lo, hi, &mut scratch.visited, |k| candidates.push(k));
