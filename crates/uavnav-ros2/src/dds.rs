@@ -90,16 +90,30 @@ impl Drops {
         self.count += 1;
         let now = Instant::now();
         if self.second.is_none_or(|t| now - t >= Duration::from_secs(1)) {
-            if self.silenced > 0 {
-                log(&format!("{}: {} more messages dropped in the last second", self.who, self.silenced));
-            }
-            (self.second, self.lines, self.silenced) = (Some(now), 0, 0);
+            self.flush(log);
+            (self.second, self.lines) = (Some(now), 0);
         }
         if self.lines < Self::LINES {
             self.lines += 1;
             log(&why);
         } else {
             self.silenced += 1;
+        }
+    }
+
+    /// Says how many drops went unsaid in a second that is over (called
+    /// on every wake, so a flood's count is said even if it stops).
+    pub fn tick(&mut self, log: &mut dyn FnMut(&str)) {
+        if self.second.is_some_and(|t| t.elapsed() >= Duration::from_secs(1)) {
+            self.flush(log);
+        }
+    }
+
+    /// Says how many drops went unsaid, if any (at the end, too).
+    pub fn flush(&mut self, log: &mut dyn FnMut(&str)) {
+        if self.silenced > 0 {
+            log(&format!("{}: {} more messages dropped in the last second", self.who, self.silenced));
+            self.silenced = 0;
         }
     }
 }

@@ -173,6 +173,7 @@ pub fn run(
     let tick = watch.min(Duration::from_millis(50)) / 2;
     while !stop.requested() {
         poll.poll(&mut events, Some(tick)).map_err(dds)?;
+        latest.drops.tick(log);
         let now = Instant::now();
         if let Some(info) = dds::latest(&infos, &mut latest.drops, log) {
             latest.camera(&trained, &info, log)?;
@@ -231,6 +232,7 @@ pub fn run(
     }
     let (yaw, frame) = latest.heading();
     out.send(Command::default(), yaw, Time::default(), &frame)?;
+    latest.drops.flush(log);
     latest.report.dropped = latest.drops.count();
     Ok(latest.report)
 }

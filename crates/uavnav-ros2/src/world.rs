@@ -114,7 +114,8 @@ pub fn run(v: Vehicle, cfg: &WorldConfig, stop: &Stop, log: &mut dyn FnMut(&str)
             }
         }
     }
-    let World { io, mut flown, drops, .. } = w;
+    let World { io, mut flown, mut drops, .. } = w;
+    drops.flush(log);
     flown.dropped = drops.count();
     flown.bag = io.finish()?;
     Ok(flown)
@@ -273,6 +274,7 @@ impl World<'_, '_> {
                     return Ok(Some(t));
                 }
                 self.io.wait(&mut events, TICK)?;
+                self.drops.tick(log);
             }
             if Instant::now() > deadline {
                 return Err(WorldError::NoAnswer(late));
@@ -312,6 +314,7 @@ impl World<'_, '_> {
                 break;
             }
             self.io.wait(&mut events, (until - now).min(TICK))?;
+            self.drops.tick(log);
         }
         // Behind by more than a period (a slow machine): start timing afresh.
         self.timing.next_tick = Some(if Instant::now() - until > period { Instant::now() } else { until });
