@@ -54,15 +54,10 @@ pub fn node(source: &Path, s: &NodeSettings, stop: &Stop, log: &mut dyn FnMut(&s
         domain_id: s.domain_id,
     };
     let fly = |trained: Trained, policy: &mut dyn uavnav_sim::rollout::Policy, log: &mut dyn FnMut(&str)| {
-        if trained.camera.observation != uavnav_sim::sensor::Observation::Bands {
-            return Err(AppError::Invalid(format!(
-                "{}: the policy sees a grid of cells; the node computes band risks only (camera.observation = bands)",
-                source.display()
-            )));
-        }
         let cfg = config(trained.task.dt);
         node::run(trained, policy, &cfg, stop, log).map_err(|e| match e {
             NodeError::Camera(c) => AppError::Invalid(c.to_string()),
+            NodeError::Observation(o) => AppError::Invalid(format!("{}: {o}", source.display())),
             NodeError::Dds(d) => AppError::Failed(d.to_string()),
         })
     };

@@ -280,7 +280,7 @@ fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
 /// trains on nh-center, records the option, reproduces its final test with
 /// `eval`, and exports an ONNX model whose input is the 30-component
 /// observation and whose metadata names the cells; the front-end export,
-/// which computes band risks, is refused with one line.
+/// which computes band risks, is refused with one line, and so is the ROS 2 node.
 #[test]
 fn a_grid_run_trains_evaluates_and_exports() {
     let tmp_dir = tempfile::tempdir().unwrap();
@@ -309,4 +309,8 @@ fn a_grid_run_trains_evaluates_and_exports() {
     ]);
     assert_eq!(front.status.code(), Some(2));
     assert!(String::from_utf8_lossy(&front.stderr).contains("--front-end computes band risks"));
+    // The ROS 2 node's front end computes band risks too: refused before it listens.
+    let node = uavnav(&["ros2", "node", run.to_str().unwrap()]);
+    assert_eq!(node.status.code(), Some(2));
+    assert!(String::from_utf8_lossy(&node.stderr).contains("computes band risks only"));
 }
