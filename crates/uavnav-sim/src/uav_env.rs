@@ -7,9 +7,10 @@
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
 //! Its length (about 470 lines) is that wiring for three vehicles (the
 //! kinematic one, the quadrotor behind our controller, the quadrotor
-//! behind an external pilot), two camera mounts and the imperfections;
-//! every model it calls (the quadrotor, the pilot, the level and the
-//! body-fixed sensors) lives in its own module.
+//! behind an external pilot), two camera mounts, two observations (the
+//! band risks or a grid's cells) and the imperfections; every model it
+//! calls (the quadrotor, the pilot, the level, body-fixed and cell
+//! sensors) lives in its own module.
 
 use crate::dynamics;
 use crate::env::{clip_action, ActionError, DepthImage, Env, EnvSpec, Outcome, Step, Telemetry};
@@ -129,6 +130,10 @@ impl UavEnv {
             }
         };
         let (bands, obs_dim) = (cfg.camera.bands, spec.obs_dim);
+        let cells = match cfg.camera.observation {
+            Observation::Grid => cfg.camera.grid().0 * cfg.camera.grid().1,
+            Observation::Bands => 0,
+        };
         let mut env = UavEnv {
             cfg: cfg.clone(),
             spec,
@@ -137,8 +142,8 @@ impl UavEnv {
             scratch: Scratch::default(),
             ep: Episode::default(),
             risks: vec![0.0; bands],
-            cells: vec![0.0; cfg.camera.grid().0 * cfg.camera.grid().1],
-            features: vec![0.0; cfg.camera.grid().0 * cfg.camera.grid().1],
+            cells: vec![0.0; cells],
+            features: vec![0.0; cells],
             obs: vec![0.0; obs_dim],
             map_seed: None,
             perturber: Perturber::new(&cfg.imperfections),
