@@ -27,12 +27,16 @@
 pub mod activation;
 pub mod adam;
 pub mod attention;
+pub mod cnn;
+pub mod conv;
 pub mod dpca;
 pub mod fast_math;
 pub mod kernel;
 pub mod linear;
+pub mod map;
 pub mod mlp;
 pub mod params;
+pub mod pool;
 pub mod scalar;
 pub mod scale;
 pub mod simd;
@@ -40,7 +44,9 @@ pub mod tape;
 
 pub use activation::Activation;
 pub use adam::Adam;
+pub use cnn::{Cnn, CnnError, CnnTape, StageSpec};
 pub use linear::Linear;
+pub use map::MapShape;
 pub use mlp::{Mlp, MlpTape};
 pub use params::{Access, Name, Params, Visitor};
 pub use scalar::{general_product, product, Epilogue, Init, Product, Scalar};

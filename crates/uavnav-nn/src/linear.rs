@@ -124,7 +124,7 @@ impl<T: Scalar> Linear<T> {
 /// order, as the plain loop adds them, but kept in registers across the
 /// rows in blocks of up to 64 columns (the plain loop stored and reloaded
 /// `db` for every row, a store-to-load round trip per addition).
-fn add_column_sums<T: Scalar>(db: &mut [T], dy: &[T]) {
+pub(crate) fn add_column_sums<T: Scalar>(db: &mut [T], dy: &[T]) {
     #[inline(always)]
     fn block<T: Scalar, const W: usize>(db: &mut [T], dy: &[T], j0: &mut usize) {
         let n = db.len();
