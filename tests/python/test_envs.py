@@ -161,8 +161,24 @@ def test_a_grid_observation_is_the_cells_then_the_same_state():
     assert np.array_equal(grid[25:], bands[5:])
     small, _ = gym.make("uavnav/NHCenter-v0", observation="grid", cells=[3, 4]).reset(seed=3)
     assert small.shape == (17,)
-    with pytest.raises(ValueError, match=r"cells = \[0, 4\]: a grid needs 1 to 60 rows"):
+    with pytest.raises(ValueError, match=r"cells = \[0, 4\]: a grid or an image needs 1 to 60 rows"):
         gym.make("uavnav/NHCenter-v0", observation="grid", cells=[0, 4])
+
+
+def test_an_image_observation_is_a_finer_grid_then_the_same_state():
+    # 12 x 16 pixels by default, row by row, each its cell's nearest depth in
+    # 256 levels, then the band env's rest of the state. Cells split the
+    # slopes equally, so a 24 x 32 image's 2 x 2 blocks tile the 12 x 16
+    # image's pixels: each pixel is the minimum of its block.
+    bands, _ = gym.make("uavnav/NHCenter-v0").reset(seed=3)
+    env = gym.make("uavnav/NHCenter-v0", observation="image")
+    assert env.observation_space.shape == (197,)
+    image, _ = env.reset(seed=3)
+    assert np.array_equal(image[192:], bands[5:])
+    fine, _ = gym.make("uavnav/NHCenter-v0", observation="image", cells=[24, 32]).reset(seed=3)
+    assert fine.shape == (24 * 32 + 5,)
+    blocks = fine[:768].reshape(12, 2, 16, 2).min(axis=(1, 3))
+    assert np.array_equal(blocks.flatten(), image[:192])
 
 
 def test_imperfections_are_keyword_arguments_too():

@@ -164,3 +164,37 @@ def test_sb3_export_refuses_a_dpca_actor_before_anything(runs, tmp_path):
     with pytest.raises(ValueError, match=r"'dpca-sac' has a 'dpca' actor body.*--format onnx"):
         uavnav.export_sb3(runs / "dpca-sac", tmp_path / "model.zip")
     assert not (tmp_path / "model.zip").exists()
+
+
+def test_an_image_policy_exports_and_acts_as_ours(tmp_path, uavnav_bin):
+    """A policy on the 12 x 16 depth image (issue 36): the exported graph
+    (Conv, MaxPool-free small encoder, GlobalAveragePool, Concat) passes
+    the ONNX checker and, under ONNX Runtime, acts as our policy on random
+    images and along the run's recorded test episodes."""
+    run = tmp_path / "image"
+    uavnav.train(method="sac", scenario="nh-center", steps=1500, seed=2, out=run,
+                 set=SETS + ['env.observation="image"'])
+    path = export(uavnav_bin, run, tmp_path / "image.onnx")
+    model = onnx.load(str(path))
+    onnx.checker.check_model(model, full_check=True)
+    ops = {n.op_type for n in model.graph.node}
+    assert {"Conv", "Relu", "GlobalAveragePool", "Concat"} <= ops, ops
+    props = {p.key: p.value for p in model.metadata_props}
+    names = [c["name"] for c in json.loads(props["uavnav.observation"])]
+    assert names[0] == "d_r0_c0" and names[191] == "d_r11_c15" and len(names) == 192 + 5
+    policy, s = uavnav.load_policy(run), session(path)
+    rng = np.random.default_rng(5)
+    obs = np.concatenate([rng.integers(0, 256, size=(2000, 192)) / 255.0, rng.uniform(0, 1, size=(2000, 5))], axis=1)
+    obs = obs.astype(np.float32)
+    np.testing.assert_allclose(s.run(None, {"observation": obs})[0], policy(obs), rtol=0, atol=TOL)
+    env = UavNavEnv("nh-center", observation="image")
+    episodes = [json.loads(line) for line in (run / "test_episodes.jsonl").read_text().splitlines()]
+    steps = 0
+    for ep in episodes:
+        obs, _ = env.reset(seed=ep["seed"])
+        assert obs.shape == (197,)
+        for recorded in ep["steps"]["action"]:
+            np.testing.assert_allclose(s.run(None, {"observation": obs[None]})[0][0], recorded, rtol=0, atol=TOL)
+            obs, *_ = env.step(np.array(recorded, np.float32))
+            steps += 1
+    assert steps == sum(ep["length"] for ep in episodes) > 30

@@ -130,7 +130,8 @@ pub fn policy(method: &str, scenario: &str, actions: u64) -> Result<PolicySpeed>
     let mut env = Backends.make(run.scenario(), 1)?.remove(0);
     let spec = env.spec().clone();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);
-    let mut agent = Agent::<f32>::new(run.config(), spec.obs_dim, spec.act_dim, &mut rng);
+    let net = run.config().net_spec(&spec)?;
+    let mut agent = Agent::<f32>::new(run.config(), &net, &mut rng);
     let obs = env.reset(Some(0)).to_vec();
     let mut out = Vec::new();
     for _ in 0..actions / 10 {

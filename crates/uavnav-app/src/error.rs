@@ -51,7 +51,7 @@ impl From<TrainError> for AppError {
         let line = e.to_string();
         match e {
             TrainError::File(_) => AppError::File(line),
-            TrainError::Scenario(_) | TrainError::Exists(_) => AppError::Invalid(line),
+            TrainError::Scenario(_) | TrainError::Exists(_) | TrainError::Config(_) => AppError::Invalid(line),
             TrainError::Diverged { .. } => AppError::Failed(line),
             TrainError::Memory(_) => AppError::Memory(line),
         }

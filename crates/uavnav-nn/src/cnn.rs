@@ -44,6 +44,17 @@ pub enum CnnError {
     NoEnding,
 }
 
+/// A stage of an encoder, as an exporter reads it.
+#[derive(Clone, Copy, Debug)]
+pub enum StageRef<'a, T: Scalar> {
+    /// A convolution, then a ReLU.
+    Conv(&'a Conv2d<T>),
+    MaxPool(&'a MaxPool),
+    Gap(&'a GlobalAvgPool),
+    /// Channels last: (row, column, channel).
+    Flatten,
+}
+
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // a handful of stages per encoder: size does not matter
 enum Stage<T: Scalar> {
@@ -79,6 +90,27 @@ pub struct CnnTape<T: Scalar> {
 /// does not fit (checked before any weight exists, e.g. by a run's config).
 pub fn out_dim(input: MapShape, spec: &[StageSpec]) -> Result<usize, CnnError> {
     plan(input, spec).map(|(_, out)| out)
+}
+
+/// About how many values one pass's tape holds per sample (each
+/// convolution's im2col matrix twice, for the forward and the input
+/// gradient, and every stage's output twice, for the output and its
+/// gradient): what a memory check counts before any tape exists.
+pub fn tape_values(input: MapShape, spec: &[StageSpec]) -> Result<usize, CnnError> {
+    let (planned, _) = plan(input, spec)?;
+    Ok(planned
+        .iter()
+        .map(|p| match p {
+            Planned::Conv(g) => {
+                let out = g.output().expect("plan checked the geometry");
+                2 * out.pixels() * g.field() + 2 * out.len()
+            }
+            Planned::MaxPool(m) => 3 * m.output().len(),
+            Planned::Gap(g) => 2 * g.input().len(),
+            Planned::Flatten => 0,
+        })
+        .sum::<usize>()
+        + input.len())
 }
 
 /// Each stage's shape on its input (a stage without weights yet), and the
@@ -148,11 +180,20 @@ impl<T: Scalar> Cnn<T> {
         self.out_dim
     }
 
-    /// The convolutions, in order (for export and for tests).
-    pub fn convs(&self) -> impl Iterator<Item = &Conv2d<T>> {
-        self.stages.iter().filter_map(|s| match s {
-            Stage::Conv(c) => Some(c),
-            _ => None,
+    /// The stages in order, each with its index in the equal PyTorch
+    /// `nn.Sequential` (its parameters' names), for an exporter.
+    pub fn stages(&self) -> impl Iterator<Item = (usize, StageRef<'_, T>)> {
+        let mut index = 0;
+        self.stages.iter().map(move |s| {
+            let at = index;
+            index += s.modules();
+            let r = match s {
+                Stage::Conv(c) => StageRef::Conv(c),
+                Stage::MaxPool(m) => StageRef::MaxPool(m),
+                Stage::Gap(g) => StageRef::Gap(g),
+                Stage::Flatten => StageRef::Flatten,
+            };
+            (at, r)
         })
     }
 
@@ -205,19 +246,25 @@ impl<T: Scalar> Cnn<T> {
     }
 }
 
+impl<T: Scalar> Stage<T> {
+    /// The PyTorch modules a stage is: a convolution and its ReLU, global
+    /// average pooling and its flatten; the rest one each.
+    fn modules(&self) -> usize {
+        match self {
+            Stage::Conv(_) | Stage::Gap(_) => 2,
+            Stage::MaxPool(_) | Stage::Flatten => 1,
+        }
+    }
+}
+
 impl<T: Scalar> Params<T> for Cnn<T> {
     fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
-        // PyTorch's Sequential index: a convolution and its ReLU take two,
-        // global average pooling and its flatten two, the rest one.
         let mut index = 0;
         for stage in &mut self.stages {
-            match stage {
-                Stage::Conv(c) => {
-                    c.visit_with(&prefix.item("", index), access, f);
-                    index += 2;
-                }
-                Stage::Gap(_) => index += 2,
-                Stage::MaxPool(_) | Stage::Flatten => index += 1,
+            let at = index;
+            index += stage.modules();
+            if let Stage::Conv(c) = stage {
+                c.visit_with(&prefix.item("", at), access, f);
             }
         }
     }

@@ -44,7 +44,7 @@ pub mod tape;
 
 pub use activation::Activation;
 pub use adam::Adam;
-pub use cnn::{Cnn, CnnError, CnnTape, StageSpec};
+pub use cnn::{Cnn, CnnError, CnnTape, StageRef, StageSpec};
 pub use linear::Linear;
 pub use map::MapShape;
 pub use mlp::{Mlp, MlpTape};

@@ -37,7 +37,7 @@ fn main() {
         t.insert("scenario".into(), "nh-center".into());
         t.insert("seed".into(), toml::Value::Integer(0));
         let cfg = RunConfig::from_table(t, "bench").expect("the defaults parse");
-        let mut agent = Agent::<f32>::new(&cfg, 10, 3, &mut rng);
+        let mut agent = Agent::<f32>::new(&cfg, &cfg.net_spec_of(10, 3, None).expect("a flat state"), &mut rng);
         let origin = Origin { method: method.into(), scenario: "nh-center".into(), ..Default::default() };
         let bytes = model(&agent, Some(&scenario), ExportOptions::default(), &origin)
             .expect("export")

@@ -1,5 +1,6 @@
 //! The deterministic actor of any method as ONNX nodes, layer by layer as
-//! the networks compute it (`policy/`, `nn/`): the body (identity, DPCA's
+//! the networks compute it (`policy/`, `nn/`): the features extractor (the
+//! state, or an image's encoder, `encoder.rs`), the body (identity, DPCA's
 //! gate of Eq. 26–30, feature self-attention, the learned scale), the MLP,
 //! and the squash — `tanh(μ)` for SAC's Gaussian actor (its evaluation
 //! action), `tanh(F(s))` for TD3's and DDPG's. Initializers carry our
@@ -11,6 +12,7 @@ use uavnav_nn::dpca::Dpca;
 use uavnav_nn::scale::Scale;
 use uavnav_nn::{Activation, Linear, Mlp};
 use uavnav_rl::agent::Agent;
+use uavnav_rl::policy::encoder::Encoder;
 use uavnav_rl::policy::Body;
 
 /// `tanh` of the actor's output for `obs` (`[batch, obs_dim]`): the action in [−1, 1].
@@ -18,14 +20,16 @@ pub fn actor(g: &mut Graph, agent: &Agent<f32>, obs: &str) -> String {
     match agent {
         Agent::Sac(s) => {
             let a = s.actor();
-            let f = body(g, a.body(), "actor.", obs);
+            let e = extractor(g, a.encoder(), obs);
+            let f = body(g, a.body(), "actor.", &e);
             let h = mlp(g, a.latent(), "actor.latent_pi.", &f);
             let mu = linear(g, a.heads().0, "actor.mu.", &h);
             g.node("Tanh", &[&mu], vec![])
         }
         Agent::Td3(t) => {
             let a = t.actor();
-            let f = body(g, a.body(), "actor.", obs);
+            let e = extractor(g, a.encoder(), obs);
+            let f = body(g, a.body(), "actor.", &e);
             let (net, tanh_after) = a.net();
             let y = mlp(g, net, "actor.mu.", &f);
             if tanh_after {
@@ -34,6 +38,14 @@ pub fn actor(g: &mut Graph, agent: &Agent<f32>, obs: &str) -> String {
                 y
             }
         }
+    }
+}
+
+/// E: the state itself, or an image's encoder (`encoder.rs`).
+fn extractor(g: &mut Graph, e: Option<&Encoder<f32>>, obs: &str) -> String {
+    match e {
+        Some(e) => super::encoder::encoder(g, e, "actor.", obs),
+        None => obs.to_string(),
     }
 }
 

@@ -9,6 +9,7 @@
 #![deny(clippy::unwrap_used)]
 
 mod actor;
+mod encoder;
 mod front_end;
 mod graph;
 pub mod metadata;
@@ -99,7 +100,7 @@ fn scenario_of(run: &ResolvedRun, opts: ExportOptions) -> Result<Option<Scenario
     }
     if opts.front_end && uav.is_some_and(|s| s.camera.observation != uavnav_sim::sensor::Observation::Bands) {
         return Err(ExportError::Invalid(
-            "--front-end computes band risks; this run's policy sees a grid: export it without --front-end".into(),
+            "--front-end computes band risks; this run's policy sees cells (a grid or an image): export it without --front-end".into(),
         ));
     }
     Ok(uav.cloned())
@@ -165,11 +166,13 @@ pub fn model(
     Ok(m)
 }
 
+/// The state's size: the encoder's input and the rest, or the MLP's input.
 fn agent_obs_dim(agent: &Agent<f32>) -> usize {
-    match agent {
-        Agent::Sac(s) => s.actor().latent().n_in(),
-        Agent::Td3(t) => t.actor().net().0.n_in(),
-    }
+    let (encoder, mlp_in) = match agent {
+        Agent::Sac(s) => (s.actor().encoder(), s.actor().latent().n_in()),
+        Agent::Td3(t) => (t.actor().encoder(), t.actor().net().0.n_in()),
+    };
+    encoder.map_or(mlp_in, |e| e.obs_dim())
 }
 
 /// The `uavnav.*` metadata properties.

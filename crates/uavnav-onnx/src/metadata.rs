@@ -47,15 +47,16 @@ pub fn observation(camera: &DepthCamera, task: &TaskConfig) -> Vec<Component> {
                 c(&format!("p{b}"), meaning, "1")
             })
             .collect(),
-        Observation::Grid => {
+        Observation::Grid | Observation::Image => {
             let (n_rows, n_cols) = camera.grid();
+            let what = if camera.observation == Observation::Image { "pixel" } else { "cell" };
             camera
                 .feature_names()
                 .into_iter()
                 .enumerate()
                 .map(|(k, name)| {
                     let meaning = format!(
-                        "cell (row {}, column {}) of a {n_rows} x {n_cols} grid over the image ({rows}, equal slopes, row 0 at the top): its nearest planar depth d over the cell's solid angle, min(d, {r})/{r}, quantised to round(255 x)/255",
+                        "{what} (row {}, column {}) of a {n_rows} x {n_cols} grid over the image ({rows}, equal slopes, row 0 at the top): its nearest planar depth d over the cell's solid angle, min(d, {r})/{r}, quantised to round(255 x)/255",
                         k / n_cols,
                         k % n_cols,
                         r = camera.range,

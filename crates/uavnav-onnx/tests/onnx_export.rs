@@ -28,7 +28,7 @@ fn config(method: &str, scenario: &str) -> RunConfig {
 /// A learner of `method` whose weights are moved off their initialisation
 /// (so that gates, attention and the squash all do something).
 fn agent(cfg: &RunConfig, obs_dim: usize, act_dim: usize, rng: &mut impl Rng) -> Agent<f32> {
-    let mut a = Agent::<f32>::new(cfg, obs_dim, act_dim, rng);
+    let mut a = Agent::<f32>::new(cfg, &cfg.net_spec_of(obs_dim, act_dim, None).unwrap(), rng);
     let noise = Normal::new(0.0, 0.3).unwrap();
     a.visit_model(&mut |_, v| v.iter_mut().for_each(|x| *x += noise.sample(rng) as f32));
     a
@@ -191,4 +191,55 @@ fn an_exported_file_reads_back_as_its_task_camera_and_actor() {
     std::fs::write(&front, exported(&a, &cfg, ExportOptions { physical_units: false, front_end: true })).unwrap();
     let err = uavnav_onnx::runtime::load(&front).err().unwrap().to_string();
     assert!(err.contains("exported with --front-end"), "{err}");
+}
+
+/// Image policies (issue 36): the encoder exported as Conv, Relu, MaxPool,
+/// GlobalAveragePool, Flatten (after a Transpose for our channels-last
+/// flatten) and Concat acts as ours under tract, for both built-in
+/// encoders and a flattening one, behind every actor.
+#[test]
+fn image_policies_act_as_ours() {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(11);
+    let layouts = [
+        ("small", vec!["encoder.layout=\"small\""]),
+        ("cnn_gap", vec!["encoder.layout=\"cnn_gap\"", "env.cells=[24, 32]"]),
+        (
+            "flatten",
+            vec!["encoder.stages=[{op = \"conv\", channels = 4, kernel = 3, stride = 2, padding = 1}, {op = \"max_pool\", k = 2}, {op = \"flatten\"}]"],
+        ),
+    ];
+    for method in ["sac", "td3", "dpca-arf-per-sac"] {
+        for (name, sets) in &layouts {
+            let mut t = base_table(method).unwrap();
+            t.insert("scenario".into(), toml::Value::String("nh-center".into()));
+            let mut all = vec!["seed=1", "env.observation=\"image\""];
+            all.extend(sets.iter().copied());
+            for s in all {
+                merge(&mut t, &parse_set(s).unwrap());
+            }
+            let cfg = RunConfig::from_table(t, "test").unwrap();
+            let spec = Scenario::resolve("nh-center", &cfg.env).unwrap().spec().clone();
+            let [rows, cols] = spec.image.expect("an image observation");
+            let d = spec.obs_dim;
+            let mut a = Agent::<f32>::new(&cfg, &cfg.net_spec(&spec).unwrap(), &mut rng);
+            let noise = Normal::new(0.0, 0.3).unwrap();
+            a.visit_model(&mut |_, v| v.iter_mut().for_each(|x| *x += noise.sample(&mut rng) as f32));
+            let n = 500;
+            let obs: Vec<f32> = (0..n * d)
+                .map(|i| {
+                    if i % d < rows * cols {
+                        f32::from(rng.random_range(0..=255u8)) / 255.0
+                    } else {
+                        rng.random_range(0.0f32..1.0)
+                    }
+                })
+                .collect();
+            let mut ours = Vec::new();
+            a.act_greedy(n, &obs, &mut ours);
+            let theirs = run(&exported(&a, &cfg, ExportOptions::default()), &[(&[n, d], obs)]);
+            let diff = max_diff(&ours, &theirs[0]);
+            assert!(diff <= TOL, "{method} with the {name} encoder: tract differs from ours by {diff}");
+            assert!(ours.iter().any(|x| x.abs() > 0.3), "{method}/{name}: a policy that barely acts tests little");
+        }
+    }
 }

@@ -29,16 +29,9 @@ pub enum Agent<T: Scalar> {
 }
 
 impl<T: Scalar> Agent<T> {
-    pub fn new(cfg: &RunConfig, obs_dim: usize, act_dim: usize, rng: &mut impl Rng) -> Self {
-        let t = &cfg.train;
-        let spec = NetSpec {
-            obs_dim,
-            act_dim,
-            hidden: t.hidden.clone(),
-            activation: t.activation,
-            body: cfg.actor_body,
-            dpca_hidden: cfg.dpca_hidden(obs_dim),
-        };
+    /// The learner of `cfg` on networks of shape `spec` (`RunConfig::net_spec`).
+    pub fn new(cfg: &RunConfig, spec: &NetSpec, rng: &mut impl Rng) -> Self {
+        let (t, act_dim) = (&cfg.train, spec.act_dim);
         match cfg.algorithm {
             AlgorithmKind::Sac => Agent::Sac(Sac::new(
                 SacConfig {
@@ -48,7 +41,7 @@ impl<T: Scalar> Agent<T> {
                     target_entropy: cfg.sac.target_entropy.unwrap_or(-(act_dim as f64)),
                     initial_alpha: cfg.sac.initial_alpha,
                 },
-                &spec,
+                spec,
                 rng,
             )),
             AlgorithmKind::Td3 | AlgorithmKind::Ddpg => {
@@ -62,7 +55,7 @@ impl<T: Scalar> Agent<T> {
                 } else {
                     ddpg::config(t.gamma, t.tau, t.lr)
                 };
-                Agent::Td3(Td3::new(c, &spec, rng))
+                Agent::Td3(Td3::new(c, spec, rng))
             }
         }
     }

@@ -15,12 +15,14 @@ use uavnav_sim::EnvSpec;
 /// an upper estimate.
 #[derive(Clone, Copy, Debug, PartialEq, Eq)]
 pub struct Footprint {
-    /// The replay buffer at full capacity: observations twice, actions,
-    /// reward, done, write count, priority.
+    /// The replay buffer at full capacity: observations twice (an image's
+    /// frames in 8 bits, at most two a transition), actions, reward, done,
+    /// write count, priority.
     pub replay: u64,
     /// Every network with its targets and Adam moments.
     pub networks: u64,
-    /// One update's batch and the tapes of its passes.
+    /// One update's batch and the tapes of its passes (with an image, the
+    /// encoders' im2col matrices too).
     pub batch: u64,
     /// The final test's episodes, each step recorded, in memory and as the
     /// text of `test_episodes.jsonl`.
@@ -37,18 +39,27 @@ fn recorded_step_bytes(d: u64, k: u64) -> u64 {
 impl Footprint {
     pub fn of(cfg: &RunConfig, spec: &EnvSpec) -> Self {
         let (d, k) = (spec.obs_dim as u64, spec.act_dim as u64);
-        let row = 4 * (2 * d + k + 2) + 8 + 8;
+        let dims = crate::replay::Dims::of(spec);
+        let store =
+            crate::replay::Transitions::<f32>::max_bytes(cfg.train.buffer_size, dims.obs, dims.act, dims.pixels);
+        // An encoder's tape per pass (at most 8 of them in an update: the
+        // actor's and critics' on s and s', their targets').
+        let encoder = spec.image.map_or(0, |[r, c]| {
+            let input = uavnav_nn::MapShape::new(r, c, 1);
+            uavnav_nn::cnn::tape_values(input, &cfg.encoder.stages()).unwrap_or(0) as u64 * 8 * 4
+        });
         let h: u64 = cfg.train.hidden.iter().map(|&x| x as u64).sum::<u64>().max(1);
         let widest = cfg.train.hidden.iter().copied().max().unwrap_or(1) as u64;
         let layers = cfg.train.hidden.len() as u64 + 1;
         let steps = spec.max_steps as u64 + 1;
         Footprint {
-            replay: (cfg.train.buffer_size as u64).saturating_mul(row),
+            // The store and a priority per slot.
+            replay: store.saturating_add(8 * cfg.train.buffer_size as u64),
             // Every network as wide as its widest layer, 3 actor + 4 critic copies, 3 Adam slots.
             networks: 7 * 3 * 4 * (d + k + h) * widest,
             // Per row: inputs and every layer's outputs and gradients, for
             // the actor and the twin critics and their targets (16 passes).
-            batch: (cfg.train.batch_size as u64) * 16 * 4 * (d + k + layers * widest),
+            batch: (cfg.train.batch_size as u64) * (16 * 4 * (d + k + layers * widest) + encoder),
             test: (cfg.eval.test_episodes as u64).saturating_mul(steps).saturating_mul(recorded_step_bytes(d, k)),
         }
     }

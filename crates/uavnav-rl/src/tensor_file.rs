@@ -21,6 +21,9 @@ impl TensorFile {
         self.entries
             .insert(name.to_string(), (Dtype::U64, vec![v.len()], v.iter().flat_map(|x| x.to_le_bytes()).collect()));
     }
+    pub fn put_u8(&mut self, name: &str, shape: Vec<usize>, v: &[u8]) {
+        self.entries.insert(name.to_string(), (Dtype::U8, shape, v.to_vec()));
+    }
     pub fn put_f64(&mut self, name: &str, v: &[f64]) {
         self.put::<f64>(name, vec![v.len()], v);
     }
@@ -60,16 +63,40 @@ impl Loaded {
     }
 
     fn view(&self, name: &str, dtype: Dtype, len: usize) -> Result<Vec<u8>, FileError> {
+        let (shape, data) = self.view_any(name, dtype)?;
+        let n: usize = shape.iter().product();
+        if n != len {
+            return Err(err(&self.path, format!("tensor `{name}` has {n} values, expected {len}")));
+        }
+        Ok(data)
+    }
+
+    /// A tensor of any shape: its shape and bytes.
+    fn view_any(&self, name: &str, dtype: Dtype) -> Result<(Vec<usize>, Vec<u8>), FileError> {
         let st = SafeTensors::deserialize(&self.bytes).map_err(|e| err(&self.path, e.to_string()))?;
         let t = st.tensor(name).map_err(|_| err(&self.path, format!("tensor `{name}` is missing")))?;
         if t.dtype() != dtype {
             return Err(err(&self.path, format!("tensor `{name}` is {:?}, expected {dtype:?}", t.dtype())));
         }
-        let n: usize = t.shape().iter().product();
-        if n != len {
-            return Err(err(&self.path, format!("tensor `{name}` has {n} values, expected {len}")));
+        Ok((t.shape().to_vec(), t.data().to_vec()))
+    }
+
+    /// A `[rows × row_len]` tensor of bytes, any number of rows.
+    pub fn get_u8_rows(&self, name: &str, row_len: usize) -> Result<Vec<u8>, FileError> {
+        let (shape, data) = self.view_any(name, Dtype::U8)?;
+        if shape.len() != 2 || shape[1] != row_len {
+            return Err(err(&self.path, format!("tensor `{name}` has shape {shape:?}, expected [rows, {row_len}]")));
         }
-        Ok(t.data().to_vec())
+        Ok(data)
+    }
+
+    /// A one-dimensional tensor of u64, any length.
+    pub fn get_u64_any(&self, name: &str) -> Result<Vec<u64>, FileError> {
+        let (_, data) = self.view_any(name, Dtype::U64)?;
+        Ok(data
+            .chunks_exact(8)
+            .map(|c| u64::from_le_bytes(c.try_into().expect("chunks_exact gives 8 bytes")))
+            .collect())
     }
 
     /// A tensor of `len` finite values.

@@ -132,7 +132,7 @@ pub fn run(
 ) -> Result<Report, NodeError> {
     if trained.camera.observation != uavnav_sim::sensor::Observation::Bands {
         return Err(NodeError::Observation(
-            "the policy sees a grid of cells; the node's front end computes band risks only (camera.observation = bands)"
+            "the policy sees cells (a grid or an image); the node's front end computes band risks only (camera.observation = bands)"
                 .into(),
         ));
     }

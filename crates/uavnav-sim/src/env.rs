@@ -23,6 +23,10 @@ pub struct EnvSpec {
     pub act_high: Vec<f32>,
     pub max_steps: usize,
     pub obs_names: Vec<String>,
+    /// With an image observation, its rows × columns: the state's first
+    /// rows·cols numbers are a one-channel depth image, row by row, which a
+    /// convolutional encoder reads (the rest goes past it).
+    pub image: Option<[usize; 2]>,
     /// The return of a perfect straight flight, `R_goal + c_g·d_0`, that
     /// normalises evaluation returns (docs/architecture.md, "Metrics");
     /// `None` for tasks without such a scale, whose returns are left as they are.

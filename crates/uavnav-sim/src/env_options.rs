@@ -65,6 +65,10 @@ pub struct Maps {
     /// `-dynamic` scenarios have 20, the paper's none).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub movers: Option<usize>,
+    /// Thin poles on a generated nh-center map (`scene::poles`;
+    /// `nh-center-thin` has 100, the paper's maps none).
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub poles: Option<usize>,
 }
 
 /// The design choices the paper leaves open, each either way.
@@ -82,10 +86,11 @@ pub struct Variants {
     /// `all` (the ground is seen) or `above_horizon`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub camera_rows: Option<CameraRows>,
-    /// What the policy sees of the image: `bands` (Eq. 7) or `grid`.
+    /// What the policy sees of the image: `bands` (Eq. 7), `grid` or `image`.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub observation: Option<Observation>,
-    /// The grid's cells, `[rows, columns]` (5 × 5 by default).
+    /// The grid's cells or the image's pixels, `[rows, columns]` (5 × 5
+    /// for a grid by default, 12 × 16 for an image).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cells: Option<[usize; 2]>,
 }
@@ -117,6 +122,7 @@ const KEYS: &[&str] = &[
     "map_seeds",
     "difficulty",
     "movers",
+    "poles",
     "tau_velocity",
     "tau_yaw_rate",
     "accel_max_xy",
@@ -181,6 +187,7 @@ impl EnvOptions {
         cfg.camera.cells = v.cells.or(cfg.camera.cells);
         cfg.map.difficulty = self.maps.difficulty.unwrap_or(cfg.map.difficulty);
         cfg.map.movers = self.maps.movers.unwrap_or(cfg.map.movers);
+        cfg.map.poles = self.maps.poles.unwrap_or(cfg.map.poles);
         if let Some(r) = self.maps.map_seeds {
             cfg.map.randomize = true;
             cfg.map.seeds = Some(r);
@@ -213,7 +220,12 @@ mod tests {
                 observation: Some(Observation::Grid),
                 cells: Some([5, 5]),
             },
-            maps: Maps { map_seeds: Some([0, 9]), difficulty: Some(Difficulty::Hard), movers: Some(20) },
+            maps: Maps {
+                map_seeds: Some([0, 9]),
+                difficulty: Some(Difficulty::Hard),
+                movers: Some(20),
+                poles: Some(100),
+            },
             imperfections: Imperfections {
                 tau_velocity: Some(1.0),
                 tau_yaw_rate: Some(1.0),

@@ -56,6 +56,7 @@ impl Pendulum {
             act_high: vec![1.0],
             max_steps: MAX_STEPS,
             obs_names: vec!["cos_theta".into(), "sin_theta".into(), "theta_dot".into()],
+            image: None,
             return_scale: None,
         };
         let s =

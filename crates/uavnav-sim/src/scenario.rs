@@ -6,8 +6,8 @@
 use crate::imperfection::Imperfections;
 use crate::remote::AirSimServer;
 use crate::scene::difficulty::Difficulty;
-use crate::scene::{file, nh_center, simple_avoid, traffic, Scene, SceneError};
-use crate::sensor::{DepthCamera, Observation};
+use crate::scene::{file, nh_center, poles, simple_avoid, traffic, Scene, SceneError};
+use crate::sensor::DepthCamera;
 use crate::task::TaskConfig;
 use crate::vehicle::VehicleConfig;
 use serde::{Deserialize, Serialize};
@@ -18,6 +18,7 @@ const PRESETS: &[(&str, &str)] = &[
     ("nh-center", include_str!("../../../configs/scenarios/nh-center.toml")),
     ("simple-avoid-dynamic", include_str!("../../../configs/scenarios/simple-avoid-dynamic.toml")),
     ("nh-center-dynamic", include_str!("../../../configs/scenarios/nh-center-dynamic.toml")),
+    ("nh-center-thin", include_str!("../../../configs/scenarios/nh-center-thin.toml")),
 ];
 
 /// Names of the built-in scenarios.
@@ -71,6 +72,10 @@ pub struct MapConfig {
     /// paper's scenarios, 20 in the `-dynamic` ones.
     #[serde(default, skip_serializing_if = "is_zero")]
     pub movers: usize,
+    /// Thin poles the generator adds (`scene::poles`, nh-center only): 0
+    /// but in `nh-center-thin`.
+    #[serde(default, skip_serializing_if = "is_zero")]
+    pub poles: usize,
 }
 
 fn is_zero(n: &usize) -> bool {
@@ -85,6 +90,9 @@ impl MapConfig {
     pub fn generate(&self, seed: u64) -> Option<Scene> {
         let g = self.generator?;
         let mut scene = g.generate(seed, self.difficulty);
+        if self.poles > 0 && g == Generator::NhCenter {
+            poles::nh_center(&mut scene, seed, self.poles);
+        }
         if self.movers > 0 {
             match g {
                 Generator::SimpleAvoid => traffic::simple_avoid(&mut scene, seed, self.movers),
@@ -172,6 +180,7 @@ impl ScenarioConfig {
                     seeds: None,
                     difficulty: Difficulty::Medium,
                     movers: 0,
+                    poles: 0,
                 };
                 Ok(cfg)
             }
@@ -223,6 +232,13 @@ impl ScenarioConfig {
         if self.map.movers > MAX_MOVERS {
             return Err(bad("map.movers", self.map.movers.to_string(), &format!("at most {MAX_MOVERS}")));
         }
+        if self.map.poles > 0 && self.map.generator != Some(Generator::NhCenter) {
+            let allowed = "0 unless map.generator = \"nh-center\" (the poles stand in its streets)";
+            return Err(bad("map.poles", self.map.poles.to_string(), allowed));
+        }
+        if self.map.poles > poles::MAX_POLES {
+            return Err(bad("map.poles", self.map.poles.to_string(), &format!("at most {}", poles::MAX_POLES)));
+        }
         if self.map.file.is_some() && !self.map.difficulty.is_medium() {
             return Err(bad(
                 "map.difficulty",
@@ -252,20 +268,21 @@ impl ScenarioConfig {
         if let Some((key, value, allowed)) = self.imperfections.invalid_setting() {
             return Err(bad(&format!("imperfections.{key}"), value, &allowed));
         }
-        if self.camera.observation == Observation::Grid {
+        if let Some(kind) = self.camera.observation.cells() {
             // The cells are a level camera's seen by our simulator, without the camera's errors (for now).
             if let Some(key) = self.imperfections.sensor_key() {
-                let allowed =
-                    "unset with camera.observation = grid (the camera's errors act on bands and pixels, not on cells)";
-                return Err(bad(&format!("imperfections.{key}"), "set".into(), allowed));
+                let allowed = format!(
+                    "unset with camera.observation = {kind} (the camera's errors act on bands and pixels, not on cells)"
+                );
+                return Err(bad(&format!("imperfections.{key}"), "set".into(), &allowed));
             }
             if self.vehicle.body_fixed_camera() {
-                let allowed = "gimballed with camera.observation = grid (the cells are a level camera's)";
-                return Err(bad("vehicle.camera_mount", "body".into(), allowed));
+                let allowed = format!("gimballed with camera.observation = {kind} (the cells are a level camera's)");
+                return Err(bad("vehicle.camera_mount", "body".into(), &allowed));
             }
             if self.airsim.is_some() {
                 let allowed = "bands with [airsim] (a remote simulator's images give band risks)";
-                return Err(bad("camera.observation", "grid".into(), allowed));
+                return Err(bad("camera.observation", kind.into(), allowed));
             }
         }
         if let Some((field, value, allowed)) = self.vehicle.invalid_field() {
@@ -307,12 +324,13 @@ impl ScenarioConfig {
                     "none with [airsim] (a remote simulator has its own sensor and vehicle)",
                 ));
             }
-            if self.map.randomize || self.map.movers > 0 {
-                return Err(bad(
-                    if self.map.randomize { "map.randomize" } else { "map.movers" },
-                    if self.map.randomize { "true".into() } else { self.map.movers.to_string() },
-                    "off with [airsim] (the map is the server's)",
-                ));
+            if self.map.randomize || self.map.movers > 0 || self.map.poles > 0 {
+                let (field, value) = match (self.map.randomize, self.map.movers) {
+                    (true, _) => ("map.randomize", "true".to_string()),
+                    (false, m) if m > 0 => ("map.movers", m.to_string()),
+                    _ => ("map.poles", self.map.poles.to_string()),
+                };
+                return Err(bad(field, value, "off with [airsim] (the map is the server's)"));
             }
         }
         Ok(())

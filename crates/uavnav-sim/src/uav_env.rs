@@ -87,6 +87,7 @@ pub fn uav_spec(cfg: &ScenarioConfig) -> EnvSpec {
         act_high: vec![1.0; act_dim],
         max_steps: cfg.task.max_steps,
         obs_names: state_names(cfg.task.mode, cfg.camera.feature_names()),
+        image: cfg.camera.image(),
         return_scale: Some(cfg.task.reward.r_goal + cfg.task.reward.c_g_total),
     }
 }
@@ -131,7 +132,7 @@ impl UavEnv {
         };
         let (bands, obs_dim) = (cfg.camera.bands, spec.obs_dim);
         let cells = match cfg.camera.observation {
-            Observation::Grid => cfg.camera.grid().0 * cfg.camera.grid().1,
+            Observation::Grid | Observation::Image => cfg.camera.grid().0 * cfg.camera.grid().1,
             Observation::Bands => 0,
         };
         let mut env = UavEnv {
@@ -276,7 +277,7 @@ impl UavEnv {
             self.world.depth_image(cam, view, &mut self.scratch, &mut self.image);
             cam.band_risks_of_image(&self.image, &mut self.risks);
         }
-        let grid = cam.observation == Observation::Grid;
+        let grid = cam.observation != Observation::Bands;
         if grid {
             self.world.cell_minima(cam, view, cam.grid(), &mut self.scratch, &mut self.cells);
             cam.grid_features(&self.cells, &mut self.features);

@@ -17,7 +17,7 @@ pub use state::{Pending, TrainState, UpdateSums, FORMAT_VERSION};
 use crate::agent::Agent;
 use crate::config::RunConfig;
 use crate::file_error::{err, FileError};
-use crate::replay::Replay;
+use crate::replay::{Dims, Replay};
 use crate::tensor_file::{write_synced, Loaded, TensorFile};
 use rand::SeedableRng;
 use rand_xoshiro::Xoshiro256PlusPlus;
@@ -202,7 +202,8 @@ type Visit = fn(&mut Agent<f32>, &mut dyn FnMut(&str, &mut Vec<f32>));
 
 /// The learner of `cfg` with every tensor that `visit` names read from `file`.
 fn fill(cfg: &RunConfig, spec: &EnvSpec, file: &Loaded, visit: Visit) -> Result<Agent<f32>, FileError> {
-    let mut agent = Agent::new(cfg, spec.obs_dim, spec.act_dim, &mut Xoshiro256PlusPlus::seed_from_u64(0));
+    let net = cfg.net_spec(spec).map_err(|e| err(file.path(), format!("its run's config: {e}")))?;
+    let mut agent = Agent::new(cfg, &net, &mut Xoshiro256PlusPlus::seed_from_u64(0));
     let mut failure = None;
     visit(&mut agent, &mut |n, v| {
         if failure.is_none() {
@@ -227,7 +228,7 @@ pub fn load(run: &Path, cfg: &RunConfig, spec: &EnvSpec) -> Result<(Agent<f32>, 
     let replay = Replay::load(
         &Loaded::open(&ck.join(REPLAY))?,
         cfg.train.buffer_size,
-        (spec.obs_dim, spec.act_dim),
+        Dims::of(spec),
         cfg.per_section(),
         (st.store_pos, st.store_len),
         st.per_max_priority,

@@ -1,7 +1,7 @@
 //! The resolved configuration of a run, written to `RUN_DIR/config.toml`:
 //! the method's four switches and one section per part of the system —
 //! `[train]` (the loop and Table 1's shared settings), `[sac]`, `[td3]`
-//! (also DDPG's), `[per]`, `[dpca]`, `[eval]`, `[arf]`, and `[env]` (options
+//! (also DDPG's), `[per]`, `[dpca]`, `[encoder]` (an image's), `[eval]`, `[arf]`, and `[env]` (options
 //! of the environment). The defaults live in `configs/methods.toml` alone;
 //! `Option` fields are the ones whose default is computed from the task.
 //!
@@ -20,7 +20,7 @@ pub use error::ConfigError;
 pub use request::{apply_set, env_options_with, merge, parse_set, RunRequest};
 pub use resolved::ResolvedRun;
 pub use run_config::{
-    ArfConfig, DpcaSection, EvalSection, PerSection, ReplayKind, RewardKind, RunConfig, SacSection, Td3Section,
-    TrainConfig,
+    ArfConfig, DpcaSection, EncoderLayout, EncoderSection, EvalSection, PerSection, ReplayKind, RewardKind, RunConfig,
+    SacSection, Td3Section, TrainConfig,
 };
 pub use validate::limits;

@@ -18,6 +18,7 @@ impl ResolvedRun {
     pub fn new(config: RunConfig) -> Result<Self, ConfigError> {
         let scenario =
             Scenario::resolve(&config.scenario, &config.env).map_err(|e| ConfigError::Scenario(e.to_string()))?;
+        config.net_spec(scenario.spec())?;
         Ok(ResolvedRun { config, scenario })
     }
 
@@ -31,6 +32,7 @@ impl ResolvedRun {
                 scenario.source()
             )));
         }
+        config.net_spec(scenario.spec())?;
         Ok(ResolvedRun { config, scenario })
     }
 

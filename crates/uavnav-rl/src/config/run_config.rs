@@ -2,11 +2,13 @@
 //! system, as `RUN_DIR/config.toml` holds it.
 
 use crate::algo::AlgorithmKind;
-use crate::policy::BodyKind;
+use crate::policy::encoder::ImageInput;
+use crate::policy::{BodyKind, NetSpec};
 use crate::schedule::RewardSchedule;
 use serde::{Deserialize, Serialize};
-use uavnav_nn::Activation;
+use uavnav_nn::{Activation, StageSpec};
 use uavnav_sim::registry::EnvOptions;
+use uavnav_sim::EnvSpec;
 use uavnav_sim::RewardWeights;
 
 use super::error::ConfigError;
@@ -87,6 +89,53 @@ pub struct DpcaSection {
     pub hidden: Option<usize>,
 }
 
+/// The image encoder E, read with `env.observation = "image"`
+/// (docs/architecture.md, "Perception"); without an image it is unused.
+#[derive(Clone, Debug, Default, PartialEq, Serialize, Deserialize)]
+#[serde(deny_unknown_fields)]
+pub struct EncoderSection {
+    #[serde(default)]
+    pub layout: EncoderLayout,
+    /// Stages given one by one (`[[encoder.stages]]`), instead of the layout.
+    #[serde(default, skip_serializing_if = "Option::is_none")]
+    pub stages: Option<Vec<StageSpec>>,
+}
+
+impl EncoderSection {
+    pub fn is_default(&self) -> bool {
+        *self == EncoderSection::default()
+    }
+
+    /// The stages E is made of.
+    pub fn stages(&self) -> Vec<StageSpec> {
+        self.stages.clone().unwrap_or_else(|| self.layout.stages())
+    }
+}
+
+/// The built-in encoders. Each convolution is 3×3 with padding 1 and a ReLU.
+#[derive(Clone, Copy, Debug, Default, PartialEq, Eq, Serialize, Deserialize)]
+#[serde(rename_all = "snake_case")]
+pub enum EncoderLayout {
+    /// For a 12×16 image: 8 channels at stride 2, 16 at stride 2, 16 at
+    /// stride 1, global average pooling: 16 features, 45 k multiply-adds.
+    #[default]
+    Small,
+    /// heleidsn's CNN_GAP: 8, 16 and 25 channels at stride 1, each followed
+    /// by 2×2 max pooling, then global average pooling: 25 features.
+    CnnGap,
+}
+
+impl EncoderLayout {
+    pub fn stages(self) -> Vec<StageSpec> {
+        let conv = |channels, stride| StageSpec::Conv { channels, kernel: 3, stride, padding: 1 };
+        let pool = StageSpec::MaxPool { k: 2 };
+        match self {
+            EncoderLayout::Small => vec![conv(8, 2), conv(16, 2), conv(16, 1), StageSpec::Gap],
+            EncoderLayout::CnnGap => vec![conv(8, 1), pool, conv(16, 1), pool, conv(25, 1), pool, StageSpec::Gap],
+        }
+    }
+}
+
 /// Evaluation during training and the final test (fixed seed sets).
 #[derive(Clone, Debug, PartialEq, Serialize, Deserialize)]
 #[serde(deny_unknown_fields)]
@@ -127,6 +176,8 @@ pub struct RunConfig {
     pub per: PerSection,
     #[serde(default)]
     pub dpca: DpcaSection,
+    #[serde(default, skip_serializing_if = "EncoderSection::is_default")]
+    pub encoder: EncoderSection,
     pub eval: EvalSection,
     pub arf: ArfConfig,
     #[serde(default)]
@@ -186,9 +237,43 @@ impl RunConfig {
         }
     }
 
-    /// Width of the DPCA gate's hidden layer for `obs_dim` state features.
-    pub fn dpca_hidden(&self, obs_dim: usize) -> usize {
-        self.dpca.hidden.unwrap_or((obs_dim / 2).max(4))
+    /// Width of the DPCA gate's hidden layer for `dim` features.
+    pub fn dpca_hidden(&self, dim: usize) -> usize {
+        self.dpca.hidden.unwrap_or((dim / 2).max(4))
+    }
+
+    /// The networks' shape on an env of `spec`; with an image, refused if
+    /// the encoder does not fit it.
+    pub fn net_spec(&self, spec: &EnvSpec) -> Result<NetSpec, ConfigError> {
+        self.net_spec_of(spec.obs_dim, spec.act_dim, spec.image)
+    }
+
+    /// `net_spec` from the dimensions alone (`image` as `EnvSpec::image`).
+    pub fn net_spec_of(
+        &self,
+        obs_dim: usize,
+        act_dim: usize,
+        image: Option<[usize; 2]>,
+    ) -> Result<NetSpec, ConfigError> {
+        let image = image.map(|size| ImageInput { size, stages: self.encoder.stages() });
+        if let Some(i) = &image {
+            i.out_dim().map_err(|e| ConfigError::Invalid {
+                field: "encoder".into(),
+                value: format!("{:?}", self.encoder.stages()),
+                allowed: format!("an encoder that fits the {}×{} image ({e})", i.size[0], i.size[1]),
+            })?;
+        }
+        let mut net = NetSpec {
+            obs_dim,
+            act_dim,
+            hidden: self.train.hidden.clone(),
+            activation: self.train.activation,
+            body: self.actor_body,
+            dpca_hidden: 0,
+            image,
+        };
+        net.dpca_hidden = self.dpca_hidden(net.feature_dim());
+        Ok(net)
     }
 }
 

@@ -1,6 +1,9 @@
-//! Q critics `Q(s, a) = MLP([s, a])` (SB3's `ContinuousCritic`): `n` of them
-//! side by side (twin for SAC and TD3, one for DDPG).
+//! Q critics `Q(s, a) = MLP([E(s), a])` (SB3's `ContinuousCritic`): `n` of
+//! them side by side (twin for SAC and TD3, one for DDPG), reading one
+//! features extractor E of their own (the identity, or an image's encoder,
+//! `encoder.rs`), which every critic's loss trains.
 
+use super::encoder::{Encoder, EncoderTape};
 use super::NetSpec;
 use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
@@ -8,7 +11,10 @@ use uavnav_nn::{Access, Mlp, MlpTape, Name, Params, Scalar, Visitor};
 
 #[derive(Clone, Debug)]
 pub struct Critics<T: Scalar> {
+    /// E; `None` is the identity.
+    encoder: Option<Encoder<T>>,
     nets: Vec<Mlp<T>>,
+    /// `|E(s)|`, where the action's columns start.
     obs_dim: usize,
     act_dim: usize,
     id: NetId,
@@ -19,7 +25,10 @@ pub struct Critics<T: Scalar> {
 /// has a gradient for, their gradients, and their part of the tape).
 #[derive(Clone, Debug, Default)]
 pub struct CriticsTape<T: Scalar> {
+    encoder: EncoderTape<T>,
     input: Vec<T>,
+    /// `∂L/∂[E(s), a]` summed over the critics, for E's backward.
+    d_input: Vec<T>,
     nets: Vec<MlpTape<T>>,
     q: Vec<Vec<T>>,
     da: Vec<T>,
@@ -31,11 +40,13 @@ pub struct CriticsTape<T: Scalar> {
 
 impl<T: Scalar> Critics<T> {
     pub fn new(n: usize, spec: &NetSpec, rng: &mut impl Rng) -> Self {
-        let (obs_dim, act_dim, activation) = (spec.obs_dim, spec.act_dim, spec.activation);
+        let (obs_dim, act_dim, activation) = (spec.feature_dim(), spec.act_dim, spec.activation);
+        let encoder = spec.encoder(rng);
         let mut sizes = vec![obs_dim + act_dim];
         sizes.extend_from_slice(&spec.hidden);
         sizes.push(1);
         Critics {
+            encoder,
             nets: (0..n).map(|_| Mlp::new(&sizes, activation, false, rng)).collect(),
             obs_dim,
             act_dim,
@@ -47,10 +58,18 @@ impl<T: Scalar> Critics<T> {
         &self.nets
     }
 
+    pub fn encoder(&self) -> Option<&Encoder<T>> {
+        self.encoder.as_ref()
+    }
+
     /// `Q_i(s, a)` for every critic: `out[i][b]`.
     pub fn forward<'t>(&self, tape: &'t mut CriticsTape<T>, batch: usize, obs: &[T], act: &[T]) -> &'t [Vec<T>] {
         let (d, k) = (self.obs_dim, self.act_dim);
-        let CriticsTape { input, nets, q, .. } = tape;
+        let CriticsTape { encoder, input, nets, q, .. } = tape;
+        let obs = match &self.encoder {
+            Some(e) => e.forward(encoder, batch, obs),
+            None => obs,
+        };
         input.clear();
         for b in 0..batch {
             input.extend_from_slice(&obs[b * d..(b + 1) * d]);
@@ -66,11 +85,21 @@ impl<T: Scalar> Critics<T> {
         &tape.q
     }
 
-    /// Accumulates parameter gradients from `∂L/∂Q_i` `dq[i][b]`.
+    /// Accumulates parameter gradients from `∂L/∂Q_i` `dq[i][b]`, E's
+    /// from every critic's.
     pub fn backward(&mut self, tape: &mut CriticsTape<T>, dq: &[Vec<T>]) {
         tape.stamp.take(&self.id, "Critics::backward");
-        for ((net, t), d) in self.nets.iter_mut().zip(tape.nets.iter_mut()).zip(dq) {
-            net.backward(t, &tape.input, d, true, false);
+        let learns = self.encoder.is_some();
+        let CriticsTape { encoder, input, d_input, nets, .. } = tape;
+        d_input.clear();
+        d_input.resize(input.len(), T::zero());
+        for ((net, t), d) in self.nets.iter_mut().zip(nets.iter_mut()).zip(dq) {
+            if let Some(dx) = net.backward(t, input, d, true, learns) {
+                d_input.iter_mut().zip(dx).for_each(|(a, g)| *a += *g);
+            }
+        }
+        if let Some(e) = &mut self.encoder {
+            e.backward(encoder, d_input, self.obs_dim + self.act_dim);
         }
     }
 
@@ -111,6 +140,9 @@ impl<T: Scalar> Critics<T> {
 
 impl<T: Scalar> Params<T> for Critics<T> {
     fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        if let Some(e) = &mut self.encoder {
+            e.visit_with(prefix, access, f);
+        }
         for (i, n) in self.nets.iter_mut().enumerate() {
             n.visit_with(&prefix.item("qf", i), access, f);
         }

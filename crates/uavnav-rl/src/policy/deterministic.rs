@@ -1,6 +1,8 @@
-//! The deterministic actor of TD3 and DDPG: `a = tanh(F(body(s)))`, as SB3's
-//! TD3 actor (an MLP whose output is squashed).
+//! The deterministic actor of TD3 and DDPG: `a = tanh(F(body(E(s))))`, as
+//! SB3's TD3 actor (an MLP whose output is squashed; E the features
+//! extractor, `encoder.rs`).
 
+use super::encoder::{Encoder, EncoderTape};
 use super::{Body, BodyTape, NetSpec};
 use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
@@ -8,6 +10,8 @@ use uavnav_nn::{Access, Activation, Mlp, MlpTape, Name, Params, Scalar, Visitor}
 
 #[derive(Clone, Debug)]
 pub struct DeterministicActor<T: Scalar> {
+    /// E; `None` is the identity.
+    encoder: Option<Encoder<T>>,
     body: Body<T>,
     /// Hidden layers use the configured activation, the output tanh.
     net: Mlp<T>,
@@ -20,6 +24,7 @@ pub struct DeterministicActor<T: Scalar> {
 /// MLP's, the actions, and the backward's buffer.
 #[derive(Clone, Debug, Default)]
 pub struct DeterministicTape<T: Scalar> {
+    encoder: EncoderTape<T>,
     body: BodyTape<T>,
     f: Vec<T>,
     net: MlpTape<T>,
@@ -41,14 +46,16 @@ impl<T: Scalar> DeterministicTape<T> {
 
 impl<T: Scalar> DeterministicActor<T> {
     pub fn new(spec: &NetSpec, rng: &mut impl Rng) -> Self {
-        let (obs_dim, act_dim, activation) = (spec.obs_dim, spec.act_dim, spec.activation);
-        let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
-        let mut sizes = vec![obs_dim];
+        let (dim, act_dim, activation) = (spec.feature_dim(), spec.act_dim, spec.activation);
+        let encoder = spec.encoder(rng);
+        let body = Body::new(spec.body, dim, spec.dpca_hidden, rng);
+        let mut sizes = vec![dim];
         sizes.extend_from_slice(&spec.actor_hidden());
         sizes.push(act_dim);
         // With tanh hidden layers the MLP's own "activate last" is the squash.
         let same = activation == Activation::Tanh;
         DeterministicActor {
+            encoder,
             body,
             net: Mlp::new(&sizes, activation, same, rng),
             act_dim,
@@ -59,6 +66,9 @@ impl<T: Scalar> DeterministicActor<T> {
 
     pub fn act_dim(&self) -> usize {
         self.act_dim
+    }
+    pub fn encoder(&self) -> Option<&Encoder<T>> {
+        self.encoder.as_ref()
     }
     pub fn body(&self) -> &Body<T> {
         &self.body
@@ -77,7 +87,11 @@ impl<T: Scalar> DeterministicActor<T> {
 
     /// `a = μ(s)` `[batch × k]`, kept on the tape for backward.
     pub fn forward<'t>(&self, tape: &'t mut DeterministicTape<T>, batch: usize, obs: &[T]) -> &'t [T] {
-        let f = self.body.forward(&mut tape.body, batch, obs);
+        let e = match &self.encoder {
+            Some(enc) => enc.forward(&mut tape.encoder, batch, obs),
+            None => obs,
+        };
+        let f = self.body.forward(&mut tape.body, batch, e);
         tape.f.clear();
         tape.f.extend_from_slice(f);
         let a = self.net.forward(&mut tape.net, batch, &tape.f);
@@ -93,21 +107,27 @@ impl<T: Scalar> DeterministicActor<T> {
     /// Accumulates the gradients of a loss given `∂L/∂a`.
     pub fn backward(&mut self, tape: &mut DeterministicTape<T>, d_actions: &[T]) {
         tape.stamp.take(&self.id, "DeterministicActor::backward");
-        let DeterministicTape { body, f, net, actions, d, .. } = tape;
+        let DeterministicTape { encoder, body, f, net, actions, d, .. } = tape;
         d.clear();
         d.extend_from_slice(d_actions);
         if self.out_layer_tanh {
             d.iter_mut().zip(actions.iter()).for_each(|(d, a)| *d *= T::one() - *a * *a);
         }
-        let want = !self.body.is_identity();
+        let learns = self.encoder.is_some();
+        let want = !self.body.is_identity() || learns;
         if let Some(df) = self.net.backward(net, f, d, true, want) {
-            self.body.backward(body, df);
+            if let (Some(de), Some(enc)) = (self.body.backward(body, df, learns), &mut self.encoder) {
+                enc.backward(encoder, de, enc.out_dim());
+            }
         }
     }
 }
 
 impl<T: Scalar> Params<T> for DeterministicActor<T> {
     fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        if let Some(e) = &mut self.encoder {
+            e.visit_with(prefix, access, f);
+        }
         self.body.visit_with(prefix, access, f);
         self.net.visit_with(&prefix.join("mu."), access, f);
     }

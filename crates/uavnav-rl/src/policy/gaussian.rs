@@ -1,8 +1,9 @@
 //! SAC's squashed-Gaussian actor (Eq. 31–35), as Stable-Baselines3 builds
-//! it: `h = F(body(s))`, `μ = W_μ h + b_μ`, `log σ = clip(W_σ h + b_σ, −20, 2)`,
+//! it: `h = F(body(E(s)))` (E the features extractor, `encoder.rs`), `μ = W_μ h + b_μ`, `log σ = clip(W_σ h + b_σ, −20, 2)`,
 //! `u = μ + σ ⊙ ε`, `a = tanh(u)`, and
 //! `log π(a|s) = Σ_i [log N(u_i; μ_i, σ_i) − log(1 − a_i² + 1e-6)]`.
 
+use super::encoder::{Encoder, EncoderTape};
 use super::{Body, BodyTape, NetSpec};
 use rand::Rng;
 use uavnav_nn::tape::{NetId, Stamp};
@@ -15,6 +16,8 @@ const SQUASH_EPS: f64 = 1e-6;
 
 #[derive(Clone, Debug)]
 pub struct GaussianActor<T: Scalar> {
+    /// E; `None` is the identity.
+    encoder: Option<Encoder<T>>,
     body: Body<T>,
     latent: Mlp<T>,
     mu: Linear<T>,
@@ -28,6 +31,7 @@ pub struct GaussianActor<T: Scalar> {
 /// backward's buffers.
 #[derive(Clone, Debug, Default)]
 pub struct GaussianTape<T: Scalar> {
+    encoder: EncoderTape<T>,
     body: BodyTape<T>,
     /// The body's output (the latent MLP's input).
     f: Vec<T>,
@@ -66,13 +70,15 @@ impl<T: Scalar> GaussianTape<T> {
 
 impl<T: Scalar> GaussianActor<T> {
     pub fn new(spec: &NetSpec, rng: &mut impl Rng) -> Self {
-        let (obs_dim, act_dim) = (spec.obs_dim, spec.act_dim);
-        let body = Body::new(spec.body, obs_dim, spec.dpca_hidden, rng);
-        let mut sizes = vec![obs_dim];
+        let (dim, act_dim) = (spec.feature_dim(), spec.act_dim);
+        let encoder = spec.encoder(rng);
+        let body = Body::new(spec.body, dim, spec.dpca_hidden, rng);
+        let mut sizes = vec![dim];
         sizes.extend_from_slice(&spec.actor_hidden());
         let latent = Mlp::new(&sizes, spec.activation, true, rng);
         let last = *sizes.last().expect("sizes has the input");
         GaussianActor {
+            encoder,
             body,
             latent,
             mu: Linear::new(last, act_dim, true, rng),
@@ -84,6 +90,9 @@ impl<T: Scalar> GaussianActor<T> {
 
     pub fn act_dim(&self) -> usize {
         self.act_dim
+    }
+    pub fn encoder(&self) -> Option<&Encoder<T>> {
+        self.encoder.as_ref()
     }
     pub fn body(&self) -> &Body<T> {
         &self.body
@@ -101,9 +110,13 @@ impl<T: Scalar> GaussianActor<T> {
         GaussianTape { body: self.body.tape(), ..Default::default() }
     }
 
-    /// `h = F(body(s))` into the tape.
+    /// `h = F(body(E(s)))` into the tape.
     fn features(&self, tape: &mut GaussianTape<T>, batch: usize, obs: &[T]) {
-        let f = self.body.forward(&mut tape.body, batch, obs);
+        let e = match &self.encoder {
+            Some(enc) => enc.forward(&mut tape.encoder, batch, obs),
+            None => obs,
+        };
+        let f = self.body.forward(&mut tape.body, batch, e);
         tape.f.clear();
         tape.f.extend_from_slice(f);
         let h = self.latent.forward(&mut tape.latent, batch, &tape.f);
@@ -151,7 +164,7 @@ impl<T: Scalar> GaussianActor<T> {
     pub fn backward(&mut self, tape: &mut GaussianTape<T>, d_actions: &[T], d_log_prob: &[T]) {
         let batch = tape.stamp.take(&self.id, "GaussianActor::backward");
         let k = self.act_dim;
-        let GaussianTape { body, f, latent, eps, std, clamped, actions, d_mu, d_ls, dh, tmp, .. } = tape;
+        let GaussianTape { encoder, body, f, latent, eps, std, clamped, actions, d_mu, d_ls, dh, tmp, .. } = tape;
         d_mu.clear();
         d_mu.resize(batch * k, T::zero());
         d_ls.clear();
@@ -175,9 +188,12 @@ impl<T: Scalar> GaussianActor<T> {
         for (x, y) in dh.iter_mut().zip(tmp.iter()) {
             *x += *y;
         }
-        let want = !self.body.is_identity();
+        let learns = self.encoder.is_some();
+        let want = !self.body.is_identity() || learns;
         if let Some(df) = self.latent.backward(latent, f, dh, true, want) {
-            self.body.backward(body, df);
+            if let (Some(de), Some(enc)) = (self.body.backward(body, df, learns), &mut self.encoder) {
+                enc.backward(encoder, de, enc.out_dim());
+            }
         }
     }
 
@@ -194,6 +210,9 @@ impl<T: Scalar> GaussianActor<T> {
 
 impl<T: Scalar> Params<T> for GaussianActor<T> {
     fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        if let Some(e) = &mut self.encoder {
+            e.visit_with(prefix, access, f);
+        }
         self.body.visit_with(prefix, access, f);
         self.latent.visit_with(&prefix.join("latent_pi."), access, f);
         self.mu.visit_with(&prefix.join("mu."), access, f);

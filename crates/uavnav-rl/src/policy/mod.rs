@@ -5,8 +5,10 @@
 
 pub mod critic;
 pub mod deterministic;
+pub mod encoder;
 pub mod gaussian;
 
+use encoder::{Encoder, ImageInput};
 use rand::Rng;
 use serde::{Deserialize, Serialize};
 use uavnav_nn::attention::{AttentionTape, SelfAttention};
@@ -25,6 +27,8 @@ pub struct NetSpec {
     pub body: BodyKind,
     /// Width of the DPCA gate's hidden layer (Φ).
     pub dpca_hidden: usize,
+    /// With an image observation: the image and its encoder E.
+    pub image: Option<ImageInput>,
 }
 
 /// Which transform the actor applies to the state before its MLP.
@@ -42,6 +46,24 @@ pub enum BodyKind {
 }
 
 impl NetSpec {
+    /// `|f|`, what the networks after the extractor read: the state, or
+    /// with an image the encoder's features and the rest of the state.
+    pub fn feature_dim(&self) -> usize {
+        match &self.image {
+            None => self.obs_dim,
+            Some(i) => {
+                let out = i.out_dim().expect("RunConfig::net_spec checked the encoder");
+                out + self.obs_dim - i.size[0] * i.size[1]
+            }
+        }
+    }
+
+    /// The extractor E: `None` (the identity) without an image.
+    pub fn encoder<T: Scalar>(&self, rng: &mut impl Rng) -> Option<Encoder<T>> {
+        let i = self.image.as_ref()?;
+        Some(Encoder::new(i, self.obs_dim, rng).expect("RunConfig::net_spec checked the encoder"))
+    }
+
     /// The actor MLP's hidden widths: `hidden`, except for `Wide`, whose
     /// first layer gains the units that DPCA's gate has parameters for.
     /// A unit of the first layer costs `obs_dim + 1` weights in and one per
@@ -51,7 +73,7 @@ impl NetSpec {
         let mut hidden = self.hidden.clone();
         if self.body == BodyKind::Wide {
             if let Some(first) = hidden.first_mut() {
-                let (d, h) = (self.obs_dim, self.dpca_hidden);
+                let (d, h) = (self.feature_dim(), self.dpca_hidden);
                 let gate = (d * h + h) + (h * d + d);
                 let next = self.hidden.get(1).copied().unwrap_or(2 * self.act_dim);
                 let per_unit = d + 1 + next;
@@ -62,9 +84,9 @@ impl NetSpec {
     }
 }
 
-/// The actor's feature stage: the extractor E is the identity over the state
-/// (SB3's flatten extractor; docs/architecture.md, "Methods"), followed by
-/// the chosen transform.
+/// The actor's feature stage after the extractor E (the identity over the
+/// state, SB3's flatten extractor, or with an image the encoder of
+/// `encoder.rs`; docs/architecture.md, "Methods"): the chosen transform.
 #[derive(Clone, Debug)]
 #[allow(clippy::large_enum_variant)] // one body per actor: size does not matter
 pub enum Body<T: Scalar> {
@@ -128,21 +150,15 @@ impl<T: Scalar> Body<T> {
         }
     }
 
-    /// Accumulates the body's parameter gradients from `∂L/∂f̃`. Its input
-    /// gradient is not computed: the extractor before it is the identity,
-    /// which has nothing to learn.
-    pub fn backward(&mut self, tape: &mut BodyTape<T>, d: &[T]) {
+    /// Accumulates the body's parameter gradients from `∂L/∂f̃`; returns
+    /// `∂L/∂f` if `want_df` (an encoder before the body learns from it;
+    /// the identity extractor has nothing to learn, so it is not asked).
+    pub fn backward<'a>(&mut self, tape: &'a mut BodyTape<T>, d: &'a [T], want_df: bool) -> Option<&'a [T]> {
         match (self, tape) {
-            (Body::Identity, _) => {}
-            (Body::Dpca(x), BodyTape::Dpca(t)) => {
-                x.backward(t, d, false);
-            }
-            (Body::Attention(x), BodyTape::Attention(t)) => {
-                x.backward(t, d, false);
-            }
-            (Body::Scale(x), BodyTape::Scale(t)) => {
-                x.backward(t, d, false);
-            }
+            (Body::Identity, _) => want_df.then_some(d),
+            (Body::Dpca(x), BodyTape::Dpca(t)) => x.backward(t, d, want_df),
+            (Body::Attention(x), BodyTape::Attention(t)) => x.backward(t, d, want_df),
+            (Body::Scale(x), BodyTape::Scale(t)) => x.backward(t, d, want_df),
             _ => panic!("Body::backward: the tape is another kind of body's"),
         }
     }

@@ -9,6 +9,21 @@ use crate::file_error::{err, FileError};
 use crate::tensor_file::{Loaded, TensorFile};
 use rand::Rng;
 
+/// The sizes of a transition: the state, the image at its start (0 for
+/// none), the action.
+#[derive(Clone, Copy, Debug, PartialEq, Eq)]
+pub struct Dims {
+    pub obs: usize,
+    pub pixels: usize,
+    pub act: usize,
+}
+
+impl Dims {
+    pub fn of(spec: &uavnav_sim::EnvSpec) -> Self {
+        Dims { obs: spec.obs_dim, pixels: spec.image.map_or(0, |[r, c]| r * c), act: spec.act_dim }
+    }
+}
+
 /// The trainer's replay: the transition store and, with PER, the
 /// priorities over its slots and the β schedule.
 #[derive(Clone, Debug, PartialEq)]
@@ -19,12 +34,18 @@ pub struct Replay {
 }
 
 impl Replay {
-    /// An empty buffer; prioritized when `per` is given.
-    pub fn new(capacity: usize, obs_dim: usize, act_dim: usize, per: Option<&PerSection>) -> Self {
+    /// An empty buffer; prioritized when `per` is given; its states begin
+    /// with an image of `pixels` (0: none, `EnvSpec::image`).
+    pub fn new(capacity: usize, dims: Dims, per: Option<&PerSection>) -> Self {
         Replay {
-            store: Transitions::new(capacity, obs_dim, act_dim),
+            store: Transitions::with_image(capacity, dims.obs, dims.act, dims.pixels),
             per: per.map(|c| (Per::new(capacity, c.kappa, c.epsilon), c.beta0)),
         }
+    }
+
+    /// The transition store.
+    pub fn store(&self) -> &Transitions<f32> {
+        &self.store
     }
 
     pub fn is_prioritized(&self) -> bool {
@@ -77,12 +98,12 @@ impl Replay {
     pub fn load(
         f: &Loaded,
         capacity: usize,
-        dims: (usize, usize),
+        dims: Dims,
         per: Option<&PerSection>,
         cursor: (usize, usize),
         max_priority: Option<f64>,
     ) -> Result<Self, FileError> {
-        let store = Transitions::load(f, capacity, dims.0, dims.1, cursor.0, cursor.1)?;
+        let store = Transitions::load(f, capacity, dims.obs, dims.act, dims.pixels, cursor.0, cursor.1)?;
         let per = match per {
             Some(c) => {
                 let max = max_priority.ok_or_else(|| err(f.path(), "PER max priority is missing from the state"))?;

@@ -31,7 +31,7 @@ use crate::checkpoint::{self, Pending, SaveError, TrainState, UpdateSums, FORMAT
 use crate::config::{ResolvedRun, RunConfig};
 use crate::file_error::{err, FileError};
 use crate::lock::DirLock;
-use crate::replay::Replay;
+use crate::replay::{Dims, Replay};
 use crate::resources::Footprint;
 use crate::run_dir::{RunDir, RunDirError};
 use crate::schedule::arf::progress;
@@ -57,6 +57,8 @@ pub enum TrainError {
     Exists(String),
     #[error(transparent)]
     Memory(#[from] crate::resources::MemoryError),
+    #[error(transparent)]
+    Config(#[from] crate::config::ConfigError),
 }
 
 /// This run's buffers fit in memory, before any is allocated.
@@ -152,9 +154,9 @@ impl Trainer {
         lock: DirLock,
     ) -> Result<Self, TrainError> {
         let (mut env, eval_env) = envs;
-        let (d, k) = (scenario.spec().obs_dim, scenario.spec().act_dim);
-        let agent = Agent::new(&cfg, d, k, &mut Xoshiro256PlusPlus::seed_from_u64(stream(cfg.seed, 1)));
-        let replay = Replay::new(cfg.train.buffer_size, d, k, cfg.per_section());
+        let net = cfg.net_spec(scenario.spec())?;
+        let agent = Agent::new(&cfg, &net, &mut Xoshiro256PlusPlus::seed_from_u64(stream(cfg.seed, 1)));
+        let replay = Replay::new(cfg.train.buffer_size, Dims::of(scenario.spec()), cfg.per_section());
         let obs = env.reset(Some(stream(cfg.seed, 2))).to_vec();
         let st = TrainState {
             format_version: FORMAT_VERSION,

@@ -19,7 +19,7 @@ fn spec(
     body: BodyKind,
     dpca_hidden: usize,
 ) -> NetSpec {
-    NetSpec { obs_dim, act_dim, hidden: hidden.to_vec(), activation, body, dpca_hidden }
+    NetSpec { obs_dim, act_dim, hidden: hidden.to_vec(), activation, body, dpca_hidden, image: None }
 }
 
 const H: f64 = 1e-6;
@@ -467,4 +467,75 @@ fn a_backward_needs_its_own_forward_on_its_tape() {
     assert!(fails(&mut || actor.clone().backward(&mut at.clone(), &dy, &[0.0; 3])));
     actor.forward(&mut at, b, &x, &dy);
     actor.backward(&mut at, &dy, &[0.0; 3]);
+}
+
+/// With an image at the start of the state, the actors and critics learn
+/// their encoders: every parameter, the CNN's included, against central
+/// differences (a 4×6 image, a convolution with stride and padding, a
+/// pool, global average pooling, then DPCA or nothing over [E(image), rest]).
+#[test]
+fn image_encoders_learn_through_every_network() {
+    use uavnav_nn::StageSpec;
+    use uavnav_rl::policy::encoder::ImageInput;
+    let stages = vec![
+        StageSpec::Conv { channels: 3, kernel: 3, stride: 1, padding: 1 },
+        StageSpec::MaxPool { k: 2 },
+        StageSpec::Conv { channels: 4, kernel: 2, stride: 2, padding: 1 },
+        StageSpec::Gap,
+    ];
+    let (pixels, rest, k, b) = (24, 4, 3, 4);
+    let d = pixels + rest;
+    for body in [BodyKind::Mlp, BodyKind::Dpca] {
+        let mut net = spec(d, k, &[8, 6], Activation::Tanh, body, 5);
+        net.image = Some(ImageInput { size: [4, 6], stages: stages.clone() });
+        assert_eq!(net.feature_dim(), 4 + rest);
+        let mut r = rng();
+        let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
+        let (eps, ca, cl) = (randv(&mut r, b * k), randv(&mut r, b * k), randv(&mut r, b));
+
+        let mut actor = GaussianActor::<f64>::new(&net, &mut r);
+        assert!(actor.encoder().is_some());
+        let mut t = actor.tape();
+        actor.forward(&mut t, b, &obs, &eps);
+        actor.zero_grad();
+        actor.backward(&mut t, &ca, &cl);
+        check_params(
+            &mut actor,
+            &mut |a| {
+                a.forward(&mut t, b, &obs, &eps);
+                dot(t.actions(), &ca) + dot(t.log_prob(), &cl)
+            },
+            &format!("gaussian actor with an encoder, {body:?}"),
+        );
+
+        let mut det = DeterministicActor::<f64>::new(&net, &mut r);
+        let mut t = det.tape();
+        det.forward(&mut t, b, &obs);
+        det.zero_grad();
+        det.backward(&mut t, &ca);
+        check_params(
+            &mut det,
+            &mut |a| dot(a.forward(&mut t, b, &obs), &ca),
+            &format!("deterministic actor with an encoder, {body:?}"),
+        );
+    }
+    let mut net = spec(d, k, &[8, 6], Activation::Relu, BodyKind::Mlp, 5);
+    net.image = Some(ImageInput { size: [4, 6], stages });
+    let mut r = rng();
+    let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
+    let act = randv(&mut r, b * k);
+    let dq = vec![randv(&mut r, b), randv(&mut r, b)];
+    let mut critics = Critics::<f64>::new(2, &net, &mut r);
+    let mut t = CriticsTape::default();
+    critics.forward(&mut t, b, &obs, &act);
+    critics.zero_grad();
+    critics.backward(&mut t, &dq);
+    check_params(
+        &mut critics,
+        &mut |c| {
+            let q = c.forward(&mut t, b, &obs, &act);
+            dot(&q[0], &dq[0]) + dot(&q[1], &dq[1])
+        },
+        "twin critics with an encoder",
+    );
 }

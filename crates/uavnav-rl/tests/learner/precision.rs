@@ -20,8 +20,8 @@ fn agents(method: &str) -> (Agent<f64>, Agent<f32>) {
     t.insert("seed".into(), toml::Value::Integer(0));
     let cfg = RunConfig::from_table(t, "test").unwrap();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);
-    let mut wide = Agent::<f64>::new(&cfg, OBS, ACT, &mut rng);
-    let mut narrow = Agent::<f32>::new(&cfg, OBS, ACT, &mut rng);
+    let mut wide = Agent::<f64>::new(&cfg, &cfg.net_spec_of(OBS, ACT, None).unwrap(), &mut rng);
+    let mut narrow = Agent::<f32>::new(&cfg, &cfg.net_spec_of(OBS, ACT, None).unwrap(), &mut rng);
     let mut init = Vec::new();
     wide.visit_state(&mut |_, v| init.push(v.clone()));
     let mut i = 0;

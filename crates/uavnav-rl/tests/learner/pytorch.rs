@@ -22,7 +22,11 @@ fn agent(method: &str, fx: &Value) -> Agent<f64> {
     merge(&mut t, &parse_set(&format!("dpca.hidden={}", d["dpca_hidden"])).unwrap());
     let cfg = RunConfig::from_table(t, "fixture").unwrap();
     let mut rng = <rand_xoshiro::Xoshiro256PlusPlus as rand::SeedableRng>::seed_from_u64(0);
-    Agent::new(&cfg, d["obs"].as_u64().unwrap() as usize, d["act"].as_u64().unwrap() as usize, &mut rng)
+    Agent::new(
+        &cfg,
+        &cfg.net_spec_of(d["obs"].as_u64().unwrap() as usize, d["act"].as_u64().unwrap() as usize, None).unwrap(),
+        &mut rng,
+    )
 }
 
 /// Overwrites every tensor named in `init`; all of them must exist here.

@@ -167,12 +167,13 @@ fn the_ring_buffer_overwrites_the_oldest_and_samples_uniformly() {
 #[test]
 fn a_saved_replay_loads_back_equal() {
     use uavnav_rl::config::PerSection;
-    use uavnav_rl::replay::Replay;
+    use uavnav_rl::replay::{Dims, Replay};
     use uavnav_rl::tensor_file::{Loaded, TensorFile};
     let per = PerSection { kappa: 0.6, beta0: 0.4, epsilon: 1e-6 };
     for prioritized in [false, true] {
         let cfg = prioritized.then_some(&per);
-        let mut r = Replay::new(5, 2, 1, cfg);
+        let dims = Dims { obs: 2, pixels: 0, act: 1 };
+        let mut r = Replay::new(5, dims, cfg);
         for i in 0..7 {
             let f = i as f32;
             r.push(&[f, 1.0], &[0.5], f, &[f + 1.0, 0.0], i == 3);
@@ -187,7 +188,7 @@ fn a_saved_replay_loads_back_equal() {
         let back = Replay::load(
             &Loaded::open(&d.path().join("r.safetensors")).unwrap(),
             5,
-            (2, 1),
+            dims,
             cfg,
             r.cursor(),
             r.max_priority(),
@@ -198,11 +199,74 @@ fn a_saved_replay_loads_back_equal() {
         let e = Replay::load(
             &Loaded::open(&d.path().join("r.safetensors")).unwrap(),
             5,
-            (2, 1),
+            dims,
             cfg,
             (5, 5),
             r.max_priority(),
         );
         assert!(e.unwrap_err().to_string().contains("r.safetensors: buffer position 5"));
     }
+}
+
+/// Transitions with an image: what a batch gives back is what was pushed
+/// (the image's levels k/255 exactly, the rest as it was), an episode's
+/// s' and the next s share one frame (so frames ≈ transitions +
+/// episodes, never over 2·capacity + 1, and reused once overwritten), and
+/// the store saved and loaded is equal and samples alike.
+#[test]
+fn images_are_stored_once_in_eight_bits() {
+    use rand::RngExt;
+    use uavnav_rl::replay::frames::level;
+    use uavnav_rl::tensor_file::{Loaded, TensorFile};
+    let (pixels, rest, cap) = (12, 3, 50);
+    let d = pixels + rest;
+    let mut r = Xoshiro256PlusPlus::seed_from_u64(5);
+    let state = |r: &mut Xoshiro256PlusPlus| -> Vec<f32> {
+        let mut s: Vec<f32> = (0..pixels).map(|_| level::<f32>(r.random_range(0..=255u8))).collect();
+        s.extend((0..rest).map(|_| r.random_range(-1.0f32..1.0)));
+        s
+    };
+    let mut store = Transitions::<f32>::with_image(cap, d, 2, pixels);
+    let mut pushed: Vec<(Vec<f32>, Vec<f32>)> = Vec::new();
+    let (mut s, mut episodes) = (state(&mut r), 1);
+    for t in 0..400 {
+        let next = state(&mut r);
+        let end = t % 9 == 8;
+        store.push(&s, &[0.1, 0.2], t as f32, &next, end);
+        pushed.push((s.clone(), next.clone()));
+        s = if end {
+            episodes += 1;
+            state(&mut r)
+        } else {
+            next
+        };
+        let frames = store.frames().unwrap().len();
+        assert!(frames <= 2 * cap + 1, "step {t}: {frames} frames");
+        if t + 1 == cap {
+            // Before anything is overwritten: one frame per transition and one per episode start.
+            assert_eq!(frames, cap + episodes, "a frame per s' and per first s");
+        }
+    }
+    let live = &pushed[pushed.len() - cap..];
+    let pos = store.pos();
+    let check = |store: &Transitions<f32>| {
+        let batch = store.gather((0..cap).collect());
+        for slot in 0..cap {
+            let (o, n) = &live[(slot + cap - pos) % cap];
+            assert_eq!(&batch.obs[slot * d..(slot + 1) * d], &o[..], "slot {slot}: s");
+            assert_eq!(&batch.next_obs[slot * d..(slot + 1) * d], &n[..], "slot {slot}: s'");
+        }
+    };
+    check(&store);
+    // Overwritten frames are written again: memory stays at about one frame per transition.
+    assert!(store.frames().unwrap().len() < cap + cap / 4, "{} frames", store.frames().unwrap().len());
+    let mut f = TensorFile::default();
+    store.save(&mut f);
+    let dir = tempfile::tempdir().unwrap();
+    let path = dir.path().join("r.safetensors");
+    f.write(&path).unwrap();
+    let back =
+        Transitions::<f32>::load(&Loaded::open(&path).unwrap(), cap, d, 2, pixels, store.pos(), store.len()).unwrap();
+    assert_eq!(back, store);
+    check(&back);
 }

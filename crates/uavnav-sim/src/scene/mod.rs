@@ -5,6 +5,7 @@
 pub mod difficulty;
 pub mod file;
 pub mod nh_center;
+pub mod poles;
 pub mod simple_avoid;
 pub mod traffic;
 

@@ -26,11 +26,13 @@ pub struct DepthCamera {
     #[serde(default, skip_serializing_if = "CameraRows::is_all")]
     pub rows: CameraRows,
     /// What the policy sees of the image: the band risks (Eq. 7, the
-    /// paper's) or the nearest depth in each cell of a grid (`cells.rs`).
+    /// paper's), the nearest depth in each cell of a grid (`cells.rs`) for
+    /// the MLP, or the same at an image's size for a convolutional encoder.
     #[serde(default, skip_serializing_if = "Observation::is_bands")]
     pub observation: Observation,
-    /// The grid's cells, rows × columns, over the rows read (5 × 5 when
-    /// not given, as heleidsn's No_CNN pools its image).
+    /// The grid's cells or the image's pixels, rows × columns, over the
+    /// rows read (5 × 5 for a grid when not given, as heleidsn's No_CNN
+    /// pools its image; 12 × 16 for an image).
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub cells: Option<[usize; 2]>,
 }
@@ -45,11 +47,24 @@ pub enum Observation {
     /// Each grid cell's nearest planar depth over the range, exact over the
     /// cell's solid angle and quantised to 8 bits (`DepthCamera::grid_features`).
     Grid,
+    /// The same at an image's size (12 × 16 by default), read by a
+    /// convolutional encoder (`uavnav_nn::cnn`): the first rows·cols numbers
+    /// of the state are the image, row by row (`EnvSpec::image`).
+    Image,
 }
 
 impl Observation {
     pub fn is_bands(&self) -> bool {
         *self == Observation::Bands
+    }
+
+    /// The option's value, for an observation of cells (`grid`, `image`).
+    pub fn cells(&self) -> Option<&'static str> {
+        match self {
+            Observation::Bands => None,
+            Observation::Grid => Some("grid"),
+            Observation::Image => Some("image"),
+        }
     }
 }
 
@@ -140,17 +155,24 @@ impl DepthCamera {
         (0..self.width).filter(|&c| self.band_of(c) == b).count() * self.rows_read()
     }
 
-    /// The grid's rows and columns (`cells`, 5 × 5 by default).
+    /// The grid's or image's rows and columns (`cells`; by default 5 × 5
+    /// for a grid, 12 × 16 for an image).
     pub fn grid(&self) -> (usize, usize) {
-        let [r, c] = self.cells.unwrap_or([5, 5]);
+        let default = if self.observation == Observation::Image { [12, 16] } else { [5, 5] };
+        let [r, c] = self.cells.unwrap_or(default);
         (r, c)
+    }
+
+    /// The image the state begins with, rows × columns, with `image`.
+    pub fn image(&self) -> Option<[usize; 2]> {
+        (self.observation == Observation::Image).then(|| self.grid().into())
     }
 
     /// How many numbers of the state the image gives: the bands, or the cells.
     pub fn features(&self) -> usize {
         match self.observation {
             Observation::Bands => self.bands,
-            Observation::Grid => self.grid().0 * self.grid().1,
+            Observation::Grid | Observation::Image => self.grid().0 * self.grid().1,
         }
     }
 
@@ -159,7 +181,7 @@ impl DepthCamera {
     pub fn feature_names(&self) -> Vec<String> {
         match self.observation {
             Observation::Bands => (1..=self.bands).map(|i| format!("p{i}")).collect(),
-            Observation::Grid => {
+            Observation::Grid | Observation::Image => {
                 let (rows, cols) = self.grid();
                 (0..rows * cols).map(|k| format!("d_r{}_c{}", k / cols, k % cols)).collect()
             }
@@ -205,7 +227,7 @@ impl DepthCamera {
         let (r, c) = self.grid();
         if r == 0 || c == 0 || r > self.rows_read() || c > self.width {
             return Some(format!(
-                "cells = [{r}, {c}]: a grid needs 1 to {} rows (the rows read) and 1 to {} columns (the width)",
+                "cells = [{r}, {c}]: a grid or an image needs 1 to {} rows (the rows read) and 1 to {} columns (the width)",
                 self.rows_read(),
                 self.width
             ));

@@ -121,7 +121,7 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
                 "--out".into(),
                 out.clone(),
             ],
-            "unknown scenario `nowhere`: allowed are simple-avoid, nh-center, simple-avoid-dynamic, nh-center-dynamic, pendulum",
+            "unknown scenario `nowhere`: allowed are simple-avoid, nh-center, simple-avoid-dynamic, nh-center-dynamic, nh-center-thin, pendulum",
         ),
         (train(&["--steps", "0"]), "train.steps = 0 is not allowed: expected a whole number > 0"),
         (set("train.lr=-1"), "train.lr = -1 is not allowed: expected a finite number > 0"),
@@ -330,11 +330,30 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "not enough memory: 2 × the largest run of main-3d at once needs",
         ),
         (set("env.camera_rows=\"below\""), "unknown variant `below`, expected `all` or `above_horizon`"),
-        (set("env.observation=\"pixels\""), "unknown variant `pixels`, expected `bands` or `grid`"),
-        (set("env.cells=[0,5]"), "cells = [0, 5]: a grid needs 1 to 60 rows (the rows read) and 1 to 90 columns (the width)"),
+        (set("env.observation=\"pixels\""), "unknown variant `pixels`, expected one of `bands`, `grid`, `image`"),
+        (set("env.cells=[0,5]"), "cells = [0, 5]: a grid or an image needs 1 to 60 rows (the rows read) and 1 to 90 columns (the width)"),
         (
             train(&["--set", "env.observation=\"grid\"", "--set", "env.cells=[5,91]"]),
-            "cells = [5, 91]: a grid needs 1 to 60 rows",
+            "cells = [5, 91]: a grid or an image needs 1 to 60 rows",
+        ),
+        (
+            train(&["--set", "env.observation=\"image\"", "--set", "env.cells=[12,0]"]),
+            "cells = [12, 0]: a grid or an image needs 1 to 60 rows",
+        ),
+        // An encoder that does not fit its image: cnn_gap's third pooling on a 3 × 4 image.
+        (
+            train(&["--set", "env.observation=\"image\"", "--set", "env.cells=[3,4]", "--set", "encoder.layout=\"cnn_gap\""]),
+            "is not allowed: expected an encoder that fits the 3×4 image (stage 3 (MaxPool { k: 2 }) does not fit its 16×1×2 input)",
+        ),
+        (set("env.poles=10"), "map.poles = 10 is not allowed: expected 0 unless map.generator = \"nh-center\""),
+        (set("encoder.layout=\"resnet\""), "unknown variant `resnet`, expected `small` or `cnn_gap`"),
+        (
+            train(&["--set", "env.observation=\"image\"", "--set", "encoder.stages=[{op = \"conv\", channels = 8, kernel = 3, stride = 1, padding = 1}]"]),
+            "expected an encoder that fits the 12×16 image (the encoder does not end in `gap` or `flatten`)",
+        ),
+        (
+            train(&["--set", "env.observation=\"image\"", "--set", "env.depth_noise_a=0.05"]),
+            "imperfections.depth_noise_a = set is not allowed: expected unset with camera.observation = image",
         ),
         (
             train(&["--set", "env.observation=\"grid\"", "--set", "env.depth_noise_a=0.05"]),

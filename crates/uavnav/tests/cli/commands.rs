@@ -276,41 +276,57 @@ fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
     assert!(dir.is_some(), "no transfer result records the vehicle");
 }
 
-/// A run that sees a grid of cells (`--set env.observation="grid"`): it
+/// Runs that see cells (`--set env.observation="grid"` or `"image"`): each
 /// trains on nh-center, records the option, reproduces its final test with
-/// `eval`, and exports an ONNX model whose input is the 30-component
-/// observation and whose metadata names the cells; the front-end export,
-/// which computes band risks, is refused with one line, and so is the ROS 2 node.
+/// `eval`, and exports an ONNX model whose metadata names the cells (the
+/// image's behind its encoder, whose layout the config records); the
+/// front-end export, which computes band risks, is refused with one line,
+/// and so is the ROS 2 node.
 #[test]
-fn a_grid_run_trains_evaluates_and_exports() {
+fn grid_and_image_runs_train_evaluate_and_export() {
     let tmp_dir = tempfile::tempdir().unwrap();
-    let run = tmp_dir.path().join("grid");
-    let set = ["--set", "env.observation=\"grid\"", "--json"];
-    let test = json(&uavnav_owned(&small_train_args("sac", "nh-center", 600, 2, &run, &set)));
-    let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
-    assert!(cfg.contains("observation = \"grid\""), "{cfg}");
-    let e = json(&uavnav(&["eval", run.to_str().unwrap(), "--episodes", "6", "--json"]));
-    assert_eq!(
-        (e["success_rate"].clone(), e["avg_episode_length"].clone()),
-        (test["success_rate"].clone(), test["avg_episode_length"].clone())
-    );
-    let onnx = tmp_dir.path().join("grid.onnx");
-    let x = uavnav(&["export", run.to_str().unwrap(), "--out", onnx.to_str().unwrap()]);
-    assert!(x.status.success(), "{}", String::from_utf8_lossy(&x.stderr));
-    let bytes = std::fs::read(&onnx).unwrap();
-    let text = String::from_utf8_lossy(&bytes);
-    assert!(text.contains("d_r4_c4") && text.contains("of a 5 x 5 grid"), "the metadata names the cells");
-    let front = uavnav(&[
-        "export",
-        run.to_str().unwrap(),
-        "--out",
-        tmp_dir.path().join("f.onnx").to_str().unwrap(),
-        "--front-end",
-    ]);
-    assert_eq!(front.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&front.stderr).contains("--front-end computes band risks"));
-    // The ROS 2 node's front end computes band risks too: refused before it listens.
-    let node = uavnav(&["ros2", "node", run.to_str().unwrap()]);
-    assert_eq!(node.status.code(), Some(2));
-    assert!(String::from_utf8_lossy(&node.stderr).contains("computes band risks only"));
+    let cases = [
+        ("grid", vec![], "d_r4_c4", "cell (row 0, column 0) of a 5 x 5 grid"),
+        (
+            "image",
+            vec!["--set", "encoder.layout=\"cnn_gap\""],
+            "d_r11_c15",
+            "pixel (row 0, column 0) of a 12 x 16 grid",
+        ),
+    ];
+    for (observation, extra, last, meaning) in cases {
+        let run = tmp_dir.path().join(observation);
+        let option = format!("env.observation=\"{observation}\"");
+        let mut set = vec!["--set", option.as_str(), "--json"];
+        set.extend(extra.iter().copied());
+        let test = json(&uavnav_owned(&small_train_args("sac", "nh-center", 600, 2, &run, &set)));
+        let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
+        assert!(cfg.contains(&format!("observation = \"{observation}\"")), "{cfg}");
+        assert_eq!(cfg.contains("layout = \"cnn_gap\""), observation == "image", "{cfg}");
+        let e = json(&uavnav(&["eval", run.to_str().unwrap(), "--episodes", "6", "--json"]));
+        assert_eq!(
+            (e["success_rate"].clone(), e["avg_episode_length"].clone()),
+            (test["success_rate"].clone(), test["avg_episode_length"].clone())
+        );
+        let onnx = tmp_dir.path().join(format!("{observation}.onnx"));
+        let x = uavnav(&["export", run.to_str().unwrap(), "--out", onnx.to_str().unwrap()]);
+        assert!(x.status.success(), "{}", String::from_utf8_lossy(&x.stderr));
+        let bytes = std::fs::read(&onnx).unwrap();
+        let text = String::from_utf8_lossy(&bytes);
+        assert!(text.contains(last) && text.contains(meaning), "the metadata names the cells");
+        assert_eq!(text.contains("GlobalAveragePool"), observation == "image", "the encoder is in the graph");
+        let front = uavnav(&[
+            "export",
+            run.to_str().unwrap(),
+            "--out",
+            tmp_dir.path().join("f.onnx").to_str().unwrap(),
+            "--front-end",
+        ]);
+        assert_eq!(front.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&front.stderr).contains("--front-end computes band risks"));
+        // The ROS 2 node's front end computes band risks too: refused before it listens.
+        let node = uavnav(&["ros2", "node", run.to_str().unwrap()]);
+        assert_eq!(node.status.code(), Some(2));
+        assert!(String::from_utf8_lossy(&node.stderr).contains("computes band risks only"));
+    }
 }

@@ -93,6 +93,17 @@ fn every_stop_signal_between_steps_checkpoints_and_resume_finishes_like_an_unint
     }
 }
 
+/// An image run (issue 36), whose replay keeps its frames in 8 bits, once
+/// each: stopped after its first evaluation and resumed, it finishes as
+/// the uninterrupted run does, every file of results the same.
+#[test]
+fn an_image_run_stopped_and_resumed_finishes_like_an_uninterrupted_run() {
+    let tmp = tempfile::tempdir().unwrap();
+    let sets = ["env.observation=\"image\"", "eval.every=300"];
+    let full = reference(tmp.path(), 1200, &sets);
+    stopped_and_resumed(tmp.path(), &full, "image", 1200, &sets, "eval @300", "TERM", "nothing");
+}
+
 /// Between the gradient steps of one env step: 200 of them after each step
 /// from step 64 on, so nearly all of the run is spent there.
 #[test]
