@@ -23,6 +23,7 @@ const STUDIES: &[(&str, &str)] = &[
     ("generalization-3d", include_str!("../../../configs/experiments/generalization-3d.toml")),
     ("dynamic-3d", include_str!("../../../configs/experiments/dynamic-3d.toml")),
     ("flight-3d", include_str!("../../../configs/experiments/flight-3d.toml")),
+    ("perception-3d", include_str!("../../../configs/experiments/perception-3d.toml")),
 ];
 
 /// Fewest seeds a confirmatory study may declare: at 10, a mean's interval

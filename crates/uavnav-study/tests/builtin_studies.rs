@@ -14,6 +14,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
     // dynamic-3d: 3 methods.
     // flight-3d: 2 defaults (quadrotor) + vehicle 1 other level + airframe
     // 1 other level, × 2 methods = 6.
+    // perception-3d: 2 methods × 3 observations × 2 maps (factorial) = 12.
     let want = [
         ("ablation-2d", 5),
         ("main-3d", 5),
@@ -24,6 +25,7 @@ fn every_builtin_study_prepares_with_the_arms_counted_by_hand() {
         ("generalization-3d", 18),
         ("dynamic-3d", 3),
         ("flight-3d", 6),
+        ("perception-3d", 12),
     ];
     assert_eq!(builtin_names(), want.map(|(n, _)| n));
     for (name, arms) in want {
