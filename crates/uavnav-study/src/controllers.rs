@@ -11,7 +11,9 @@
 //! ```
 //!
 //! The stand-in's name is the arm's label with the method replaced by the
-//! controller; arms of several methods with one environment share it. A
+//! controller; arms of several methods with one environment share it, and
+//! so do arms that differ only in what their policy sees (a controller
+//! reads the band risks whatever the observation). A
 //! controller is deterministic, so its interval is a binomial one over the
 //! test episodes (Wilson), not one over seeds.
 
@@ -20,7 +22,6 @@ use crate::interval::Interval;
 use crate::plan::Plan;
 use crate::study::Study;
 use serde::Serialize;
-use std::collections::BTreeSet;
 use std::fmt::Write as _;
 use std::path::{Path, PathBuf};
 use uavnav_rl::transfer::{self, Target, TransferResult};
@@ -37,22 +38,30 @@ struct StandIn {
     episodes: usize,
 }
 
-/// The stand-ins of a study, one per controller and distinct arm suffix.
+/// The stand-ins of a study, one per controller and distinct arm
+/// environment. A controller reads its own sensor (the band risks), not
+/// what the arm's policy sees, so arms that differ only in their
+/// observation (`env.observation`, `env.cells`) share one, named after
+/// the first of them.
 fn stand_ins(study: &Study) -> Result<Vec<StandIn>> {
-    let mut seen = BTreeSet::new();
+    let mut seen = Vec::new();
     let mut out = Vec::new();
     for arm in study.arms() {
         let suffix = arm.label[arm.method.len()..].to_string();
         let cfg =
             study.request(&arm, 0).config().map_err(|e| StudyError::Invalid(format!("arm {}: {e}", arm.label)))?;
+        let mut env = cfg.env.clone();
+        env.variants.observation = None;
+        env.variants.cells = None;
         for c in &study.controllers {
-            let name = format!("{c}{suffix}");
-            if seen.insert(name.clone()) {
+            let key = (c.clone(), cfg.scenario.clone(), env.clone());
+            if !seen.contains(&key) {
+                seen.push(key);
                 out.push(StandIn {
-                    name,
+                    name: format!("{c}{suffix}"),
                     controller: c.clone(),
                     scenario: cfg.scenario.clone(),
-                    env: cfg.env.clone(),
+                    env: env.clone(),
                     episodes: cfg.eval.test_episodes,
                 });
             }
@@ -193,4 +202,22 @@ pub fn write(study: &Study, rows: &[ControllerSummary], md: &mut String) {
         let _ = writeln!(md, "| `{}` | {} |", r.name, cells.join(" | "));
     }
     let _ = writeln!(md);
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    /// perception-3d's 12 arms are 2 maps for a controller: each of its two
+    /// controllers flies nh-center and the thin map once, with the band
+    /// risks (APF could not fly a grid or an image observation).
+    #[test]
+    fn arms_that_differ_in_their_observation_share_a_controller() {
+        let study = Study::resolve("perception-3d").expect("a built-in study");
+        let names: Vec<String> = stand_ins(&study).expect("stand-ins").into_iter().map(|s| s.name).collect();
+        assert_eq!(names, ["straight", "apf", "straight@map=thin", "apf@map=thin"]);
+        for s in stand_ins(&study).expect("stand-ins") {
+            assert_eq!((s.env.variants.observation, s.env.variants.cells), (None, None), "{}", s.name);
+        }
+    }
 }
