@@ -120,6 +120,34 @@ def test_a_quadrotor_page_shows_its_attitude_motors_and_camera(uavnav_bin, tmp_p
     assert f"{s['motors'][k][0]:.3f}" in html and f"{math.degrees(theta):.1f}°" in html
 
 
+def test_an_image_page_shows_the_cells_the_policy_saw(uavnav_bin, run, tmp_path):
+    """With an image observation the panel draws, at each step, the 12 x 16
+    cells the policy saw: the page's levels are the env's observation at
+    that step (flying the recorded actions again), 8 bits a cell."""
+    from uavnav.envs import UavNavEnv
+    image_run = tmp_path / "image"
+    uavnav.train(method="sac", scenario="nh-center", steps=1000, seed=2, out=image_run,
+                 set=[*SETS, 'env.observation="image"'])
+    page = tmp_path / "image.html"
+    view(uavnav_bin, "view", image_run, "--episodes", "1", "--out", page)
+    ep = episodes(image_run)[1]
+    env = UavNavEnv("nh-center", observation="image")
+    obs, _ = env.reset(seed=ep["seed"])
+    seen = [obs[:192]]
+    for a in ep["steps"]["action"]:
+        obs, *_ = env.step(np.array(a, np.float32))
+        seen.append(obs[:192])
+    for k in sorted({0, ep["length"] // 2, ep["length"]}):
+        (side,) = report(page, f"#run=0&episode=1&step={k}")["sides"]
+        assert side["cells"] == [round(v * 255) for v in seen[k]], f"step {k}"
+    html = dom(page, "#run=0&episode=1&step=3")
+    assert "what the policy saw: its image, 12 × 16 cells" in html
+    # A band run's page has no cells.
+    view(uavnav_bin, "view", run, "--episodes", "1", "--out", tmp_path / "bands.html")
+    (side,) = report(tmp_path / "bands.html", "#run=0&episode=1&step=0")["sides"]
+    assert side["cells"] is None
+
+
 def test_a_study_page_switches_runs_and_compares_two_on_one_episode(uavnav_bin, tmp_path):
     page = tmp_path / "study.html"
     view(uavnav_bin, "view", PUBLISHED, "--episodes", "0,1", "--out", page)

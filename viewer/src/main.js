@@ -10,7 +10,7 @@ import * as THREE from 'three';
 import { OrbitControls } from 'three/examples/jsm/controls/OrbitControls.js';
 import { buildWorld, moverMeshes } from './scene.js';
 import { Flight } from './flight.js';
-import { column, legend } from './panel.js';
+import { cellLevels, column, legend } from './panel.js';
 
 const FORMAT = 1;
 const $ = (id) => document.getElementById(id);
@@ -131,6 +131,7 @@ function report() {
     movers: s.flight.movers.length,
     first_mover: s.flight.movers.length ? s.flight.moverPosition(0) : null,
     pose: s.missing ? null : s.flight.pose(),
+    cells: s.missing || !s.flight.episode.cells ? null : cellLevels(s.flight.episode.cells, s.flight.step),
     missing: s.missing,
   }));
   const r = { format: data.format, webgl: state.webgl, frames: state.frames, runs: data.runs.length, sides,

@@ -2,7 +2,8 @@
 // risks p1..pn (Eq. 7) as bars, the action taken at k and the reward terms
 // of Eq. 20-24 for the step k -> k+1, and on a quadrotor its attitude and
 // motor commands — each column of the page data's `steps` record
-// (rollout.rs, StepLog).
+// (rollout.rs, StepLog) — and with a grid or image observation the cells
+// the policy saw (replay.rs, CellsView).
 import { OUTCOME_COLOURS } from './scene.js';
 import { attitudeAt, yawAt } from './flight.js';
 
@@ -28,6 +29,28 @@ function bar(label, x, signed) {
   const cls = signed && v < 0 ? 'fill neg' : 'fill';
   return `<div class="bar"><span>${esc(label)}</span><div class="track"><div class="${cls}" style="${style}"></div></div>` +
     `<span class="num">${fmt(x)}</span></div>`;
+}
+
+/** The cells a grid or image policy saw at step k: each its nearest depth
+ * over the range in 8 bits, drawn dark (near) to light (far). */
+function cells(c, k) {
+  const levels = cellLevels(c, k);
+  let h = `<h2>what the policy saw: its ${esc(c.kind)}, ${c.rows} × ${c.cols} cells (dark: near)</h2>`;
+  h += `<div class="cells" style="display:grid;grid-template-columns:repeat(${c.cols},1fr);gap:1px;max-width:320px">`;
+  levels.forEach((v, i) => {
+    const d = ((15 * v) / 255).toFixed(1);
+    h += `<div title="row ${Math.floor(i / c.cols)}, column ${i % c.cols}: ${d} m" ` +
+      `style="aspect-ratio:1;background:rgb(${v},${v},${v})"></div>`;
+  });
+  return h + '</div>';
+}
+
+/** Step k's levels (0..255) of a cells record, row by row. */
+export function cellLevels(c, k) {
+  const s = c.levels[Math.min(k, c.levels.length - 1)];
+  const out = [];
+  for (let i = 0; i < s.length; i += 2) out.push(parseInt(s.slice(i, i + 2), 16));
+  return out;
 }
 
 function hex(c) {
@@ -66,6 +89,7 @@ export function column(flight, dt) {
   }
   h += '<h2>band risks p₁…p' + s.risks[k].length + ' (Eq. 7)</h2>';
   s.risks[k].forEach((r, i) => { h += bar(`p${i + 1}`, r, false); });
+  if (ep.cells) h += cells(ep.cells, k);
   if (k < ep.length) {
     const a = s.action[k];
     const names = ACTIONS[a.length] || a.map((_, i) => `a${i + 1}`);

@@ -8,7 +8,7 @@ use rand_xoshiro::{SplitMix64, Xoshiro256PlusPlus};
 use std::time::Instant;
 use uavnav_envs::Backends;
 use uavnav_rl::agent::Agent;
-use uavnav_rl::config::{env_options_with, ResolvedRun, RunConfig};
+use uavnav_rl::config::{env_options_with, merge, parse_set, ResolvedRun, RunConfig};
 use uavnav_rl::trainer::Trainer;
 use uavnav_sim::{EnvFactory, Scenario};
 
@@ -65,12 +65,16 @@ pub fn env(scenario: &str, set: &[String], steps: u64) -> Result<EnvSpeed> {
 
 /// A method's config for timing: Table 1's settings, no evaluation, long
 /// enough for `steps` after learning starts.
+/// The method's config on `scenario` with `--set` options (any key, as
+/// `train` takes them: `env.observation="image"`, `encoder.layout=...`).
 fn config(method: &str, scenario: &str, set: &[String], steps: u64) -> Result<RunConfig> {
     let mut t = uavnav_rl::method::base_table(method).map_err(|e| AppError::Invalid(e.to_string()))?;
     t.insert("scenario".into(), toml::Value::String(scenario.to_string()));
     t.insert("seed".into(), toml::Value::Integer(0));
+    for s in set {
+        merge(&mut t, &parse_set(s)?);
+    }
     let mut cfg = RunConfig::from_table(t, "benchmark")?;
-    cfg.env = env_options_with(&cfg.env, set)?;
     cfg.train.steps = cfg.train.learning_starts + steps + 1;
     cfg.eval.every = u64::MAX;
     Ok(cfg)
@@ -125,8 +129,8 @@ pub struct PolicySpeed {
 
 /// A freshly initialised policy's microseconds per action at batch 1, as
 /// onboard inference runs it.
-pub fn policy(method: &str, scenario: &str, actions: u64) -> Result<PolicySpeed> {
-    let run = ResolvedRun::new(config(method, scenario, &[], 1)?)?;
+pub fn policy(method: &str, scenario: &str, set: &[String], actions: u64) -> Result<PolicySpeed> {
+    let run = ResolvedRun::new(config(method, scenario, set, 1)?)?;
     let mut env = Backends.make(run.scenario(), 1)?.remove(0);
     let spec = env.spec().clone();
     let mut rng = Xoshiro256PlusPlus::seed_from_u64(0);

@@ -12,7 +12,10 @@
 //! records the run does not keep (published runs keep a few trajectories)
 //! is flown again: the run's policy on the same seed in our simulator,
 //! deterministic, so it is the episode the test flew (`tests/replay.rs`
-//! checks it field by field, on a fresh run and on published ones).
+//! checks it field by field, on a fresh run and on published ones). With
+//! a grid or image observation the page also holds, for each shown
+//! episode with per-step records, the cells the policy saw at each step
+//! (8 bits a cell, `cells_seen`).
 
 use crate::error::{io, Result, StudyError};
 use crate::precision::{mm, r4};
@@ -24,6 +27,7 @@ use uavnav_sim::rollout::{Episode, StepLog, TEST_SEED_BASE};
 use uavnav_sim::scene::Scene;
 use uavnav_sim::sensor::DepthCamera;
 use uavnav_sim::uav_env::UavEnv;
+use uavnav_sim::world::{Scratch, View, World};
 use uavnav_sim::{Env, Outcome, ScenarioConfig, Stop};
 
 /// The page data's format version: the viewer refuses another.
@@ -104,6 +108,46 @@ struct EpisodeView {
     /// Each mover's displacement from its scene position at every step's
     /// time `k·Δt` (`[step][mover]`); empty without movers.
     movers: Vec<Vec<[f64; 3]>>,
+    /// With a grid or image observation (and per-step records): what the
+    /// policy saw at each step.
+    #[serde(skip_serializing_if = "Option::is_none")]
+    cells: Option<CellsView>,
+}
+
+/// A grid's or an image's cells at every step, as the policy saw them:
+/// each step's `rows × cols` levels k (the value k/255 of d/range, row by
+/// row from the top left) as hex, two digits a cell.
+#[derive(Clone, Debug, Serialize)]
+struct CellsView {
+    kind: &'static str,
+    rows: usize,
+    cols: usize,
+    levels: Vec<String>,
+}
+
+/// The cells of a grid or image observation along episode `e`, from its
+/// recorded poses: the env's observation is the true pose's exact cell
+/// minima, quantised (the camera's errors are refused with cells), so they
+/// are computed again here rather than stored with every run.
+fn cells_seen(world: &World, scenario: &ScenarioConfig, e: &Episode) -> Option<CellsView> {
+    let kind = scenario.camera.observation.cells()?;
+    let yaw = &e.steps.as_ref()?.yaw;
+    let cam = &scenario.camera;
+    let (rows, cols) = cam.grid();
+    let (mut scratch, mut depths, mut seen) = (Scratch::default(), vec![0.0; rows * cols], vec![0.0; rows * cols]);
+    let levels = e
+        .trajectory
+        .iter()
+        .zip(yaw)
+        .enumerate()
+        .map(|(k, (p, &yaw))| {
+            let view = View { pos: glam::DVec3::from_array(*p), yaw, t: k as f64 * scenario.task.dt };
+            world.cell_minima(cam, view, (rows, cols), &mut scratch, &mut depths);
+            cam.grid_features(&depths, &mut seen);
+            seen.iter().map(|v| format!("{:02x}", (v * 255.0).round() as u8)).collect()
+        })
+        .collect();
+    Some(CellsView { kind, rows, cols, levels })
 }
 
 impl Replay {
@@ -225,6 +269,7 @@ impl Replay {
                 return Err(io(dir, format!("scenario {} has no vehicle to replay", cfg.scenario)));
             };
             let movers = mover_offsets(scene, scenario.task.dt, e.length);
+            let cells = cells_seen(&World::new(scene.clone()), scenario, e);
             let view = scene_view(scene.clone(), scenario);
             let scene = match self.scenes.iter().position(|s| *s == view) {
                 Some(i) => i,
@@ -245,6 +290,7 @@ impl Replay {
                 trajectory: e.trajectory.iter().map(|p| p.map(mm)).collect(),
                 steps: e.steps.as_ref().map(rounded),
                 movers,
+                cells,
             });
         }
         self.runs.push(RunView {

@@ -23,8 +23,9 @@ pub struct TrainBench {
     /// Steps to time after the learning_starts warm-up.
     #[arg(long, default_value_t = 20_000)]
     pub steps: u64,
-    /// An env option, e.g. --set env.vehicle="quadrotor" (repeatable; env.KEY only).
-    #[arg(long = "set", value_name = "env.KEY=VALUE")]
+    /// A config option, e.g. --set env.observation="image" or
+    /// --set encoder.layout="cnn_gap" (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
     pub set: Vec<String>,
     #[arg(long)]
     pub json: bool,
@@ -38,6 +39,9 @@ pub struct PolicyBench {
     pub scenario: String,
     #[arg(long, default_value_t = 200_000)]
     pub actions: u64,
+    /// A config option, e.g. --set env.observation="image" (repeatable).
+    #[arg(long = "set", value_name = "KEY=VALUE")]
+    pub set: Vec<String>,
     #[arg(long)]
     pub json: bool,
 }
@@ -82,7 +86,7 @@ pub fn run(c: BenchCmd) -> Result<()> {
             }
         }
         BenchCmd::Policy(b) => {
-            let r = bench::policy(&b.method, &b.scenario, b.actions)?;
+            let r = bench::policy(&b.method, &b.scenario, &b.set, b.actions)?;
             if b.json {
                 println!("{}", serde_json::to_string(&r)?);
             } else {
