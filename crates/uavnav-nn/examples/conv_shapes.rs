@@ -9,31 +9,78 @@
 //! times the whole encoder's forward and backward at that batch and its
 //! forward at batch 1 (the policy's inference).
 
-use std::time::Instant;
 use uavnav_nn::conv::{im2col, Conv2d, ConvGeometry};
 use uavnav_nn::{general_product, product, Cnn, CnnTape, Epilogue, Init, MapShape, Params, Product, StageSpec};
 
-type Call<'a> = Box<dyn FnMut() + 'a>;
+mod timing;
 
-/// Median µs per call of each closure, rounds interleaved.
-fn medians(calls: &mut [Call], reps: usize) -> Vec<f64> {
-    let mut times = vec![Vec::new(); calls.len()];
-    for _ in 0..21 {
-        for (f, t) in calls.iter_mut().zip(&mut times) {
-            let start = Instant::now();
-            for _ in 0..reps {
-                f();
-            }
-            t.push(start.elapsed().as_secs_f64() / reps as f64 * 1e6);
+/// Median µs per call of each closure, rounds of `reps` interleaved.
+fn medians(calls: &mut [timing::Call], reps: usize) -> Vec<f64> {
+    timing::medians(calls, reps).into_iter().map(|s| s * 1e6).collect()
+}
+
+/// The three products of a convolution on its im2col matrix `X`
+/// (`m × k`), for `n` output channels: `Y = X·Ŵᵀ + b` with the ReLU, `dŴ =
+/// dYᵀ·X`, `dX = dY·Ŵ`.
+#[derive(Clone, Copy)]
+struct Products {
+    m: usize,
+    k: usize,
+    n: usize,
+}
+
+impl Products {
+    fn forward<'a>(self, x: &'a [f32], wt: &'a [f32], bias: &'a [f32], y: &'a mut [f32]) -> Product<'a, f32> {
+        let Products { m, k, n } = self;
+        Product {
+            m,
+            k,
+            n,
+            a: x,
+            rsa: k,
+            csa: 1,
+            b: wt,
+            rsb: n,
+            init: Init::Bias(bias),
+            then: Epilogue::Relu,
+            c: y,
+            rsc: n,
         }
     }
-    times
-        .into_iter()
-        .map(|mut t| {
-            t.sort_by(f64::total_cmp);
-            t[t.len() / 2]
-        })
-        .collect()
+    fn weight_gradient<'a>(self, dy: &'a [f32], x: &'a [f32], dw: &'a mut [f32]) -> Product<'a, f32> {
+        let Products { m, k, n } = self;
+        Product {
+            m: n,
+            k: m,
+            n: k,
+            a: dy,
+            rsa: 1,
+            csa: n,
+            b: x,
+            rsb: k,
+            init: Init::Zero,
+            then: Epilogue::None,
+            c: dw,
+            rsc: k,
+        }
+    }
+    fn input_gradient<'a>(self, dy: &'a [f32], w: &'a [f32], dx: &'a mut [f32]) -> Product<'a, f32> {
+        let Products { m, k, n } = self;
+        Product {
+            m,
+            k: n,
+            n: k,
+            a: dy,
+            rsa: n,
+            csa: 1,
+            b: w,
+            rsb: k,
+            init: Init::Zero,
+            then: Epilogue::None,
+            c: dx,
+            rsc: k,
+        }
+    }
 }
 
 fn main() {
@@ -64,106 +111,16 @@ fn main() {
         let (mut d1, mut d2) = (vec![0f32; m * k], vec![0f32; m * k]);
         let (mut c2, mut c3, mut y3) = (Vec::new(), Vec::new(), Vec::new());
         let layer = Conv2d::<f32>::new(g, &mut rng).expect("geometry");
-        let relu = Epilogue::Relu;
+        let p = Products { m, k, n };
         let t = medians(
             &mut [
                 Box::new(|| im2col(&g, b, &x, &mut c2)),
-                Box::new(|| {
-                    product(Product {
-                        m,
-                        k,
-                        n,
-                        a: &cols,
-                        rsa: k,
-                        csa: 1,
-                        b: &wt,
-                        rsb: n,
-                        init: Init::Bias(&bias),
-                        then: relu,
-                        c: &mut y1,
-                        rsc: n,
-                    })
-                }),
-                Box::new(|| {
-                    general_product(Product {
-                        m,
-                        k,
-                        n,
-                        a: &cols,
-                        rsa: k,
-                        csa: 1,
-                        b: &wt,
-                        rsb: n,
-                        init: Init::Bias(&bias),
-                        then: relu,
-                        c: &mut y2,
-                        rsc: n,
-                    })
-                }),
-                Box::new(|| {
-                    product(Product {
-                        m: n,
-                        k: m,
-                        n: k,
-                        a: &dy,
-                        rsa: 1,
-                        csa: n,
-                        b: &cols,
-                        rsb: k,
-                        init: Init::Zero,
-                        then: Epilogue::None,
-                        c: &mut g1,
-                        rsc: k,
-                    })
-                }),
-                Box::new(|| {
-                    general_product(Product {
-                        m: n,
-                        k: m,
-                        n: k,
-                        a: &dy,
-                        rsa: 1,
-                        csa: n,
-                        b: &cols,
-                        rsb: k,
-                        init: Init::Zero,
-                        then: Epilogue::None,
-                        c: &mut g2,
-                        rsc: k,
-                    })
-                }),
-                Box::new(|| {
-                    product(Product {
-                        m,
-                        k: n,
-                        n: k,
-                        a: &dy,
-                        rsa: n,
-                        csa: 1,
-                        b: &w,
-                        rsb: k,
-                        init: Init::Zero,
-                        then: Epilogue::None,
-                        c: &mut d1,
-                        rsc: k,
-                    })
-                }),
-                Box::new(|| {
-                    general_product(Product {
-                        m,
-                        k: n,
-                        n: k,
-                        a: &dy,
-                        rsa: n,
-                        csa: 1,
-                        b: &w,
-                        rsb: k,
-                        init: Init::Zero,
-                        then: Epilogue::None,
-                        c: &mut d2,
-                        rsc: k,
-                    })
-                }),
+                Box::new(|| product(p.forward(&cols, &wt, &bias, &mut y1))),
+                Box::new(|| general_product(p.forward(&cols, &wt, &bias, &mut y2))),
+                Box::new(|| product(p.weight_gradient(&dy, &cols, &mut g1))),
+                Box::new(|| general_product(p.weight_gradient(&dy, &cols, &mut g2))),
+                Box::new(|| product(p.input_gradient(&dy, &w, &mut d1))),
+                Box::new(|| general_product(p.input_gradient(&dy, &w, &mut d2))),
                 Box::new(|| layer.forward(b, &x, Some(uavnav_nn::Activation::Relu), &mut c3, &mut y3)),
             ],
             20,

@@ -11,30 +11,14 @@
 // The peak loop is std::arch intrinsics on registers only.
 #![allow(unsafe_code)]
 
-use std::time::Instant;
 use uavnav_nn::{general_product, product, Epilogue, Init, Product};
 
-type Call<'a> = Box<dyn FnMut() + 'a>;
+mod timing;
+use timing::Call;
 
-/// Median ns per call of each closure, rounds interleaved.
+/// Median ns per call of each closure, rounds of 200 interleaved.
 fn medians(calls: &mut [Call]) -> Vec<f64> {
-    let mut times = vec![Vec::new(); calls.len()];
-    for _ in 0..21 {
-        for (f, t) in calls.iter_mut().zip(&mut times) {
-            let start = Instant::now();
-            for _ in 0..200 {
-                f();
-            }
-            t.push(start.elapsed().as_secs_f64() / 200.0 * 1e9);
-        }
-    }
-    times
-        .into_iter()
-        .map(|mut t| {
-            t.sort_by(f64::total_cmp);
-            t[t.len() / 2]
-        })
-        .collect()
+    timing::medians(calls, 200).into_iter().map(|s| s * 1e9).collect()
 }
 
 fn main() {
@@ -198,7 +182,7 @@ fn ns_per_fma() -> Option<(f64, usize)> {
         let wide = is_x86_feature_detected!("avx512f");
         if wide || is_x86_feature_detected!("avx2") && is_x86_feature_detected!("fma") {
             let run = || {
-                let start = Instant::now();
+                let start = std::time::Instant::now();
                 // SAFETY: the CPU has the unit (checked above).
                 std::hint::black_box(unsafe {
                     if wide {
