@@ -1,18 +1,22 @@
 //! Soft Actor-Critic with automatic temperature (Section 4.5, Eq. 45–54), in
 //! Stable-Baselines3's update order: temperature, critics, actor, targets.
 //!
+//! With a shared image encoder (`ImageInput::shared`) the critics read the
+//! actor's features without training it, as SB3 does.
+//!
 //! Two conventions follow SB3, on which the paper's public code builds: the
 //! critic loss is `½ Σ_i` of the per-critic losses of Eq. 47/48, and the
 //! temperature loss of Eq. 53 is taken on `log α` (`−log α · (log π + H̄)`).
 
 use super::{first_non_finite, Scalar1, UpdateStats};
 use crate::policy::critic::{Critics, CriticsTape};
+use crate::policy::encoder::Encoder;
 use crate::policy::gaussian::{GaussianActor, GaussianTape};
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
 use rand_distr::{Distribution, StandardNormal};
-use uavnav_nn::{Adam, Params, Scalar};
+use uavnav_nn::{Access, Adam, Name, Params, Scalar, Visitor};
 
 #[derive(Clone, Debug, PartialEq)]
 pub struct SacConfig {
@@ -60,8 +64,15 @@ impl<T: Scalar> Sac<T> {
     pub fn new(cfg: SacConfig, spec: &NetSpec, rng: &mut impl Rng) -> Self {
         let mut actor = GaussianActor::new(spec, rng);
         let mut critics = Critics::new(2, spec, rng);
-        let mut critics_target = critics.clone();
-        critics_target.copy_from(&mut critics);
+        // A shared encoder is the actor's; the target critics keep a copy (SB3).
+        let critics_target = match actor.encoder().filter(|_| spec.shares_encoder()) {
+            Some(e) => critics.clone().with_encoder(e.clone()),
+            None => {
+                let mut t = critics.clone();
+                t.copy_from(&mut critics);
+                t
+            }
+        };
         let mut log_alpha = Scalar1::new(T::of(cfg.initial_alpha.ln()));
         let actor_opt = Adam::new(cfg.lr, &mut actor);
         let critic_opt = Adam::new(cfg.lr, &mut critics);
@@ -108,6 +119,9 @@ impl<T: Scalar> Sac<T> {
         let gamma = T::of(self.cfg.gamma);
 
         let Sac { actor, critics, critics_target, log_alpha, actor_opt, critic_opt, alpha_opt, tapes, .. } = self;
+        // With a shared encoder the critics read the actor's E(s) from the
+        // a^π pass below, without its gradient (SB3's `set_grad_enabled(False)`).
+        let shared = critics.encoder().is_none() && actor.encoder().is_some();
 
         // Eq. 45: a' ~ π(·|s'), and its log-probability.
         actor.forward(&mut tapes.next, b, &batch.next_obs, eps_next);
@@ -115,6 +129,8 @@ impl<T: Scalar> Sac<T> {
 
         // Eq. 51: a^π ~ π(·|s), kept on its tape for the actor's update below.
         actor.forward(&mut tapes.pi, b, &batch.obs, eps_pi);
+        let features = if shared { tapes.pi.features().to_vec() } else { Vec::new() };
+        let s_critic: &[T] = if shared { &features } else { &batch.obs };
 
         // Eq. 53 on log α; α for this step is the value before the update.
         let alpha = T::of(log_alpha.value[0].f64().exp());
@@ -133,7 +149,7 @@ impl<T: Scalar> Sac<T> {
             .collect();
 
         // Eq. 47/48: ½ Σ_i (1/B) Σ_b w_b (Q_i(s_b, a_b) − y_b)².
-        let q = critics.forward(&mut tapes.critics, b, &batch.obs, &batch.actions);
+        let q = critics.forward(&mut tapes.critics, b, s_critic, &batch.actions);
         let mut critic_loss = 0.0;
         let dq: Vec<Vec<T>> = q
             .iter()
@@ -153,14 +169,14 @@ impl<T: Scalar> Sac<T> {
 
         // Eq. 49: δ = y − min_i Q_i(s, a) with the updated critics.
         let td_error = if want_td {
-            let q_after = critics.forward(&mut tapes.critics, b, &batch.obs, &batch.actions);
+            let q_after = critics.forward(&mut tapes.critics, b, s_critic, &batch.actions);
             (0..b).map(|j| (y[j] - q_after[0][j].min(q_after[1][j])).f64()).collect()
         } else {
             Vec::new()
         };
 
         // Eq. 52: L_π = (1/B) Σ_b [α log π(a^π_b|s_b) − min_i Q_i(s_b, a^π_b)].
-        let q_pi = critics.forward(&mut tapes.critics, b, &batch.obs, tapes.pi.actions());
+        let q_pi = critics.forward(&mut tapes.critics, b, s_critic, tapes.pi.actions());
         let mut dq_pi = vec![vec![T::zero(); b]; 2];
         let mut actor_loss = 0.0;
         for j in 0..b {
@@ -174,9 +190,28 @@ impl<T: Scalar> Sac<T> {
         actor.backward(&mut tapes.pi, d_actions, &d_log_prob);
         first_non_finite(&mut non_finite, "actor", actor_opt.step(actor));
 
-        // Eq. 54.
-        critics_target.polyak_from(critics, T::of(self.cfg.tau));
+        // Eq. 54 (with a shared encoder, the target's copy follows the actor's).
+        let tau = T::of(self.cfg.tau);
+        match actor.encoder_mut().filter(|_| shared) {
+            Some(encoder) => critics_target.polyak_from(&mut SharedCritics { encoder, critics }, tau),
+            None => critics_target.polyak_from(critics, tau),
+        }
 
         UpdateStats { critic_loss, actor_loss: Some(actor_loss), alpha: Some(alpha.f64()), td_error, non_finite }
+    }
+}
+
+/// The actor's encoder, then the critics: the parameters SAC's target
+/// critics hold with a shared encoder, in their order (a critic set visits
+/// its encoder first), for Eq. 54.
+struct SharedCritics<'a, T: Scalar> {
+    encoder: &'a mut Encoder<T>,
+    critics: &'a mut Critics<T>,
+}
+
+impl<T: Scalar> Params<T> for SharedCritics<'_, T> {
+    fn visit_with(&mut self, prefix: &Name, access: Access, f: &mut Visitor<T>) {
+        self.encoder.visit_with(prefix, access, f);
+        self.critics.visit_with(prefix, access, f);
     }
 }

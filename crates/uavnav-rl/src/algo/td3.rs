@@ -5,6 +5,7 @@
 use super::{first_non_finite, mean, UpdateStats};
 use crate::policy::critic::{Critics, CriticsTape};
 use crate::policy::deterministic::{DeterministicActor, DeterministicTape};
+use crate::policy::encoder::EncoderTape;
 use crate::policy::NetSpec;
 use crate::replay::Batch;
 use rand::Rng;
@@ -52,6 +53,8 @@ struct Td3Tapes<T: Scalar> {
     actor: DeterministicTape<T>,
     target: CriticsTape<T>,
     critics: CriticsTape<T>,
+    /// The actor's E(s) for the critics, with a shared encoder.
+    features: EncoderTape<T>,
 }
 
 impl<T: Scalar> Td3<T> {
@@ -113,7 +116,12 @@ impl<T: Scalar> Td3<T> {
         for (a, e) in next_actions.iter_mut().zip(noise) {
             *a = (*a + e.max(-c).min(c)).max(-T::one()).min(T::one());
         }
-        let q_next = self.critics_target.forward(&mut t.target, b, &batch.next_obs, &next_actions);
+        // With a shared encoder the critics read the actors' E(s) (SB3: the
+        // target critics the target actor's), without their gradient.
+        let shared = self.critics.encoder().is_none() && self.actor.encoder().is_some();
+        let next_s = if shared { t.target_actor.features().to_vec() } else { Vec::new() };
+        let next_s: &[T] = if shared { &next_s } else { &batch.next_obs };
+        let q_next = self.critics_target.forward(&mut t.target, b, next_s, &next_actions);
         let gamma = T::of(self.cfg.gamma);
         let y: Vec<T> = (0..b)
             .map(|j| {
@@ -123,7 +131,12 @@ impl<T: Scalar> Td3<T> {
             .collect();
 
         // Σ_i (1/B) Σ_b w_b (Q_i − y)² (SB3 sums the per-critic MSEs).
-        let q = self.critics.forward(&mut t.critics, b, &batch.obs, &batch.actions);
+        let s_critic = match self.actor.encoder().filter(|_| shared) {
+            Some(e) => e.forward(&mut t.features, b, &batch.obs).to_vec(),
+            None => Vec::new(),
+        };
+        let s_critic: &[T] = if shared { &s_critic } else { &batch.obs };
+        let q = self.critics.forward(&mut t.critics, b, s_critic, &batch.actions);
         let mut critic_loss = 0.0;
         let two = T::of(2.0);
         let dq: Vec<Vec<T>> = q
@@ -144,7 +157,7 @@ impl<T: Scalar> Td3<T> {
         first_non_finite(&mut non_finite, "critic", self.critic_opt.step(&mut self.critics));
 
         let td_error = if want_td {
-            let q_after = self.critics.forward(&mut t.critics, b, &batch.obs, &batch.actions);
+            let q_after = self.critics.forward(&mut t.critics, b, s_critic, &batch.actions);
             (0..b).map(|j| (y[j] - q_after.iter().map(|q| q[j]).fold(T::infinity(), |a, x| a.min(x))).f64()).collect()
         } else {
             Vec::new()
@@ -154,7 +167,7 @@ impl<T: Scalar> Td3<T> {
         let mut actor_loss = None;
         if self.updates.is_multiple_of(self.cfg.policy_delay) {
             let actions = self.actor.forward(&mut t.actor, b, &batch.obs);
-            let q_pi = self.critics.forward(&mut t.critics, b, &batch.obs, actions);
+            let q_pi = self.critics.forward(&mut t.critics, b, s_critic, actions);
             actor_loss = Some(-mean(&q_pi[0]));
             let mut dq_pi = vec![vec![T::zero(); b]; self.cfg.n_critics];
             dq_pi[0] = vec![-inv_b; b];

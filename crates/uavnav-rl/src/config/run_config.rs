@@ -99,6 +99,10 @@ pub struct EncoderSection {
     /// Stages given one by one (`[[encoder.stages]]`), instead of the layout.
     #[serde(default, skip_serializing_if = "Option::is_none")]
     pub stages: Option<Vec<StageSpec>>,
+    /// One encoder for the actor and the critics (SB3's
+    /// `share_features_extractor = True`); otherwise each has its own.
+    #[serde(default, skip_serializing_if = "std::ops::Not::not")]
+    pub shared: bool,
 }
 
 impl EncoderSection {
@@ -255,7 +259,7 @@ impl RunConfig {
         act_dim: usize,
         image: Option<[usize; 2]>,
     ) -> Result<NetSpec, ConfigError> {
-        let image = image.map(|size| ImageInput { size, stages: self.encoder.stages() });
+        let image = image.map(|size| ImageInput { size, stages: self.encoder.stages(), shared: self.encoder.shared });
         if let Some(i) = &image {
             i.out_dim().map_err(|e| ConfigError::Invalid {
                 field: "encoder".into(),

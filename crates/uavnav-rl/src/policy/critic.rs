@@ -41,7 +41,8 @@ pub struct CriticsTape<T: Scalar> {
 impl<T: Scalar> Critics<T> {
     pub fn new(n: usize, spec: &NetSpec, rng: &mut impl Rng) -> Self {
         let (obs_dim, act_dim, activation) = (spec.feature_dim(), spec.act_dim, spec.activation);
-        let encoder = spec.encoder(rng);
+        // With a shared encoder the critics read the actor's features.
+        let encoder = if spec.shares_encoder() { None } else { spec.encoder(rng) };
         let mut sizes = vec![obs_dim + act_dim];
         sizes.extend_from_slice(&spec.hidden);
         sizes.push(1);
@@ -62,7 +63,15 @@ impl<T: Scalar> Critics<T> {
         self.encoder.as_ref()
     }
 
-    /// `Q_i(s, a)` for every critic: `out[i][b]`.
+    /// These critics reading the raw state through `encoder` of their own
+    /// (SAC's target critics with a shared encoder: a copy of the actor's).
+    pub fn with_encoder(mut self, encoder: Encoder<T>) -> Self {
+        self.encoder = Some(encoder);
+        self
+    }
+
+    /// `Q_i(s, a)` for every critic: `out[i][b]`; `obs` is the state, or
+    /// with a shared encoder the features `[E(s), rest]` the actor's gave.
     pub fn forward<'t>(&self, tape: &'t mut CriticsTape<T>, batch: usize, obs: &[T], act: &[T]) -> &'t [Vec<T>] {
         let (d, k) = (self.obs_dim, self.act_dim);
         let CriticsTape { encoder, input, nets, q, .. } = tape;

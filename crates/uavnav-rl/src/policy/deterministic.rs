@@ -42,6 +42,10 @@ impl<T: Scalar> DeterministicTape<T> {
     pub fn gate(&self) -> Option<&[T]> {
         self.body.gate()
     }
+    /// With an encoder, `f = [E(s), rest]` of this pass.
+    pub fn features(&self) -> &[T] {
+        self.encoder.features()
+    }
 }
 
 impl<T: Scalar> DeterministicActor<T> {

@@ -8,7 +8,8 @@
 //!
 //! Without an image, E is the identity (the flatten extractor) and no
 //! encoder exists. The actor and each critic set have encoders of their
-//! own (SB3's default for SAC and TD3, `share_features_extractor = False`).
+//! own (SB3's default for SAC and TD3, `share_features_extractor = False`),
+//! or with `shared` the critics read the actor's (`ImageInput::shared`).
 
 use rand::Rng;
 use serde::{Deserialize, Serialize};
@@ -20,6 +21,12 @@ pub struct ImageInput {
     /// Rows × columns of the one-channel image.
     pub size: [usize; 2],
     pub stages: Vec<StageSpec>,
+    /// One encoder, the actor's, which the critics read without training
+    /// it (SB3's `share_features_extractor = True`: the critics' loss does
+    /// not reach it, the actor's does); SAC's target critics keep a copy
+    /// of their own that follows it by Polyak averaging, TD3's read the
+    /// target actor's.
+    pub shared: bool,
 }
 
 impl ImageInput {
@@ -47,6 +54,13 @@ pub struct EncoderTape<T: Scalar> {
     cnn: CnnTape<T>,
     f: Vec<T>,
     d_cnn: Vec<T>,
+}
+
+impl<T: Scalar> EncoderTape<T> {
+    /// `f = [E(image), rest]` of the last forward pass.
+    pub fn features(&self) -> &[T] {
+        &self.f
+    }
 }
 
 impl<T: Scalar> Encoder<T> {

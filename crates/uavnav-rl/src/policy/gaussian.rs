@@ -66,6 +66,10 @@ impl<T: Scalar> GaussianTape<T> {
     pub fn gate(&self) -> Option<&[T]> {
         self.body.gate()
     }
+    /// With an encoder, `f = [E(s), rest]` of this pass.
+    pub fn features(&self) -> &[T] {
+        self.encoder.features()
+    }
 }
 
 impl<T: Scalar> GaussianActor<T> {
@@ -93,6 +97,9 @@ impl<T: Scalar> GaussianActor<T> {
     }
     pub fn encoder(&self) -> Option<&Encoder<T>> {
         self.encoder.as_ref()
+    }
+    pub fn encoder_mut(&mut self) -> Option<&mut Encoder<T>> {
+        self.encoder.as_mut()
     }
     pub fn body(&self) -> &Body<T> {
         &self.body

@@ -64,6 +64,11 @@ impl NetSpec {
         Some(Encoder::new(i, self.obs_dim, rng).expect("RunConfig::net_spec checked the encoder"))
     }
 
+    /// Whether the critics read the actor's encoder (`ImageInput::shared`).
+    pub fn shares_encoder(&self) -> bool {
+        self.image.as_ref().is_some_and(|i| i.shared)
+    }
+
     /// The actor MLP's hidden widths: `hidden`, except for `Wide`, whose
     /// first layer gains the units that DPCA's gate has parameters for.
     /// A unit of the first layer costs `obs_dim + 1` weights in and one per

@@ -487,7 +487,7 @@ fn image_encoders_learn_through_every_network() {
     let d = pixels + rest;
     for body in [BodyKind::Mlp, BodyKind::Dpca] {
         let mut net = spec(d, k, &[8, 6], Activation::Tanh, body, 5);
-        net.image = Some(ImageInput { size: [4, 6], stages: stages.clone() });
+        net.image = Some(ImageInput { size: [4, 6], stages: stages.clone(), shared: false });
         assert_eq!(net.feature_dim(), 4 + rest);
         let mut r = rng();
         let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
@@ -520,7 +520,7 @@ fn image_encoders_learn_through_every_network() {
         );
     }
     let mut net = spec(d, k, &[8, 6], Activation::Relu, BodyKind::Mlp, 5);
-    net.image = Some(ImageInput { size: [4, 6], stages });
+    net.image = Some(ImageInput { size: [4, 6], stages, shared: false });
     let mut r = rng();
     let obs: Vec<f64> = (0..b * d).map(|_| r.random_range(0.0..1.0)).collect();
     let act = randv(&mut r, b * k);

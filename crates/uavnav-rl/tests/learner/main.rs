@@ -5,6 +5,7 @@
 
 mod common;
 
+mod encoders;
 mod gradients;
 mod old_runs;
 mod precision;

@@ -279,7 +279,8 @@ fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
 /// Runs that see cells (`--set env.observation="grid"` or `"image"`): each
 /// trains on nh-center, records the option, reproduces its final test with
 /// `eval`, and exports an ONNX model whose metadata names the cells (the
-/// image's behind its encoder, whose layout the config records); the
+/// image's behind its encoder, whose layout and sharing the config
+/// records); the
 /// front-end export, which computes band risks, is refused with one line,
 /// and so is the ROS 2 node.
 #[test]
@@ -293,22 +294,24 @@ fn grid_and_image_runs_train_evaluate_and_export() {
             "d_r11_c15",
             "pixel (row 0, column 0) of a 12 x 16 grid",
         ),
+        ("image", vec!["--set", "encoder.shared=true"], "d_r11_c15", "pixel (row 0, column 0) of a 12 x 16 grid"),
     ];
-    for (observation, extra, last, meaning) in cases {
-        let run = tmp_dir.path().join(observation);
+    for (i, (observation, extra, last, meaning)) in cases.into_iter().enumerate() {
+        let run = tmp_dir.path().join(format!("{observation}{i}"));
         let option = format!("env.observation=\"{observation}\"");
         let mut set = vec!["--set", option.as_str(), "--json"];
         set.extend(extra.iter().copied());
         let test = json(&uavnav_owned(&small_train_args("sac", "nh-center", 600, 2, &run, &set)));
         let cfg = std::fs::read_to_string(run.join("config.toml")).unwrap();
         assert!(cfg.contains(&format!("observation = \"{observation}\"")), "{cfg}");
-        assert_eq!(cfg.contains("layout = \"cnn_gap\""), observation == "image", "{cfg}");
+        assert_eq!(cfg.contains("layout = \"cnn_gap\""), i == 1, "{cfg}");
+        assert_eq!(cfg.contains("shared = true"), i == 2, "{cfg}");
         let e = json(&uavnav(&["eval", run.to_str().unwrap(), "--episodes", "6", "--json"]));
         assert_eq!(
             (e["success_rate"].clone(), e["avg_episode_length"].clone()),
             (test["success_rate"].clone(), test["avg_episode_length"].clone())
         );
-        let onnx = tmp_dir.path().join(format!("{observation}.onnx"));
+        let onnx = tmp_dir.path().join(format!("{observation}{i}.onnx"));
         let x = uavnav(&["export", run.to_str().unwrap(), "--out", onnx.to_str().unwrap()]);
         assert!(x.status.success(), "{}", String::from_utf8_lossy(&x.stderr));
         let bytes = std::fs::read(&onnx).unwrap();
