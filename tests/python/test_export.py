@@ -188,12 +188,20 @@ def test_an_image_policy_exports_and_acts_as_ours(tmp_path, uavnav_bin):
     obs = obs.astype(np.float32)
     np.testing.assert_allclose(s.run(None, {"observation": obs})[0], policy(obs), rtol=0, atol=TOL)
     env = UavNavEnv("nh-center", observation="image")
+    # The NumPy front end (a flight stack's): the image's pixel minima per
+    # cell, never nearer than the simulator's exact ones; the rest the same.
+    front = FrontEnd.from_metadata(props)
     episodes = [json.loads(line) for line in (run / "test_episodes.jsonl").read_text().splitlines()]
     steps = 0
     for ep in episodes:
         obs, _ = env.reset(seed=ep["seed"])
         assert obs.shape == (197,)
         for recorded in ep["steps"]["action"]:
+            t = env.telemetry()
+            d0 = np.hypot(t["goal"][0] - t["start"][0], t["goal"][1] - t["start"][1])
+            ref = front.observation(env.depth_image(), t["position"], t["yaw"], t["goal"], d0, t["command"][:2])
+            assert np.all(ref[:192] >= obs[:192] - 1e-6)
+            np.testing.assert_allclose(ref[192:], obs[192:], rtol=0, atol=1e-6)
             np.testing.assert_allclose(s.run(None, {"observation": obs[None]})[0][0], recorded, rtol=0, atol=TOL)
             obs, *_ = env.step(np.array(recorded, np.float32))
             steps += 1

@@ -313,3 +313,48 @@ def test_ten_thousand_hostile_messages_are_dropped_with_bounded_memory(model, no
     # A flood is said in a few lines a second, not one a message.
     assert len(text.splitlines()) < 400, len(text.splitlines())
     assert "more messages dropped in the last second" in text
+
+
+@pytest.fixture(scope="module")
+def image_run(tmp_path_factory):
+    """A policy that sees the 12 x 16 depth image (issue 36), briefly trained, and its ONNX file."""
+    base = tmp_path_factory.mktemp("image")
+    sets = ['env.observation="image"', "train.learning_starts=200", "eval.every=400", "eval.test_episodes=1",
+            "eval.episodes=1"]
+    cmd = [uavnav_binary(), "train", "--method", "sac", "--scenario", "nh-center", "--steps", "500", "--seed", "4",
+           "--out", base / "run"]
+    for s in sets:
+        cmd += ["--set", s]
+    res = subprocess.run(cmd, capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    onnx = base / "image.onnx"
+    res = subprocess.run([uavnav_binary(), "export", base / "run", "--out", onnx, "--physical-units"],
+                         capture_output=True, text=True)
+    assert res.returncode == 0, res.stderr
+    session = ort.InferenceSession(str(onnx))
+    meta = session.get_modelmeta().custom_metadata_map
+    return base / "run", (session, FrontEnd.from_metadata(meta), json.loads(meta["uavnav.camera"]))
+
+
+def test_an_image_policy_flies_on_the_images_cells(image_run, node_factory):
+    """The node computes an image policy's cells from the camera's image (each
+    cell the least depth of the trained pixels it holds, 8 bits): its
+    setpoints are the exported model's on the cells NumPy computes."""
+    run, model = image_run
+    assert model[1].seen == "image" and model[1].cells_shape == (12, 16)
+    node = node_factory(run, "--period", "0", "--max-age", "5")
+    node.wait_for("ros2 node: listening")
+    world = World()
+    world.wait_matched()
+    pos, yaw, goal_p = (1.0, -2.0, 5.0), 0.3, (40.0, 6.0, 6.5)
+    start_flying(node, world, pos, yaw, goal_p, "ros2 node: goal (40.00, 6.00, 6.50)")
+    d0 = math.hypot(goal_p[0] - pos[0], goal_p[1] - pos[1])
+    command = (0.0, 0.0)
+    for k in range(3):
+        mm = depth_mm(10 + k)
+        world.odom.write(odometry(pos, yaw))
+        world.image.write(image(mm, 200 + k))
+        got = twist(world.setpoint((200 + k, 500)))
+        want, command = expected(model, mm, pos, yaw, goal_p, d0, command)
+        np.testing.assert_allclose(got, want, atol=1e-5, err_msg=f"image {k}: {node.text()}")
+    assert node.stop() == 0

@@ -57,6 +57,10 @@ pub struct AirSimEnv {
     scratch: Scratch,
     ep: Episode,
     risks: Vec<f64>,
+    /// With a grid or image observation: the image's cell minima (over its
+    /// pixels: the server's image is all there is) and their 8-bit levels.
+    cells: Vec<f64>,
+    features: Vec<f64>,
     obs: Vec<f32>,
     /// The last depth image, planar metres, row-major.
     image: Vec<f64>,
@@ -87,6 +91,7 @@ pub fn make_envs(cfg: &ScenarioConfig, n: usize) -> Result<Vec<AirSimEnv>, Scena
     check_world(cfg, &world)?;
     let link = Arc::new(Mutex::new(Link { client, holder: None }));
     let (w, h) = (cfg.camera.width, cfg.camera.height);
+    let cells = if cfg.camera.observation.is_bands() { 0 } else { cfg.camera.grid().0 * cfg.camera.grid().1 };
     let mut envs = Vec::with_capacity(n);
     for id in 0..n {
         let spec = uav_spec(cfg);
@@ -102,6 +107,8 @@ pub fn make_envs(cfg: &ScenarioConfig, n: usize) -> Result<Vec<AirSimEnv>, Scena
             scratch: Scratch::default(),
             ep: Episode::default(),
             risks: vec![0.0; cfg.camera.bands],
+            cells: vec![0.0; cells],
+            features: vec![0.0; cells],
             image: vec![0.0; w * h],
             stale: None,
             failure: None,
@@ -152,15 +159,24 @@ impl AirSimEnv {
         Ok(())
     }
 
-    /// Reads the vehicle's pose and depth image; writes risks and state.
+    /// Reads the vehicle's pose and depth image; writes risks (or cells) and state.
     fn sense(&mut self, link: &mut Link) -> Result<Relative, ClientError> {
         let pose: Pose = link.client.call("simGetVehiclePose", vec![self.vehicle()])?;
         self.ep.pos = from_ned(pose.position);
         self.ep.yaw = yaw_of(pose.orientation);
         self.read_image(link)?;
-        self.cfg.camera.band_risks_of_image(&self.image, &mut self.risks);
+        let cam = &self.cfg.camera;
+        cam.band_risks_of_image(&self.image, &mut self.risks);
+        let visual = if cam.observation.is_bands() {
+            &self.risks
+        } else {
+            let (rows, cols) = cam.grid();
+            cam.cells_of_image(&self.image, rows, cols, &mut self.cells);
+            cam.grid_features(&self.cells, &mut self.features);
+            &self.features
+        };
         let rel = Relative::new(self.ep.pos, self.ep.yaw, self.ep.goal);
-        write_state(&self.cfg.task, &self.risks, &rel, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
+        write_state(&self.cfg.task, visual, &rel, self.ep.d0, self.ep.cmd.v_xy, self.ep.cmd.v_z, &mut self.obs);
         Ok(rel)
     }
 

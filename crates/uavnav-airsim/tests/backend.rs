@@ -154,3 +154,48 @@ fn an_unreachable_server_is_one_clear_error() {
     assert!(err.contains(&format!("cannot reach the AirSim server at 127.0.0.1:{port}")), "{err}");
     assert!(!err.contains('\n'));
 }
+
+/// A policy that sees cells (a grid, an image) through AirSim: each cell
+/// the least depth of the server's image pixels it holds, in 8 bits —
+/// the native env's image's pixel minima (to a level: the image travels
+/// as f32), never nearer than the native env's exact minimum over the
+/// cell's solid angle; the rest of the state the native env's.
+#[test]
+fn cells_through_airsim_are_the_images_pixel_minima() {
+    use uavnav_sim::sensor::Observation;
+    for (observation, n) in [(Observation::Grid, 25), (Observation::Image, 192)] {
+        let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+        cfg.camera.observation = observation;
+        let port = serve(&cfg);
+        let mut native = UavEnv::new(&cfg).unwrap();
+        let mut envs = make_envs(&remote(&cfg, port, DepthEncoding::Float, RemoteMotion::Teleport), 1).unwrap();
+        let airsim = &mut envs[0];
+        let (cam, (rows, cols)) = (cfg.camera, cfg.camera.grid());
+        let (mut depths, mut levels) = (vec![0.0; n], vec![0.0; n]);
+        let mut rng = Xoshiro256PlusPlus::seed_from_u64(9);
+        native.reset(Some(2));
+        airsim.reset(Some(2));
+        let mut steps = 0;
+        loop {
+            let (exact, remote) = (native.observation().to_vec(), airsim.observation().to_vec());
+            assert_eq!(remote.len(), n + 5);
+            cam.cells_of_image(&native.depth_image().unwrap().depth, rows, cols, &mut depths);
+            cam.grid_features(&depths, &mut levels);
+            for i in 0..n {
+                assert!((remote[i] as f64 - levels[i]).abs() <= 1.0 / 255.0 + 1e-6, "{observation:?} cell {i}");
+                assert!(remote[i] >= exact[i] - 1.0 / 255.0 - 1e-6, "{observation:?} cell {i}: nearer than exact");
+            }
+            for (a, b) in remote[n..].iter().zip(&exact[n..]) {
+                assert!((a - b).abs() < 1e-4, "{observation:?}: the rest of the state");
+            }
+            let a = [rng.random_range(0.0..1.0f32), 0.0, rng.random_range(-1.0..1.0f32)];
+            let (s1, s2) = (native.step(&a).unwrap(), airsim.step(&a).unwrap());
+            assert_eq!(s1.outcome, s2.outcome);
+            steps += 1;
+            if s1.outcome != Outcome::Running || steps == 60 {
+                break;
+            }
+        }
+        assert!(steps > 10, "{steps} steps");
+    }
+}

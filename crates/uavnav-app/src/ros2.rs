@@ -57,7 +57,6 @@ pub fn node(source: &Path, s: &NodeSettings, stop: &Stop, log: &mut dyn FnMut(&s
         let cfg = config(trained.task.dt);
         node::run(trained, policy, &cfg, stop, log).map_err(|e| match e {
             NodeError::Camera(c) => AppError::Invalid(c.to_string()),
-            NodeError::Observation(o) => AppError::Invalid(format!("{}: {o}", source.display())),
             NodeError::Dds(d) => AppError::Failed(d.to_string()),
         })
     };

@@ -1,9 +1,14 @@
 //! From the node's inputs to the policy's observation: the depth image on
-//! the trained pinhole (`camera.rs`), its band risks (Eq. 7), then the
-//! state of Eq. 9 or 13 from the state estimate, the goal and the command
-//! in force — the simulator's own functions (`DepthCamera::
-//! band_risks_of_image`, `task::state::write_state`), so the observation
-//! is the one the policy saw in training for the same image and pose.
+//! the trained pinhole (`camera.rs`), its band risks (Eq. 7) — or for a
+//! policy that sees cells (a grid or an image) each cell's least pixel
+//! depth, quantised to 8 bits — then the state of Eq. 9 or 13 from the
+//! state estimate, the goal and the command in force — the simulator's
+//! own functions (`DepthCamera::band_risks_of_image`, `cells_of_image`,
+//! `grid_features`, `task::state::write_state`), so the observation is the
+//! one the policy saw in training for the same image and pose. A cell's
+//! minimum over pixels is what a real camera gives; the simulator trained
+//! on the exact minimum over the cell's solid angle, which also keeps a
+//! pole thinner than the pixels' spacing (docs/ros2.md).
 
 use crate::camera::{CameraError, Intrinsics, Reprojection};
 use crate::depth_image::{decode, ImageError};
@@ -35,6 +40,9 @@ pub struct FrontEnd {
     depth: Vec<f64>,
     image: Vec<f64>,
     risks: Vec<f64>,
+    /// With cells: their least depths and what the policy sees of them.
+    cells: Vec<f64>,
+    features: Vec<f64>,
 }
 
 impl FrontEnd {
@@ -49,6 +57,8 @@ impl FrontEnd {
             depth: Vec::new(),
             image: vec![0.0; camera.width * camera.height],
             risks: vec![0.0; camera.bands],
+            cells: Vec::new(),
+            features: Vec::new(),
         })
     }
 
@@ -61,8 +71,19 @@ impl FrontEnd {
         decode(image, self.reprojection.source(), &mut self.depth)?;
         self.reprojection.apply(&self.depth, &mut self.image);
         self.camera.band_risks_of_image(&self.image, &mut self.risks);
+        let visual = match self.camera.observation.cells() {
+            None => &self.risks,
+            Some(_) => {
+                let (rows, cols) = self.camera.grid();
+                self.cells.resize(rows * cols, 0.0);
+                self.features.resize(rows * cols, 0.0);
+                self.camera.cells_of_image(&self.image, rows, cols, &mut self.cells);
+                self.camera.grid_features(&self.cells, &mut self.features);
+                &self.features
+            }
+        };
         let rel = Relative::new(s.position, s.yaw, s.goal);
-        write_state(&self.task, &self.risks, &rel, s.d0, s.command[0], s.command[1], out);
+        write_state(&self.task, visual, &rel, s.d0, s.command[0], s.command[1], out);
         Ok(())
     }
 

@@ -46,9 +46,6 @@ pub enum NodeError {
     Dds(#[from] DdsError),
     #[error(transparent)]
     Camera(#[from] CameraError),
-    /// A policy whose observation the front end does not compute.
-    #[error("{0}")]
-    Observation(String),
 }
 
 /// The node's settings (`uavnav ros2 node` flags).
@@ -130,12 +127,6 @@ pub fn run(
     stop: &Stop,
     log: &mut dyn FnMut(&str),
 ) -> Result<Report, NodeError> {
-    if trained.camera.observation != uavnav_sim::sensor::Observation::Bands {
-        return Err(NodeError::Observation(
-            "the policy sees cells (a grid or an image); the node's front end computes band risks only (camera.observation = bands)"
-                .into(),
-        ));
-    }
     let mut node = dds::node("uavnav_policy", cfg.domain_id)?;
     let t = &cfg.topics;
     let input = if cfg.lockstep { topics::reliable(10) } else { topics::sensor_data() };

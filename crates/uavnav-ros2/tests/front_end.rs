@@ -231,3 +231,46 @@ fn images_that_disagree_with_their_header_are_dropped() {
     decode(&padded, &cam, &mut out).unwrap();
     assert_eq!(out, [1.0, f64::INFINITY, 0.001, 10.0]);
 }
+
+/// A policy that sees cells (a grid, an image): the env's own image gives
+/// the env's rest of the state exactly, and cells that are the image's
+/// pixel minima (`DepthCamera::cells_of_image`), 8 bits each — never
+/// nearer than the env's exact minimum over the cell's solid angle (a
+/// pixel's ray is one of the cell's directions), and more than half within two
+/// levels of it (the bottom rows, where the ground is, differ most).
+#[test]
+fn a_policy_that_sees_cells_gets_the_images_pixel_minima() {
+    use uavnav_sim::sensor::Observation;
+    for (observation, cells) in [(Observation::Grid, [5, 5]), (Observation::Image, [12, 16])] {
+        let mut cfg = ScenarioConfig::builtin("nh-center").unwrap();
+        cfg.camera.observation = observation;
+        let mut env = UavEnv::new(&cfg).unwrap();
+        let cam = cfg.camera;
+        let mut front = FrontEnd::new(&cfg.task, &cam, &info_of(&Intrinsics::of_camera(&cam))).unwrap();
+        let n = cells[0] * cells[1];
+        let mut obs = vec![0.0f32; env.spec().obs_dim];
+        let (mut depths, mut want) = (vec![0.0; n], vec![0.0; n]);
+        let (mut close, mut total) = (0, 0);
+        env.reset(Some(3));
+        for k in 0..40 {
+            let img = env.depth_image().unwrap();
+            front.observe(&image_32fc1(img.width, img.height, &img.depth), &estimate(&env), &mut obs).unwrap();
+            cam.cells_of_image(&img.depth, cells[0], cells[1], &mut depths);
+            cam.grid_features(&depths, &mut want);
+            for (i, (a, b)) in obs.iter().zip(&want).enumerate() {
+                assert_eq!(*a, *b as f32, "{observation:?} step {k}: cell {i}");
+            }
+            assert_eq!(&obs[n..], &env.observation()[n..], "the rest of the state");
+            let exact = env.observation();
+            for (i, (a, b)) in obs[..n].iter().zip(exact).enumerate() {
+                assert!(*a >= *b - 1e-6, "{observation:?} step {k}: cell {i}: pixels {a} nearer than the exact {b}");
+            }
+            close += obs[..n].iter().zip(exact).filter(|(a, b)| (**a - **b).abs() <= 2.0 / 255.0).count();
+            total += n;
+            if env.step(&[0.3, 0.0, ((k as f32) * 0.2).sin()]).unwrap().terminated {
+                break;
+            }
+        }
+        assert!(close * 2 > total, "{observation:?}: {close} of {total} cells within two levels");
+    }
+}

@@ -280,10 +280,6 @@ impl ScenarioConfig {
                 let allowed = format!("gimballed with camera.observation = {kind} (the cells are a level camera's)");
                 return Err(bad("vehicle.camera_mount", "body".into(), &allowed));
             }
-            if self.airsim.is_some() {
-                let allowed = "bands with [airsim] (a remote simulator's images give band risks)";
-                return Err(bad("camera.observation", kind.into(), allowed));
-            }
         }
         if let Some((field, value, allowed)) = self.vehicle.invalid_field() {
             return Err(bad(field, value, &allowed));

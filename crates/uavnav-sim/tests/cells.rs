@@ -266,3 +266,38 @@ fn the_grid_observation_is_the_cells_then_the_state() {
     }
     assert!(seen_near, "the flights never came near anything: a weak test");
 }
+
+/// The cells of an image (the ROS 2 node's and AirSim's, where no world is
+/// queried): each cell the least depth of the pixels whose centres lie in
+/// its slopes, against a brute force that tests every pixel centre's
+/// position (exactly, in whole numbers: (2j + 1)/(2W) against the cell's
+/// bounds c/cols) for every cell; over grids that divide the image and
+/// grids that do not, both row settings.
+#[test]
+fn the_cells_of_an_image_are_its_pixel_minima() {
+    let mut rng = Xoshiro256PlusPlus::seed_from_u64(21);
+    for rows_setting in [CameraRows::All, CameraRows::AboveHorizon] {
+        let cam = DepthCamera { rows: rows_setting, ..DepthCamera::default() };
+        let (w, h, r) = (cam.width, cam.height, cam.rows_read());
+        let image: Vec<f64> = (0..w * h).map(|_| rng.random_range(0.5..14.9)).collect();
+        for (rows, cols) in [(5, 5), (12, 16), (3, 4), (6, 9), (24, 32), (1, 1)] {
+            let mut got = vec![0.0; rows * cols];
+            cam.cells_of_image(&image, rows, cols, &mut got);
+            for row in 0..rows {
+                for col in 0..cols {
+                    let inside = |k: usize, n: usize, lo: usize, parts: usize| {
+                        (2 * k + 1) * parts >= 2 * n * lo && (2 * k + 1) * parts < 2 * n * (lo + 1)
+                    };
+                    let mut want = cam.range;
+                    for i in (0..r).filter(|&i| inside(i, r, row, rows)) {
+                        for j in (0..w).filter(|&j| inside(j, w, col, cols)) {
+                            want = want.min(image[i * w + j]);
+                        }
+                    }
+                    assert!(want < cam.range || rows * cols == 1, "cell ({row}, {col}) of {rows}×{cols} has no pixel");
+                    assert_eq!(got[row * cols + col], want, "{rows}×{cols}, {rows_setting:?}: cell ({row}, {col})");
+                }
+            }
+        }
+    }
+}

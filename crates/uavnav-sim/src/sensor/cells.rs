@@ -63,6 +63,26 @@ impl DepthCamera {
         }
     }
 
+    /// The cells of a depth image of this camera (row-major `height ×
+    /// width`): each the least depth of the pixels whose centres it holds,
+    /// capped at the range — where there is no world to query exactly (a
+    /// real camera's image, in the ROS 2 node and from AirSim). Cells split
+    /// the slopes equally as pixels do, so pixel (i, j) of the rows read
+    /// is in cell (⌊(i + ½)·rows/R⌋, ⌊(j + ½)·cols/W⌋); a grid the camera
+    /// can give (`invalid_reason`) leaves no cell without a pixel. A thin
+    /// pole between two pixels' rays is missed here, as in the image.
+    pub fn cells_of_image(&self, image: &[f64], rows: usize, cols: usize, out: &mut [f64]) {
+        let (w, r) = (self.width, self.rows_read());
+        out[..rows * cols].iter_mut().for_each(|d| *d = self.range);
+        for (i, line) in image[..r * w].chunks_exact(w).enumerate() {
+            let row = ((2 * i + 1) * rows) / (2 * r);
+            for (j, &d) in line.iter().enumerate() {
+                let cell = &mut out[row * cols + ((2 * j + 1) * cols) / (2 * w)];
+                *cell = cell.min(d);
+            }
+        }
+    }
+
     /// The nearest planar depth in every cell of a `rows × cols` grid
     /// (row-major into `out`), capped at the range, seen from `pos` at
     /// heading `yaw` by the level camera; the ground is seen like any

@@ -281,8 +281,7 @@ fn a_published_policy_flies_through_the_quadrotor_as_the_docs_say() {
 /// `eval`, and exports an ONNX model whose metadata names the cells (the
 /// image's behind its encoder, whose layout and sharing the config
 /// records); the
-/// front-end export, which computes band risks, is refused with one line,
-/// and so is the ROS 2 node.
+/// front-end export, which computes band risks, is refused with one line.
 #[test]
 fn grid_and_image_runs_train_evaluate_and_export() {
     let tmp_dir = tempfile::tempdir().unwrap();
@@ -327,9 +326,5 @@ fn grid_and_image_runs_train_evaluate_and_export() {
         ]);
         assert_eq!(front.status.code(), Some(2));
         assert!(String::from_utf8_lossy(&front.stderr).contains("--front-end computes band risks"));
-        // The ROS 2 node's front end computes band risks too: refused before it listens.
-        let node = uavnav(&["ros2", "node", run.to_str().unwrap()]);
-        assert_eq!(node.status.code(), Some(2));
-        assert!(String::from_utf8_lossy(&node.stderr).contains("computes band risks only"));
     }
 }
