@@ -129,8 +129,7 @@ impl<T: Scalar> Sac<T> {
 
         // Eq. 51: a^π ~ π(·|s), kept on its tape for the actor's update below.
         actor.forward(&mut tapes.pi, b, &batch.obs, eps_pi);
-        let features = if shared { tapes.pi.features().to_vec() } else { Vec::new() };
-        let s_critic: &[T] = if shared { &features } else { &batch.obs };
+        let s_critic: &[T] = if shared { tapes.pi.features() } else { &batch.obs };
 
         // Eq. 53 on log α; α for this step is the value before the update.
         let alpha = T::of(log_alpha.value[0].f64().exp());

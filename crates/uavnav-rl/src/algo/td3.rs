@@ -119,8 +119,7 @@ impl<T: Scalar> Td3<T> {
         // With a shared encoder the critics read the actors' E(s) (SB3: the
         // target critics the target actor's), without their gradient.
         let shared = self.critics.encoder().is_none() && self.actor.encoder().is_some();
-        let next_s = if shared { t.target_actor.features().to_vec() } else { Vec::new() };
-        let next_s: &[T] = if shared { &next_s } else { &batch.next_obs };
+        let next_s: &[T] = if shared { t.target_actor.features() } else { &batch.next_obs };
         let q_next = self.critics_target.forward(&mut t.target, b, next_s, &next_actions);
         let gamma = T::of(self.cfg.gamma);
         let y: Vec<T> = (0..b)
@@ -131,11 +130,10 @@ impl<T: Scalar> Td3<T> {
             .collect();
 
         // Σ_i (1/B) Σ_b w_b (Q_i − y)² (SB3 sums the per-critic MSEs).
-        let s_critic = match self.actor.encoder().filter(|_| shared) {
-            Some(e) => e.forward(&mut t.features, b, &batch.obs).to_vec(),
-            None => Vec::new(),
+        let s_critic: &[T] = match self.actor.encoder().filter(|_| shared) {
+            Some(e) => e.forward(&mut t.features, b, &batch.obs),
+            None => &batch.obs,
         };
-        let s_critic: &[T] = if shared { &s_critic } else { &batch.obs };
         let q = self.critics.forward(&mut t.critics, b, s_critic, &batch.actions);
         let mut critic_loss = 0.0;
         let two = T::of(2.0);

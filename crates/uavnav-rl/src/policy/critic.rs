@@ -100,8 +100,10 @@ impl<T: Scalar> Critics<T> {
         tape.stamp.take(&self.id, "Critics::backward");
         let learns = self.encoder.is_some();
         let CriticsTape { encoder, input, d_input, nets, .. } = tape;
-        d_input.clear();
-        d_input.resize(input.len(), T::zero());
+        if learns {
+            d_input.clear();
+            d_input.resize(input.len(), T::zero());
+        }
         for ((net, t), d) in self.nets.iter_mut().zip(nets.iter_mut()).zip(dq) {
             if let Some(dx) = net.backward(t, input, d, true, learns) {
                 d_input.iter_mut().zip(dx).for_each(|(a, g)| *a += *g);
