@@ -38,6 +38,8 @@ pub enum StageSpec {
 pub enum CnnError {
     #[error("stage {stage} ({what}) does not fit its {input} input")]
     DoesNotFit { stage: usize, what: String, input: MapShape },
+    #[error("stage {stage} ({what}) is out of bounds: channels from 1 to {MAX_CHANNELS}, kernel, stride and k from 1 to {MAX_SIDE}, padding from 0 to {MAX_SIDE}")]
+    OutOfBounds { stage: usize, what: String },
     #[error("stage {stage} follows `gap` or `flatten`, which end an encoder")]
     AfterEnding { stage: usize },
     #[error("the encoder does not end in `gap` or `flatten`")]
@@ -86,6 +88,11 @@ pub struct CnnTape<T: Scalar> {
     stamp: Stamp,
 }
 
+/// The most channels a convolution may have.
+pub const MAX_CHANNELS: usize = 4096;
+/// The largest kernel, stride, pooling window and padding.
+pub const MAX_SIDE: usize = 64;
+
 /// The features a stack of stages gives per sample on `input`, or why it
 /// does not fit (checked before any weight exists, e.g. by a run's config).
 pub fn out_dim(input: MapShape, spec: &[StageSpec]) -> Result<usize, CnnError> {
@@ -123,6 +130,17 @@ fn plan(input: MapShape, spec: &[StageSpec]) -> Result<(Vec<Planned>, usize), Cn
         let not_fit = || CnnError::DoesNotFit { stage: i, what: format!("{s:?}"), input: map };
         if out_dim.is_some() {
             return Err(CnnError::AfterEnding { stage: i });
+        }
+        let side = |v: usize| (1..=MAX_SIDE).contains(&v);
+        let bounded = match *s {
+            StageSpec::Conv { channels, kernel, stride, padding } => {
+                (1..=MAX_CHANNELS).contains(&channels) && side(kernel) && side(stride) && padding <= MAX_SIDE
+            }
+            StageSpec::MaxPool { k } => side(k),
+            StageSpec::Gap | StageSpec::Flatten => true,
+        };
+        if !bounded {
+            return Err(CnnError::OutOfBounds { stage: i, what: format!("{s:?}") });
         }
         match *s {
             StageSpec::Conv { channels, kernel, stride, padding } => {

@@ -269,7 +269,10 @@ fn stacks_that_do_not_fit_are_named() {
         err(&[StageSpec::Gap, conv(8, 3, 1, 1)]).as_deref(),
         Some("stage 1 follows `gap` or `flatten`, which end an encoder")
     );
-    assert!(err(&[conv(0, 3, 1, 1), StageSpec::Gap]).is_some());
+    assert!(err(&[conv(0, 3, 1, 1), StageSpec::Gap]).is_some_and(|e| e.contains("out of bounds")));
+    // Sizes a config could hold but no memory: refused before anything is computed from them.
+    assert!(err(&[conv(8, 3, 1, usize::MAX), StageSpec::Gap]).is_some_and(|e| e.contains("padding from 0 to 64")));
+    assert!(err(&[conv(1 << 40, 3, 1, 1), StageSpec::Gap]).is_some_and(|e| e.contains("channels from 1 to 4096")));
     assert!(err(&[StageSpec::MaxPool { k: 13 }, StageSpec::Gap]).is_some());
     // (12 + 2 − 5)/2 + 1 = 5 rows, (16 − 5 + 2)/2 + 1 = 7 columns: 8·5·7 flattened.
     assert_eq!(

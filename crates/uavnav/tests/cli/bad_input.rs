@@ -352,6 +352,10 @@ fn every_bad_input_is_one_clear_line_and_exit_code_2() {
             "expected an encoder that fits the 12×16 image (the encoder does not end in `gap` or `flatten`)",
         ),
         (
+            train(&["--set", "env.observation=\"image\"", "--set", "encoder.stages=[{op = \"conv\", channels = 100000, kernel = 3, stride = 1, padding = 1}, {op = \"gap\"}]"]),
+            "(stage 0 (Conv { channels: 100000, kernel: 3, stride: 1, padding: 1 }) is out of bounds: channels from 1 to 4096",
+        ),
+        (
             train(&["--set", "env.observation=\"image\"", "--set", "env.depth_noise_a=0.05"]),
             "imperfections.depth_noise_a = set is not allowed: expected unset with camera.observation = image",
         ),
