@@ -158,10 +158,11 @@ def start_flying(node, world, pos, yaw, goal_p, needle):
     node.wait_for(needle)
 
 
-@pytest.mark.parametrize("source", ["run", "onnx"])
-def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, onnx_file, node_factory, source):
-    """The node flying the run's policy, or the exported file itself (run by tract)."""
-    node = node_factory(RUN if source == "run" else onnx_file, "--period", "0", "--max-age", "5", "--px4")
+def fly_and_compare(node, model, seeds, first_sec):
+    """Starts a flight from (1, -2, 5), heading 0.3, to the goal (40, 6, 6.5)
+    and sends one image per seed, each after its odometry, stamped
+    `first_sec + k`: every setpoint must be the model's on the same inputs.
+    Returns the world, for the caller's further checks."""
     node.wait_for("ros2 node: listening")
     world = World()
     world.wait_matched()
@@ -169,16 +170,24 @@ def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, onnx_file, node
     start_flying(node, world, pos, yaw, goal_p, "ros2 node: goal (40.00, 6.00, 6.50)")
     d0 = math.hypot(goal_p[0] - pos[0], goal_p[1] - pos[1])
     command = (0.0, 0.0)
-    for k in range(4):
-        mm = depth_mm(k)
+    for k, seed in enumerate(seeds):
+        mm = depth_mm(seed)
         world.odom.write(odometry(pos, yaw))
-        world.image.write(image(mm, 100 + k))
+        world.image.write(image(mm, first_sec + k))
         try:
-            got = twist(world.setpoint((100 + k, 500)))
+            got = twist(world.setpoint((first_sec + k, 500)))
         except AssertionError as e:
             raise AssertionError(f"{e}: {node.text()}")
         want, command = expected(model, mm, pos, yaw, goal_p, d0, command)
-        np.testing.assert_allclose(got, want, atol=1e-5, err_msg=f"image {k}")
+        np.testing.assert_allclose(got, want, atol=1e-5, err_msg=f"image {k}: {node.text()}")
+    return world
+
+
+@pytest.mark.parametrize("source", ["run", "onnx"])
+def test_setpoints_are_the_onnx_models_on_the_same_inputs(model, onnx_file, node_factory, source):
+    """The node flying the run's policy, or the exported file itself (run by tract)."""
+    node = node_factory(RUN if source == "run" else onnx_file, "--period", "0", "--max-age", "5", "--px4")
+    world = fly_and_compare(node, model, range(4), 100)
     assert world.setpoint(None).header.frame_id == "odom"
     # PX4's pair: velocity only, NED, the yaw rate clockwise.
     mode = world.px4_mode.take(N=100)[-1]
@@ -343,18 +352,5 @@ def test_an_image_policy_flies_on_the_images_cells(image_run, node_factory):
     run, model = image_run
     assert model[1].seen == "image" and model[1].cells_shape == (12, 16)
     node = node_factory(run, "--period", "0", "--max-age", "5")
-    node.wait_for("ros2 node: listening")
-    world = World()
-    world.wait_matched()
-    pos, yaw, goal_p = (1.0, -2.0, 5.0), 0.3, (40.0, 6.0, 6.5)
-    start_flying(node, world, pos, yaw, goal_p, "ros2 node: goal (40.00, 6.00, 6.50)")
-    d0 = math.hypot(goal_p[0] - pos[0], goal_p[1] - pos[1])
-    command = (0.0, 0.0)
-    for k in range(3):
-        mm = depth_mm(10 + k)
-        world.odom.write(odometry(pos, yaw))
-        world.image.write(image(mm, 200 + k))
-        got = twist(world.setpoint((200 + k, 500)))
-        want, command = expected(model, mm, pos, yaw, goal_p, d0, command)
-        np.testing.assert_allclose(got, want, atol=1e-5, err_msg=f"image {k}: {node.text()}")
+    fly_and_compare(node, model, range(10, 13), 200)
     assert node.stop() == 0

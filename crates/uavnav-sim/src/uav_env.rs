@@ -7,8 +7,8 @@
 //! snapshot, and what it shows: telemetry, the depth image, the scene).
 //! Its length (about 470 lines) is that wiring for three vehicles (the
 //! kinematic one, the quadrotor behind our controller, the quadrotor
-//! behind an external pilot), two camera mounts, two observations (the
-//! band risks or a grid's cells) and the imperfections; every model it
+//! behind an external pilot), two camera mounts, three observations (the
+//! band risks, a grid's cells or an image's) and the imperfections; every model it
 //! calls (the quadrotor, the pilot, the level, body-fixed and cell
 //! sensors) lives in its own module.
 
