@@ -3,9 +3,6 @@ only, usage statistics off): a node killed while its task trains, and the
 study still ends with exactly the runs `uavnav experiment` makes."""
 
 import os
-
-os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
-
 import shutil
 import signal
 import subprocess
@@ -14,6 +11,14 @@ import tempfile
 import threading
 import time
 import zipfile
+
+os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
+# Ray's files in a directory of this run, removed at its end: each session
+# keeps the job's runtime environment (about 400 MB) and Ray never removes
+# /tmp/ray's sessions. Short, under /tmp: Ray's socket paths must stay
+# under 108 bytes. Read at each call by Ray and inherited by the nodes.
+RAY_TMP = tempfile.mkdtemp(prefix="uavnav-ray-", dir="/tmp")
+os.environ["RAY_TMPDIR"] = RAY_TMP
 
 import pytest
 import ray
@@ -33,6 +38,12 @@ RUNS = [(m, s) for m in ("sac", "per-sac") for s in range(2)]
 FILES = ["model.safetensors", "test.json", "test_episodes.jsonl"]
 
 
+@pytest.fixture(scope="module", autouse=True)
+def ray_files_removed():
+    yield
+    shutil.rmtree(RAY_TMP, ignore_errors=True)
+
+
 @pytest.fixture
 def cluster():
     c = Cluster(
@@ -41,7 +52,7 @@ def cluster():
     )
     # A temp directory of its own, as a second machine has: the nodes'
     # runtime-env agents each build the job's environment in theirs.
-    own = tempfile.mkdtemp(prefix="ray-node-", dir="/tmp")
+    own = tempfile.mkdtemp(prefix="node-", dir=RAY_TMP)
     worker = c.add_node(num_cpus=1, node_ip_address="127.0.0.1", temp_dir=own)
     c.wait_for_nodes()
     yield c, worker
